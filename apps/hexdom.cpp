@@ -1,0 +1,162 @@
+// The hexdom command line: parses, calls the library, prints. No algorithm lives here.
+#include <tbb/global_control.h>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "hexdom/error.hpp"
+#include "hexdom/io.hpp"
+#include "hexdom/pipeline.hpp"
+#include "hexdom/report.hpp"
+#include "hexdom/stats.hpp"
+#include "hexdom/validate.hpp"
+
+namespace {
+
+using hexdom::Error;
+using hexdom::ExitCode;
+
+struct Global {
+  bool quiet = false;
+  bool verbose = false;
+  int threads = 0;
+};
+
+int run_check(const Global& g, const std::string& input, bool json, double feature_angle) {
+  hexdom::Surface surface = hexdom::read_surface(input);
+  hexdom::CheckOptions options;
+  options.feature_angle = feature_angle;
+  const hexdom::SurfaceReport report = hexdom::check_surface(surface, options);
+  if (json) std::cout << hexdom::to_json(report, input) << "\n";
+  else if (!g.quiet) std::cout << hexdom::summary(report);
+  if (!report.valid()) throw Error(ExitCode::invalid_geometry, input + ": " + report.refusal);
+  for (const std::string& repair : report.repairs) std::cerr << "hexdom: " << input << ": repaired: " << repair << "\n";
+  return 0;
+}
+
+int run_stats(const Global& g, const std::string& input, bool json) {
+  hexdom::MeshReadInfo info;
+  const hexdom::MixedMesh mesh = hexdom::read_mesh(input, &info);
+  if (mesh.cells.empty()) throw Error(ExitCode::invalid_geometry, input + ": holds no 3D cells");
+  const hexdom::MeshStats stats = hexdom::compute_stats(mesh);
+  if (json) std::cout << hexdom::to_json(stats, input) << "\n";
+  else if (!g.quiet) std::cout << hexdom::summary(stats);
+  if (info.trihedra > 0 && !g.quiet)
+    std::cerr << "hexdom: " << input << ": ignored " << info.trihedra
+              << " zero-volume trihedra (Gmsh's patches over hanging quads)\n";
+  return 0;
+}
+
+struct MeshArgs {
+  std::string output;
+  bool binary = false;
+  hexdom::MeshOptions options;
+};
+
+int run_mesh(const Global& g, const std::string& input, const MeshArgs& a) {
+  const hexdom::Progress progress = [&](const std::string& s) {
+    if (!g.quiet) std::cerr << "hexdom: " << s << "\n";
+  };
+  const hexdom::MeshResult r = hexdom::mesh_file(input, a.options, progress);
+  for (const std::string& repair : r.surface.repairs) std::cerr << "hexdom: " << input << ": repaired: " << repair << "\n";
+  hexdom::WriteOptions w;
+  w.binary = a.binary;
+  hexdom::write_mesh(r.mesh, a.output, w);
+  if (!g.quiet) {
+    std::cout << "wrote " << a.output << " (size h = " << r.size << ")\n" << hexdom::summary(r.stats);
+    std::cout << "time:";
+    double total = 0;
+    for (const auto& t : r.timings) {
+      std::cout << " " << t.stage << " " << t.seconds << " s,";
+      total += t.seconds;
+    }
+    std::cout << " total " << total << " s\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hexdom: hex-dominant volume meshes from closed surfaces"};
+  app.set_version_flag("--version", std::string("hexdom ") + HEXDOM_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough();
+  Global g;
+  app.add_flag("-q,--quiet", g.quiet, "Print nothing but errors");
+  app.add_flag("-v,--verbose", g.verbose, "Print more detail");
+  app.add_option("--threads", g.threads, "Worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
+
+  std::string input;
+  bool json = false;
+  double feature_angle = 35.0;
+
+  auto* check = app.add_subcommand("check", "Read and validate a closed surface; print what was found");
+  check->add_option("input", input, "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh)")->required();
+  check->add_flag("--json", json, "Print a JSON report instead of the summary");
+  check->add_option("--feature-angle", feature_angle, "Dihedral angle (degrees) above which an edge is sharp")
+      ->check(CLI::Range(0.0, 180.0));
+
+  auto* stats = app.add_subcommand("stats", "Hex ratio, validity, quality and conformity of a mixed mesh");
+  stats->add_option("mesh", input, "Mesh file (.msh 2.2/4.1, .vtu)")->required();
+  stats->add_flag("--json", json, "Print a JSON report instead of the summary");
+
+  MeshArgs mesh_args;
+  auto* mesh = app.add_subcommand("mesh", "Surface in, volume mesh out (the whole pipeline)");
+  mesh->add_option("input", input, "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh)")->required();
+  mesh->add_option("-o,--output", mesh_args.output, "Output mesh (.vtu or .msh)")->required();
+  mesh->add_option("--size", mesh_args.options.size, "Target edge length h (default: bounding-box diagonal / 25)")
+      ->check(CLI::PositiveNumber);
+  mesh->add_option("--feature-angle", mesh_args.options.feature_angle, "Sharp-edge angle in degrees")
+      ->check(CLI::Range(0.0, 180.0));
+  mesh->add_flag("--binary", mesh_args.binary, "Binary .msh instead of ASCII");
+
+  // Registered now so that scripts see the final interface; built by later stages.
+  const char* planned[][2] = {
+      {"surface", "Resample the boundary along the cross field"},
+      {"field", "Cross field, 3D frame field and smoothness, for inspection"},
+      {"recombine", "Recombine a tetrahedral mesh into a hex-dominant one"},
+      {"compare", "Frontal against smoothness-ordered insertion, side by side"}};
+  std::vector<CLI::App*> not_built;
+  for (const auto& p : planned) {
+    auto* sub = app.add_subcommand(p[0], std::string(p[1]) + " (not implemented yet)");
+    sub->allow_extras();
+    sub->fallthrough(false);
+    not_built.push_back(sub);
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::cerr << "hexdom: " << e.what() << " (see hexdom --help)\n";
+    return static_cast<int>(ExitCode::usage);
+  }
+
+  std::unique_ptr<tbb::global_control> threads;
+  if (g.threads > 0)
+    threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                    static_cast<std::size_t>(g.threads));
+  try {
+    if (check->parsed()) return run_check(g, input, json, feature_angle);
+    if (stats->parsed()) return run_stats(g, input, json);
+    if (mesh->parsed()) return run_mesh(g, input, mesh_args);
+    for (auto* sub : not_built)
+      if (sub->parsed()) {
+        std::cerr << "hexdom: '" << sub->get_name() << "' is not implemented yet\n";
+        return static_cast<int>(ExitCode::not_implemented);
+      }
+  } catch (const Error& e) {
+    std::cerr << "hexdom: " << e.what() << "\n";
+    return static_cast<int>(e.code());
+  } catch (const std::bad_alloc&) {
+    std::cerr << "hexdom: out of memory\n";
+    return static_cast<int>(ExitCode::internal);
+  } catch (const std::exception& e) {
+    std::cerr << "hexdom: internal error: " << e.what() << "\n";
+    return static_cast<int>(ExitCode::internal);
+  }
+  return static_cast<int>(ExitCode::internal);
+}

@@ -1,0 +1,30 @@
+// The faces of a set of cells, matched by their vertices: the one piece of code that stats, conformity checks and
+// recombination use to see which cells touch, which faces are on the boundary and which quads hang.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "hexdom/mixed_mesh.hpp"
+
+namespace hexdom {
+
+struct CellFace {
+  std::array<int, 4> key;    // sorted vertex ids, -1 padded for triangles
+  std::array<int, 4> nodes;  // the face as the cell orients it (outward)
+  int cell;
+  std::uint8_t size;
+};
+
+// All faces of all cells, sorted by key then cell: faces with equal keys are adjacent.
+std::vector<CellFace> collect_faces(const std::vector<Cell>& cells);
+
+struct FaceMatching {
+  std::vector<CellFace> boundary;       // faces with one cell (hanging pairs and hanging quads excluded)
+  std::vector<CellFace> hanging_quads;  // a quad with one cell, matched by two one-cell triangles across a diagonal
+  std::size_t interior = 0;             // faces shared by exactly two cells
+  std::size_t non_manifold = 0;         // faces shared by more than two cells
+};
+FaceMatching match_faces(const std::vector<Cell>& cells);
+
+}  // namespace hexdom

@@ -1,0 +1,34 @@
+// Points and the few vector operations every stage needs. Plain std::array so that headers stay light;
+// stages that want Eigen or CGAL convert at their own boundary.
+#pragma once
+#include <array>
+#include <cmath>
+
+namespace hexdom {
+
+using Point = std::array<double, 3>;
+using Vec3 = std::array<double, 3>;
+
+inline Vec3 operator-(const Point& a, const Point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+inline Vec3 operator*(double s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }
+inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+inline double det3(const Vec3& a, const Vec3& b, const Vec3& c) { return dot(a, cross(b, c)); }
+
+struct BoundingBox {
+  Point min{HUGE_VAL, HUGE_VAL, HUGE_VAL};
+  Point max{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  void add(const Point& p) {
+    for (int k = 0; k < 3; ++k) {
+      min[k] = std::fmin(min[k], p[k]);
+      max[k] = std::fmax(max[k], p[k]);
+    }
+  }
+  double diagonal() const { return norm(max - min); }
+};
+
+}  // namespace hexdom

@@ -1,0 +1,25 @@
+// Point-in-solid and distance-to-boundary queries on a closed surface (CGAL's AABB tree, exact side tests).
+// The header keeps CGAL out of its includers.
+#pragma once
+#include <memory>
+
+#include "hexdom/surface.hpp"
+
+namespace hexdom {
+
+class InsideTest {
+ public:
+  explicit InsideTest(const Surface& closed_surface);
+  ~InsideTest();
+  InsideTest(const InsideTest&) = delete;
+  InsideTest& operator=(const InsideTest&) = delete;
+
+  bool inside(const Point& p) const;     // strictly inside the solid (on the boundary counts as outside)
+  double distance(const Point& p) const; // to the nearest point of the surface
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hexdom

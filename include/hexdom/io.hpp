@@ -1,0 +1,44 @@
+// Reading surfaces and meshes, writing meshes. Formats are recognised by content first, by extension second.
+// Every failure throws hexdom::Error with a one-line message that starts with the file's name.
+#pragma once
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "hexdom/mixed_mesh.hpp"
+#include "hexdom/surface.hpp"
+
+namespace hexdom {
+
+enum class FileFormat { unknown, stl, obj, off, ply, msh, vtu, step };
+FileFormat detect_format(const std::string& path);  // throws if the file cannot be opened
+const char* format_name(FileFormat f);
+
+// Triangles of a surface file (STL, OBJ, OFF, PLY through CGAL; Gmsh .msh 2.2/4.1 ASCII or binary with ours).
+// STL vertices are welded on exact coordinates. Quads are split along their shorter diagonal.
+Surface read_surface(const std::string& path);
+
+struct MeshReadInfo {
+  std::size_t trihedra = 0;         // Gmsh's zero-volume 4-node "trihedra" glued on hanging quads (not kept)
+  std::size_t ignored_elements = 0; // points, lines and other elements that are not cells or boundary faces
+};
+// 3D cells and boundary faces of a .msh (2.2/4.1) or .vtu file. Higher-order cells keep their corner nodes.
+MixedMesh read_mesh(const std::string& path, MeshReadInfo* info = nullptr);
+
+// Named per-point arrays for the .vtu writer (e.g. a frame field): `components` values per point.
+struct PointArray {
+  std::string name;
+  int components = 1;
+  std::vector<double> values;
+};
+
+struct WriteOptions {
+  bool binary = false;  // .msh only: binary 4.1 instead of ASCII (.vtu is always binary, compressed)
+  std::vector<PointArray> point_data;  // .vtu only
+};
+
+// Writes .vtu (cells with cell data cell_type, quality, region) or .msh 4.1 (cells and boundary faces, entities and
+// physical groups). Chosen by the extension. Written to a temporary file first and renamed: never half-written.
+void write_mesh(const MixedMesh& mesh, const std::string& path, const WriteOptions& options = {});
+
+}  // namespace hexdom

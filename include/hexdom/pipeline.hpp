@@ -1,0 +1,38 @@
+// The only module that knows the order of the stages: surface file in, volume mesh out.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "hexdom/mixed_mesh.hpp"
+#include "hexdom/stats.hpp"
+#include "hexdom/validate.hpp"
+
+namespace hexdom {
+
+struct MeshOptions {
+  double size = 0.0;            // target edge length h; 0: the bounding-box diagonal / default_size_divisor
+  double feature_angle = 35.0;  // degrees
+};
+constexpr double default_size_divisor = 25.0;
+
+struct StageTime {
+  std::string stage;
+  double seconds;
+};
+
+struct MeshResult {
+  MixedMesh mesh;
+  MeshStats stats;
+  SurfaceReport surface;
+  double size = 0.0;  // the h actually used
+  std::size_t steiner_points = 0;
+  std::vector<StageTime> timings;
+};
+
+// Progress messages ("stage: detail"), for the CLI to print or not.
+using Progress = std::function<void(const std::string&)>;
+
+MeshResult mesh_file(const std::string& input, const MeshOptions& options, const Progress& progress = {});
+
+}  // namespace hexdom

@@ -1,0 +1,27 @@
+// Cell measures: exact volumes (trilinear hexes, bilinear quad faces) and the minimum scaled Jacobian.
+// Hot-loop code used by recombination too, so it works on a point array and a node list, not on a mesh object.
+#pragma once
+#include <vector>
+
+#include "hexdom/mixed_mesh.hpp"
+
+namespace hexdom {
+
+// Integral of x·n over a planar triangle (3 nodes) or a bilinear quad (4 nodes), x measured from `origin`,
+// n the un-normalised normal of the counter-clockwise order. Exact (2×2 Gauss on the bilinear patch).
+double face_flux(const std::vector<Point>& pts, const int* v, int size, const Point& origin);
+
+// Signed volume of the region bounded by the cell's faces (= the trilinear map's volume for a hex).
+double cell_volume(const std::vector<Point>& pts, CellType type, const int* v);
+
+// Minimum over the cell's corners of det(e1,e2,e3)/(|e1||e2||e3|), scaled so the ideal element gives 1
+// (regular tet, equilateral right prism, equilateral pyramid, cube), clamped to [-1, 1].
+// Negative or zero: the cell is inverted or degenerate at that corner.
+double scaled_jacobian(const std::vector<Point>& pts, CellType type, const int* v);
+
+inline double cell_volume(const MixedMesh& m, const Cell& c) { return cell_volume(m.points, c.type, c.v.data()); }
+inline double scaled_jacobian(const MixedMesh& m, const Cell& c) {
+  return scaled_jacobian(m.points, c.type, c.v.data());
+}
+
+}  // namespace hexdom

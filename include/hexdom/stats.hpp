@@ -1,0 +1,40 @@
+// What `hexdom stats` reports of any mixed mesh (ours or Gmsh's): counts, hex ratios, quality, conformity.
+#pragma once
+#include <array>
+#include <cstddef>
+
+#include "hexdom/mixed_mesh.hpp"
+
+namespace hexdom {
+
+struct CellTypeStats {
+  std::size_t count = 0;
+  double volume = 0.0;
+  double min_quality = 0.0;   // minimum scaled Jacobian (0 when count == 0)
+  double mean_quality = 0.0;
+  std::size_t inverted = 0;   // scaled Jacobian <= 0 at some corner
+};
+
+struct MeshStats {
+  std::size_t vertices = 0;
+  std::size_t cells = 0;
+  std::array<CellTypeStats, cell_type_count> by_type{};
+  double volume = 0.0;            // sum of the cells' volumes
+  double hex_ratio_number = 0.0;  // hexahedra / all 3D cells
+  double hex_ratio_volume = 0.0;  // hexahedra volume / total volume
+  std::size_t boundary_triangles = 0;
+  std::size_t boundary_quads = 0;
+  double boundary_volume = 0.0;   // volume enclosed by the boundary faces (divergence theorem)
+  std::size_t interior_faces = 0;
+  std::size_t non_manifold_faces = 0;  // faces shared by more than two cells
+  std::size_t hanging_quads = 0;       // quad faces against two triangles
+  std::size_t zero_volume_cells = 0;   // |volume| below 1e-12 of the bounding box's diagonal cubed
+  std::size_t inverted_cells = 0;
+
+  bool conforming() const { return non_manifold_faces == 0 && hanging_quads == 0; }
+  bool valid() const { return inverted_cells == 0 && zero_volume_cells == 0; }
+};
+
+MeshStats compute_stats(const MixedMesh& mesh);
+
+}  // namespace hexdom

@@ -1,0 +1,30 @@
+// TetGen on a closed surface: the background mesh of the frame field and the final tet mesh of the pipeline.
+#pragma once
+#include <cstddef>
+#include <vector>
+
+#include "hexdom/surface.hpp"
+#include "hexdom/tet_mesh.hpp"
+
+namespace hexdom {
+
+struct TetgenOptions {
+  bool keep_boundary = true;  // TetGen's Y: no Steiner point on the surface, its triangles are the mesh's faces
+  bool refine = true;         // TetGen's q: add interior points until radius-edge ratio <= radius_edge
+  double radius_edge = 1.414;
+  double max_volume = 0.0;    // TetGen's a: upper bound on tet volume (0: none)
+  std::vector<Point> interior_points;  // inserted as they are (TetGen's i), e.g. the point insertion's output
+};
+
+struct TetgenResult {
+  TetMesh mesh;
+  std::size_t steiner_points = 0;     // points TetGen added beyond the input and interior points
+  std::size_t dropped_points = 0;     // interior points TetGen did not use (outside, or duplicates)
+};
+
+// Runs TetGen in a child process: TetGen 1.5 frees memory twice on its error paths, which would otherwise take the
+// whole program down. Any failure becomes Error(meshing_failed). Tets in cavities (regions the surface encloses
+// from outside) are removed, so nested shells are holes.
+TetgenResult tetrahedralize(const Surface& surface, const TetgenOptions& options);
+
+}  // namespace hexdom

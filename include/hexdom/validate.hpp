@@ -1,0 +1,49 @@
+// Is a surface a valid closed solid? Counts every defect, repairs what can be repaired without guessing
+// (orientation), and says why it refuses the rest.
+#pragma once
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hexdom/geometry.hpp"
+#include "hexdom/surface.hpp"
+
+namespace hexdom {
+
+struct CheckOptions {
+  double feature_angle = 35.0;    // degrees between adjacent normals above which an edge counts as sharp
+  bool self_intersections = true; // the costliest test; off only where the caller knows the surface is clean
+};
+
+struct SurfaceReport {
+  std::size_t vertices = 0, triangles = 0, edges = 0;
+  std::size_t unused_vertices = 0;  // referenced by no triangle; removed
+  std::size_t components = 0;
+  int genus = 0;          // sum over components, from the Euler characteristic
+  double volume = 0.0;    // enclosed (after any orientation repair)
+  double area = 0.0;
+  BoundingBox box;
+  std::size_t sharp_edges = 0;
+  double min_angle = 0.0;  // degrees
+
+  // Defects. A surface is valid when all of these are zero (misoriented edges are repaired, not refused).
+  std::size_t boundary_edges = 0, non_manifold_edges = 0, non_manifold_vertices = 0;
+  std::size_t degenerate_triangles = 0, duplicate_triangles = 0, self_intersections = 0;
+  std::pair<int, int> intersecting_pair{-1, -1};  // the first one, by triangle index
+  std::size_t misoriented_edges = 0;               // as read, before repair
+  std::size_t flipped_triangles = 0;               // by the orientation repair
+
+  std::vector<std::string> repairs;  // what was repaired, one sentence each
+  std::string refusal;               // why the surface cannot be meshed; empty when valid
+  bool valid() const { return refusal.empty(); }
+};
+
+// Checks `surface` and repairs it in place (unused vertices dropped, orientation made consistent and outward,
+// cavities inward). The report says what was found and done.
+SurfaceReport check_surface(Surface& surface, const CheckOptions& options = {});
+
+// read_surface + check_surface; throws Error(invalid_geometry) with "path: refusal" when the surface is refused.
+Surface read_valid_surface(const std::string& path, SurfaceReport* report = nullptr, const CheckOptions& options = {});
+
+}  // namespace hexdom

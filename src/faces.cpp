@@ -1,0 +1,74 @@
+#include "hexdom/faces.hpp"
+
+#include <algorithm>
+
+namespace hexdom {
+
+std::vector<CellFace> collect_faces(const std::vector<Cell>& cells) {
+  std::vector<CellFace> faces;
+  faces.reserve(cells.size() * 5);
+  for (int c = 0; c < static_cast<int>(cells.size()); ++c) {
+    const CellTopology& t = topology(cells[c].type);
+    for (int f = 0; f < t.faces; ++f) {
+      CellFace face{{-1, -1, -1, -1}, {-1, -1, -1, -1}, c, static_cast<std::uint8_t>(t.face[f].size)};
+      for (int k = 0; k < face.size; ++k) face.nodes[k] = face.key[k] = cells[c].v[t.face[f].v[k]];
+      std::sort(face.key.begin(), face.key.begin() + face.size);
+      faces.push_back(face);
+    }
+  }
+  std::sort(faces.begin(), faces.end(), [](const CellFace& a, const CellFace& b) {
+    return a.key != b.key ? a.key < b.key : a.cell < b.cell;
+  });
+  return faces;
+}
+
+namespace {
+std::array<int, 4> triangle_key(int a, int b, int c) {
+  std::array<int, 4> k{a, b, c, -1};
+  std::sort(k.begin(), k.begin() + 3);
+  return k;
+}
+}  // namespace
+
+FaceMatching match_faces(const std::vector<Cell>& cells) {
+  const std::vector<CellFace> faces = collect_faces(cells);
+  std::vector<CellFace> single;
+  FaceMatching m;
+  for (std::size_t i = 0; i < faces.size();) {
+    std::size_t j = i + 1;
+    while (j < faces.size() && faces[j].key == faces[i].key) ++j;
+    const std::size_t n = j - i;
+    if (n == 1) single.push_back(faces[i]);
+    else if (n == 2) ++m.interior;
+    else ++m.non_manifold;
+    i = j;
+  }
+  // A one-cell quad is hanging when both triangles of one of its diagonal splits are one-cell faces too.
+  auto find = [&](const std::array<int, 4>& key) {
+    auto it = std::lower_bound(single.begin(), single.end(), key,
+                               [](const CellFace& f, const std::array<int, 4>& k) { return f.key < k; });
+    return it != single.end() && it->key == key ? it - single.begin() : std::ptrdiff_t{-1};
+  };
+  std::vector<char> covered(single.size(), 0);
+  for (std::size_t i = 0; i < single.size(); ++i) {
+    const CellFace& q = single[i];
+    if (q.size != 4) continue;
+    const auto& v = q.nodes;
+    const std::array<std::array<int, 4>, 2> split[2] = {
+        {triangle_key(v[0], v[1], v[2]), triangle_key(v[0], v[2], v[3])},
+        {triangle_key(v[0], v[1], v[3]), triangle_key(v[1], v[2], v[3])}};
+    for (const auto& s : split) {
+      const auto t0 = find(s[0]), t1 = find(s[1]);
+      if (t0 >= 0 && t1 >= 0) {
+        covered[i] = covered[t0] = covered[t1] = 1;
+        m.hanging_quads.push_back(q);
+        break;
+      }
+    }
+  }
+  for (std::size_t i = 0; i < single.size(); ++i)
+    if (!covered[i]) m.boundary.push_back(single[i]);
+  return m;
+}
+
+}  // namespace hexdom

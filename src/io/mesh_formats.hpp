@@ -1,0 +1,16 @@
+// Internal to src/io: the per-format halves of read_mesh and write_mesh.
+#pragma once
+#include <string>
+
+#include "hexdom/io.hpp"
+
+namespace hexdom::detail {
+
+MixedMesh read_vtu(const std::string& path, MeshReadInfo& info);
+bool write_vtu(const MixedMesh& mesh, const std::string& path, const WriteOptions& options);
+bool write_msh(const MixedMesh& mesh, const std::string& path, const WriteOptions& options);
+
+// Gmsh element type of a cell type, and back.
+int gmsh_type(CellType t);
+
+}  // namespace hexdom::detail

@@ -1,0 +1,339 @@
+// Gmsh MSH 2.2 and 4.1 reader, ASCII and binary (reference: Gmsh manual, "MSH file format").
+#include <cctype>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <unordered_map>
+
+#include "hexdom/error.hpp"
+#include "msh_format.hpp"
+
+namespace hexdom::msh {
+
+int nodes_of(int type) {
+  switch (type) {
+    case 1: return 2; case 2: return 3; case 3: return 4; case 4: return 4; case 5: return 8;
+    case 6: return 6; case 7: return 5; case 8: return 3; case 9: return 6; case 10: return 9;
+    case 11: return 10; case 12: return 27; case 13: return 18; case 14: return 14; case 15: return 1;
+    case 16: return 8; case 17: return 20; case 18: return 15; case 19: return 13; case 135: return 4;
+    default: return 0;
+  }
+}
+
+int corners_of(int type) {
+  switch (type) {
+    case 1: case 8: return 2;
+    case 2: case 9: return 3;
+    case 3: case 10: case 16: return 4;
+    case 4: case 11: return 4;
+    case 5: case 12: case 17: return 8;
+    case 6: case 13: case 18: return 6;
+    case 7: case 14: case 19: return 5;
+    case 15: return 1;
+    case 135: return 4;
+    default: return 0;
+  }
+}
+
+int dimension_of(int type) {
+  switch (corners_of(type)) {
+    case 1: return 0;
+    case 2: return 1;
+    default: break;
+  }
+  switch (type) {
+    case 2: case 3: case 9: case 10: case 16: return 2;
+    default: return 3;
+  }
+}
+
+namespace {
+
+// A cursor over the whole file in memory; ASCII tokens and binary values read from the same place.
+class Cursor {
+ public:
+  Cursor(std::string path, std::string data) : path_(std::move(path)), data_(std::move(data)) {}
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw Error(ExitCode::unreadable_input, path_ + ": not a valid Gmsh .msh file (" + what + ")");
+  }
+  bool at_end() {
+    skip_space();
+    return pos_ >= data_.size();
+  }
+  std::string word() {
+    skip_space();
+    const std::size_t start = pos_;
+    while (pos_ < data_.size() && !std::isspace(static_cast<unsigned char>(data_[pos_]))) ++pos_;
+    if (start == pos_) fail("unexpected end of file");
+    return data_.substr(start, pos_ - start);
+  }
+  long long integer() {
+    skip_space();
+    char* end = nullptr;
+    const long long v = std::strtoll(data_.c_str() + pos_, &end, 10);
+    if (end == data_.c_str() + pos_) fail("expected an integer near byte " + std::to_string(pos_));
+    pos_ = static_cast<std::size_t>(end - data_.c_str());
+    return v;
+  }
+  double real() {
+    skip_space();
+    char* end = nullptr;
+    const double v = std::strtod(data_.c_str() + pos_, &end);
+    if (end == data_.c_str() + pos_) fail("expected a number near byte " + std::to_string(pos_));
+    pos_ = static_cast<std::size_t>(end - data_.c_str());
+    return v;
+  }
+  // Binary data starts right after the newline that ends the preceding ASCII line.
+  void end_line() {
+    while (pos_ < data_.size() && data_[pos_] != '\n') ++pos_;
+    if (pos_ < data_.size()) ++pos_;
+  }
+  template <class T>
+  T binary() {
+    if (pos_ + sizeof(T) > data_.size()) fail("binary data truncated");
+    T v;
+    std::memcpy(&v, data_.data() + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return v;
+  }
+  void skip_to(const std::string& marker) {
+    const std::size_t at = data_.find(marker, pos_);
+    if (at == std::string::npos) fail("missing " + marker);
+    pos_ = at + marker.size();
+  }
+  void expect(const std::string& marker) {
+    const std::string w = word();
+    if (w != marker) fail("expected " + marker + ", found '" + w.substr(0, 40) + "'");
+  }
+
+ private:
+  void skip_space() {
+    while (pos_ < data_.size() && std::isspace(static_cast<unsigned char>(data_[pos_]))) ++pos_;
+  }
+  std::string path_;
+  std::string data_;
+  std::size_t pos_ = 0;
+};
+
+// Node tags to dense indices.
+class NodeIndex {
+ public:
+  int add(std::size_t tag) {
+    const int id = static_cast<int>(count_++);
+    if (!map_.emplace(tag, id).second) return -1;
+    return id;
+  }
+  int find(std::size_t tag) const {
+    const auto it = map_.find(tag);
+    return it == map_.end() ? -1 : it->second;
+  }
+
+ private:
+  std::unordered_map<std::size_t, int> map_;
+  std::size_t count_ = 0;
+};
+
+struct Reader {
+  Cursor& in;
+  bool binary;
+  Content out;
+  NodeIndex index;
+  std::map<std::pair<int, int>, int> entity_physical;  // (dim, entity) -> first physical tag
+
+  double real() { return binary ? in.binary<double>() : in.real(); }
+
+  void add_node(std::size_t tag, const Point& p) {
+    if (index.add(tag) < 0) in.fail("node " + std::to_string(tag) + " defined twice");
+    out.nodes.push_back(p);
+  }
+  void add_element(int type, int physical, int entity, const std::vector<long long>& tags) {
+    const int corners = corners_of(type);
+    out.type.push_back(type);
+    out.physical.push_back(physical);
+    out.entity.push_back(entity);
+    for (int k = 0; k < corners; ++k) {
+      const int id = index.find(static_cast<std::size_t>(tags[k]));
+      if (id < 0) in.fail("element refers to undefined node " + std::to_string(tags[k]));
+      out.corners.push_back(id);
+    }
+    out.offset.push_back(static_cast<int>(out.corners.size()));
+  }
+  int known_nodes(int type) {
+    const int n = nodes_of(type);
+    if (n == 0) in.fail("unknown element type " + std::to_string(type));
+    return n;
+  }
+
+  // ---- MSH 4.1 ----
+  void entities41() {
+    long long count[4];
+    for (auto& c : count) c = binary ? static_cast<long long>(in.binary<std::uint64_t>()) : in.integer();
+    for (int dim = 0; dim < 4; ++dim) {
+      for (long long i = 0; i < count[dim]; ++i) {
+        const int tag = static_cast<int>(binary ? in.binary<int>() : in.integer());
+        for (int k = 0; k < (dim == 0 ? 3 : 6); ++k) real();
+        const long long nphys = binary ? static_cast<long long>(in.binary<std::uint64_t>()) : in.integer();
+        for (long long k = 0; k < nphys; ++k) {
+          const int phys = static_cast<int>(binary ? in.binary<int>() : in.integer());
+          if (k == 0) entity_physical[{dim, tag}] = phys;
+        }
+        if (dim > 0) {
+          const long long nbound = binary ? static_cast<long long>(in.binary<std::uint64_t>()) : in.integer();
+          for (long long k = 0; k < nbound; ++k) binary ? (void)in.binary<int>() : (void)in.integer();
+        }
+      }
+    }
+    in.expect("$EndEntities");
+  }
+  void nodes41() {
+    const auto size = [&] { return binary ? static_cast<long long>(in.binary<std::uint64_t>()) : in.integer(); };
+    const long long blocks = size();
+    size();
+    size();
+    size();
+    for (long long b = 0; b < blocks; ++b) {
+      const int dim = static_cast<int>(binary ? in.binary<int>() : in.integer());
+      binary ? (void)in.binary<int>() : (void)in.integer();
+      const int parametric = static_cast<int>(binary ? in.binary<int>() : in.integer());
+      const long long n = size();
+      std::vector<std::size_t> tags(static_cast<std::size_t>(n));
+      for (auto& t : tags) t = static_cast<std::size_t>(size());
+      for (long long i = 0; i < n; ++i) {
+        Point p{real(), real(), real()};
+        for (int k = 0; k < (parametric ? dim : 0); ++k) real();
+        add_node(tags[static_cast<std::size_t>(i)], p);
+      }
+    }
+    in.expect("$EndNodes");
+  }
+  void elements41() {
+    const auto size = [&] { return binary ? static_cast<long long>(in.binary<std::uint64_t>()) : in.integer(); };
+    const long long blocks = size();
+    size();
+    size();
+    size();
+    std::vector<long long> tags;
+    for (long long b = 0; b < blocks; ++b) {
+      const int dim = static_cast<int>(binary ? in.binary<int>() : in.integer());
+      const int entity = static_cast<int>(binary ? in.binary<int>() : in.integer());
+      const int type = static_cast<int>(binary ? in.binary<int>() : in.integer());
+      const long long n = size();
+      const int nn = known_nodes(type);
+      const auto it = entity_physical.find({dim, entity});
+      const int physical = it == entity_physical.end() ? 0 : it->second;
+      tags.resize(static_cast<std::size_t>(nn));
+      for (long long i = 0; i < n; ++i) {
+        size();  // element tag
+        for (auto& t : tags) t = size();
+        add_element(type, physical, entity, tags);
+      }
+    }
+    in.expect("$EndElements");
+  }
+
+  // ---- MSH 2.2 ----
+  void nodes22() {
+    const long long n = in.integer();
+    if (binary) in.end_line();
+    for (long long i = 0; i < n; ++i) {
+      const long long tag = binary ? in.binary<int>() : in.integer();
+      Point p{real(), real(), real()};
+      add_node(static_cast<std::size_t>(tag), p);
+    }
+    in.expect("$EndNodes");
+  }
+  void elements22() {
+    const long long n = in.integer();
+    std::vector<long long> tags;
+    if (!binary) {
+      for (long long i = 0; i < n; ++i) {
+        in.integer();
+        const int type = static_cast<int>(in.integer());
+        const long long ntags = in.integer();
+        int physical = 0, entity = 0;
+        for (long long k = 0; k < ntags; ++k) {
+          const int t = static_cast<int>(in.integer());
+          if (k == 0) physical = t;
+          if (k == 1) entity = t;
+        }
+        tags.resize(static_cast<std::size_t>(known_nodes(type)));
+        for (auto& t : tags) t = in.integer();
+        add_element(type, physical, entity, tags);
+      }
+    } else {
+      in.end_line();
+      for (long long done = 0; done < n;) {
+        const int type = in.binary<int>();
+        const int follow = in.binary<int>();
+        const int ntags = in.binary<int>();
+        if (follow <= 0 || ntags < 0) in.fail("bad binary element header");
+        tags.resize(static_cast<std::size_t>(known_nodes(type)));
+        for (int i = 0; i < follow; ++i) {
+          in.binary<int>();
+          int physical = 0, entity = 0;
+          for (int k = 0; k < ntags; ++k) {
+            const int t = in.binary<int>();
+            if (k == 0) physical = t;
+            if (k == 1) entity = t;
+          }
+          for (auto& t : tags) t = in.binary<int>();
+          add_element(type, physical, entity, tags);
+        }
+        done += follow;
+      }
+    }
+    in.expect("$EndElements");
+  }
+};
+
+}  // namespace
+
+Content read(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw Error(ExitCode::unreadable_input, path + ": cannot open");
+  std::string data((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  Cursor in(path, std::move(data));
+
+  in.expect("$MeshFormat");
+  const std::string version = in.word();
+  const long long file_type = in.integer();
+  const long long data_size = in.integer();
+  const bool v41 = version.rfind("4.", 0) == 0;
+  if (!v41 && version.rfind("2.", 0) != 0) in.fail("version " + version + " is not supported (2.2 or 4.1)");
+  if (v41 && version != "4.1") in.fail("version " + version + " is not supported (4.1)");
+  if (file_type == 1) {
+    if (data_size != 8) in.fail("binary data size " + std::to_string(data_size) + " is not 8");
+    in.end_line();
+    if (in.binary<int>() != 1) in.fail("binary file of the other endianness");
+  }
+  in.expect("$EndMeshFormat");
+
+  Reader r{in, file_type == 1, {}, {}, {}};
+  bool nodes_seen = false, elements_seen = false;
+  while (!in.at_end()) {
+    const std::string section = in.word();
+    if (section == "$Entities" && v41) {
+      if (r.binary) in.end_line();
+      r.entities41();
+    } else if (section == "$Nodes") {
+      if (r.binary && v41) in.end_line();
+      v41 ? r.nodes41() : r.nodes22();
+      nodes_seen = true;
+    } else if (section == "$Elements") {
+      if (!nodes_seen) in.fail("$Elements before $Nodes");
+      if (r.binary && v41) in.end_line();
+      v41 ? r.elements41() : r.elements22();
+      elements_seen = true;
+    } else if (section.size() > 1 && section[0] == '$') {
+      in.skip_to("$End" + section.substr(1));
+    } else {
+      in.fail("unexpected '" + section.substr(0, 40) + "'");
+    }
+  }
+  if (!elements_seen) in.fail("no $Elements section");
+  return std::move(r.out);
+}
+
+}  // namespace hexdom::msh

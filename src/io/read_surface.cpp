@@ -1,0 +1,188 @@
+// Surface readers: CGAL's polygon-soup readers for STL, OBJ, OFF and PLY; our .msh reader for Gmsh files.
+#include <CGAL/IO/OBJ.h>
+#include <CGAL/IO/OFF.h>
+#include <CGAL/IO/PLY.h>
+#include <CGAL/IO/STL.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "hexdom/error.hpp"
+#include "hexdom/io.hpp"
+#include "msh_format.hpp"
+
+namespace hexdom {
+
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+FileFormat from_extension(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".stl") return FileFormat::stl;
+  if (ext == ".obj") return FileFormat::obj;
+  if (ext == ".off") return FileFormat::off;
+  if (ext == ".ply") return FileFormat::ply;
+  if (ext == ".msh") return FileFormat::msh;
+  if (ext == ".vtu") return FileFormat::vtu;
+  if (ext == ".step" || ext == ".stp") return FileFormat::step;
+  return FileFormat::unknown;
+}
+
+// Splits quads along the shorter diagonal, refuses larger polygons (a fan over a non-convex one would be wrong).
+void add_polygon(const std::string& path, Surface& s, const std::vector<std::size_t>& poly) {
+  auto id = [&](std::size_t k) { return static_cast<int>(poly[k]); };
+  if (poly.size() == 3) {
+    s.triangles.push_back({id(0), id(1), id(2)});
+  } else if (poly.size() == 4) {
+    const double d02 = norm(s.points[poly[0]] - s.points[poly[2]]);
+    const double d13 = norm(s.points[poly[1]] - s.points[poly[3]]);
+    if (d02 <= d13) {
+      s.triangles.push_back({id(0), id(1), id(2)});
+      s.triangles.push_back({id(0), id(2), id(3)});
+    } else {
+      s.triangles.push_back({id(0), id(1), id(3)});
+      s.triangles.push_back({id(1), id(2), id(3)});
+    }
+  } else {
+    throw Error(ExitCode::unreadable_input, path + ": has a face with " + std::to_string(poly.size()) +
+                                                " sides; hexdom reads triangles and quads");
+  }
+}
+
+Surface read_with_cgal(const std::string& path, FileFormat format) {
+  using P = CGAL::Simple_cartesian<double>::Point_3;
+  std::vector<P> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(ExitCode::unreadable_input, path + ": cannot open");
+  bool ok = false;
+  switch (format) {
+    case FileFormat::stl: ok = CGAL::IO::read_STL(in, points, polygons); break;
+    case FileFormat::obj: ok = CGAL::IO::read_OBJ(in, points, polygons); break;
+    case FileFormat::off: ok = CGAL::IO::read_OFF(in, points, polygons); break;
+    case FileFormat::ply: ok = CGAL::IO::read_PLY(in, points, polygons); break;
+    default: break;
+  }
+  if (!ok)
+    throw Error(ExitCode::unreadable_input, path + ": not a valid " + format_name(format) + " file");
+  Surface s;
+  s.points.reserve(points.size());
+  for (const P& p : points) s.points.push_back({p.x(), p.y(), p.z()});
+  for (const auto& poly : polygons) {
+    for (std::size_t v : poly)
+      if (v >= points.size())
+        throw Error(ExitCode::unreadable_input, path + ": a face refers to vertex " + std::to_string(v) +
+                                                    " of " + std::to_string(points.size()));
+    add_polygon(path, s, poly);
+  }
+  return s;
+}
+
+Surface read_msh_surface(const std::string& path) {
+  const msh::Content c = msh::read(path);
+  Surface s;
+  s.points = c.nodes;
+  std::vector<std::size_t> poly;
+  for (std::size_t e = 0; e < c.type.size(); ++e) {
+    if (msh::dimension_of(c.type[e]) != 2) continue;
+    poly.assign(c.corners.begin() + c.offset[e], c.corners.begin() + c.offset[e + 1]);
+    add_polygon(path, s, poly);
+    s.patch.resize(s.triangles.size(), c.physical[e] != 0 ? c.physical[e] : c.entity[e]);
+  }
+  // Drop the nodes no triangle uses (a volume mesh's interior nodes, CAD points).
+  std::vector<int> remap(s.points.size(), -1);
+  std::vector<Point> used;
+  for (Triangle& t : s.triangles)
+    for (int& v : t) {
+      if (remap[v] < 0) {
+        remap[v] = static_cast<int>(used.size());
+        used.push_back(s.points[v]);
+      }
+      v = remap[v];
+    }
+  s.points = std::move(used);
+  return s;
+}
+
+}  // namespace
+
+const char* format_name(FileFormat f) {
+  switch (f) {
+    case FileFormat::stl: return "STL";
+    case FileFormat::obj: return "OBJ";
+    case FileFormat::off: return "OFF";
+    case FileFormat::ply: return "PLY";
+    case FileFormat::msh: return "Gmsh MSH";
+    case FileFormat::vtu: return "VTK XML (.vtu)";
+    case FileFormat::step: return "STEP";
+    default: return "unknown";
+  }
+}
+
+FileFormat detect_format(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in || std::filesystem::is_directory(path)) throw Error(ExitCode::unreadable_input, path + ": cannot open");
+  char buffer[512] = {};
+  in.read(buffer, sizeof buffer);
+  const std::string head(buffer, static_cast<std::size_t>(in.gcount()));
+  in.clear();
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<std::uint64_t>(in.tellg());
+  std::size_t start = 0;
+  while (start < head.size() && std::isspace(static_cast<unsigned char>(head[start]))) ++start;
+  const std::string h = head.substr(start);
+  auto starts = [&](const char* s) { return h.rfind(s, 0) == 0; };
+
+  if (starts("$MeshFormat")) return FileFormat::msh;
+  if (starts("ISO-10303-21")) return FileFormat::step;
+  if (starts("<?xml") || starts("<VTKFile")) return FileFormat::vtu;
+  if (starts("ply")) return FileFormat::ply;
+  if (starts("OFF") || starts("COFF") || starts("NOFF") || starts("STOFF") || starts("4OFF") || starts("nOFF"))
+    return FileFormat::off;
+  // A binary STL announces its size: an 80-byte header, a triangle count, 50 bytes a triangle. Checked before
+  // "solid" because some binary STL headers begin with that word.
+  if (head.size() >= 84) {
+    std::uint32_t n = 0;
+    std::memcpy(&n, head.data() + 80, 4);
+    if (size == 84 + 50ull * n) return FileFormat::stl;
+  }
+  if (starts("solid")) return FileFormat::stl;
+  const FileFormat by_extension = from_extension(path);
+  if (by_extension != FileFormat::unknown) return by_extension;
+  if (starts("v ") || starts("#") || head.find("\nv ") != std::string::npos) return FileFormat::obj;
+  return FileFormat::unknown;
+}
+
+Surface read_surface(const std::string& path) {
+  const FileFormat format = detect_format(path);
+  Surface s;
+  switch (format) {
+    case FileFormat::stl:
+    case FileFormat::obj:
+    case FileFormat::off:
+    case FileFormat::ply: s = read_with_cgal(path, format); break;
+    case FileFormat::msh: s = read_msh_surface(path); break;
+    case FileFormat::step:
+      throw Error(ExitCode::unreadable_input,
+                  path + ": STEP input needs OpenCASCADE, which this build of hexdom does not include");
+    case FileFormat::vtu:
+      throw Error(ExitCode::unreadable_input, path + ": a .vtu file is a volume mesh, not a surface");
+    default: throw Error(ExitCode::unreadable_input, path + ": unknown file format");
+  }
+  if (s.triangles.empty()) throw Error(ExitCode::unreadable_input, path + ": holds no triangles");
+  for (std::size_t i = 0; i < s.points.size(); ++i)
+    for (double x : s.points[i])
+      if (!std::isfinite(x))
+        throw Error(ExitCode::unreadable_input, path + ": vertex " + std::to_string(i) + " has a non-finite coordinate");
+  return s;
+}
+
+}  // namespace hexdom

@@ -1,0 +1,125 @@
+// .vtu through VTK's XML reader and writer (binary, zlib-compressed). The only place VTK's cell numbering is known.
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCellType.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include "hexdom/error.hpp"
+#include "hexdom/quality.hpp"
+#include "mesh_formats.hpp"
+
+namespace hexdom::detail {
+
+namespace {
+
+int vtk_type(CellType t) {
+  constexpr int types[] = {VTK_TETRA, VTK_PYRAMID, VTK_WEDGE, VTK_HEXAHEDRON};
+  return types[static_cast<int>(t)];
+}
+
+// VTK's wedge is Gmsh's prism with each triangle reversed; the map is its own inverse.
+constexpr int prism_to_vtk[6] = {0, 2, 1, 3, 5, 4};
+
+}  // namespace
+
+bool write_vtu(const MixedMesh& mesh, const std::string& path, const WriteOptions& options) {
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.points.size()));
+  for (std::size_t i = 0; i < mesh.points.size(); ++i)
+    points->SetPoint(static_cast<vtkIdType>(i), mesh.points[i].data());
+
+  vtkNew<vtkUnstructuredGrid> grid;
+  grid->SetPoints(points);
+  grid->Allocate(static_cast<vtkIdType>(mesh.cells.size()));
+  vtkNew<vtkIntArray> type_array, region_array;
+  vtkNew<vtkDoubleArray> quality_array;
+  type_array->SetName("cell_type");  // Gmsh's element type number: 4 tet, 5 hex, 6 prism, 7 pyramid
+  region_array->SetName("region");
+  quality_array->SetName("quality");  // minimum scaled Jacobian
+  vtkIdType ids[8];
+  for (const Cell& c : mesh.cells) {
+    const int n = node_count(c.type);
+    for (int k = 0; k < n; ++k) ids[k] = c.v[c.type == CellType::prism ? prism_to_vtk[k] : k];
+    grid->InsertNextCell(vtk_type(c.type), n, ids);
+    type_array->InsertNextValue(gmsh_type(c.type));
+    region_array->InsertNextValue(c.region);
+    quality_array->InsertNextValue(scaled_jacobian(mesh, c));
+  }
+  grid->GetCellData()->AddArray(type_array);
+  grid->GetCellData()->AddArray(quality_array);
+  grid->GetCellData()->AddArray(region_array);
+  for (const PointArray& a : options.point_data) {
+    if (a.values.size() != mesh.points.size() * static_cast<std::size_t>(a.components))
+      throw Error(ExitCode::internal, "point array '" + a.name + "' has the wrong size");
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(a.name.c_str());
+    array->SetNumberOfComponents(a.components);
+    array->SetNumberOfTuples(static_cast<vtkIdType>(mesh.points.size()));
+    std::copy(a.values.begin(), a.values.end(), array->GetPointer(0));
+    grid->GetPointData()->AddArray(array);
+  }
+
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(grid);
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  writer->SetCompressorTypeToZLib();
+  return writer->Write() == 1;
+}
+
+MixedMesh read_vtu(const std::string& path, MeshReadInfo& info) {
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  if (!reader->CanReadFile(path.c_str()))
+    throw Error(ExitCode::unreadable_input, path + ": not a readable VTK XML unstructured grid");
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkUnstructuredGrid* grid = reader->GetOutput();
+  if (!grid || reader->GetErrorCode() != 0)
+    throw Error(ExitCode::unreadable_input, path + ": not a readable VTK XML unstructured grid");
+
+  MixedMesh mesh;
+  mesh.points.resize(static_cast<std::size_t>(grid->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i) grid->GetPoint(i, mesh.points[i].data());
+  vtkDataArray* regions = grid->GetCellData()->GetArray("region");
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c) {
+    const int t = grid->GetCellType(c);
+    const vtkIdType* pts = nullptr;
+    vtkIdType n = 0;
+    grid->GetCellPoints(c, n, pts);
+    const int region = regions ? static_cast<int>(regions->GetTuple1(c)) : 0;
+    Cell cell;
+    cell.region = region;
+    switch (t) {
+      case VTK_TETRA: cell.type = CellType::tet; break;
+      case VTK_PYRAMID: cell.type = CellType::pyramid; break;
+      case VTK_WEDGE: cell.type = CellType::prism; break;
+      case VTK_HEXAHEDRON: cell.type = CellType::hex; break;
+      case VTK_TRIANGLE:
+      case VTK_QUAD: {
+        BoundaryFace f;
+        f.size = static_cast<std::uint8_t>(n);
+        for (vtkIdType k = 0; k < n; ++k) f.v[k] = static_cast<int>(pts[k]);
+        f.patch = region;
+        mesh.boundary.push_back(f);
+        continue;
+      }
+      default: ++info.ignored_elements; continue;
+    }
+    for (vtkIdType k = 0; k < n; ++k)
+      cell.v[k] = static_cast<int>(pts[cell.type == CellType::prism ? prism_to_vtk[k] : k]);
+    mesh.cells.push_back(cell);
+  }
+  return mesh;
+}
+
+}  // namespace hexdom::detail

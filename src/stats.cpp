@@ -1,0 +1,55 @@
+#include "hexdom/stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "hexdom/faces.hpp"
+#include "hexdom/quality.hpp"
+
+namespace hexdom {
+
+MeshStats compute_stats(const MixedMesh& mesh) {
+  MeshStats s;
+  s.vertices = mesh.points.size();
+  s.cells = mesh.cells.size();
+  BoundingBox box;
+  for (const Point& p : mesh.points) box.add(p);
+  const double zero_volume = mesh.points.empty() ? 0.0 : 1e-12 * std::pow(box.diagonal(), 3);
+
+  for (auto& t : s.by_type) t.min_quality = HUGE_VAL;
+  for (const Cell& c : mesh.cells) {
+    CellTypeStats& t = s.by_type[static_cast<int>(c.type)];
+    const double vol = cell_volume(mesh, c);
+    const double q = scaled_jacobian(mesh, c);
+    ++t.count;
+    t.volume += vol;
+    t.min_quality = std::min(t.min_quality, q);
+    t.mean_quality += q;
+    if (q <= 0.0) ++t.inverted;
+    if (std::fabs(vol) <= zero_volume) ++s.zero_volume_cells;
+    s.volume += vol;
+  }
+  for (auto& t : s.by_type) {
+    if (t.count == 0) t.min_quality = 0.0;
+    else t.mean_quality /= static_cast<double>(t.count);
+    s.inverted_cells += t.inverted;
+  }
+  const CellTypeStats& hex = s.by_type[static_cast<int>(CellType::hex)];
+  if (s.cells > 0) s.hex_ratio_number = static_cast<double>(hex.count) / static_cast<double>(s.cells);
+  if (s.volume > 0) s.hex_ratio_volume = hex.volume / s.volume;
+
+  const FaceMatching faces = match_faces(mesh.cells);
+  s.interior_faces = faces.interior;
+  s.non_manifold_faces = faces.non_manifold;
+  s.hanging_quads = faces.hanging_quads.size();
+  const Point origin = mesh.points.empty() ? Point{0, 0, 0} : 0.5 * (box.min + box.max);
+  double flux = 0.0;
+  for (const CellFace& f : faces.boundary) {
+    (f.size == 3 ? s.boundary_triangles : s.boundary_quads) += 1;
+    flux += face_flux(mesh.points, f.nodes.data(), f.size, origin);
+  }
+  s.boundary_volume = flux / 3.0;
+  return s;
+}
+
+}  // namespace hexdom

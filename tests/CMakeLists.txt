@@ -1,0 +1,16 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(hexdom_tests
+  test_quality.cpp
+  test_validate.cpp
+  test_io.cpp
+  test_cli.cpp
+  test_tetrahedralize.cpp
+)
+target_link_libraries(hexdom_tests PRIVATE hexdom_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
+target_compile_definitions(hexdom_tests PRIVATE
+  HEXDOM_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  HEXDOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HEXDOM_EXE="$<TARGET_FILE:hexdom>")
+add_dependencies(hexdom_tests hexdom)
+gtest_discover_tests(hexdom_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,68 @@
+// Hand-built meshes with known answers, shared by the tests.
+#pragma once
+#include <algorithm>
+#include <string>
+
+#include "hexdom/mixed_mesh.hpp"
+#include "hexdom/quality.hpp"
+
+namespace fixtures {
+
+using hexdom::Cell;
+using hexdom::CellType;
+using hexdom::MixedMesh;
+
+inline std::string data(const std::string& relative) { return std::string(HEXDOM_DATA_DIR) + "/" + relative; }
+
+// Unit cube corners in Gmsh hex order.
+inline std::vector<hexdom::Point> cube_points() {
+  return {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+}
+
+inline Cell cell(CellType t, std::initializer_list<int> v) {
+  Cell c;
+  c.type = t;
+  std::copy(v.begin(), v.end(), c.v.begin());
+  return c;
+}
+
+// A tet with its nodes swapped, if needed, so that its volume is positive.
+inline Cell positive_tet(const std::vector<hexdom::Point>& pts, int a, int b, int c, int d) {
+  Cell t = cell(CellType::tet, {a, b, c, d});
+  if (hexdom::cell_volume(pts, CellType::tet, t.v.data()) < 0) std::swap(t.v[0], t.v[1]);
+  return t;
+}
+
+inline MixedMesh cube_hex() {
+  MixedMesh m;
+  m.points = cube_points();
+  m.cells.push_back(cell(CellType::hex, {0, 1, 2, 3, 4, 5, 6, 7}));
+  return m;
+}
+
+inline MixedMesh cube_5_tets() {
+  MixedMesh m;
+  m.points = cube_points();
+  for (auto t : {std::array<int, 4>{0, 1, 2, 5}, {0, 2, 3, 7}, {0, 5, 4, 7}, {2, 5, 6, 7}, {0, 2, 5, 7}})
+    m.cells.push_back(positive_tet(m.points, t[0], t[1], t[2], t[3]));
+  return m;
+}
+
+inline MixedMesh cube_6_tets() {
+  MixedMesh m;
+  m.points = cube_points();
+  const int ring[] = {1, 2, 3, 7, 4, 5};  // around the diagonal 0-6
+  for (int k = 0; k < 6; ++k) m.cells.push_back(positive_tet(m.points, 0, ring[k], ring[(k + 1) % 6], 6));
+  return m;
+}
+
+// A hex whose top face carries two tets: the quad 4-5-6-7 hangs against triangles 4-5-6 and 4-6-7.
+inline MixedMesh hanging_quad() {
+  MixedMesh m = cube_hex();
+  m.points.push_back({0.5, 0.5, 2.0});
+  m.cells.push_back(positive_tet(m.points, 4, 5, 6, 8));
+  m.cells.push_back(positive_tet(m.points, 4, 6, 7, 8));
+  return m;
+}
+
+}  // namespace fixtures

@@ -1,0 +1,147 @@
+// The hexdom executable as a user runs it: exit codes, one-line errors, JSON output.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "fixtures.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CommandResult {
+  int code;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+CommandResult hexdom(const std::string& args) {
+  const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string cmd = std::string(HEXDOM_EXE) + " " + args + " >" + (dir / "out").string() + " 2>" +
+                          (dir / "err").string() + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
+}
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+TEST(Cli, VersionAndHelp) {
+  EXPECT_EQ(hexdom("--version").code, 0);
+  const CommandResult help = hexdom("--help");
+  EXPECT_EQ(help.code, 0);
+  for (const char* sub : {"check", "stats", "mesh", "surface", "field", "recombine", "compare"})
+    EXPECT_NE(help.out.find(sub), std::string::npos) << sub;
+  EXPECT_EQ(hexdom("check --help").code, 0);
+}
+
+TEST(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(hexdom("").code, 2);
+  EXPECT_EQ(hexdom("check").code, 2);
+  EXPECT_EQ(hexdom("frobnicate").code, 2);
+  EXPECT_EQ(hexdom("check x.stl --feature-angle 500").code, 2);
+}
+
+TEST(Cli, CheckValidAndJson) {
+  const CommandResult r = hexdom("check " + fixtures::data("real/joint.off"));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("genus 2"), std::string::npos) << r.out;
+  const CommandResult j = hexdom("check --json " + fixtures::data("real/pinion.off"));
+  ASSERT_EQ(j.code, 0) << j.err;
+  const auto doc = nlohmann::json::parse(j.out);
+  EXPECT_EQ(doc["valid"], true);
+  EXPECT_EQ(doc["triangles"], 1300);
+  EXPECT_EQ(doc["genus"], 1);
+  EXPECT_NEAR(doc["volume"].get<double>(), 0.821014, 1e-5);
+}
+
+// Every broken file in data/bad gets the answer its SOURCES.md expects, with a one-line message naming it.
+TEST(Cli, BadFilesGetTheirAnswer) {
+  const std::pair<const char*, int> cases[] = {{"man.off", 4},        {"elk.off", 4},   {"bad-stl-wing.stl", 4},
+                                               {"bad-stl-tardis.stl", 4}, {"mech-holes-shark.off", 4},
+                                               {"cow.off", 4},        {"boeing.off", 0}, {"cube-shuffled.off", 0}};
+  for (const auto& [file, code] : cases) {
+    const std::string path = fixtures::data(std::string("bad/") + file);
+    const CommandResult r = hexdom("check -q " + path);
+    EXPECT_EQ(r.code, code) << file << ": " << r.err;
+    if (code != 0) {
+      EXPECT_EQ(lines(r.err), 1) << r.err;
+      EXPECT_EQ(r.err.rfind("hexdom: " + path + ": ", 0), 0u) << r.err;
+    } else {
+      EXPECT_NE(r.err.find("repaired: reoriented"), std::string::npos) << r.err;
+    }
+  }
+}
+
+TEST(Cli, UnreadableInputExitsThree) {
+  const CommandResult r = hexdom("check /nonexistent/part.stl");
+  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(lines(r.err), 1);
+  EXPECT_EQ(hexdom("stats " + fixtures::data("real/joint.off")).code, 3);
+}
+
+TEST(Cli, NotBuiltYetExitsSixtyFour) {
+  EXPECT_EQ(hexdom("compare " + fixtures::data("real/joint.off")).code, 64);
+}
+
+TEST(Cli, StatsJson) {
+  const fs::path p = fs::temp_directory_path() / ("hexdom_cli_stats_" + std::to_string(::getpid()) + ".msh");
+  {
+    std::ofstream out(p);
+    out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n8\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n"
+           "5 0 0 1\n6 1 0 1\n7 1 1 1\n8 0 1 1\n$EndNodes\n$Elements\n1\n1 5 2 1 1 1 2 3 4 5 6 7 8\n$EndElements\n";
+  }
+  const CommandResult r = hexdom("stats --json " + p.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["cells_by_type"]["hexahedron"]["count"], 1);
+  EXPECT_DOUBLE_EQ(doc["hex_ratio"]["number"].get<double>(), 1.0);
+  EXPECT_EQ(doc["conformity"]["conforming"], true);
+  EXPECT_NEAR(doc["boundary"]["enclosed_volume"].get<double>(), 1.0, 1e-12);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cli, MeshWritesAValidMesh) {
+  const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_mesh_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (const char* name : {"cube.vtu", "cube.msh"}) {
+    const fs::path out = dir / name;
+    const CommandResult r = hexdom("mesh -q " + fixtures::data("paper/cube_h0.1.stl") + " -o " + out.string() + " --size 0.2");
+    ASSERT_EQ(r.code, 0) << r.err;
+    ASSERT_TRUE(fs::exists(out));
+    const CommandResult s = hexdom("stats --json " + out.string());
+    ASSERT_EQ(s.code, 0) << s.err;
+    const auto doc = nlohmann::json::parse(s.out);
+    EXPECT_EQ(doc["validity"]["valid"], true);
+    EXPECT_EQ(doc["conformity"]["conforming"], true);
+    EXPECT_NEAR(doc["volume"].get<double>(), 1.0, 1e-12);
+  }
+  // Only the outputs: no temporary file is left behind.
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 2);
+}
+
+TEST(Cli, MeshOfBadInputWritesNothing) {
+  const fs::path out = fs::temp_directory_path() / ("hexdom_cli_bad_" + std::to_string(::getpid()) + ".vtu");
+  for (const char* f : {"bad/man.off", "bad/mech-holes-shark.off", "bad/cow.off"}) {
+    const CommandResult r = hexdom("mesh -q " + fixtures::data(f) + " -o " + out.string());
+    EXPECT_EQ(r.code, 4) << f << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  const CommandResult w = hexdom("mesh -q " + fixtures::data("real/joint.off") + " -o /nonexistent/dir/x.vtu");
+  EXPECT_EQ(w.code, 6) << w.err;
+}
+
+}  // namespace
