@@ -49,6 +49,11 @@ add_library(hexdom_core
   src/tet_mesh.cpp
   src/tetrahedralize.cpp
   src/pipeline.cpp
+  src/recombine/candidates.cpp
+  src/recombine/conflicts.cpp
+  src/recombine/select.cpp
+  src/recombine/conform.cpp
+  src/recombine/recombine.cpp
   src/report.cpp
   src/io/atomic_file.cpp
   src/io/read_surface.cpp

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -55,6 +56,59 @@ struct MeshArgs {
   hexdom::MeshOptions options;
 };
 
+// The recombination options, shared by `mesh` and `recombine`.
+void add_recombine_options(CLI::App* sub, hexdom::RecombineOptions& o) {
+  const std::map<std::string, hexdom::RecombineLevel> levels{{"hex", hexdom::RecombineLevel::hex},
+                                                             {"hex-prism", hexdom::RecombineLevel::hex_prism},
+                                                             {"hex-prism-pyramid", hexdom::RecombineLevel::hex_prism_pyramid}};
+  const std::map<std::string, hexdom::Conformity> conformity{{"conforming", hexdom::Conformity::conforming},
+                                                             {"none", hexdom::Conformity::none}};
+  const std::map<std::string, hexdom::SelectionWeight> weights{{"quality", hexdom::SelectionWeight::quality},
+                                                               {"count", hexdom::SelectionWeight::count},
+                                                               {"volume", hexdom::SelectionWeight::volume}};
+  sub->add_option("--level", o.level, "Cells to make: hex | hex-prism | hex-prism-pyramid (default)")
+      ->transform(CLI::CheckedTransformer(levels));
+  sub->add_option("--conformity", o.conformity, "conforming (default): no quad against triangles; none: as Gmsh")
+      ->transform(CLI::CheckedTransformer(conformity));
+  sub->add_option("--weight", o.weight, "Selection weight: quality (default) | count | volume")
+      ->transform(CLI::CheckedTransformer(weights));
+  sub->add_option("--min-quality", o.min_quality, "Smallest scaled Jacobian of a candidate cell (default 0.3)")
+      ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--local-search", o.local_search_seconds, "Seconds of swap search after greedy (default 1)")
+      ->check(CLI::NonNegativeNumber);
+}
+
+void print_result(const Global& g, const std::string& output, const hexdom::MeshResult& r) {
+  if (g.quiet) return;
+  std::cout << "wrote " << output;
+  if (r.size > 0) std::cout << " (size h = " << r.size << ")";
+  std::cout << "\n" << hexdom::summary(r.stats);
+  const hexdom::RecombineStats& s = r.recombination;
+  std::cout << "recombination: " << s.hex_candidates << " hex and " << s.prism_candidates << " prism candidates, "
+            << s.conflicts << " conflicts; " << s.greedy_hexes << " hexes by greedy, +" << s.hexes_from_local_search
+            << " by swaps; " << s.dropped_for_conformity << " given back, " << s.closing_pyramids << " pyramids, "
+            << s.closing_stars << " stars, " << s.remeshed_cavities << " cavities remeshed to conform\n";
+  std::cout << "time:";
+  double total = 0;
+  for (const auto& t : r.timings) {
+    std::cout << " " << t.stage << " " << t.seconds << " s,";
+    total += t.seconds;
+  }
+  std::cout << " total " << total << " s\n";
+}
+
+int run_recombine(const Global& g, const std::string& input, const MeshArgs& a) {
+  const hexdom::Progress progress = [&](const std::string& s) {
+    if (!g.quiet) std::cerr << "hexdom: " << s << "\n";
+  };
+  const hexdom::MeshResult r = hexdom::recombine_file(input, a.options.recombine, progress);
+  hexdom::WriteOptions w;
+  w.binary = a.binary;
+  hexdom::write_mesh(r.mesh, a.output, w);
+  print_result(g, a.output, r);
+  return 0;
+}
+
 int run_mesh(const Global& g, const std::string& input, const MeshArgs& a) {
   const hexdom::Progress progress = [&](const std::string& s) {
     if (!g.quiet) std::cerr << "hexdom: " << s << "\n";
@@ -64,16 +118,7 @@ int run_mesh(const Global& g, const std::string& input, const MeshArgs& a) {
   hexdom::WriteOptions w;
   w.binary = a.binary;
   hexdom::write_mesh(r.mesh, a.output, w);
-  if (!g.quiet) {
-    std::cout << "wrote " << a.output << " (size h = " << r.size << ")\n" << hexdom::summary(r.stats);
-    std::cout << "time:";
-    double total = 0;
-    for (const auto& t : r.timings) {
-      std::cout << " " << t.stage << " " << t.seconds << " s,";
-      total += t.seconds;
-    }
-    std::cout << " total " << total << " s\n";
-  }
+  print_result(g, a.output, r);
   return 0;
 }
 
@@ -112,12 +157,18 @@ int main(int argc, char** argv) {
   mesh->add_option("--feature-angle", mesh_args.options.feature_angle, "Sharp-edge angle in degrees")
       ->check(CLI::Range(0.0, 180.0));
   mesh->add_flag("--binary", mesh_args.binary, "Binary .msh instead of ASCII");
+  add_recombine_options(mesh, mesh_args.options.recombine);
+
+  auto* recombine = app.add_subcommand("recombine", "Recombine a tetrahedral mesh into a hex-dominant one");
+  recombine->add_option("input", input, "Tetrahedral mesh (.msh 2.2/4.1, .vtu), made by anyone")->required();
+  recombine->add_option("-o,--output", mesh_args.output, "Output mesh (.vtu or .msh)")->required();
+  recombine->add_flag("--binary", mesh_args.binary, "Binary .msh instead of ASCII");
+  add_recombine_options(recombine, mesh_args.options.recombine);
 
   // Registered now so that scripts see the final interface; built by later stages.
   const char* planned[][2] = {
       {"surface", "Resample the boundary along the cross field"},
       {"field", "Cross field, 3D frame field and smoothness, for inspection"},
-      {"recombine", "Recombine a tetrahedral mesh into a hex-dominant one"},
       {"compare", "Frontal against smoothness-ordered insertion, side by side"}};
   std::vector<CLI::App*> not_built;
   for (const auto& p : planned) {
@@ -143,6 +194,7 @@ int main(int argc, char** argv) {
     if (check->parsed()) return run_check(g, input, json, feature_angle);
     if (stats->parsed()) return run_stats(g, input, json);
     if (mesh->parsed()) return run_mesh(g, input, mesh_args);
+    if (recombine->parsed()) return run_recombine(g, input, mesh_args);
     for (auto* sub : not_built)
       if (sub->parsed()) {
         std::cerr << "hexdom: '" << sub->get_name() << "' is not implemented yet\n";

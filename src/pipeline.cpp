@@ -5,6 +5,7 @@
 
 #include "hexdom/error.hpp"
 #include "hexdom/io.hpp"
+#include "hexdom/recombine.hpp"
 #include "hexdom/tet_mesh.hpp"
 #include "hexdom/tetrahedralize.hpp"
 
@@ -45,7 +46,7 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   if (!(r.size > 0) || !std::isfinite(r.size)) throw Error(ExitCode::usage, "mesh size must be positive");
 
   // Until the frame-field point insertion lands, the interior points are TetGen's own quality refinement at the
-  // target size; the boundary is the input surface as it is.
+  // target size, and the boundary is the input surface as it is: the recombination then finds what hexes it can.
   say("tetrahedralizing");
   TetgenOptions tetgen;
   tetgen.max_volume = std::pow(r.size, 3) / (6.0 * std::sqrt(2.0));  // a regular tet of edge h
@@ -53,7 +54,23 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   r.steiner_points = tets.steiner_points;
   clock.lap("tetrahedralize");
 
-  r.mesh = to_mixed_mesh(tets.mesh);
+  say("recombining " + std::to_string(tets.mesh.tets.size()) + " tetrahedra");
+  r.mesh = recombine(tets.mesh, options.recombine, &r.recombination);
+  clock.lap("recombine");
+  r.stats = compute_stats(r.mesh);
+  clock.lap("statistics");
+  return r;
+}
+
+MeshResult recombine_file(const std::string& input, const RecombineOptions& options, const Progress& progress) {
+  MeshResult r;
+  Stopwatch clock(r.timings);
+  if (progress) progress("reading " + input);
+  const TetMesh tets = tet_mesh_of(read_mesh(input), input);
+  clock.lap("read");
+  if (progress) progress("recombining " + std::to_string(tets.tets.size()) + " tetrahedra");
+  r.mesh = recombine(tets, options, &r.recombination);
+  clock.lap("recombine");
   r.stats = compute_stats(r.mesh);
   clock.lap("statistics");
   return r;

@@ -6,6 +6,7 @@ add_executable(hexdom_tests
   test_io.cpp
   test_cli.cpp
   test_tetrahedralize.cpp
+  test_recombine.cpp
 )
 target_link_libraries(hexdom_tests PRIVATE hexdom_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
 target_compile_definitions(hexdom_tests PRIVATE

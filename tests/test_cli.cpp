@@ -145,3 +145,36 @@ TEST(Cli, MeshOfBadInputWritesNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, RecombineATetMeshFile) {
+  const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_rec_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  // A tet mesh made by TetGen through `mesh --level hex` is not what we want here: write an all-tet one by
+  // recombining with no candidates allowed (min quality 1 keeps every tet), then recombine that file for real.
+  const fs::path tets = dir / "tets.msh", out = dir / "out.vtu";
+  CommandResult r = hexdom("mesh -q " + fixtures::data("real/t20_data_gmsh.msh") + " -o " + tets.string() +
+                           " --min-quality 1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = hexdom("stats --json " + tets.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["cells"], nlohmann::json::parse(r.out)["cells_by_type"]["tetrahedron"]["count"]);
+  r = hexdom("recombine -q " + tets.string() + " -o " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = hexdom("stats --json " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["conformity"]["conforming"], true);
+  EXPECT_EQ(doc["validity"]["valid"], true);
+  EXPECT_GT(doc["cells_by_type"]["hexahedron"]["count"].get<int>(), 0);
+  // A mixed mesh is not a tet mesh: refused, nothing written.
+  const fs::path again = dir / "again.vtu";
+  r = hexdom("recombine -q " + out.string() + " -o " + again.string());
+  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_EQ(lines(r.err), 1);
+  EXPECT_FALSE(fs::exists(again));
+  EXPECT_EQ(hexdom("recombine " + tets.string() + " -o x.vtu --level cubes").code, 2);
+}
+
+}  // namespace

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "hexdom/mixed_mesh.hpp"
+#include "hexdom/recombine.hpp"
 #include "hexdom/stats.hpp"
 #include "hexdom/validate.hpp"
 
@@ -13,6 +14,7 @@ namespace hexdom {
 struct MeshOptions {
   double size = 0.0;            // target edge length h; 0: the bounding-box diagonal / default_size_divisor
   double feature_angle = 35.0;  // degrees
+  RecombineOptions recombine;
 };
 constexpr double default_size_divisor = 25.0;
 
@@ -27,6 +29,7 @@ struct MeshResult {
   SurfaceReport surface;
   double size = 0.0;  // the h actually used
   std::size_t steiner_points = 0;
+  RecombineStats recombination;
   std::vector<StageTime> timings;
 };
 
@@ -34,5 +37,8 @@ struct MeshResult {
 using Progress = std::function<void(const std::string&)>;
 
 MeshResult mesh_file(const std::string& input, const MeshOptions& options, const Progress& progress = {});
+
+// `hexdom recombine`: a tet mesh file (anyone's) in, the recombined mesh out.
+MeshResult recombine_file(const std::string& input, const RecombineOptions& options, const Progress& progress = {});
 
 }  // namespace hexdom

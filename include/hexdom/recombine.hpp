@@ -1,0 +1,49 @@
+// Recombination of a tetrahedral mesh into a conforming hex-dominant mesh (the paper's section 2):
+// candidate cells from the tets, a conflict graph, a maximum-weight independent set, then conformity.
+#pragma once
+#include <cstddef>
+#include <string>
+
+#include "hexdom/mixed_mesh.hpp"
+#include "hexdom/tet_mesh.hpp"
+
+namespace hexdom {
+
+enum class RecombineLevel { hex, hex_prism, hex_prism_pyramid };
+enum class SelectionWeight { quality, count, volume };
+enum class Conformity { conforming, none };
+
+struct RecombineOptions {
+  RecombineLevel level = RecombineLevel::hex_prism_pyramid;
+  SelectionWeight weight = SelectionWeight::quality;
+  Conformity conformity = Conformity::conforming;
+  double min_quality = 0.3;       // minimum scaled Jacobian of a candidate
+  double max_warp_degrees = 20.0; // largest angle between the two triangle normals of a candidate's quad face
+  double local_search_seconds = 1.0;  // (1,2)-swap improvement after greedy; 0: none
+};
+
+struct RecombineStats {
+  std::size_t tets_in = 0;
+  std::size_t hex_candidates = 0, prism_candidates = 0;
+  std::size_t conflicts = 0;  // edges of the conflict graph
+  std::size_t greedy_hexes = 0, hexes_from_local_search = 0;
+  std::size_t selected_hexes = 0, selected_prisms = 0;
+  std::size_t dropped_for_conformity = 0;  // selected cells given back to tets because a quad face could not be closed
+  std::size_t closing_pyramids = 0;        // pyramids made from two tets to close a quad face
+  std::size_t closing_stars = 0;           // cavities closed by a new centre point (pyramids on quads, tets)
+  std::size_t remeshed_cavities = 0;       // cavities closed by pyramids on new apexes and TetGen
+  std::size_t slivers_absorbed = 0;        // flat tets on a quad face, removed
+  std::size_t hanging_quads = 0;           // with Conformity::none
+  double seconds_candidates = 0, seconds_conflicts = 0, seconds_selection = 0, seconds_conformity = 0;
+};
+
+// The input must be a valid tet mesh: positive tets, every face shared by at most two (checked: Error otherwise).
+MixedMesh recombine(const TetMesh& tets, const RecombineOptions& options = {}, RecombineStats* stats = nullptr);
+
+// Checks a tet mesh for recombination; throws Error(invalid_geometry) with the counts when it is not usable.
+void require_valid_tet_mesh(const TetMesh& tets, const std::string& name);
+
+// The tets of a mixed mesh that holds only tets (as read from a file), with its boundary faces.
+TetMesh tet_mesh_of(const MixedMesh& mesh, const std::string& name);
+
+}  // namespace hexdom

@@ -1,0 +1,249 @@
+// Candidate hexahedra and prisms: vertex-based enumeration with early pruning, then an exact tiling check.
+#include <algorithm>
+#include <cmath>
+
+#include "hexdom/quality.hpp"
+#include "internal.hpp"
+
+namespace hexdom::recombination {
+
+Adjacency::Adjacency(const TetMesh& mesh) : mesh_(mesh) {
+  const std::size_t n = mesh.points.size();
+  std::vector<std::vector<int>> nbr(n);
+  tet_off_.assign(n + 1, 0);
+  for (const Tet& t : mesh.tets)
+    for (int v : t) ++tet_off_[v + 1];
+  for (std::size_t v = 0; v < n; ++v) tet_off_[v + 1] += tet_off_[v];
+  tet_.resize(tet_off_[n]);
+  std::vector<int> fill(tet_off_.begin(), tet_off_.end() - 1);
+  for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
+    for (int a : mesh.tets[t]) {
+      tet_[fill[a]++] = t;
+      for (int b : mesh.tets[t])
+        if (a != b) nbr[a].push_back(b);
+    }
+  nbr_off_.assign(n + 1, 0);
+  for (std::size_t v = 0; v < n; ++v) {
+    std::sort(nbr[v].begin(), nbr[v].end());
+    nbr[v].erase(std::unique(nbr[v].begin(), nbr[v].end()), nbr[v].end());
+    nbr_off_[v + 1] = nbr_off_[v] + static_cast<int>(nbr[v].size());
+  }
+  nbr_.reserve(nbr_off_[n]);
+  for (auto& l : nbr) nbr_.insert(nbr_.end(), l.begin(), l.end());
+}
+
+bool Adjacency::edge(int a, int b) const { return std::binary_search(neighbours_begin(a), neighbours_end(a), b); }
+
+bool Adjacency::face(int a, int b, int c) const {
+  for (const int* t = tets_begin(a); t != tets_end(a); ++t) {
+    const Tet& tet = mesh_.tets[*t];
+    const bool hb = tet[0] == b || tet[1] == b || tet[2] == b || tet[3] == b;
+    const bool hc = tet[0] == c || tet[1] == c || tet[2] == c || tet[3] == c;
+    if (hb && hc) return true;
+  }
+  return false;
+}
+
+bool Adjacency::quad(int a, int b, int c, int d) const {
+  return (face(a, b, c) && face(a, c, d)) || (face(a, b, d) && face(b, c, d));
+}
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+double corner(const std::vector<Point>& p, int o, int a, int b, int c) {
+  const Vec3 e1 = p[a] - p[o], e2 = p[b] - p[o], e3 = p[c] - p[o];
+  const double l = norm(e1) * norm(e2) * norm(e3);
+  return l > 0 ? det3(e1, e2, e3) / l : -1.0;
+}
+
+// Largest angle between the triangle normals of either diagonal split: 0 for a planar quad.
+double warp_degrees(const std::vector<Point>& p, int a, int b, int c, int d) {
+  auto angle = [&](int o, int x, int y, int z) {
+    const Vec3 n1 = cross(p[x] - p[o], p[y] - p[o]), n2 = cross(p[y] - p[o], p[z] - p[o]);
+    const double l = norm(n1) * norm(n2);
+    return l > 0 ? std::acos(std::clamp(dot(n1, n2) / l, -1.0, 1.0)) * 180.0 / pi : 180.0;
+  };
+  return std::max(angle(a, b, c, d), angle(b, c, d, a));
+}
+
+bool contains(const std::array<int, 8>& v, int n, int x) {
+  for (int k = 0; k < n; ++k)
+    if (v[k] == x) return true;
+  return false;
+}
+
+// Sorted intersection of neighbour lists, restricted to vertices above `floor`.
+void common(const Adjacency& adj, std::initializer_list<int> of, int floor, std::vector<int>& out) {
+  out.clear();
+  auto it = of.begin();
+  out.assign(std::upper_bound(adj.neighbours_begin(*it), adj.neighbours_end(*it), floor), adj.neighbours_end(*it));
+  for (++it; it != of.end(); ++it) {
+    std::vector<int> next;
+    std::set_intersection(out.begin(), out.end(), adj.neighbours_begin(*it), adj.neighbours_end(*it),
+                          std::back_inserter(next));
+    out.swap(next);
+  }
+}
+
+}  // namespace
+
+bool make_candidate(const Adjacency& adj, CellType type, const std::array<int, 8>& v, const CandidateOptions& o,
+                    Candidate& out) {
+  const std::vector<Point>& p = adj.mesh().points;
+  const int n = node_count(type);
+  const CellTopology& topo = topology(type);
+  const double q = scaled_jacobian(p, type, v.data());
+  if (q < o.min_quality) return false;
+  for (int f = 0; f < topo.faces; ++f) {
+    const auto& lf = topo.face[f];
+    if (lf.size == 4 && warp_degrees(p, v[lf.v[0]], v[lf.v[1]], v[lf.v[2]], v[lf.v[3]]) > o.max_warp_degrees)
+      return false;
+  }
+  // The tets with all four vertices among the cell's: each counted once, at its smallest vertex.
+  out.tets.clear();
+  out.slivers.clear();
+  for (int k = 0; k < n; ++k)
+    for (const int* t = adj.tets_begin(v[k]); t != adj.tets_end(v[k]); ++t) {
+      const Tet& tet = adj.mesh().tets[*t];
+      if (*std::min_element(tet.begin(), tet.end()) != v[k]) continue;
+      if (!contains(v, n, tet[0]) || !contains(v, n, tet[1]) || !contains(v, n, tet[2]) || !contains(v, n, tet[3]))
+        continue;
+      bool sliver = false;
+      for (int f = 0; f < topo.faces && !sliver; ++f) {
+        if (topo.face[f].size != 4) continue;
+        int on = 0;
+        for (int x : tet)
+          for (int j = 0; j < 4; ++j) on += x == v[topo.face[f].v[j]];
+        sliver = on == 4;
+      }
+      (sliver ? out.slivers : out.tets).push_back(*t);
+    }
+  if (out.tets.empty()) return false;
+  // The union of the tets must be bounded by exactly the cell's faces: one triangle for each triangular face, the
+  // two triangles of one diagonal for each quad. Then the tets tile the cell.
+  std::vector<std::array<int, 3>> faces;
+  faces.reserve(4 * out.tets.size());
+  for (int t : out.tets) {
+    const Tet& tet = adj.mesh().tets[t];
+    for (int k = 0; k < 4; ++k) {
+      std::array<int, 3> f{tet[(k + 1) % 4], tet[(k + 2) % 4], tet[(k + 3) % 4]};
+      std::sort(f.begin(), f.end());
+      faces.push_back(f);
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  std::vector<std::array<int, 3>> boundary;
+  for (std::size_t i = 0; i < faces.size();) {
+    std::size_t j = i + 1;
+    while (j < faces.size() && faces[j] == faces[i]) ++j;
+    if (j - i == 1) boundary.push_back(faces[i]);
+    else if (j - i > 2) return false;
+    i = j;
+  }
+  int expected = 0;
+  auto has = [&](int a, int b, int c) {
+    std::array<int, 3> f{a, b, c};
+    std::sort(f.begin(), f.end());
+    return std::binary_search(boundary.begin(), boundary.end(), f);
+  };
+  for (int f = 0; f < topo.faces; ++f) {
+    const auto& lf = topo.face[f];
+    const int a = v[lf.v[0]], b = v[lf.v[1]], c = v[lf.v[2]];
+    if (lf.size == 3) {
+      if (!has(a, b, c)) return false;
+      expected += 1;
+    } else {
+      const int d = v[lf.v[3]];
+      if (!((has(a, b, c) && has(a, c, d)) || (has(a, b, d) && has(b, c, d)))) return false;
+      expected += 2;
+    }
+  }
+  if (static_cast<int>(boundary.size()) != expected) return false;
+  out.type = type;
+  out.v = v;
+  out.quality = q;
+  out.volume = cell_volume(p, type, v.data());
+  return true;
+}
+
+std::vector<Candidate> hex_candidates(const Adjacency& adj, const CandidateOptions& o) {
+  const std::vector<Point>& p = adj.mesh().points;
+  const int n = static_cast<int>(p.size());
+  std::vector<Candidate> out;
+  std::vector<int> s2, s5, s7, s6;
+  Candidate c;
+  for (int v0 = 0; v0 < n; ++v0) {
+    // Each hex is found once: at its smallest vertex, with v1 the smallest of that corner's three neighbours
+    // (the other two orders of a right-handed corner are rotations of the same hex; left-handed ones fail det > 0).
+    const int* nb = std::upper_bound(adj.neighbours_begin(v0), adj.neighbours_end(v0), v0);
+    const int* ne = adj.neighbours_end(v0);
+    for (const int* i1 = nb; i1 != ne; ++i1)
+      for (const int* i3 = i1 + 1; i3 != ne; ++i3)
+        for (const int* i4 = i1 + 1; i4 != ne; ++i4) {
+          const int v1 = *i1, v3 = *i3, v4 = *i4;
+          if (v3 == v4 || corner(p, v0, v1, v3, v4) < o.min_quality) continue;
+          common(adj, {v1, v3}, v0, s2);
+          for (int v2 : s2) {
+            if (v2 == v4 || !adj.quad(v0, v1, v2, v3)) continue;
+            common(adj, {v1, v4}, v0, s5);
+            for (int v5 : s5) {
+              if (v5 == v2 || v5 == v3 || corner(p, v1, v2, v0, v5) < o.min_quality || !adj.quad(v0, v1, v5, v4))
+                continue;
+              common(adj, {v3, v4}, v0, s7);
+              for (int v7 : s7) {
+                if (v7 == v1 || v7 == v2 || v7 == v5) continue;
+                if (corner(p, v3, v0, v2, v7) < o.min_quality || corner(p, v4, v7, v5, v0) < o.min_quality ||
+                    !adj.quad(v3, v0, v4, v7))
+                  continue;
+                common(adj, {v2, v5, v7}, v0, s6);
+                for (int v6 : s6) {
+                  if (v6 == v1 || v6 == v3 || v6 == v4) continue;
+                  const std::array<int, 8> v{v0, v1, v2, v3, v4, v5, v6, v7};
+                  if (make_candidate(adj, CellType::hex, v, o, c)) out.push_back(c);
+                }
+              }
+            }
+          }
+        }
+  }
+  return out;
+}
+
+std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOptions& o) {
+  const std::vector<Point>& p = adj.mesh().points;
+  const int n = static_cast<int>(p.size());
+  std::vector<Candidate> out;
+  std::vector<int> s4, s5;
+  Candidate c;
+  const double corner_min = o.min_quality * std::sqrt(3.0) / 2.0;  // a prism corner's scaled Jacobian, unscaled
+  for (int v0 = 0; v0 < n; ++v0) {
+    // Found once: v0 the smallest vertex; at v0 the triangle neighbours (v1, v2) and the edge v3 are fixed by
+    // the right-handed order.
+    const int* nb = std::upper_bound(adj.neighbours_begin(v0), adj.neighbours_end(v0), v0);
+    const int* ne = adj.neighbours_end(v0);
+    for (const int* i1 = nb; i1 != ne; ++i1)
+      for (const int* i2 = nb; i2 != ne; ++i2) {
+        const int v1 = *i1, v2 = *i2;
+        if (v1 == v2 || !adj.face(v0, v1, v2)) continue;
+        for (const int* i3 = nb; i3 != ne; ++i3) {
+          const int v3 = *i3;
+          if (v3 == v1 || v3 == v2 || corner(p, v0, v1, v2, v3) < corner_min) continue;
+          common(adj, {v1, v3}, v0, s4);
+          for (int v4 : s4) {
+            if (v4 == v2 || !adj.quad(v0, v1, v4, v3)) continue;
+            common(adj, {v2, v3, v4}, v0, s5);
+            for (int v5 : s5) {
+              if (v5 == v1 || !adj.face(v3, v4, v5)) continue;
+              const std::array<int, 8> v{v0, v1, v2, v3, v4, v5, -1, -1};
+              if (make_candidate(adj, CellType::prism, v, o, c)) out.push_back(c);
+            }
+          }
+        }
+      }
+  }
+  return out;
+}
+
+}  // namespace hexdom::recombination

@@ -1,0 +1,79 @@
+// Internal to src/recombine: the tet mesh's adjacency, candidate cells, the conflict graph.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "hexdom/mixed_mesh.hpp"
+#include "hexdom/recombine.hpp"
+#include "hexdom/tet_mesh.hpp"
+
+namespace hexdom::recombination {
+
+// Vertex-to-vertex and vertex-to-tet adjacency (CSR, sorted), and the face queries the enumeration needs.
+class Adjacency {
+ public:
+  explicit Adjacency(const TetMesh& mesh);
+  const TetMesh& mesh() const { return mesh_; }
+  const int* neighbours_begin(int v) const { return nbr_.data() + nbr_off_[v]; }
+  const int* neighbours_end(int v) const { return nbr_.data() + nbr_off_[v + 1]; }
+  const int* tets_begin(int v) const { return tet_.data() + tet_off_[v]; }
+  const int* tets_end(int v) const { return tet_.data() + tet_off_[v + 1]; }
+  bool edge(int a, int b) const;
+  bool face(int a, int b, int c) const;     // a triangle of some tet
+  bool quad(int a, int b, int c, int d) const;  // both triangles of one of its diagonal splits are tet faces
+
+ private:
+  const TetMesh& mesh_;
+  std::vector<int> nbr_off_, nbr_, tet_off_, tet_;
+};
+
+struct Candidate {
+  CellType type;
+  std::array<int, 8> v;
+  double quality;
+  double volume;
+  std::vector<int> tets;     // the tets it is made of (flat tets on its quad faces excluded)
+  std::vector<int> slivers;  // flat tets lying on one of its quad faces (shared with a neighbour without conflict)
+};
+
+struct CandidateOptions {
+  double min_quality;
+  double max_warp_degrees;
+};
+
+// Every hexahedron (and prism) whose volume is exactly tiled by tets of the mesh, each found once:
+// vertex-based enumeration as in Pellerin, Johnen, Verhetsel & Remacle, pruned by corner quality.
+std::vector<Candidate> hex_candidates(const Adjacency& adj, const CandidateOptions& o);
+std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOptions& o);
+
+// Is this labelled cell exactly tiled by tets of the mesh (and of good enough quality)? Fills tets/slivers.
+bool make_candidate(const Adjacency& adj, CellType type, const std::array<int, 8>& v, const CandidateOptions& o,
+                    Candidate& out);
+
+// Two cells that can both be in one conforming mesh: their shared vertices form nothing, a common vertex, a
+// common edge, or a common face of the same kind.
+bool compatible(const Candidate& a, const Candidate& b);
+
+// Conflict graph in CSR form: neighbours of candidate i are adj[off[i] .. off[i+1]).
+struct ConflictGraph {
+  std::vector<std::size_t> off;
+  std::vector<int> adj;
+  std::size_t edges() const { return adj.size() / 2; }
+};
+ConflictGraph conflict_graph(const std::vector<Candidate>& candidates, std::size_t tet_count);
+
+// Maximum-weight independent set, greedy by weight (ties by index), then (1,2)-swaps for at most `seconds`.
+std::vector<char> greedy_select(const ConflictGraph& g, const std::vector<double>& weight,
+                                const std::vector<char>& forbidden);
+std::size_t improve_by_swaps(const ConflictGraph& g, const std::vector<double>& weight, std::vector<char>& chosen,
+                             const std::vector<char>& forbidden, double seconds);
+// Exact maximum-weight independent set by branch and bound, for small graphs (tests measure greedy against it).
+std::vector<char> exact_select(const ConflictGraph& g, const std::vector<double>& weight);
+
+// From the chosen cells and the remaining tets, a mesh whose every quad face is shared by two cells, on the
+// boundary, or closed by a pyramid made of two tets; cells that cannot be closed are given back as tets.
+MixedMesh conform(const Adjacency& adj, const std::vector<Candidate>& candidates, std::vector<char>& chosen,
+                  const RecombineOptions& options, RecombineStats& stats);
+
+}  // namespace hexdom::recombination

@@ -1,0 +1,145 @@
+// Recombination, in order: candidates, conflict graph, selection (hexes, then prisms), conformity.
+#include "hexdom/recombine.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+
+#include "hexdom/error.hpp"
+#include "hexdom/faces.hpp"
+#include "hexdom/quality.hpp"
+#include "internal.hpp"
+
+namespace hexdom {
+
+using namespace recombination;
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point& t) {
+  const auto now = std::chrono::steady_clock::now();
+  const double s = std::chrono::duration<double>(now - t).count();
+  t = now;
+  return s;
+}
+
+double weight_of(const Candidate& c, SelectionWeight w) {
+  switch (w) {
+    case SelectionWeight::count: return 1.0 + 1e-3 * c.quality;  // as many as possible, better ones first
+    case SelectionWeight::volume: return c.volume * (1.0 + 1e-3 * c.quality);
+    default: return c.quality;
+  }
+}
+
+}  // namespace
+
+void require_valid_tet_mesh(const TetMesh& t, const std::string& name) {
+  if (t.tets.empty()) throw Error(ExitCode::invalid_geometry, name + ": holds no tetrahedra");
+  std::size_t bad = 0, out_of_range = 0;
+  const int n = static_cast<int>(t.points.size());
+  for (const Tet& tet : t.tets) {
+    for (int v : tet) out_of_range += v < 0 || v >= n;
+    if (out_of_range) continue;
+    const int v[4] = {tet[0], tet[1], tet[2], tet[3]};
+    if (!(cell_volume(t.points, CellType::tet, v) > 0)) ++bad;
+  }
+  if (out_of_range) throw Error(ExitCode::invalid_geometry, name + ": tetrahedra refer to missing vertices");
+  if (bad)
+    throw Error(ExitCode::invalid_geometry,
+                name + ": " + std::to_string(bad) + " of " + std::to_string(t.tets.size()) +
+                    " tetrahedra are inverted or have zero volume");
+  std::vector<Cell> cells(t.tets.size());
+  for (std::size_t i = 0; i < t.tets.size(); ++i) std::copy(t.tets[i].begin(), t.tets[i].end(), cells[i].v.begin());
+  const FaceMatching fm = match_faces(cells);
+  if (fm.non_manifold)
+    throw Error(ExitCode::invalid_geometry,
+                name + ": " + std::to_string(fm.non_manifold) + " faces are shared by more than two tetrahedra");
+}
+
+TetMesh tet_mesh_of(const MixedMesh& m, const std::string& name) {
+  TetMesh t;
+  t.points = m.points;
+  std::size_t other = 0;
+  for (const Cell& c : m.cells) {
+    if (c.type != CellType::tet) {
+      ++other;
+      continue;
+    }
+    t.tets.push_back({c.v[0], c.v[1], c.v[2], c.v[3]});
+  }
+  if (other)
+    throw Error(ExitCode::invalid_geometry, name + ": holds " + std::to_string(other) +
+                                                " cells that are not tetrahedra; recombine takes a tetrahedral mesh");
+  require_valid_tet_mesh(t, name);
+  // The boundary: the one-tet faces, with the patch of a matching boundary face of the file where there is one.
+  std::vector<Cell> cells(t.tets.size());
+  for (std::size_t i = 0; i < t.tets.size(); ++i) std::copy(t.tets[i].begin(), t.tets[i].end(), cells[i].v.begin());
+  std::map<std::array<int, 3>, int> patch;
+  for (const BoundaryFace& f : m.boundary)
+    if (f.size == 3) {
+      std::array<int, 3> k{f.v[0], f.v[1], f.v[2]};
+      std::sort(k.begin(), k.end());
+      patch[k] = f.patch;
+    }
+  for (const CellFace& f : match_faces(cells).boundary) {
+    t.boundary.push_back({f.nodes[0], f.nodes[1], f.nodes[2]});
+    const auto it = patch.find({f.key[0], f.key[1], f.key[2]});
+    t.boundary_patch.push_back(it == patch.end() ? 0 : it->second);
+  }
+  return t;
+}
+
+MixedMesh recombine(const TetMesh& tets, const RecombineOptions& options, RecombineStats* stats_out) {
+  RecombineStats stats;
+  stats.tets_in = tets.tets.size();
+  auto clock = std::chrono::steady_clock::now();
+
+  const Adjacency adj(tets);
+  const CandidateOptions co{options.min_quality, options.max_warp_degrees};
+  std::vector<Candidate> cand = hex_candidates(adj, co);
+  stats.hex_candidates = cand.size();
+  if (options.level != RecombineLevel::hex) {
+    std::vector<Candidate> prisms = prism_candidates(adj, co);
+    stats.prism_candidates = prisms.size();
+    cand.insert(cand.end(), std::make_move_iterator(prisms.begin()), std::make_move_iterator(prisms.end()));
+  }
+  stats.seconds_candidates = seconds_since(clock);
+
+  const ConflictGraph graph = conflict_graph(cand, tets.tets.size());
+  stats.conflicts = graph.edges();
+  stats.seconds_conflicts = seconds_since(clock);
+
+  // Hexes first (greedy, then swaps), then prisms among what is left: the priority of Gmsh's levels.
+  std::vector<double> weight(cand.size());
+  std::vector<char> not_hex(cand.size());
+  for (std::size_t i = 0; i < cand.size(); ++i) {
+    weight[i] = weight_of(cand[i], options.weight);
+    not_hex[i] = cand[i].type != CellType::hex;
+  }
+  std::vector<char> chosen = greedy_select(graph, weight, not_hex);
+  stats.greedy_hexes = static_cast<std::size_t>(std::count(chosen.begin(), chosen.end(), 1));
+  // Swaps are judged by count: two hexes for one is a gain whatever their weights.
+  std::vector<double> ones(cand.size(), 1.0);
+  stats.hexes_from_local_search = improve_by_swaps(graph, ones, chosen, not_hex, options.local_search_seconds);
+  if (options.level != RecombineLevel::hex) {
+    // Greedy over prisms with the chosen hexes fixed: a prism is free if no chosen neighbour.
+    std::vector<int> order;
+    for (std::size_t i = 0; i < cand.size(); ++i)
+      if (not_hex[i]) order.push_back(static_cast<int>(i));
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return weight[a] > weight[b]; });
+    for (int i : order) {
+      bool free = true;
+      for (std::size_t k = graph.off[i]; k < graph.off[i + 1] && free; ++k) free = !chosen[graph.adj[k]];
+      if (free) chosen[i] = 1;
+    }
+  }
+  stats.seconds_selection = seconds_since(clock);
+
+  MixedMesh out = conform(adj, cand, chosen, options, stats);
+  stats.seconds_conformity = seconds_since(clock);
+  if (stats_out) *stats_out = stats;
+  return out;
+}
+
+}  // namespace hexdom

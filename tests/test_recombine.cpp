@@ -1,0 +1,176 @@
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "../src/recombine/internal.hpp"
+#include "fixtures.hpp"
+#include "hexdom/error.hpp"
+#include "hexdom/recombine.hpp"
+#include "hexdom/validate.hpp"
+#include "lattice.hpp"
+
+using namespace hexdom;
+using namespace hexdom::recombination;
+
+namespace {
+
+std::size_t count(const MixedMesh& m, CellType t) {
+  return static_cast<std::size_t>(std::count_if(m.cells.begin(), m.cells.end(), [&](const Cell& c) { return c.type == t; }));
+}
+
+// The paper's Fig. 2: a cube made of 2x2x2 cubes, each split into tets. Greedy and exact both find all 8.
+TEST(Recombine, PaperFigure2EightHexes) {
+  const TetMesh tets = lattice::six_tet_cubes(2);
+  RecombineStats st;
+  const MixedMesh out = recombine(tets, {}, &st);
+  EXPECT_EQ(count(out, CellType::hex), 8u);
+  EXPECT_EQ(out.cells.size(), 8u);
+  lattice::expect_valid_recombination(out, tets);
+  EXPECT_EQ(out.boundary.size(), 24u);  // all boundary quads
+
+  const Adjacency adj(tets);
+  const std::vector<Candidate> cand = hex_candidates(adj, {0.3, 20.0});
+  const ConflictGraph g = conflict_graph(cand, tets.tets.size());
+  std::vector<double> w(cand.size());
+  for (std::size_t i = 0; i < cand.size(); ++i) w[i] = cand[i].quality;
+  const auto greedy = greedy_select(g, w, std::vector<char>(cand.size(), 0));
+  const auto exact = exact_select(g, std::vector<double>(cand.size(), 1.0));
+  EXPECT_EQ(std::count(greedy.begin(), greedy.end(), 1), 8);
+  EXPECT_EQ(std::count(exact.begin(), exact.end(), 1), 8);
+}
+
+// Every labelling of 8 vertices whose hex edges are mesh edges, by depth-first search with no pruning and no
+// symmetry breaking, checked by the same tiling test: the enumeration must find exactly the same set of hexes.
+std::set<std::array<int, 8>> brute_force_hexes(const Adjacency& adj, const CandidateOptions& o) {
+  std::set<std::array<int, 8>> found;
+  const int earlier[8][3] = {{-1, -1, -1}, {0, -1, -1}, {1, -1, -1}, {0, 2, -1},
+                             {0, -1, -1},  {1, 4, -1},  {2, 5, -1}, {3, 4, 6}};
+  std::array<int, 8> v{};
+  Candidate c;
+  const int n = static_cast<int>(adj.mesh().points.size());
+  auto dfs = [&](auto&& self, int k) -> void {
+    if (k == 8) {
+      if (make_candidate(adj, CellType::hex, v, o, c)) {
+        std::array<int, 8> key = v;
+        std::sort(key.begin(), key.end());
+        found.insert(key);
+      }
+      return;
+    }
+    const int from = earlier[k][0];
+    const int* b = k == 0 ? nullptr : adj.neighbours_begin(v[from]);
+    const int* e = k == 0 ? nullptr : adj.neighbours_end(v[from]);
+    const int count = k == 0 ? n : static_cast<int>(e - b);
+    for (int i = 0; i < count; ++i) {
+      const int x = k == 0 ? i : b[i];
+      if (std::find(v.begin(), v.begin() + k, x) != v.begin() + k) continue;
+      bool ok = true;
+      for (int j = 1; j < 3 && ok; ++j)
+        if (earlier[k][j] >= 0) ok = adj.edge(x, v[earlier[k][j]]);
+      if (!ok) continue;
+      v[k] = x;
+      self(self, k + 1);
+    }
+  };
+  dfs(dfs, 0);
+  return found;
+}
+
+TEST(Recombine, EnumerationMatchesBruteForce) {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    for (double min_q : {0.3, 0.05}) {
+      const TetMesh tets = lattice::jittered(2, 0.2, seed);
+      const Adjacency adj(tets);
+      const CandidateOptions o{min_q, 40.0};
+      const std::vector<Candidate> cand = hex_candidates(adj, o);
+      std::set<std::array<int, 8>> mine;
+      for (const Candidate& c : cand) {
+        std::array<int, 8> key = c.v;
+        std::sort(key.begin(), key.end());
+        EXPECT_TRUE(mine.insert(key).second) << "a hex found twice";
+      }
+      EXPECT_EQ(mine, brute_force_hexes(adj, o)) << "seed " << seed << " min quality " << min_q;
+      EXPECT_GE(mine.size(), 8u);
+    }
+  }
+}
+
+// A jittered 12^3-point lattice (jitter 5 % of the spacing) tetrahedralized by TetGen: nearly all of it recombines
+// into hexahedra, conforming. TetGen's Delaunay tets cross a few lattice cells (seed 1: 24 of 1331 cells cannot be
+// tiled by any hex), so the floor is stated per seed and on the mean of four seeds.
+TEST(Recombine, JitteredLatticeIsAlmostAllHexes) {
+  double sum = 0;
+  for (unsigned seed : {1u, 2u, 3u, 4u}) {
+    const TetMesh tets = lattice::jittered(11, 0.05, seed);
+    RecombineStats st;
+    const MixedMesh out = recombine(tets, {}, &st);
+    const MeshStats s = lattice::expect_valid_recombination(out, tets);
+    EXPECT_GE(s.hex_ratio_volume, 0.97) << "seed " << seed;
+    EXPECT_NEAR(s.volume, 11.0 * 11 * 11, 1e-6);
+    sum += s.hex_ratio_volume;
+    std::printf("jittered lattice 12^3, seed %u: %zu tets -> %zu hex candidates, %zu hexes (greedy %zu, +%zu by "
+                "swaps), hex ratio %.1f %% by number, %.2f %% by volume; %zu given back, %zu pyramids, %zu stars, "
+                "%zu remeshed\n",
+                seed, st.tets_in, st.hex_candidates, st.selected_hexes, st.greedy_hexes, st.hexes_from_local_search,
+                100 * s.hex_ratio_number, 100 * s.hex_ratio_volume, st.dropped_for_conformity, st.closing_pyramids,
+                st.closing_stars, st.remeshed_cavities);
+  }
+  EXPECT_GE(sum / 4, 0.98);
+}
+
+TEST(Recombine, EveryLevelAndWeightGivesAValidMesh) {
+  const TetMesh tets = lattice::jittered(4, 0.2, 7);
+  for (RecombineLevel level : {RecombineLevel::hex, RecombineLevel::hex_prism, RecombineLevel::hex_prism_pyramid})
+    for (SelectionWeight w : {SelectionWeight::quality, SelectionWeight::count, SelectionWeight::volume}) {
+      RecombineOptions o;
+      o.level = level;
+      o.weight = w;
+      const MixedMesh out = recombine(tets, o);
+      lattice::expect_valid_recombination(out, tets);
+      if (level == RecombineLevel::hex) EXPECT_EQ(count(out, CellType::prism), 0u);
+    }
+}
+
+TEST(Recombine, WithoutConformityHangingQuadsAreCounted) {
+  const TetMesh tets = lattice::jittered(4, 0.25, 3);
+  RecombineOptions o;
+  o.conformity = Conformity::none;
+  RecombineStats st;
+  const MixedMesh out = recombine(tets, o, &st);
+  const MeshStats s = compute_stats(out);
+  EXPECT_EQ(s.hanging_quads, st.hanging_quads);
+  EXPECT_TRUE(s.valid());
+}
+
+// Real parts meshed by TetGen recombine into valid, conforming meshes.
+TEST(Recombine, RealPartsRecombine) {
+  for (const char* f : {"real/joint.off", "real/t20_data_gmsh.msh", "paper/cube_h0.1.stl"}) {
+    SCOPED_TRACE(f);
+    const Surface s = read_valid_surface(fixtures::data(f));
+    TetgenOptions to;
+    const TetMesh tets = tetrahedralize(s, to).mesh;
+    RecombineStats st;
+    const MixedMesh out = recombine(tets, {}, &st);
+    const MeshStats ms = lattice::expect_valid_recombination(out, tets);
+    std::printf("%s: %zu tets -> %zu hexes, %zu prisms, %zu pyramids, %zu tets; hex ratio %.1f %% / %.1f %%\n", f,
+                st.tets_in, ms.by_type[3].count, ms.by_type[2].count, ms.by_type[1].count, ms.by_type[0].count,
+                100 * ms.hex_ratio_number, 100 * ms.hex_ratio_volume);
+  }
+}
+
+TEST(Recombine, BadInputIsRefused) {
+  TetMesh t = lattice::six_tet_cubes(1);
+  std::swap(t.tets[0][0], t.tets[0][1]);
+  EXPECT_THROW(require_valid_tet_mesh(t, "x"), Error);
+  EXPECT_THROW(require_valid_tet_mesh(TetMesh{}, "x"), Error);
+  MixedMesh hex = fixtures::cube_hex();
+  try {
+    tet_mesh_of(hex, "hex.msh");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::invalid_geometry);
+    EXPECT_NE(std::string(e.what()).find("not tetrahedra"), std::string::npos);
+  }
+}
+
+}  // namespace
