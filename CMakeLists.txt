@@ -11,6 +11,7 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(HEXDOM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HEXDOM_BUILD_BENCH "Build the benchmarks in bench/ (never run by ctest)" ON)
 
 # ---- dependencies: Debian packages only (scripts/setup.sh installs them) ----
 find_package(CGAL 5.4 REQUIRED)
@@ -74,6 +75,11 @@ vtk_module_autoinit(TARGETS hexdom_core MODULES ${VTK_LIBRARIES})
 add_executable(hexdom apps/hexdom.cpp)
 target_compile_options(hexdom PRIVATE ${HEXDOM_WARNINGS})
 target_link_libraries(hexdom PRIVATE hexdom_core CLI11::CLI11)
+
+if(HEXDOM_BUILD_BENCH)
+  add_executable(hexdom_bench_recombine bench/recombine_bench.cpp)
+  target_link_libraries(hexdom_bench_recombine PRIVATE hexdom_core)
+endif()
 
 if(HEXDOM_BUILD_TESTS)
   enable_testing()

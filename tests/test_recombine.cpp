@@ -2,11 +2,15 @@
 
 #include <set>
 
+#include <tbb/global_control.h>
+
 #include "../src/recombine/internal.hpp"
 #include "fixtures.hpp"
 #include "hexdom/error.hpp"
+#include "hexdom/io.hpp"
 #include "hexdom/recombine.hpp"
 #include "hexdom/validate.hpp"
+#include "invariants.hpp"
 #include "lattice.hpp"
 
 using namespace hexdom;
@@ -118,6 +122,46 @@ TEST(Recombine, JitteredLatticeIsAlmostAllHexes) {
   EXPECT_GE(sum / 4, 0.98);
 }
 
+// Greedy against the exact maximum on conflict graphs of unstructured tets: how far from optimal the paper's
+// heuristic is. TetGen's refinement of the cube with a low quality floor gives many overlapping candidates; the
+// exact search runs on subgraphs of 60 of them.
+TEST(Recombine, GreedyIsCloseToTheExactMaximum) {
+  const Surface cube = read_valid_surface(fixtures::data("paper/cube_h0.1.stl"));
+  TetgenOptions to;
+  to.max_volume = 2e-3;
+  const TetMesh tets = tetrahedralize(cube, to).mesh;
+  const Adjacency adj(tets);
+  const std::vector<Candidate> cand = hex_candidates(adj, {0.1, 40.0});
+  ASSERT_GE(cand.size(), 180u);
+  long greedy_total = 0, exact_total = 0;
+  for (int start = 0; start + 60 <= 180; start += 60) {
+    // Renumber candidates start..start+59 as 0..59.
+    std::vector<Candidate> part(cand.begin() + start, cand.begin() + start + 60);
+    const ConflictGraph g = conflict_graph(part, tets.tets.size());
+    std::vector<double> q(part.size()), ones(part.size(), 1.0);
+    for (std::size_t i = 0; i < part.size(); ++i) q[i] = part[i].quality;
+    const std::vector<char> none(part.size(), 0);
+    std::vector<char> greedy = greedy_select(g, q, none);
+    const long g0 = std::count(greedy.begin(), greedy.end(), 1);
+    improve_by_swaps(g, ones, greedy, none, 1.0);
+    const long g1 = std::count(greedy.begin(), greedy.end(), 1);
+    const std::vector<char> exact = exact_select(g, ones);
+    const long e = std::count(exact.begin(), exact.end(), 1);
+    std::printf("cube, candidates %d-%d: %zu conflicts: greedy %ld, after swaps %ld, exact %ld\n", start, start + 59,
+                g.edges(), g0, g1, e);
+    EXPECT_LE(g1, e);
+    EXPECT_GE(g1, g0);
+    for (std::size_t i = 0; i < part.size(); ++i)  // both are independent sets
+      for (std::size_t k = g.off[i]; k < g.off[i + 1]; ++k) {
+        EXPECT_FALSE(exact[i] && exact[g.adj[k]]);
+        EXPECT_FALSE(greedy[i] && greedy[g.adj[k]]);
+      }
+    greedy_total += g1;
+    exact_total += e;
+  }
+  EXPECT_GE(static_cast<double>(greedy_total), 0.8 * static_cast<double>(exact_total));
+}
+
 TEST(Recombine, EveryLevelAndWeightGivesAValidMesh) {
   const TetMesh tets = lattice::jittered(4, 0.2, 7);
   for (RecombineLevel level : {RecombineLevel::hex, RecombineLevel::hex_prism, RecombineLevel::hex_prism_pyramid})
@@ -158,6 +202,20 @@ TEST(Recombine, RealPartsRecombine) {
   }
 }
 
+// A tet mesh written by Gmsh recombines without error.
+TEST(Recombine, GmshTetMeshRecombines) {
+  const MixedMesh file = read_mesh(fixtures::data("gmsh/cube_hemisphere_tets.msh"));
+  const TetMesh tets = tet_mesh_of(file, "cube_hemisphere_tets.msh");
+  EXPECT_EQ(tets.tets.size(), 4437u);
+  RecombineStats st;
+  const MixedMesh out = recombine(tets, {}, &st);
+  const MeshStats ms = lattice::expect_valid_recombination(out, tets);
+  std::printf("Gmsh tets of the cube + half-sphere: %zu tets -> %zu hexes, %zu prisms, %zu pyramids, %zu tets; "
+              "hex ratio %.1f %% / %.1f %%\n",
+              st.tets_in, ms.by_type[3].count, ms.by_type[2].count, ms.by_type[1].count, ms.by_type[0].count,
+              100 * ms.hex_ratio_number, 100 * ms.hex_ratio_volume);
+}
+
 TEST(Recombine, BadInputIsRefused) {
   TetMesh t = lattice::six_tet_cubes(1);
   std::swap(t.tets[0][0], t.tets[0][1]);
@@ -170,6 +228,30 @@ TEST(Recombine, BadInputIsRefused) {
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::invalid_geometry);
     EXPECT_NE(std::string(e.what()).find("not tetrahedra"), std::string::npos);
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// The same tets give the same mesh, whatever the thread count (candidates are found in parallel).
+TEST(Recombine, DeterministicWhateverTheThreads) {
+  const TetMesh tets = lattice::jittered(6, 0.1, 5);
+  MixedMesh one, two;
+  {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
+    one = recombine(tets);
+  }
+  {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 2);
+    two = recombine(tets);
+  }
+  ASSERT_EQ(one.cells.size(), two.cells.size());
+  ASSERT_EQ(one.points, two.points);
+  for (std::size_t i = 0; i < one.cells.size(); ++i) {
+    EXPECT_EQ(one.cells[i].type, two.cells[i].type);
+    EXPECT_EQ(one.cells[i].v, two.cells[i].v);
   }
 }
 

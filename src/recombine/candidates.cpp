@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <tbb/parallel_for.h>
+
 #include "hexdom/quality.hpp"
 #include "internal.hpp"
 
@@ -30,18 +32,31 @@ Adjacency::Adjacency(const TetMesh& mesh) : mesh_(mesh) {
   }
   nbr_.reserve(nbr_off_[n]);
   for (auto& l : nbr) nbr_.insert(nbr_.end(), l.begin(), l.end());
+
+  std::vector<std::vector<std::pair<int, int>>> faces(n);
+  for (const Tet& t : mesh.tets)
+    for (int k = 0; k < 4; ++k) {
+      std::array<int, 3> f{t[(k + 1) % 4], t[(k + 2) % 4], t[(k + 3) % 4]};
+      std::sort(f.begin(), f.end());
+      faces[f[0]].emplace_back(f[1], f[2]);
+    }
+  face_off_.assign(n + 1, 0);
+  for (std::size_t v = 0; v < n; ++v) {
+    std::sort(faces[v].begin(), faces[v].end());
+    faces[v].erase(std::unique(faces[v].begin(), faces[v].end()), faces[v].end());
+    face_off_[v + 1] = face_off_[v] + static_cast<int>(faces[v].size());
+  }
+  face_.reserve(face_off_[n]);
+  for (auto& l : faces) face_.insert(face_.end(), l.begin(), l.end());
 }
 
 bool Adjacency::edge(int a, int b) const { return std::binary_search(neighbours_begin(a), neighbours_end(a), b); }
 
 bool Adjacency::face(int a, int b, int c) const {
-  for (const int* t = tets_begin(a); t != tets_end(a); ++t) {
-    const Tet& tet = mesh_.tets[*t];
-    const bool hb = tet[0] == b || tet[1] == b || tet[2] == b || tet[3] == b;
-    const bool hc = tet[0] == c || tet[1] == c || tet[2] == c || tet[3] == c;
-    if (hb && hc) return true;
-  }
-  return false;
+  if (a > b) std::swap(a, b);
+  if (b > c) std::swap(b, c);
+  if (a > b) std::swap(a, b);
+  return std::binary_search(face_.begin() + face_off_[a], face_.begin() + face_off_[a + 1], std::make_pair(b, c));
 }
 
 bool Adjacency::quad(int a, int b, int c, int d) const {
@@ -74,17 +89,34 @@ bool contains(const std::array<int, 8>& v, int n, int x) {
   return false;
 }
 
-// Sorted intersection of neighbour lists, restricted to vertices above `floor`.
-void common(const Adjacency& adj, std::initializer_list<int> of, int floor, std::vector<int>& out) {
-  out.clear();
+// Sorted intersection of neighbour lists, restricted to vertices above `floor`, into `out` (no allocation once
+// the buffers have grown).
+void common(const Adjacency& adj, std::initializer_list<int> of, int floor, std::vector<int>& out,
+            std::vector<int>& scratch) {
   auto it = of.begin();
   out.assign(std::upper_bound(adj.neighbours_begin(*it), adj.neighbours_end(*it), floor), adj.neighbours_end(*it));
   for (++it; it != of.end(); ++it) {
-    std::vector<int> next;
-    std::set_intersection(out.begin(), out.end(), adj.neighbours_begin(*it), adj.neighbours_end(*it),
-                          std::back_inserter(next));
-    out.swap(next);
+    scratch.resize(out.size());
+    const auto end = std::set_intersection(out.begin(), out.end(), adj.neighbours_begin(*it), adj.neighbours_end(*it),
+                                           scratch.begin());
+    scratch.resize(static_cast<std::size_t>(end - scratch.begin()));
+    out.swap(scratch);
   }
+}
+
+// Runs `per_vertex(v0, out)` for every vertex in parallel blocks and concatenates the results in vertex order, so
+// that the candidate list does not depend on the thread count.
+template <class F>
+std::vector<Candidate> for_each_vertex(int n, const F& per_vertex) {
+  constexpr int block = 256;
+  const int blocks = (n + block - 1) / block;
+  std::vector<std::vector<Candidate>> found(static_cast<std::size_t>(blocks));
+  tbb::parallel_for(0, blocks, [&](int b) {
+    for (int v0 = b * block; v0 < std::min(n, (b + 1) * block); ++v0) per_vertex(v0, found[b]);
+  });
+  std::vector<Candidate> out;
+  for (auto& f : found) out.insert(out.end(), std::make_move_iterator(f.begin()), std::make_move_iterator(f.end()));
+  return out;
 }
 
 }  // namespace
@@ -168,36 +200,76 @@ bool make_candidate(const Adjacency& adj, CellType type, const std::array<int, 8
   return true;
 }
 
+// Around v0: for each pair (a, b) of its higher neighbours, the vertices c > v0 such that v0-a-c-b is a quad of
+// the mesh (both triangles of one diagonal are tet faces). A hex corner at v0 needs three such quads, a prism
+// corner two, so the enumeration below only combines these short lists.
+class QuadsAround {
+ public:
+  void build(const Adjacency& adj, int v0) {
+    nb_ = std::upper_bound(adj.neighbours_begin(v0), adj.neighbours_end(v0), v0);
+    k_ = static_cast<int>(adj.neighbours_end(v0) - nb_);
+    off_.assign(static_cast<std::size_t>(k_ * k_ + 1), 0);
+    list_.clear();
+    triangle_.assign(static_cast<std::size_t>(k_ * k_), 0);
+    for (int i = 0; i < k_; ++i)
+      for (int j = 0; j < k_; ++j) {
+        if (j > i) {
+          triangle_[i * k_ + j] = triangle_[j * k_ + i] = adj.face(v0, nb_[i], nb_[j]);
+          common(adj, {nb_[i], nb_[j]}, v0, tmp_, scratch_);
+          for (int c : tmp_)
+            if (adj.quad(v0, nb_[i], c, nb_[j])) list_.push_back(c);
+        }
+        off_[i * k_ + j + 1] = static_cast<int>(list_.size());
+      }
+  }
+  int size() const { return k_; }
+  int neighbour(int i) const { return nb_[i]; }
+  bool triangle(int i, int j) const { return triangle_[i * k_ + j]; }  // v0, i, j a tet face
+  // The quads' fourth vertices for neighbours i and j (either order).
+  std::pair<const int*, const int*> opposite(int i, int j) const {
+    if (i > j) std::swap(i, j);
+    return {list_.data() + off_[i * k_ + j], list_.data() + off_[i * k_ + j + 1]};
+  }
+
+ private:
+  const int* nb_ = nullptr;
+  int k_ = 0;
+  std::vector<int> off_, list_, tmp_, scratch_;
+  std::vector<char> triangle_;
+};
+
 std::vector<Candidate> hex_candidates(const Adjacency& adj, const CandidateOptions& o) {
   const std::vector<Point>& p = adj.mesh().points;
-  const int n = static_cast<int>(p.size());
-  std::vector<Candidate> out;
-  std::vector<int> s2, s5, s7, s6;
-  Candidate c;
-  for (int v0 = 0; v0 < n; ++v0) {
+  return for_each_vertex(static_cast<int>(p.size()), [&](int v0, std::vector<Candidate>& out) {
+    thread_local QuadsAround quads;
+    thread_local std::vector<int> s6, scratch;
+    thread_local Candidate c;
+    quads.build(adj, v0);
+    const int k = quads.size();
     // Each hex is found once: at its smallest vertex, with v1 the smallest of that corner's three neighbours
     // (the other two orders of a right-handed corner are rotations of the same hex; left-handed ones fail det > 0).
-    const int* nb = std::upper_bound(adj.neighbours_begin(v0), adj.neighbours_end(v0), v0);
-    const int* ne = adj.neighbours_end(v0);
-    for (const int* i1 = nb; i1 != ne; ++i1)
-      for (const int* i3 = i1 + 1; i3 != ne; ++i3)
-        for (const int* i4 = i1 + 1; i4 != ne; ++i4) {
-          const int v1 = *i1, v3 = *i3, v4 = *i4;
-          if (v3 == v4 || corner(p, v0, v1, v3, v4) < o.min_quality) continue;
-          common(adj, {v1, v3}, v0, s2);
-          for (int v2 : s2) {
-            if (v2 == v4 || !adj.quad(v0, v1, v2, v3)) continue;
-            common(adj, {v1, v4}, v0, s5);
-            for (int v5 : s5) {
-              if (v5 == v2 || v5 == v3 || corner(p, v1, v2, v0, v5) < o.min_quality || !adj.quad(v0, v1, v5, v4))
-                continue;
-              common(adj, {v3, v4}, v0, s7);
-              for (int v7 : s7) {
+    for (int i1 = 0; i1 < k; ++i1)
+      for (int i3 = i1 + 1; i3 < k; ++i3) {
+        const auto [b2, e2] = quads.opposite(i1, i3);
+        if (b2 == e2) continue;
+        for (int i4 = i1 + 1; i4 < k; ++i4) {
+          if (i4 == i3) continue;
+          const auto [b5, e5] = quads.opposite(i1, i4);
+          const auto [b7, e7] = quads.opposite(i3, i4);
+          if (b5 == e5 || b7 == e7) continue;
+          const int v1 = quads.neighbour(i1), v3 = quads.neighbour(i3), v4 = quads.neighbour(i4);
+          if (corner(p, v0, v1, v3, v4) < o.min_quality) continue;
+          for (const int* q2 = b2; q2 != e2; ++q2) {
+            const int v2 = *q2;
+            if (v2 == v4) continue;
+            for (const int* q5 = b5; q5 != e5; ++q5) {
+              const int v5 = *q5;
+              if (v5 == v2 || v5 == v3 || corner(p, v1, v2, v0, v5) < o.min_quality) continue;
+              for (const int* q7 = b7; q7 != e7; ++q7) {
+                const int v7 = *q7;
                 if (v7 == v1 || v7 == v2 || v7 == v5) continue;
-                if (corner(p, v3, v0, v2, v7) < o.min_quality || corner(p, v4, v7, v5, v0) < o.min_quality ||
-                    !adj.quad(v3, v0, v4, v7))
-                  continue;
-                common(adj, {v2, v5, v7}, v0, s6);
+                if (corner(p, v3, v0, v2, v7) < o.min_quality || corner(p, v4, v7, v5, v0) < o.min_quality) continue;
+                common(adj, {v2, v5, v7}, v0, s6, scratch);
                 for (int v6 : s6) {
                   if (v6 == v1 || v6 == v3 || v6 == v4) continue;
                   const std::array<int, 8> v{v0, v1, v2, v3, v4, v5, v6, v7};
@@ -207,43 +279,45 @@ std::vector<Candidate> hex_candidates(const Adjacency& adj, const CandidateOptio
             }
           }
         }
-  }
-  return out;
+      }
+  });
 }
 
 std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOptions& o) {
   const std::vector<Point>& p = adj.mesh().points;
-  const int n = static_cast<int>(p.size());
-  std::vector<Candidate> out;
-  std::vector<int> s4, s5;
-  Candidate c;
   const double corner_min = o.min_quality * std::sqrt(3.0) / 2.0;  // a prism corner's scaled Jacobian, unscaled
-  for (int v0 = 0; v0 < n; ++v0) {
+  return for_each_vertex(static_cast<int>(p.size()), [&](int v0, std::vector<Candidate>& out) {
+    thread_local QuadsAround quads;
+    thread_local std::vector<int> s5, scratch;
+    thread_local Candidate c;
+    quads.build(adj, v0);
+    const int k = quads.size();
     // Found once: v0 the smallest vertex; at v0 the triangle neighbours (v1, v2) and the edge v3 are fixed by
     // the right-handed order.
-    const int* nb = std::upper_bound(adj.neighbours_begin(v0), adj.neighbours_end(v0), v0);
-    const int* ne = adj.neighbours_end(v0);
-    for (const int* i1 = nb; i1 != ne; ++i1)
-      for (const int* i2 = nb; i2 != ne; ++i2) {
-        const int v1 = *i1, v2 = *i2;
-        if (v1 == v2 || !adj.face(v0, v1, v2)) continue;
-        for (const int* i3 = nb; i3 != ne; ++i3) {
-          const int v3 = *i3;
-          if (v3 == v1 || v3 == v2 || corner(p, v0, v1, v2, v3) < corner_min) continue;
-          common(adj, {v1, v3}, v0, s4);
-          for (int v4 : s4) {
-            if (v4 == v2 || !adj.quad(v0, v1, v4, v3)) continue;
-            common(adj, {v2, v3, v4}, v0, s5);
-            for (int v5 : s5) {
-              if (v5 == v1 || !adj.face(v3, v4, v5)) continue;
+    for (int i3 = 0; i3 < k; ++i3)
+      for (int i1 = 0; i1 < k; ++i1) {
+        if (i1 == i3) continue;
+        const auto [b4, e4] = quads.opposite(i1, i3);
+        if (b4 == e4) continue;
+        for (int i2 = 0; i2 < k; ++i2) {
+          if (i2 == i1 || i2 == i3 || !quads.triangle(i1, i2)) continue;
+          const auto [b5, e5] = quads.opposite(i2, i3);
+          if (b5 == e5) continue;
+          const int v1 = quads.neighbour(i1), v2 = quads.neighbour(i2), v3 = quads.neighbour(i3);
+          if (corner(p, v0, v1, v2, v3) < corner_min) continue;
+          for (const int* q4 = b4; q4 != e4; ++q4) {
+            const int v4 = *q4;
+            if (v4 == v2) continue;
+            for (const int* q5 = b5; q5 != e5; ++q5) {
+              const int v5 = *q5;
+              if (v5 == v1 || v5 == v4 || !adj.face(v3, v4, v5) || !adj.edge(v4, v5)) continue;
               const std::array<int, 8> v{v0, v1, v2, v3, v4, v5, -1, -1};
               if (make_candidate(adj, CellType::prism, v, o, c)) out.push_back(c);
             }
           }
         }
       }
-  }
-  return out;
+  });
 }
 
 }  // namespace hexdom::recombination

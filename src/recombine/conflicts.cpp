@@ -7,39 +7,51 @@ namespace hexdom::recombination {
 
 namespace {
 
+// Bit j set when x's j-th vertex is also one of y's.
+unsigned shared_mask(const Candidate& x, const Candidate& y) {
+  unsigned m = 0;
+  const int nx = node_count(x.type), ny = node_count(y.type);
+  for (int j = 0; j < nx; ++j)
+    for (int i = 0; i < ny; ++i)
+      if (x.v[j] == y.v[i]) m |= 1u << j;
+  return m;
+}
+
+unsigned face_mask(const LocalFace& f) {
+  unsigned m = 0;
+  for (int j = 0; j < f.size; ++j) m |= 1u << f.v[j];
+  return m;
+}
+
+std::array<int, 4> sorted_face(const Candidate& c, const LocalFace& f) {
+  std::array<int, 4> a{-1, -1, -1, -1};
+  for (int j = 0; j < f.size; ++j) a[j] = c.v[f.v[j]];
+  std::sort(a.begin(), a.end());  // -1 padding sorts first on both sides
+  return a;
+}
+
 // Does every face of x meet y's vertices in nothing, a vertex, an edge, or the whole face (that y has too)?
-bool faces_meet_cleanly(const Candidate& x, const Candidate& y) {
+// mx, my: the shared-vertex masks of x and of y.
+bool faces_meet_cleanly(const Candidate& x, unsigned mx, const Candidate& y, unsigned my) {
   const CellTopology& tx = topology(x.type);
   const CellTopology& ty = topology(y.type);
-  const int ny = node_count(y.type);
-  auto in_y = [&](int vertex) {
-    for (int k = 0; k < ny; ++k)
-      if (y.v[k] == vertex) return true;
-    return false;
-  };
   for (int f = 0; f < tx.faces; ++f) {
-    const auto& lf = tx.face[f];
-    bool shared[4] = {false, false, false, false};
-    int k = 0;
-    for (int j = 0; j < lf.size; ++j) k += shared[j] = in_y(x.v[lf.v[j]]);
+    const LocalFace& lf = tx.face[f];
+    const unsigned s = mx & face_mask(lf);
+    const int k = __builtin_popcount(s);
     if (k <= 1) continue;
     if (k == lf.size) {
       // The whole face: y must have the same face (same vertices, same kind).
-      std::array<int, 4> a{-1, -1, -1, -1};
-      for (int j = 0; j < lf.size; ++j) a[j] = x.v[lf.v[j]];
-      std::sort(a.begin(), a.end());  // -1 padding sorts first on both sides
+      const std::array<int, 4> a = sorted_face(x, lf);
       bool found = false;
-      for (int g = 0; g < ty.faces && !found; ++g) {
-        if (ty.face[g].size != lf.size) continue;
-        std::array<int, 4> b{-1, -1, -1, -1};
-        for (int j = 0; j < lf.size; ++j) b[j] = y.v[ty.face[g].v[j]];
-        std::sort(b.begin(), b.end());
-        found = a == b;
-      }
+      for (int g = 0; g < ty.faces && !found; ++g)
+        found = ty.face[g].size == lf.size && (my & face_mask(ty.face[g])) == face_mask(ty.face[g]) &&
+                sorted_face(y, ty.face[g]) == a;
       if (!found) return false;
     } else if (lf.size == 4) {
-      if (k == 3) return false;                                      // a quad half-shared
-      if ((shared[0] && shared[2]) || (shared[1] && shared[3])) return false;  // its diagonal, an edge of y
+      if (k == 3) return false;  // a quad half-shared
+      const unsigned d0 = (1u << lf.v[0]) | (1u << lf.v[2]), d1 = (1u << lf.v[1]) | (1u << lf.v[3]);
+      if (s == d0 || s == d1) return false;  // its diagonal, an edge of y
     }
   }
   return true;
@@ -47,7 +59,10 @@ bool faces_meet_cleanly(const Candidate& x, const Candidate& y) {
 
 }  // namespace
 
-bool compatible(const Candidate& a, const Candidate& b) { return faces_meet_cleanly(a, b) && faces_meet_cleanly(b, a); }
+bool compatible(const Candidate& a, const Candidate& b) {
+  const unsigned ma = shared_mask(a, b), mb = shared_mask(b, a);
+  return faces_meet_cleanly(a, ma, b, mb) && faces_meet_cleanly(b, mb, a, ma);
+}
 
 ConflictGraph conflict_graph(const std::vector<Candidate>& c, std::size_t tet_count) {
   const int n = static_cast<int>(c.size());

@@ -26,6 +26,9 @@ class Adjacency {
  private:
   const TetMesh& mesh_;
   std::vector<int> nbr_off_, nbr_, tet_off_, tet_;
+  // Every tet face (a < b < c) stored as (b, c) under a, sorted: a face query is one binary search.
+  std::vector<int> face_off_;
+  std::vector<std::pair<int, int>> face_;
 };
 
 struct Candidate {

@@ -79,32 +79,47 @@ std::size_t improve_by_swaps(const ConflictGraph& g, const std::vector<double>& 
 
 std::vector<char> exact_select(const ConflictGraph& g, const std::vector<double>& weight) {
   const int n = static_cast<int>(weight.size());
-  const std::vector<int> order = by_weight(weight);
-  std::vector<char> best = greedy_select(g, weight, std::vector<char>(n, 0)), current(n, 0);
-  double best_w = 0;
-  for (int i = 0; i < n; ++i) best_w += best[i] ? weight[i] : 0;
-  std::vector<int> blocked(n, 0);
-  // Depth-first over the vertices in weight order: take it (if free) or leave it; bound by all weight left.
-  std::vector<double> rest(n + 1, 0.0);
-  for (int k = n - 1; k >= 0; --k) rest[k] = rest[k + 1] + weight[order[k]];
-  auto search = [&](auto&& self, int depth, double w) -> void {
-    if (w + rest[depth] <= best_w + 1e-12) return;
-    if (depth == n) {
-      best_w = w;
-      best = current;
-      return;
-    }
-    const int v = order[depth];
-    if (!blocked[v]) {
-      current[v] = 1;
-      for (std::size_t k = g.off[v]; k < g.off[v + 1]; ++k) ++blocked[g.adj[k]];
-      self(self, depth + 1, w + weight[v]);
-      for (std::size_t k = g.off[v]; k < g.off[v + 1]; ++k) --blocked[g.adj[k]];
-      current[v] = 0;
-    }
-    self(self, depth + 1, w);
-  };
-  search(search, 0, 0.0);
+  std::vector<char> best(n, 0);
+  // Connected components are independent problems: solve each alone.
+  std::vector<int> component(n, -1);
+  std::vector<int> members;
+  for (int root = 0; root < n; ++root) {
+    if (component[root] >= 0) continue;
+    members.assign(1, root);
+    component[root] = root;
+    for (std::size_t i = 0; i < members.size(); ++i)
+      for (std::size_t k = g.off[members[i]]; k < g.off[members[i] + 1]; ++k)
+        if (component[g.adj[k]] < 0) component[g.adj[k]] = root, members.push_back(g.adj[k]);
+    std::stable_sort(members.begin(), members.end(), [&](int a, int b) { return weight[a] > weight[b]; });
+    const int m = static_cast<int>(members.size());
+    std::vector<int> blocked(n, 0);
+    std::vector<char> current(n, 0), best_here(n, 0);
+    double best_w = -1;
+    // Depth-first: take the next vertex (if free) or leave it. Bound: the weight of the free vertices still to
+    // decide, which blocking makes tight quickly.
+    auto search = [&](auto&& self, int depth, double w) -> void {
+      double bound = w;
+      for (int d = depth; d < m; ++d)
+        if (!blocked[members[d]]) bound += weight[members[d]];
+      if (bound <= best_w + 1e-12) return;
+      if (depth == m) {
+        best_w = w;
+        for (int v : members) best_here[v] = current[v];
+        return;
+      }
+      const int v = members[depth];
+      if (!blocked[v]) {
+        current[v] = 1;
+        for (std::size_t k = g.off[v]; k < g.off[v + 1]; ++k) ++blocked[g.adj[k]];
+        self(self, depth + 1, w + weight[v]);
+        for (std::size_t k = g.off[v]; k < g.off[v + 1]; ++k) --blocked[g.adj[k]];
+        current[v] = 0;
+      }
+      self(self, depth + 1, w);
+    };
+    search(search, 0, 0.0);
+    for (int v : members) best[v] = best_here[v];
+  }
   return best;
 }
 
