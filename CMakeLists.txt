@@ -50,6 +50,11 @@ add_library(hexdom_core
   src/tet_mesh.cpp
   src/tetrahedralize.cpp
   src/pipeline.cpp
+  src/features.cpp
+  src/cross_field.cpp
+  src/frame.cpp
+  src/frame_field.cpp
+  src/nearest.cpp
   src/recombine/candidates.cpp
   src/recombine/conflicts.cpp
   src/recombine/select.cpp
@@ -79,6 +84,8 @@ target_link_libraries(hexdom PRIVATE hexdom_core CLI11::CLI11)
 if(HEXDOM_BUILD_BENCH)
   add_executable(hexdom_bench_recombine bench/recombine_bench.cpp)
   target_link_libraries(hexdom_bench_recombine PRIVATE hexdom_core)
+  add_executable(hexdom_bench_field bench/field_bench.cpp)
+  target_link_libraries(hexdom_bench_field PRIVATE hexdom_core)
 endif()
 
 if(HEXDOM_BUILD_TESTS)

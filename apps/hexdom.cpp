@@ -2,6 +2,7 @@
 #include <tbb/global_control.h>
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -109,6 +110,36 @@ int run_recombine(const Global& g, const std::string& input, const MeshArgs& a) 
   return 0;
 }
 
+struct FieldArgs {
+  std::string output;
+  hexdom::FieldOptions options;
+};
+
+int run_field(const Global& g, const std::string& input, const FieldArgs& a) {
+  const hexdom::Progress progress = [&](const std::string& s) {
+    if (!g.quiet) std::cerr << "hexdom: " << s << "\n";
+  };
+  if (std::filesystem::path(a.output).extension() != ".vtu")
+    throw Error(ExitCode::usage, a.output + ": the field is written as .vtu");
+  const hexdom::FieldResult r = hexdom::field_file(input, a.options, progress);
+  const std::string surface_file = hexdom::write_field(r, a.output);
+  if (g.quiet) return 0;
+  const hexdom::FrameFieldStats& s = r.field.stats;
+  std::cout << "wrote " << a.output << " (background mesh and frames) and " << surface_file << " (cross field)\n"
+            << "surface: " << r.surface.points.size() << " vertices, " << r.features.edges.size() << " sharp edges in "
+            << r.features.curves.size() << " curves, " << r.features.corners.size() << " corners, "
+            << r.features.patch_count << " patches" << (r.cross.unconstrained_components ? ", no feature on some component: smallest eigenvector" : "") << "\n"
+            << "frame field: " << s.nodes << " nodes (" << s.boundary_nodes << " on the boundary), size h = "
+            << (r.field.size.empty() ? 0 : r.field.size[0]) << "\n"
+            << "smoothing: " << s.sweeps << " sweeps over " << s.colours << " colours, largest rotation of the last "
+            << s.last_max_rotation << " rad, energy " << s.energy_before << " -> " << s.energy_after << "\n"
+            << "smoothness: min " << s.smoothness_min << ", mean " << s.smoothness_mean << "\n"
+            << "time:";
+  for (const auto& t : r.timings) std::cout << " " << t.stage << " " << t.seconds << " s,";
+  std::cout << " per sweep " << (s.sweeps ? s.seconds_smoothing / s.sweeps : 0) << " s\n";
+  return 0;
+}
+
 int run_mesh(const Global& g, const std::string& input, const MeshArgs& a) {
   const hexdom::Progress progress = [&](const std::string& s) {
     if (!g.quiet) std::cerr << "hexdom: " << s << "\n";
@@ -159,6 +190,22 @@ int main(int argc, char** argv) {
   mesh->add_flag("--binary", mesh_args.binary, "Binary .msh instead of ASCII");
   add_recombine_options(mesh, mesh_args.options.recombine);
 
+  FieldArgs field_args;
+  auto* field = app.add_subcommand("field", "Cross field, 3D frame field and smoothness, for inspection");
+  field->add_option("input", input, "Surface file")->required();
+  field->add_option("-o,--output", field_args.output, "Output .vtu (the surface goes to <stem>_surface.vtu)")->required();
+  field->add_option("--size", field_args.options.frames.size, "Background edge length h (default: diagonal / 25)")
+      ->check(CLI::PositiveNumber);
+  field->add_option("--smooth-iterations", field_args.options.frames.iterations, "Smoothing sweeps at most (default 20)")
+      ->check(CLI::NonNegativeNumber);
+  field->add_option("--feature-angle", field_args.options.feature_angle, "Sharp-edge angle in degrees")
+      ->check(CLI::Range(0.0, 180.0));
+  const std::map<std::string, hexdom::SmoothnessEstimator> estimators{
+      {"minimal-rotation", hexdom::SmoothnessEstimator::minimal_rotation}, {"paper", hexdom::SmoothnessEstimator::paper}};
+  field->add_option("--estimator", field_args.options.frames.estimator,
+                    "Smoothness estimator: minimal-rotation (default) | paper")
+      ->transform(CLI::CheckedTransformer(estimators));
+
   auto* recombine = app.add_subcommand("recombine", "Recombine a tetrahedral mesh into a hex-dominant one");
   recombine->add_option("input", input, "Tetrahedral mesh (.msh 2.2/4.1, .vtu), made by anyone")->required();
   recombine->add_option("-o,--output", mesh_args.output, "Output mesh (.vtu or .msh)")->required();
@@ -168,7 +215,6 @@ int main(int argc, char** argv) {
   // Registered now so that scripts see the final interface; built by later stages.
   const char* planned[][2] = {
       {"surface", "Resample the boundary along the cross field"},
-      {"field", "Cross field, 3D frame field and smoothness, for inspection"},
       {"compare", "Frontal against smoothness-ordered insertion, side by side"}};
   std::vector<CLI::App*> not_built;
   for (const auto& p : planned) {
@@ -195,6 +241,7 @@ int main(int argc, char** argv) {
     if (stats->parsed()) return run_stats(g, input, json);
     if (mesh->parsed()) return run_mesh(g, input, mesh_args);
     if (recombine->parsed()) return run_recombine(g, input, mesh_args);
+    if (field->parsed()) return run_field(g, input, field_args);
     for (auto* sub : not_built)
       if (sub->parsed()) {
         std::cerr << "hexdom: '" << sub->get_name() << "' is not implemented yet\n";

@@ -1,6 +1,7 @@
 #include "hexdom/pipeline.hpp"
 
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 
 #include "hexdom/error.hpp"
@@ -60,6 +61,63 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   r.stats = compute_stats(r.mesh);
   clock.lap("statistics");
   return r;
+}
+
+FieldResult field_file(const std::string& input, const FieldOptions& options, const Progress& progress) {
+  auto say = [&](const std::string& s) {
+    if (progress) progress(s);
+  };
+  FieldResult r;
+  Stopwatch clock(r.timings);
+  say("reading " + input);
+  CheckOptions check;
+  check.feature_angle = options.feature_angle;
+  r.surface = read_valid_surface(input, &r.report, check);
+  clock.lap("read and validate");
+  r.features = detect_features(r.surface, options.feature_angle);
+  clock.lap("features");
+  say("cross field on " + std::to_string(r.surface.points.size()) + " surface vertices");
+  r.cross = solve_cross_field(r.surface, r.features);
+  clock.lap("cross field");
+  say("frame field");
+  FrameFieldOptions frames = options.frames;
+  if (!(frames.size > 0)) frames.size = r.report.box.diagonal() / default_size_divisor;
+  r.field = build_frame_field(r.surface, r.features, r.cross, frames);
+  r.timings.push_back({"background mesh", r.field.stats.seconds_background});
+  r.timings.push_back({"smoothing", r.field.stats.seconds_smoothing});
+  return r;
+}
+
+std::string write_field(const FieldResult& r, const std::string& path) {
+  const FrameField& f = r.field;
+  const std::size_t n = f.frame.size();
+  std::vector<PointArray> arrays{{"u", 3, {}}, {"v", 3, {}}, {"w", 3, {}}, {"smoothness", 1, f.smoothness},
+                                 {"size", 1, f.size}, {"boundary", 1, {}}};
+  for (std::size_t v = 0; v < n; ++v) {
+    const auto a = axes(f.frame[v]);
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 3; ++c) arrays[k].values.push_back(a[k][c]);
+    arrays[5].values.push_back(f.boundary[v]);
+  }
+  WriteOptions w;
+  w.point_data = std::move(arrays);
+  write_mesh(to_mixed_mesh(f.mesh), path, w);
+
+  const std::size_t m = r.surface.points.size();
+  std::vector<PointArray> sp{{"cross_d1", 3, {}}, {"cross_d2", 3, {}}, {"normal", 3, {}},
+                             {"smoothness", 1, r.cross.smoothness}, {"feature", 1, {}}};
+  for (std::size_t v = 0; v < m; ++v) {
+    for (int c = 0; c < 3; ++c) sp[0].values.push_back(r.cross.d1[v][c]);
+    for (int c = 0; c < 3; ++c) sp[1].values.push_back(r.cross.d2[v][c]);
+    for (int c = 0; c < 3; ++c) sp[2].values.push_back(r.cross.normal[v][c]);
+    sp[4].values.push_back(r.features.is_corner[v] ? 2 : r.features.on_feature[v] ? 1 : 0);
+  }
+  std::vector<CellArray> cells{{"patch", {}}};
+  for (int p : r.features.patch) cells[0].values.push_back(p);
+  std::filesystem::path sfile(path);
+  sfile.replace_filename(sfile.stem().string() + "_surface.vtu");
+  write_surface(r.surface, sfile.string(), sp, cells);
+  return sfile.string();
 }
 
 MeshResult recombine_file(const std::string& input, const RecombineOptions& options, const Progress& progress) {

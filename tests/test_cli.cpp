@@ -178,3 +178,32 @@ TEST(Cli, RecombineATetMeshFile) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, FieldWritesTheFrameFieldAndTheCrossField) {
+  const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_field_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path out = dir / "field.vtu";
+  const CommandResult r = hexdom("field " + fixtures::data("paper/cube_h0.1.stl") + " -o " + out.string() + " --size 0.25");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("smoothness: min 1"), std::string::npos) << r.out;  // the cube's field is smooth everywhere
+  EXPECT_NE(r.out.find("energy"), std::string::npos);
+  ASSERT_TRUE(fs::exists(out));
+  ASSERT_TRUE(fs::exists(dir / "field_surface.vtu"));
+  // An independent reader sees the arrays.
+  const std::string cmd = "/usr/bin/python3 -c \"import meshio; m = meshio.read('" + out.string() +
+                          "'); s = meshio.read('" + (dir / "field_surface.vtu").string() +
+                          "'); print(sorted(m.point_data), sorted(s.point_data))\"";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  char buffer[512] = {};
+  const std::string got = std::fgets(buffer, sizeof buffer, pipe) ? buffer : "";
+  ::pclose(pipe);
+  EXPECT_NE(got.find("'u', 'v', 'w'"), std::string::npos) << got;
+  EXPECT_NE(got.find("'cross_d1', 'cross_d2'"), std::string::npos) << got;
+  EXPECT_EQ(hexdom("field " + fixtures::data("paper/cube_h0.1.stl") + " -o " + (dir / "f.msh").string()).code, 2);
+  EXPECT_EQ(hexdom("field " + fixtures::data("bad/man.off") + " -o " + (dir / "bad.vtu").string()).code, 4);
+  EXPECT_FALSE(fs::exists(dir / "bad.vtu"));
+}
+
+}  // namespace

@@ -37,6 +37,14 @@ struct WriteOptions {
   std::vector<PointArray> point_data;  // .vtu only
 };
 
+// A surface with per-vertex and per-triangle arrays, as .vtu (triangles; for inspection in ParaView) or .msh.
+struct CellArray {
+  std::string name;
+  std::vector<double> values;  // one per triangle
+};
+void write_surface(const Surface& surface, const std::string& path, const std::vector<PointArray>& point_data = {},
+                   const std::vector<CellArray>& cell_data = {});
+
 // Writes .vtu (cells with cell data cell_type, quality, region) or .msh 4.1 (cells and boundary faces, entities and
 // physical groups). Chosen by the extension. Written to a temporary file first and renamed: never half-written.
 void write_mesh(const MixedMesh& mesh, const std::string& path, const WriteOptions& options = {});

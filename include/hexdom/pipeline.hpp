@@ -4,6 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "hexdom/cross_field.hpp"
+#include "hexdom/features.hpp"
+#include "hexdom/frame_field.hpp"
 #include "hexdom/mixed_mesh.hpp"
 #include "hexdom/recombine.hpp"
 #include "hexdom/stats.hpp"
@@ -37,6 +40,24 @@ struct MeshResult {
 using Progress = std::function<void(const std::string&)>;
 
 MeshResult mesh_file(const std::string& input, const MeshOptions& options, const Progress& progress = {});
+
+// `hexdom field`: the surface cross field and the smoothed 3D frame field of a surface file.
+struct FieldOptions {
+  double feature_angle = 35.0;
+  FrameFieldOptions frames;
+};
+struct FieldResult {
+  Surface surface;
+  SurfaceReport report;
+  FeatureGraph features;
+  SurfaceCrossField cross;
+  FrameField field;
+  std::vector<StageTime> timings;
+};
+FieldResult field_file(const std::string& input, const FieldOptions& options, const Progress& progress = {});
+// Writes the background mesh with the frames (u, v, w), smoothness, size and boundary flag to `path` (.vtu), and
+// the surface with its cross field next to it (`<stem>_surface.vtu`). Returns the second path.
+std::string write_field(const FieldResult& field, const std::string& path);
 
 // `hexdom recombine`: a tet mesh file (anyone's) in, the recombined mesh out.
 MeshResult recombine_file(const std::string& input, const RecombineOptions& options, const Progress& progress = {});

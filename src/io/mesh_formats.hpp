@@ -8,6 +8,8 @@ namespace hexdom::detail {
 
 MixedMesh read_vtu(const std::string& path, MeshReadInfo& info);
 bool write_vtu(const MixedMesh& mesh, const std::string& path, const WriteOptions& options);
+bool write_surface_vtu(const Surface& s, const std::string& path, const std::vector<PointArray>& point_data,
+                       const std::vector<CellArray>& cell_data);
 bool write_msh(const MixedMesh& mesh, const std::string& path, const WriteOptions& options);
 
 // Gmsh element type of a cell type, and back.

@@ -69,6 +69,23 @@ MixedMesh read_mesh(const std::string& path, MeshReadInfo* info) {
   }
 }
 
+void write_surface(const Surface& surface, const std::string& path, const std::vector<PointArray>& point_data,
+                   const std::vector<CellArray>& cell_data) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (ext == ".msh") {
+    MixedMesh m;
+    m.points = surface.points;
+    for (std::size_t t = 0; t < surface.triangles.size(); ++t)
+      m.boundary.push_back({3, {surface.triangles[t][0], surface.triangles[t][1], surface.triangles[t][2], -1},
+                            surface.patch.empty() ? 0 : surface.patch[t]});
+    write_mesh(m, path);
+    return;
+  }
+  if (ext != ".vtu") throw Error(ExitCode::usage, path + ": unknown surface output format '" + ext + "' (use .vtu or .msh)");
+  write_atomically(path, [&](const std::string& tmp) { return detail::write_surface_vtu(surface, tmp, point_data, cell_data); });
+}
+
 void write_mesh(const MixedMesh& mesh, const std::string& path, const WriteOptions& options) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));

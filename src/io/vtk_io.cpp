@@ -30,6 +30,11 @@ constexpr int prism_to_vtk[6] = {0, 2, 1, 3, 5, 4};
 
 }  // namespace
 
+namespace {
+void add_point_arrays(vtkUnstructuredGrid* grid, const std::vector<PointArray>& arrays, std::size_t points);
+bool write_grid(vtkUnstructuredGrid* grid, const std::string& path);
+}  // namespace
+
 bool write_vtu(const MixedMesh& mesh, const std::string& path, const WriteOptions& options) {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -57,17 +62,25 @@ bool write_vtu(const MixedMesh& mesh, const std::string& path, const WriteOption
   grid->GetCellData()->AddArray(type_array);
   grid->GetCellData()->AddArray(quality_array);
   grid->GetCellData()->AddArray(region_array);
-  for (const PointArray& a : options.point_data) {
-    if (a.values.size() != mesh.points.size() * static_cast<std::size_t>(a.components))
+  add_point_arrays(grid, options.point_data, mesh.points.size());
+  return write_grid(grid, path);
+}
+
+namespace {
+void add_point_arrays(vtkUnstructuredGrid* grid, const std::vector<PointArray>& arrays, std::size_t points) {
+  for (const PointArray& a : arrays) {
+    if (a.values.size() != points * static_cast<std::size_t>(a.components))
       throw Error(ExitCode::internal, "point array '" + a.name + "' has the wrong size");
     vtkNew<vtkDoubleArray> array;
     array->SetName(a.name.c_str());
     array->SetNumberOfComponents(a.components);
-    array->SetNumberOfTuples(static_cast<vtkIdType>(mesh.points.size()));
+    array->SetNumberOfTuples(static_cast<vtkIdType>(points));
     std::copy(a.values.begin(), a.values.end(), array->GetPointer(0));
     grid->GetPointData()->AddArray(array);
   }
+}
 
+bool write_grid(vtkUnstructuredGrid* grid, const std::string& path) {
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
   writer->SetFileName(path.c_str());
   writer->SetInputData(grid);
@@ -75,6 +88,32 @@ bool write_vtu(const MixedMesh& mesh, const std::string& path, const WriteOption
   writer->EncodeAppendedDataOff();
   writer->SetCompressorTypeToZLib();
   return writer->Write() == 1;
+}
+}  // namespace
+
+bool write_surface_vtu(const Surface& s, const std::string& path, const std::vector<PointArray>& point_data,
+                       const std::vector<CellArray>& cell_data) {
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(s.points.size()));
+  for (std::size_t i = 0; i < s.points.size(); ++i) points->SetPoint(static_cast<vtkIdType>(i), s.points[i].data());
+  vtkNew<vtkUnstructuredGrid> grid;
+  grid->SetPoints(points);
+  grid->Allocate(static_cast<vtkIdType>(s.triangles.size()));
+  for (const Triangle& t : s.triangles) {
+    const vtkIdType ids[3] = {t[0], t[1], t[2]};
+    grid->InsertNextCell(VTK_TRIANGLE, 3, ids);
+  }
+  add_point_arrays(grid, point_data, s.points.size());
+  for (const CellArray& a : cell_data) {
+    if (a.values.size() != s.triangles.size()) throw Error(ExitCode::internal, "cell array '" + a.name + "' has the wrong size");
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(a.name.c_str());
+    array->SetNumberOfTuples(static_cast<vtkIdType>(a.values.size()));
+    std::copy(a.values.begin(), a.values.end(), array->GetPointer(0));
+    grid->GetCellData()->AddArray(array);
+  }
+  return write_grid(grid, path);
 }
 
 MixedMesh read_vtu(const std::string& path, MeshReadInfo& info) {

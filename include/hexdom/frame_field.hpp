@@ -1,0 +1,58 @@
+// The 3D frame field (the paper's sections 3.2-3.3): a background tet mesh, a frame per node (boundary frames from
+// the cross field, interior ones from the nearest boundary node), smoothed by rotation averaging, and the scalar
+// smoothness of every node.
+#pragma once
+#include <vector>
+
+#include "hexdom/cross_field.hpp"
+#include "hexdom/features.hpp"
+#include "hexdom/frame.hpp"
+#include "hexdom/tet_mesh.hpp"
+
+namespace hexdom {
+
+enum class SmoothnessEstimator {
+  minimal_rotation,  // 1 - mean d(F_i, F_j) / (pi/4), d the smallest rotation over the 24 symmetries (default)
+  paper              // the same with the paper's two-rotation estimate alpha1 + alpha2
+};
+
+struct FrameFieldOptions {
+  double size = 0.0;             // background edge length h; 0: bounding-box diagonal / 25
+  int iterations = 20;           // smoothing sweeps at most (the paper: 20)
+  double tolerance = 1e-4;       // stop when the largest rotation of a sweep is below this (radians)
+  double smooth_threshold = 0.85;  // neighbours at least this smooth get weight 1 ...
+  double low_weight = 1e-3;        // ... the others this (Gmsh's values)
+  SmoothnessEstimator estimator = SmoothnessEstimator::minimal_rotation;
+};
+
+struct FrameFieldStats {
+  std::size_t nodes = 0, boundary_nodes = 0, colours = 0;
+  int sweeps = 0;
+  double last_max_rotation = 0;  // radians
+  double energy_before = 0, energy_after = 0;  // sum over edges of d^2
+  double smoothness_min = 0, smoothness_mean = 0;
+  double seconds_background = 0, seconds_smoothing = 0;
+};
+
+struct FrameField {
+  TetMesh mesh;                    // the background mesh
+  std::vector<Quaternion> frame;   // per node
+  std::vector<double> smoothness;  // per node, in [0, 1]
+  std::vector<double> size;        // per node: the target edge length there
+  std::vector<char> boundary;      // per node: on the surface (frame fixed)
+  std::vector<int> offset, neighbours;  // node adjacency (CSR)
+  std::vector<int> colour;         // interior nodes: independent sets swept in parallel; -1 on the boundary
+  FrameFieldStats stats;
+};
+
+// Background mesh, boundary frames, interior initialisation, smoothing, smoothness.
+FrameField build_frame_field(const Surface& surface, const FeatureGraph& features, const SurfaceCrossField& cross,
+                             const FrameFieldOptions& options);
+
+// The pieces, for tests and benchmarks: one Gauss-Seidel sweep over the colours (returns the largest rotation),
+// the smoothness of every node, the field energy.
+double smoothing_sweep(FrameField& field, const FrameFieldOptions& options);
+std::vector<double> frame_smoothness(const FrameField& field, SmoothnessEstimator estimator);
+double frame_energy(const FrameField& field);
+
+}  // namespace hexdom

@@ -1,0 +1,235 @@
+#include "hexdom/frame_field.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+
+#include "hexdom/error.hpp"
+#include "hexdom/nearest.hpp"
+#include "hexdom/tetrahedralize.hpp"
+
+namespace hexdom {
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+Vec3 unit(const Vec3& v) {
+  const double l = norm(v);
+  return l > 0 ? (1.0 / l) * v : Vec3{1, 0, 0};
+}
+
+Quaternion frame_of(const Vec3& u, const Vec3& v0) {
+  const Vec3 a = unit(u);
+  const Vec3 b = unit(v0 - dot(v0, a) * a);
+  return from_axes(a, b, cross(a, b));
+}
+
+// Boundary frames: (d1, d2, n) on smooth patches; on a feature curve the curve's direction with the normal of the
+// largest neighbouring triangle (a frame aligned with one of the two faces, which is both on a right-angled edge);
+// at a corner the two most orthogonal sharp edges.
+std::vector<Quaternion> surface_frames(const Surface& s, const FeatureGraph& f, const SurfaceCrossField& c) {
+  const std::size_t n = s.points.size();
+  std::vector<std::vector<int>> sharp(n);
+  for (const auto& e : f.edges) sharp[e[0]].push_back(e[1]), sharp[e[1]].push_back(e[0]);
+  std::vector<double> best_area(n, -1);
+  std::vector<Vec3> face_normal(n, Vec3{0, 0, 1});
+  for (const Triangle& t : s.triangles) {
+    const Vec3 nn = cross(s.points[t[1]] - s.points[t[0]], s.points[t[2]] - s.points[t[0]]);
+    const double a = norm(nn);
+    for (int v : t)
+      if (a > best_area[v]) best_area[v] = a, face_normal[v] = unit(nn);
+  }
+  std::vector<Quaternion> q(n);
+  for (std::size_t v = 0; v < n; ++v) {
+    if (f.is_corner[v] && sharp[v].size() >= 2) {
+      double best = HUGE_VAL;
+      Vec3 a{1, 0, 0}, b{0, 1, 0};
+      for (std::size_t i = 0; i < sharp[v].size(); ++i)
+        for (std::size_t j = i + 1; j < sharp[v].size(); ++j) {
+          const Vec3 x = unit(s.points[sharp[v][i]] - s.points[v]), y = unit(s.points[sharp[v][j]] - s.points[v]);
+          if (std::fabs(dot(x, y)) < best) best = std::fabs(dot(x, y)), a = x, b = y;
+        }
+      q[v] = frame_of(a, b);
+    } else if (f.on_feature[v] && !sharp[v].empty()) {
+      const Vec3 t = unit(s.points[sharp[v][0]] - s.points[v]);
+      const Vec3 m = face_normal[v];
+      q[v] = frame_of(t, cross(m, t));
+    } else {
+      q[v] = from_axes(c.d1[v], c.d2[v], c.normal[v]);
+    }
+  }
+  return q;
+}
+
+void build_adjacency(FrameField& f) {
+  const std::size_t n = f.mesh.points.size();
+  std::vector<std::vector<int>> nb(n);
+  for (const Tet& t : f.mesh.tets)
+    for (int a : t)
+      for (int b : t)
+        if (a != b) nb[a].push_back(b);
+  f.offset.assign(n + 1, 0);
+  for (std::size_t v = 0; v < n; ++v) {
+    std::sort(nb[v].begin(), nb[v].end());
+    nb[v].erase(std::unique(nb[v].begin(), nb[v].end()), nb[v].end());
+    f.offset[v + 1] = f.offset[v] + static_cast<int>(nb[v].size());
+  }
+  f.neighbours.clear();
+  for (auto& l : nb) f.neighbours.insert(f.neighbours.end(), l.begin(), l.end());
+  // Greedy colouring of the interior nodes in index order: deterministic, so the parallel sweep is too.
+  f.colour.assign(n, -1);
+  std::size_t colours = 0;
+  std::vector<char> taken;
+  for (std::size_t v = 0; v < n; ++v) {
+    if (f.boundary[v]) continue;
+    taken.assign(colours + 1, 0);
+    for (int k = f.offset[v]; k < f.offset[v + 1]; ++k)
+      if (f.colour[f.neighbours[k]] >= 0) taken[f.colour[f.neighbours[k]]] = 1;
+    int c = 0;
+    while (taken[c]) ++c;
+    f.colour[v] = c;
+    colours = std::max(colours, static_cast<std::size_t>(c) + 1);
+  }
+  f.stats.colours = colours;
+}
+
+}  // namespace
+
+std::vector<double> frame_smoothness(const FrameField& f, SmoothnessEstimator estimator) {
+  const int n = static_cast<int>(f.frame.size());
+  std::vector<double> s(n, 1.0);
+  tbb::parallel_for(0, n, [&](int v) {
+    const int b = f.offset[v], e = f.offset[v + 1];
+    if (b == e) return;
+    double sum = 0;
+    for (int k = b; k < e; ++k) {
+      const Quaternion& other = f.frame[f.neighbours[k]];
+      sum += estimator == SmoothnessEstimator::paper ? paper_frame_distance(f.frame[v], other)
+                                                     : frame_distance(f.frame[v], other);
+    }
+    s[v] = std::clamp(1.0 - sum / (e - b) / (pi / 4), 0.0, 1.0);
+  });
+  return s;
+}
+
+double frame_energy(const FrameField& f) {
+  double e = 0;
+  for (int v = 0; v < static_cast<int>(f.frame.size()); ++v)
+    for (int k = f.offset[v]; k < f.offset[v + 1]; ++k)
+      if (f.neighbours[k] > v) {
+        const double d = frame_distance(f.frame[v], f.frame[f.neighbours[k]]);
+        e += d * d;
+      }
+  return e;
+}
+
+double smoothing_sweep(FrameField& f, const FrameFieldOptions& o) {
+  f.smoothness = frame_smoothness(f, o.estimator);
+  const int n = static_cast<int>(f.frame.size());
+  std::vector<std::vector<int>> by_colour(f.stats.colours);
+  for (int v = 0; v < n; ++v)
+    if (f.colour[v] >= 0) by_colour[f.colour[v]].push_back(v);
+  std::vector<double> rotation(n, 0.0);
+  for (const auto& nodes : by_colour)
+    tbb::parallel_for(std::size_t{0}, nodes.size(), [&](std::size_t i) {
+      const int v = nodes[i];
+      // The paper's eq. (5): the weighted sum of the minimal rotations towards the neighbours, divided by the total
+      // weight once that is above 1 (the plain sum would turn a node N times too far among smooth neighbours).
+      // Among rough neighbours only (weights 1e-3) the node barely moves: what comes from a singularity spreads
+      // slowly, as the paper intends.
+      Vec3 sum{0, 0, 0};
+      double total = 0;
+      for (int k = f.offset[v]; k < f.offset[v + 1]; ++k) {
+        const int w = f.neighbours[k];
+        const double c = f.smoothness[w] >= o.smooth_threshold ? 1.0 : o.low_weight;
+        const Quaternion target = closest_representative(f.frame[v], f.frame[w]);
+        sum = sum + c * rotation_vector(target * conjugate(f.frame[v]));
+        total += c;
+      }
+      if (total <= 0) return;
+      // Taken only if it lowers the node's share of the energy (sum of d^2 to its neighbours), halved once if not:
+      // the neighbours are fixed during the update and nodes of one colour are not adjacent, so every sweep lowers
+      // the field energy.
+      auto local_energy = [&](const Quaternion& q) {
+        double e = 0;
+        for (int k = f.offset[v]; k < f.offset[v + 1]; ++k) {
+          const double d = frame_distance(q, f.frame[f.neighbours[k]]);
+          e += d * d;
+        }
+        return e;
+      };
+      const double before = local_energy(f.frame[v]);
+      Vec3 step = (1.0 / std::max(total, 1.0)) * sum;
+      for (int attempt = 0; attempt < 2; ++attempt, step = 0.5 * step) {
+        const Quaternion moved = normalized(from_rotation_vector(step) * f.frame[v]);
+        if (local_energy(moved) < before) {
+          rotation[v] = norm(step);
+          f.frame[v] = moved;
+          return;
+        }
+      }
+    });
+  return *std::max_element(rotation.begin(), rotation.end());
+}
+
+FrameField build_frame_field(const Surface& surface, const FeatureGraph& features, const SurfaceCrossField& cross,
+                             const FrameFieldOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  FrameField f;
+  BoundingBox box;
+  for (const Point& p : surface.points) box.add(p);
+  const double h = o.size > 0 ? o.size : box.diagonal() / 25.0;
+  TetgenOptions tg;
+  tg.max_volume = h * h * h / (6.0 * std::sqrt(2.0));
+  f.mesh = tetrahedralize(surface, tg).mesh;
+  const std::size_t n = f.mesh.points.size();
+
+  // Surface nodes by their exact coordinates (TetGen keeps them as given).
+  std::map<Point, int> surface_index;
+  for (std::size_t i = 0; i < surface.points.size(); ++i) surface_index.emplace(surface.points[i], static_cast<int>(i));
+  const std::vector<Quaternion> on_surface = surface_frames(surface, features, cross);
+  f.frame.assign(n, Quaternion{});
+  f.boundary.assign(n, 0);
+  std::vector<Point> boundary_points;
+  std::vector<int> boundary_nodes;
+  for (std::size_t v = 0; v < n; ++v) {
+    const auto it = surface_index.find(f.mesh.points[v]);
+    if (it == surface_index.end()) continue;
+    f.boundary[v] = 1;
+    f.frame[v] = on_surface[it->second];
+    boundary_points.push_back(f.mesh.points[v]);
+    boundary_nodes.push_back(static_cast<int>(v));
+  }
+  if (boundary_nodes.empty()) throw Error(ExitCode::meshing_failed, "frame field: the background mesh has no surface node");
+  // Interior nodes start from the nearest boundary node's frame (the paper's initialisation).
+  const NearestPoints nearest(boundary_points);
+  for (std::size_t v = 0; v < n; ++v)
+    if (!f.boundary[v]) f.frame[v] = f.frame[boundary_nodes[nearest.nearest(f.mesh.points[v])]];
+  f.size.assign(n, h);
+  build_adjacency(f);
+  f.stats.nodes = n;
+  f.stats.boundary_nodes = boundary_nodes.size();
+  const auto t1 = std::chrono::steady_clock::now();
+  f.stats.seconds_background = std::chrono::duration<double>(t1 - t0).count();
+
+  f.stats.energy_before = frame_energy(f);
+  for (int sweep = 0; sweep < o.iterations; ++sweep) {
+    f.stats.last_max_rotation = smoothing_sweep(f, o);
+    ++f.stats.sweeps;
+    if (f.stats.last_max_rotation < o.tolerance) break;
+  }
+  f.stats.energy_after = frame_energy(f);
+  f.smoothness = frame_smoothness(f, o.estimator);
+  f.stats.seconds_smoothing = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  double sum = 0, lo = 1;
+  for (double s : f.smoothness) sum += s, lo = std::min(lo, s);
+  f.stats.smoothness_min = lo;
+  f.stats.smoothness_mean = n ? sum / n : 0;
+  return f;
+}
+
+}  // namespace hexdom
