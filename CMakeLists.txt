@@ -55,6 +55,7 @@ add_library(hexdom_core
   src/frame.cpp
   src/frame_field.cpp
   src/nearest.cpp
+  src/point_insertion.cpp
   src/recombine/candidates.cpp
   src/recombine/conflicts.cpp
   src/recombine/select.cpp

@@ -85,10 +85,13 @@ void print_result(const Global& g, const std::string& output, const hexdom::Mesh
   if (r.size > 0) std::cout << " (size h = " << r.size << ")";
   std::cout << "\n" << hexdom::summary(r.stats);
   const hexdom::RecombineStats& s = r.recombination;
+  if (r.inserted_points > 0) std::cout << "points: " << r.inserted_points << " inserted along the frame field\n";
   std::cout << "recombination: " << s.hex_candidates << " hex and " << s.prism_candidates << " prism candidates, "
             << s.conflicts << " conflicts; " << s.greedy_hexes << " hexes by greedy, +" << s.hexes_from_local_search
             << " by swaps; " << s.dropped_for_conformity << " given back, " << s.closing_pyramids << " pyramids, "
-            << s.closing_stars << " stars, " << s.remeshed_cavities << " cavities remeshed to conform\n";
+            << s.closing_stars << " stars, " << s.remeshed_cavities << " cavities remeshed to conform\n"
+            << "recombination time: candidates " << s.seconds_candidates << " s, conflicts " << s.seconds_conflicts
+            << " s, selection " << s.seconds_selection << " s, conformity " << s.seconds_conformity << " s\n";
   std::cout << "time:";
   double total = 0;
   for (const auto& t : r.timings) {
@@ -189,6 +192,19 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 180.0));
   mesh->add_flag("--binary", mesh_args.binary, "Binary .msh instead of ASCII");
   add_recombine_options(mesh, mesh_args.options.recombine);
+  const std::map<std::string, hexdom::Insertion> insertions{{"smooth", hexdom::Insertion::smooth},
+                                                            {"frontal", hexdom::Insertion::frontal}};
+  mesh->add_option("--insertion", mesh_args.options.insertion.mode,
+                   "Point insertion queue: smooth (by frame-field smoothness, default) | frontal (FIFO, the baseline)")
+      ->transform(CLI::CheckedTransformer(insertions));
+  mesh->add_option("--exclusion", mesh_args.options.insertion.exclusion,
+                   "Kept points at least this * h apart (default 0.61 smooth, 0.70 frontal)")
+      ->check(CLI::Range(0.1, 1.5));
+  mesh->add_option("--smooth-iterations", mesh_args.options.frames.iterations, "Frame smoothing sweeps (default 20)")
+      ->check(CLI::NonNegativeNumber);
+  std::string surface_mode = "keep";
+  mesh->add_option("--surface", surface_mode, "keep: the input triangles are the boundary (resample: not built yet)")
+      ->check(CLI::IsMember({"keep", "resample"}));
 
   FieldArgs field_args;
   auto* field = app.add_subcommand("field", "Cross field, 3D frame field and smoothness, for inspection");
@@ -239,7 +255,13 @@ int main(int argc, char** argv) {
   try {
     if (check->parsed()) return run_check(g, input, json, feature_angle);
     if (stats->parsed()) return run_stats(g, input, json);
-    if (mesh->parsed()) return run_mesh(g, input, mesh_args);
+    if (mesh->parsed()) {
+      if (surface_mode == "resample") {
+        std::cerr << "hexdom: --surface resample is not implemented yet\n";
+        return static_cast<int>(ExitCode::not_implemented);
+      }
+      return run_mesh(g, input, mesh_args);
+    }
     if (recombine->parsed()) return run_recombine(g, input, mesh_args);
     if (field->parsed()) return run_field(g, input, field_args);
     for (auto* sub : not_built)

@@ -6,6 +6,7 @@
 
 #include "hexdom/error.hpp"
 #include "hexdom/io.hpp"
+#include "hexdom/point_insertion.hpp"
 #include "hexdom/recombine.hpp"
 #include "hexdom/tet_mesh.hpp"
 #include "hexdom/tetrahedralize.hpp"
@@ -22,6 +23,8 @@ class Stopwatch {
     log_.push_back({stage, std::chrono::duration<double>(now - start_).count()});
     start_ = now;
   }
+  // For a stage that timed itself: the clock goes on from now.
+  void restart() { start_ = std::chrono::steady_clock::now(); }
 
  private:
   std::vector<StageTime>& log_;
@@ -46,11 +49,28 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   r.size = options.size > 0 ? options.size : r.surface.box.diagonal() / default_size_divisor;
   if (!(r.size > 0) || !std::isfinite(r.size)) throw Error(ExitCode::usage, "mesh size must be positive");
 
-  // Until the frame-field point insertion lands, the interior points are TetGen's own quality refinement at the
-  // target size, and the boundary is the input surface as it is: the recombination then finds what hexes it can.
-  say("tetrahedralizing");
+  // The frame field on a background mesh at the target size, then the points along it (section 3.4). The boundary is
+  // the input surface as it is (boundary resampling is not built yet).
+  const FeatureGraph features = detect_features(surface, options.feature_angle);
+  const SurfaceCrossField cross = solve_cross_field(surface, features);
+  clock.lap("features and cross field");
+  say("frame field");
+  FrameFieldOptions frames = options.frames;
+  frames.size = r.size;
+  const FrameField field = build_frame_field(surface, features, cross, frames);
+  r.frames = field.stats;
+  r.timings.push_back({"background mesh", field.stats.seconds_background});
+  r.timings.push_back({"smoothing", field.stats.seconds_smoothing});
+  clock.restart();
+  say(std::string(options.insertion.mode == Insertion::smooth ? "smoothness-ordered" : "frontal") + " point insertion");
+  const InsertedPoints inserted = insert_points(field, surface, options.insertion);
+  r.inserted_points = inserted.points.size();
+  clock.lap("point insertion");
+
+  say("tetrahedralizing " + std::to_string(surface.points.size() + inserted.points.size()) + " points");
   TetgenOptions tetgen;
-  tetgen.max_volume = std::pow(r.size, 3) / (6.0 * std::sqrt(2.0));  // a regular tet of edge h
+  tetgen.refine = false;  // the points are the method's: no quality refinement that would add more
+  tetgen.interior_points = inserted.points;
   TetgenResult tets = tetrahedralize(surface, tetgen);
   r.steiner_points = tets.steiner_points;
   clock.lap("tetrahedralize");
@@ -85,6 +105,7 @@ FieldResult field_file(const std::string& input, const FieldOptions& options, co
   r.field = build_frame_field(r.surface, r.features, r.cross, frames);
   r.timings.push_back({"background mesh", r.field.stats.seconds_background});
   r.timings.push_back({"smoothing", r.field.stats.seconds_smoothing});
+  clock.restart();
   return r;
 }
 

@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstring>
 #include <map>
+#include <mutex>
 #include <string>
 
 #include "hexdom/error.hpp"
@@ -58,20 +59,24 @@ std::string switches(const TetgenOptions& o) {
     std::snprintf(buffer, sizeof buffer, "a%.17g", o.max_volume);
     s += buffer;
   }
-  if (!o.interior_points.empty()) s += "i";
   return s;
 }
 
-// In the child: run TetGen and send the result. Never returns.
-[[noreturn]] void run_child(int fd, const Surface& surface, const TetgenOptions& options) {
+// In the worker: run TetGen and send the result. False when the parent is gone.
+bool run_once(int fd, const Surface& surface, const TetgenOptions& options) {
   Header header{0, 0, 0, 0};
   try {
-    tetgenio in, add, out;
+    // The interior points go into the PLC's point list as isolated vertices, which TetGen inserts: its 'i' switch
+    // (a separate list) crashes TetGen 1.5 on some inputs together with 'Y'.
+    tetgenio in, out;
     in.firstnumber = 0;
-    in.numberofpoints = static_cast<int>(surface.points.size());
-    in.pointlist = new REAL[3 * surface.points.size()];
+    const std::size_t np = surface.points.size() + options.interior_points.size();
+    in.numberofpoints = static_cast<int>(np);
+    in.pointlist = new REAL[3 * np];
     for (std::size_t i = 0; i < surface.points.size(); ++i)
       for (int k = 0; k < 3; ++k) in.pointlist[3 * i + k] = surface.points[i][k];
+    for (std::size_t i = 0; i < options.interior_points.size(); ++i)
+      for (int k = 0; k < 3; ++k) in.pointlist[3 * (surface.points.size() + i) + k] = options.interior_points[i][k];
     in.numberoffacets = static_cast<int>(surface.triangles.size());
     in.facetlist = new tetgenio::facet[surface.triangles.size()];
     in.facetmarkerlist = new int[surface.triangles.size()];
@@ -86,15 +91,8 @@ std::string switches(const TetgenOptions& o) {
       for (int k = 0; k < 3; ++k) f.polygonlist[0].vertexlist[k] = surface.triangles[t][k];
       in.facetmarkerlist[t] = static_cast<int>(t) + 1;  // 0 means "no marker" to TetGen
     }
-    if (!options.interior_points.empty()) {
-      add.firstnumber = 0;
-      add.numberofpoints = static_cast<int>(options.interior_points.size());
-      add.pointlist = new REAL[3 * options.interior_points.size()];
-      for (std::size_t i = 0; i < options.interior_points.size(); ++i)
-        for (int k = 0; k < 3; ++k) add.pointlist[3 * i + k] = options.interior_points[i][k];
-    }
     std::string sw = switches(options);
-    tetrahedralize(sw.data(), &in, &out, options.interior_points.empty() ? nullptr : &add);
+    tetrahedralize(sw.data(), &in, &out);
 
     header.points = out.numberofpoints;
     header.tets = out.numberoftetrahedra;
@@ -111,16 +109,109 @@ std::string switches(const TetgenOptions& o) {
     std::vector<int> markers(static_cast<std::size_t>(out.numberoftrifaces), 0);
     if (out.trifacemarkerlist) std::copy(out.trifacemarkerlist, out.trifacemarkerlist + out.numberoftrifaces, markers.begin());
     ok = ok && write_all(fd, markers.data(), sizeof(int) * markers.size());
-    ::close(fd);
-    ::_exit(ok ? 0 : 3);
+    return ok;
   } catch (int code) {
     header.status = code == 0 ? 2 : code;
   } catch (...) {
     header.status = 1;
   }
-  write_all(fd, &header, sizeof header);
-  ::close(fd);
-  ::_exit(0);
+  return write_all(fd, &header, sizeof header);
+}
+
+// The request the parent sends: sizes, options, then the arrays.
+struct Request {
+  std::int64_t points, triangles, interior;
+  std::int64_t keep_boundary, refine;
+  double radius_edge, max_volume;
+};
+
+bool send_request(int fd, const Surface& s, const TetgenOptions& o) {
+  const Request r{static_cast<std::int64_t>(s.points.size()), static_cast<std::int64_t>(s.triangles.size()),
+                  static_cast<std::int64_t>(o.interior_points.size()), o.keep_boundary, o.refine, o.radius_edge,
+                  o.max_volume};
+  return write_all(fd, &r, sizeof r) && write_all(fd, s.points.data(), sizeof(Point) * s.points.size()) &&
+         write_all(fd, s.triangles.data(), sizeof(Triangle) * s.triangles.size()) &&
+         write_all(fd, o.interior_points.data(), sizeof(Point) * o.interior_points.size());
+}
+
+// The worker's loop: one request, one answer, until the parent closes the pipe.
+[[noreturn]] void serve(int in, int out) {
+  for (;;) {
+    Request r{};
+    if (!read_all(in, &r, sizeof r)) ::_exit(0);
+    Surface s;
+    TetgenOptions o;
+    s.points.resize(static_cast<std::size_t>(r.points));
+    s.triangles.resize(static_cast<std::size_t>(r.triangles));
+    o.interior_points.resize(static_cast<std::size_t>(r.interior));
+    o.keep_boundary = r.keep_boundary != 0;
+    o.refine = r.refine != 0;
+    o.radius_edge = r.radius_edge;
+    o.max_volume = r.max_volume;
+    if (!read_all(in, s.points.data(), sizeof(Point) * s.points.size()) ||
+        !read_all(in, s.triangles.data(), sizeof(Triangle) * s.triangles.size()) ||
+        !read_all(in, o.interior_points.data(), sizeof(Point) * o.interior_points.size()) || !run_once(out, s, o))
+      ::_exit(0);
+  }
+}
+
+// TetGen runs in a worker process, forked at the first call (when the program is still small, so the fork is
+// cheap) and kept for the next ones; if TetGen crashes it, the next call starts another.
+class Worker {
+ public:
+  ~Worker() { stop(); }
+  // Sends the request and returns the fd to read the answer from; -1 if the worker cannot be started.
+  int ask(const Surface& s, const TetgenOptions& o) {
+    if (pid_ < 0 && !start()) return -1;
+    if (!send_request(to_, s, o)) {
+      stop();
+      if (!start() || !send_request(to_, s, o)) return -1;
+    }
+    return from_;
+  }
+  // After a failed answer: the worker is dead or confused; reap it. Returns its wait status.
+  int reap() {
+    int status = 0;
+    ::close(to_);
+    ::close(from_);
+    to_ = from_ = -1;
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+    pid_ = -1;
+    return status;
+  }
+  std::mutex mutex;
+
+ private:
+  bool start() {
+    int request[2], answer[2];
+    if (::pipe(request) != 0) return false;
+    if (::pipe(answer) != 0) {
+      ::close(request[0]), ::close(request[1]);
+      return false;
+    }
+    const pid_t pid = ::fork();
+    if (pid < 0) return false;
+    if (pid == 0) {
+      ::close(request[1]);
+      ::close(answer[0]);
+      serve(request[0], answer[1]);
+    }
+    ::close(request[0]);
+    ::close(answer[1]);
+    pid_ = pid, to_ = request[1], from_ = answer[0];
+    return true;
+  }
+  void stop() {
+    if (pid_ >= 0) reap();
+  }
+  pid_t pid_ = -1;
+  int to_ = -1, from_ = -1;
+};
+
+Worker& worker() {
+  static Worker w;
+  return w;
 }
 
 const char* tetgen_reason(std::int64_t code) {
@@ -138,45 +229,41 @@ const char* tetgen_reason(std::int64_t code) {
 }  // namespace
 
 TetgenResult tetrahedralize(const Surface& surface, const TetgenOptions& options) {
-  int fds[2];
-  if (::pipe(fds) != 0) throw Error(ExitCode::meshing_failed, std::string("TetGen: cannot create a pipe: ") + std::strerror(errno));
-  const pid_t pid = ::fork();
-  if (pid < 0) throw Error(ExitCode::meshing_failed, std::string("TetGen: cannot fork: ") + std::strerror(errno));
-  if (pid == 0) {
-    ::close(fds[0]);
-    run_child(fds[1], surface, options);
-  }
-  ::close(fds[1]);
+  Worker& w = worker();
+  std::lock_guard<std::mutex> lock(w.mutex);
+  const int fd = w.ask(surface, options);
+  if (fd < 0) throw Error(ExitCode::meshing_failed, std::string("TetGen: cannot start its process: ") + std::strerror(errno));
   Header h{};
   TetgenResult result;
   TetMesh& m = result.mesh;
   std::vector<double> region;
   std::vector<int> markers;
-  bool ok = read_all(fds[0], &h, sizeof h);
+  bool ok = read_all(fd, &h, sizeof h);
   if (ok && h.status == 0) {
     std::vector<double> xyz(static_cast<std::size_t>(3 * h.points));
     m.tets.resize(static_cast<std::size_t>(h.tets));
     region.resize(static_cast<std::size_t>(h.tets));
     m.boundary.resize(static_cast<std::size_t>(h.faces));
     markers.resize(static_cast<std::size_t>(h.faces));
-    ok = read_all(fds[0], xyz.data(), sizeof(double) * xyz.size()) &&
-         read_all(fds[0], m.tets.data(), sizeof(int) * 4 * m.tets.size()) &&
-         read_all(fds[0], region.data(), sizeof(double) * region.size()) &&
-         read_all(fds[0], m.boundary.data(), sizeof(int) * 3 * m.boundary.size()) &&
-         read_all(fds[0], markers.data(), sizeof(int) * markers.size());
+    ok = read_all(fd, xyz.data(), sizeof(double) * xyz.size()) &&
+         read_all(fd, m.tets.data(), sizeof(int) * 4 * m.tets.size()) &&
+         read_all(fd, region.data(), sizeof(double) * region.size()) &&
+         read_all(fd, m.boundary.data(), sizeof(int) * 3 * m.boundary.size()) &&
+         read_all(fd, markers.data(), sizeof(int) * markers.size());
     m.points.resize(static_cast<std::size_t>(h.points));
     for (std::size_t i = 0; i < m.points.size(); ++i) m.points[i] = {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
   }
-  ::close(fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  if (!ok) {
+    const int status = w.reap();
+    if (WIFSIGNALED(status))
+      throw Error(ExitCode::meshing_failed, "TetGen crashed (signal " + std::to_string(WTERMSIG(status)) + ")");
+    throw Error(ExitCode::meshing_failed, "TetGen failed (its process ended without an answer)");
   }
-  if (WIFSIGNALED(status))
-    throw Error(ExitCode::meshing_failed, "TetGen crashed (signal " + std::to_string(WTERMSIG(status)) + ")");
-  if (h.status != 0)
+  if (h.status != 0) {
+    // TetGen threw: its own clean-up may have corrupted the worker's heap (the double free), so start afresh.
+    w.reap();
     throw Error(ExitCode::meshing_failed, std::string("TetGen failed: ") + tetgen_reason(h.status));
-  if (!ok || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw Error(ExitCode::meshing_failed, "TetGen's result could not be read back");
+  }
 
   // Regions: TetGen numbers every closed region; those outside the solid (cavities) are dropped. One inside test
   // per region, at the centroid of its first tet.

@@ -15,32 +15,18 @@ using namespace hexdom;
 // A deterministic uniform number in [-1, 1).
 inline double jitter(std::mt19937& rng) { return static_cast<double>(rng()) / 2147483648.0 - 1.0; }
 
-// (n+1)^3 lattice points on [0, n]^3: interior points jittered by `amount` of the spacing in every direction,
-// boundary points only along their face; the box surface is two triangles per square, interior by TetGen.
-inline TetMesh jittered(int n, double amount, unsigned seed = 1) {
-  std::mt19937 rng(seed);
+// The surface of the box [0, n]^3 * spacing as an n x n grid of squares per face, two triangles each (along
+// alternating diagonals if asked), oriented outward. Its points are the boundary lattice points in (i, j, k) order.
+inline Surface grid_box_surface(int n, double spacing = 1.0, bool alternate = false) {
   Surface s;
-  std::vector<Point> interior;
   std::map<std::array<int, 3>, int> id;
   for (int i = 0; i <= n; ++i)
     for (int j = 0; j <= n; ++j)
-      for (int k = 0; k <= n; ++k) {
-        const int ijk[3] = {i, j, k};
-        Point p{double(i), double(j), double(k)};
-        int on = 0;
-        for (int c = 0; c < 3; ++c) on += ijk[c] == 0 || ijk[c] == n;
-        for (int c = 0; c < 3; ++c) {
-          const double d = amount * jitter(rng);
-          if (on == 0 || (on == 1 && ijk[c] != 0 && ijk[c] != n)) p[c] += d;
-        }
-        if (on == 0) {
-          interior.push_back(p);
-        } else {
+      for (int k = 0; k <= n; ++k)
+        if (i == 0 || i == n || j == 0 || j == n || k == 0 || k == n) {
           id[{i, j, k}] = static_cast<int>(s.points.size());
-          s.points.push_back(p);
+          s.points.push_back({spacing * i, spacing * j, spacing * k});
         }
-      }
-  // Each face of the box: squares split along alternating diagonals, oriented outward.
   for (int axis = 0; axis < 3; ++axis)
     for (int side = 0; side <= 1; ++side)
       for (int a = 0; a < n; ++a)
@@ -54,7 +40,7 @@ inline TetMesh jittered(int n, double amount, unsigned seed = 1) {
           };
           int q[4] = {at(a, b), at(a + 1, b), at(a + 1, b + 1), at(a, b + 1)};
           if (side == 0) std::swap(q[1], q[3]);
-          if ((a + b) % 2 == 0) {
+          if (!alternate || (a + b) % 2 == 0) {
             s.triangles.push_back({q[0], q[1], q[2]});
             s.triangles.push_back({q[0], q[2], q[3]});
           } else {
@@ -62,6 +48,30 @@ inline TetMesh jittered(int n, double amount, unsigned seed = 1) {
             s.triangles.push_back({q[1], q[2], q[3]});
           }
         }
+  return s;
+}
+
+// (n+1)^3 lattice points on [0, n]^3: interior points jittered by `amount` of the spacing in every direction,
+// boundary points only along their face; the box surface is two triangles per square, interior by TetGen.
+inline TetMesh jittered(int n, double amount, unsigned seed = 1) {
+  std::mt19937 rng(seed);
+  Surface s = grid_box_surface(n, 1.0, true);
+  std::vector<Point> interior;
+  int next_boundary = 0;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j)
+      for (int k = 0; k <= n; ++k) {
+        const int ijk[3] = {i, j, k};
+        Point p{double(i), double(j), double(k)};
+        int on = 0;
+        for (int c = 0; c < 3; ++c) on += ijk[c] == 0 || ijk[c] == n;
+        for (int c = 0; c < 3; ++c) {
+          const double d = amount * jitter(rng);
+          if (on == 0 || (on == 1 && ijk[c] != 0 && ijk[c] != n)) p[c] += d;
+        }
+        if (on == 0) interior.push_back(p);
+        else s.points[next_boundary++] = p;  // the surface lists its points in this same order
+      }
   TetgenOptions o;
   o.refine = false;
   o.interior_points = interior;

@@ -207,3 +207,21 @@ TEST(Cli, FieldWritesTheFrameFieldAndTheCrossField) {
 }
 
 }  // namespace
+
+namespace {
+
+// The same input and options give the same file, bit for bit, with 1 and 2 threads.
+TEST(Cli, MeshIsTheSameWhateverTheThreads) {
+  const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_det_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (int t : {1, 2}) {
+    const CommandResult r = hexdom("mesh -q --threads " + std::to_string(t) + " " +
+                                   fixtures::data("paper/cube_hemisphere_h0.05.stl") + " -o " +
+                                   (dir / ("t" + std::to_string(t) + ".msh")).string() + " --size 0.12");
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  EXPECT_EQ(slurp(dir / "t1.msh"), slurp(dir / "t2.msh"));
+  EXPECT_GT(slurp(dir / "t1.msh").size(), 10000u);
+}
+
+}  // namespace

@@ -8,6 +8,7 @@
 #include "hexdom/features.hpp"
 #include "hexdom/frame_field.hpp"
 #include "hexdom/mixed_mesh.hpp"
+#include "hexdom/point_insertion.hpp"
 #include "hexdom/recombine.hpp"
 #include "hexdom/stats.hpp"
 #include "hexdom/validate.hpp"
@@ -17,6 +18,8 @@ namespace hexdom {
 struct MeshOptions {
   double size = 0.0;            // target edge length h; 0: the bounding-box diagonal / default_size_divisor
   double feature_angle = 35.0;  // degrees
+  FrameFieldOptions frames;     // its size is set from `size`
+  InsertionOptions insertion;
   RecombineOptions recombine;
 };
 constexpr double default_size_divisor = 25.0;
@@ -32,6 +35,8 @@ struct MeshResult {
   SurfaceReport surface;
   double size = 0.0;  // the h actually used
   std::size_t steiner_points = 0;
+  std::size_t inserted_points = 0;
+  FrameFieldStats frames;
   RecombineStats recombination;
   std::vector<StageTime> timings;
 };

@@ -13,7 +13,7 @@ struct TetgenOptions {
   bool refine = true;         // TetGen's q: add interior points until radius-edge ratio <= radius_edge
   double radius_edge = 1.414;
   double max_volume = 0.0;    // TetGen's a: upper bound on tet volume (0: none)
-  std::vector<Point> interior_points;  // inserted as they are (TetGen's i), e.g. the point insertion's output
+  std::vector<Point> interior_points;  // inserted as they are (isolated vertices of the PLC), e.g. the point insertion's output
 };
 
 struct TetgenResult {
@@ -22,8 +22,9 @@ struct TetgenResult {
   std::size_t dropped_points = 0;     // interior points TetGen did not use (outside, or duplicates)
 };
 
-// Runs TetGen in a child process: TetGen 1.5 frees memory twice on its error paths, which would otherwise take the
-// whole program down. Any failure becomes Error(meshing_failed). Tets in cavities (regions the surface encloses
+// Runs TetGen in a worker process (forked once, reused): TetGen 1.5 frees memory twice on its error paths, which
+// would otherwise take the whole program down. Any failure becomes Error(meshing_failed), and the next call starts a
+// new worker. Tets in cavities (regions the surface encloses
 // from outside) are removed, so nested shells are holes.
 TetgenResult tetrahedralize(const Surface& surface, const TetgenOptions& options);
 

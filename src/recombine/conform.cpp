@@ -8,6 +8,7 @@
 #include <functional>
 #include <numeric>
 #include <set>
+#include <unordered_map>
 
 #include "hexdom/error.hpp"
 #include "hexdom/faces.hpp"
@@ -26,6 +27,17 @@ Key3 key3(int a, int b, int c) {
   std::sort(k.begin(), k.end());
   return k;
 }
+struct Key3Hash {
+  std::size_t operator()(const Key3& k) const {
+    std::uint64_t h = static_cast<std::uint64_t>(k[0]) * 0x9E3779B97F4A7C15ull;
+    h ^= static_cast<std::uint64_t>(k[1]) + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2);
+    h ^= static_cast<std::uint64_t>(k[2]) + 0x94D049BB133111EBull + (h << 6) + (h >> 2);
+    return static_cast<std::size_t>(h);
+  }
+};
+// Lookups only (never iterated), so the order of an unordered map cannot leak into the result.
+template <class V>
+using FaceMap = std::unordered_map<Key3, V, Key3Hash>;
 
 constexpr double star_min_quality = 0.02;  // a closing cell below this (or inverted) is not accepted
 constexpr int star_growth_rounds = 8;
@@ -50,6 +62,7 @@ class Closer {
  public:
   Closer(const TetMesh& m, std::vector<char>& free_tet, std::vector<Point>& points)
       : m_(m), free_(free_tet), points_(points) {
+    by_face_.reserve(2 * m.tets.size());
     for (int t = 0; t < static_cast<int>(m.tets.size()); ++t)
       if (free_[t])
         for (int k = 0; k < 4; ++k) {
@@ -374,7 +387,7 @@ class Closer {
   const TetMesh& m_;
   std::vector<char>& free_;
   std::vector<Point>& points_;
-  std::map<Key3, std::array<int, 2>> by_face_ = {};
+  FaceMap<std::array<int, 2>> by_face_ = {};
   std::map<Key3, const OpenQuad*> any_quad_ = {};
   std::set<const OpenQuad*> closed_ = {};
 
@@ -383,7 +396,7 @@ class Closer {
 };
 
 Layout lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const std::vector<char>& chosen,
-               const std::map<Key3, int>& boundary, bool close) {
+               const FaceMap<int>& boundary, bool close) {
   const TetMesh& m = adj.mesh();
   Layout L;
   L.points = m.points;
@@ -509,7 +522,7 @@ Layout lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const s
 MixedMesh conform(const Adjacency& adj, const std::vector<Candidate>& cand, std::vector<char>& chosen,
                   const RecombineOptions& options, RecombineStats& stats) {
   const TetMesh& m = adj.mesh();
-  std::map<Key3, int> boundary;  // input boundary triangle -> patch
+  FaceMap<int> boundary;  // input boundary triangle -> patch
   for (std::size_t f = 0; f < m.boundary.size(); ++f)
     boundary[key3(m.boundary[f][0], m.boundary[f][1], m.boundary[f][2])] =
         f < m.boundary_patch.size() ? m.boundary_patch[f] : 0;

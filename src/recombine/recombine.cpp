@@ -99,42 +99,63 @@ MixedMesh recombine(const TetMesh& tets, const RecombineOptions& options, Recomb
   const CandidateOptions co{options.min_quality, options.max_warp_degrees};
   std::vector<Candidate> cand = hex_candidates(adj, co);
   stats.hex_candidates = cand.size();
-  if (options.level != RecombineLevel::hex) {
-    std::vector<Candidate> prisms = prism_candidates(adj, co);
-    stats.prism_candidates = prisms.size();
-    cand.insert(cand.end(), std::make_move_iterator(prisms.begin()), std::make_move_iterator(prisms.end()));
-  }
   stats.seconds_candidates = seconds_since(clock);
 
-  const ConflictGraph graph = conflict_graph(cand, tets.tets.size());
+  // Hexes first (greedy, then swaps): the priority of Gmsh's levels.
+  ConflictGraph graph = conflict_graph(cand, tets.tets.size());
   stats.conflicts = graph.edges();
   stats.seconds_conflicts = seconds_since(clock);
-
-  // Hexes first (greedy, then swaps), then prisms among what is left: the priority of Gmsh's levels.
   std::vector<double> weight(cand.size());
-  std::vector<char> not_hex(cand.size());
-  for (std::size_t i = 0; i < cand.size(); ++i) {
-    weight[i] = weight_of(cand[i], options.weight);
-    not_hex[i] = cand[i].type != CellType::hex;
-  }
-  std::vector<char> chosen = greedy_select(graph, weight, not_hex);
+  for (std::size_t i = 0; i < cand.size(); ++i) weight[i] = weight_of(cand[i], options.weight);
+  const std::vector<char> none(cand.size(), 0);
+  std::vector<char> chosen = greedy_select(graph, weight, none);
   stats.greedy_hexes = static_cast<std::size_t>(std::count(chosen.begin(), chosen.end(), 1));
   // Swaps are judged by count: two hexes for one is a gain whatever their weights.
-  std::vector<double> ones(cand.size(), 1.0);
-  stats.hexes_from_local_search = improve_by_swaps(graph, ones, chosen, not_hex, options.local_search_seconds);
-  if (options.level != RecombineLevel::hex) {
-    // Greedy over prisms with the chosen hexes fixed: a prism is free if no chosen neighbour.
-    std::vector<int> order;
-    for (std::size_t i = 0; i < cand.size(); ++i)
-      if (not_hex[i]) order.push_back(static_cast<int>(i));
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return weight[a] > weight[b]; });
-    for (int i : order) {
-      bool free = true;
-      for (std::size_t k = graph.off[i]; k < graph.off[i + 1] && free; ++k) free = !chosen[graph.adj[k]];
-      if (free) chosen[i] = 1;
-    }
-  }
+  const std::vector<double> ones(cand.size(), 1.0);
+  stats.hexes_from_local_search = improve_by_swaps(graph, ones, chosen, none, options.local_search_seconds);
   stats.seconds_selection = seconds_since(clock);
+
+  // Then prisms, among the tets the chosen hexes left and compatible with them: only those can ever be chosen, so
+  // the conflict graph is built on them alone (it is much smaller than one over every candidate).
+  if (options.level != RecombineLevel::hex) {
+    std::vector<char> used(tets.tets.size(), 0);
+    std::vector<std::vector<int>> hexes_at(tets.points.size());
+    std::vector<Candidate> kept;
+    for (std::size_t i = 0; i < cand.size(); ++i)
+      if (chosen[i]) {
+        for (int t : cand[i].tets) used[t] = 1;
+        for (int k = 0; k < 8; ++k) hexes_at[cand[i].v[k]].push_back(static_cast<int>(kept.size()));
+        kept.push_back(std::move(cand[i]));
+      }
+    std::vector<Candidate> prisms = prism_candidates(adj, co);
+    stats.prism_candidates = prisms.size();
+    std::vector<Candidate> free_prisms;
+    for (Candidate& p : prisms) {
+      bool ok = std::none_of(p.tets.begin(), p.tets.end(), [&](int t) { return used[t] != 0; });
+      for (int k = 0; k < 6 && ok; ++k)
+        for (int h : hexes_at[p.v[k]])
+          if (!compatible(p, kept[h])) {
+            ok = false;
+            break;
+          }
+      if (ok) free_prisms.push_back(std::move(p));
+    }
+    stats.seconds_candidates += seconds_since(clock);
+    const ConflictGraph pg = conflict_graph(free_prisms, tets.tets.size());
+    stats.conflicts += pg.edges();
+    stats.seconds_conflicts += seconds_since(clock);
+    std::vector<double> pw(free_prisms.size());
+    for (std::size_t i = 0; i < free_prisms.size(); ++i) pw[i] = weight_of(free_prisms[i], options.weight);
+    const std::vector<char> pick = greedy_select(pg, pw, std::vector<char>(free_prisms.size(), 0));
+    cand = std::move(kept);
+    chosen.assign(cand.size(), 1);
+    for (std::size_t i = 0; i < free_prisms.size(); ++i)
+      if (pick[i]) {
+        cand.push_back(std::move(free_prisms[i]));
+        chosen.push_back(1);
+      }
+    stats.seconds_selection += seconds_since(clock);
+  }
 
   MixedMesh out = conform(adj, cand, chosen, options, stats);
   stats.seconds_conformity = seconds_since(clock);

@@ -1,0 +1,30 @@
+// Point insertion (the paper's section 3.4): from the boundary nodes, each popped node spawns six points along its
+// frame at distance h; a point is kept if it is inside, not too close to the boundary, and not too close (in its own
+// frame, L-infinity) to any kept point. The queue is ordered by smoothness (the paper's method) or FIFO (the frontal
+// baseline of Carrier Baudouin et al.).
+#pragma once
+#include <cstddef>
+#include <vector>
+
+#include "hexdom/frame_field.hpp"
+#include "hexdom/surface.hpp"
+
+namespace hexdom {
+
+enum class Insertion { smooth, frontal };
+
+struct InsertionOptions {
+  Insertion mode = Insertion::smooth;
+  double exclusion = 0.0;     // k: kept points are at least k*h apart in L-infinity; 0: 0.61 smooth, 0.70 frontal (Gmsh)
+  double boundary_gap = 0.5;  // kept points are at least this * h from the surface
+};
+
+struct InsertedPoints {
+  std::vector<Point> points;        // interior points, in insertion order
+  std::vector<double> smoothness;   // at each point (the paper's Fig. 5(d) shows the order)
+  std::size_t popped = 0, outside = 0, near_boundary = 0, too_close = 0;
+};
+
+InsertedPoints insert_points(const FrameField& field, const Surface& surface, const InsertionOptions& options);
+
+}  // namespace hexdom

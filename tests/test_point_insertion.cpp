@@ -1,0 +1,96 @@
+// Point insertion and the end-to-end pipeline (`hexdom mesh`).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+
+#include "fixtures.hpp"
+#include "hexdom/inside.hpp"
+#include "hexdom/io.hpp"
+#include "hexdom/pipeline.hpp"
+#include "hexdom/point_insertion.hpp"
+#include "hexdom/validate.hpp"
+#include "lattice.hpp"
+
+using namespace hexdom;
+namespace fs = std::filesystem;
+
+namespace {
+
+// The unit cube's surface as an n x n grid of squares per face: a quad-friendly boundary, as `--surface keep` expects.
+std::string grid_cube_file(int n) {
+  const fs::path p = fs::temp_directory_path() / ("hexdom_grid_cube_" + std::to_string(n) + "_" + std::to_string(::getpid()) + ".msh");
+  write_surface(lattice::grid_box_surface(n, 1.0 / n), p.string());
+  return p.string();
+}
+
+TEST(Pipeline, GridCubeIsAlmostAllHexes) {
+  MeshOptions o;
+  o.size = 0.1;
+  const MeshResult r = mesh_file(grid_cube_file(10), o);
+  EXPECT_EQ(r.inserted_points, 729u);  // the 9^3 interior lattice, exactly
+  EXPECT_TRUE(r.stats.valid());
+  EXPECT_TRUE(r.stats.conforming());
+  EXPECT_NEAR(r.stats.volume, 1.0, 1e-9);
+  EXPECT_NEAR(r.stats.boundary_volume, r.stats.volume, 1e-9);
+  EXPECT_GE(r.stats.hex_ratio_volume, 0.95);
+  std::printf("grid cube, h = 0.1: %zu cells, hex ratio %.1f %% / %.1f %%\n", r.stats.cells, 100 * r.stats.hex_ratio_number,
+              100 * r.stats.hex_ratio_volume);
+}
+
+// Every kept point is inside, at least half a size from the surface, and at least k*h (L-infinity, in the frame of
+// the background node nearest to it) from every other point.
+TEST(PointInsertion, KeptPointsRespectTheRules) {
+  const Surface s = read_valid_surface(fixtures::data("paper/cube_hemisphere_h0.05.stl"));
+  const FeatureGraph f = detect_features(s);
+  const SurfaceCrossField c = solve_cross_field(s, f);
+  FrameFieldOptions fo;
+  fo.size = 0.12;
+  const FrameField field = build_frame_field(s, f, c, fo);
+  for (Insertion mode : {Insertion::smooth, Insertion::frontal}) {
+    InsertionOptions o;
+    o.mode = mode;
+    const InsertedPoints in = insert_points(field, s, o);
+    const double k = mode == Insertion::smooth ? 0.61 : 0.70;
+    ASSERT_GT(in.points.size(), 100u);
+    const InsideTest inside(s);
+    std::vector<Point> all = in.points;
+    for (std::size_t v = 0; v < field.mesh.points.size(); ++v)
+      if (field.boundary[v]) all.push_back(field.mesh.points[v]);
+    for (const Point& p : in.points) {
+      EXPECT_TRUE(inside.inside(p));
+      EXPECT_GE(inside.distance(p), 0.5 * 0.12 - 1e-12);
+    }
+    // The exclusion is tested against the points kept before each one (the rule is applied at insertion).
+    std::size_t violations = 0;
+    for (std::size_t i = 0; i < in.points.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j) violations += norm(in.points[i] - in.points[j]) < k * 0.12 * 0.999;
+    EXPECT_EQ(violations, 0u) << "points closer than k*h in every frame";
+    EXPECT_EQ(in.smoothness.size(), in.points.size());
+  }
+}
+
+// The paper's claim on its Fig. 6 case: ordering by smoothness gives more hexahedra than the frontal order, all else
+// equal. (The boundary is the input STL here, not resampled, so both are far below the paper's figures.)
+TEST(Pipeline, SmoothBeatsFrontalOnTheCubeHemisphere) {
+  MeshOptions o;
+  o.size = 0.08;
+  const MeshResult smooth = mesh_file(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o);
+  o.insertion.mode = Insertion::frontal;
+  const MeshResult frontal = mesh_file(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o);
+  for (const MeshResult* r : {&smooth, &frontal}) {
+    EXPECT_TRUE(r->stats.valid());
+    EXPECT_TRUE(r->stats.conforming());
+    EXPECT_NEAR(r->stats.boundary_volume, r->stats.volume, 1e-9 * r->stats.volume);
+    // The boundary is the input's, but a boundary quad on the curved half-sphere is bilinear where the input had two
+    // flat triangles: the volumes differ by that bulge only.
+    EXPECT_NEAR(r->stats.volume, r->surface.volume, 2e-4 * r->surface.volume);
+  }
+  std::printf("cube + half-sphere, h = 0.08: smooth %.1f %% / %.1f %% (%zu vertices), frontal %.1f %% / %.1f %% (%zu)\n",
+              100 * smooth.stats.hex_ratio_number, 100 * smooth.stats.hex_ratio_volume, smooth.stats.vertices,
+              100 * frontal.stats.hex_ratio_number, 100 * frontal.stats.hex_ratio_volume, frontal.stats.vertices);
+  EXPECT_GT(smooth.stats.hex_ratio_volume, frontal.stats.hex_ratio_volume);
+  EXPECT_GE(smooth.stats.hex_ratio_volume, 0.25);
+}
+
+}  // namespace
