@@ -3,11 +3,13 @@
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <string>
 
+#include "hexdom/atomic_file.hpp"
 #include "hexdom/error.hpp"
 #include "hexdom/io.hpp"
 #include "hexdom/pipeline.hpp"
@@ -53,9 +55,18 @@ int run_stats(const Global& g, const std::string& input, bool json) {
 
 struct MeshArgs {
   std::string output;
+  std::string report;
   bool binary = false;
   hexdom::MeshOptions options;
 };
+
+void write_report(const std::string& path, const std::string& text) {
+  hexdom::write_atomically(path, [&](const std::string& tmp) {
+    std::ofstream out(tmp);
+    out << text << "\n";
+    return static_cast<bool>(out);
+  });
+}
 
 // The recombination options, shared by `mesh` and `recombine`.
 void add_recombine_options(CLI::App* sub, hexdom::RecombineOptions& o) {
@@ -152,7 +163,43 @@ int run_mesh(const Global& g, const std::string& input, const MeshArgs& a) {
   hexdom::WriteOptions w;
   w.binary = a.binary;
   hexdom::write_mesh(r.mesh, a.output, w);
+  if (!a.report.empty()) write_report(a.report, hexdom::to_json(r, input, a.options));
   print_result(g, a.output, r);
+  return 0;
+}
+
+struct CompareArgs {
+  std::vector<std::string> inputs;
+  std::vector<double> sizes;
+  hexdom::TableFormat format = hexdom::TableFormat::text;
+  std::string report;
+  hexdom::MeshOptions options;
+};
+
+int run_compare(const Global& g, const CompareArgs& a) {
+  std::vector<hexdom::ComparisonRow> rows;
+  const std::vector<double> sizes = a.sizes.empty() ? std::vector<double>{0.0} : a.sizes;
+  for (const std::string& input : a.inputs)
+    for (double size : sizes)
+      for (hexdom::Insertion mode : {hexdom::Insertion::frontal, hexdom::Insertion::smooth}) {
+        hexdom::ComparisonRow row{input, a.options, {}};
+        row.options.size = size;
+        row.options.insertion.mode = mode;
+        if (!g.quiet)
+          std::cerr << "hexdom: " << input << ", " << (mode == hexdom::Insertion::smooth ? "smooth" : "frontal")
+                    << " insertion\n";
+        row.result = hexdom::mesh_file(input, row.options);
+        row.result.mesh = {};  // only the figures are kept
+        rows.push_back(std::move(row));
+      }
+  std::cout << hexdom::comparison_table(rows, a.format);
+  if (!a.report.empty()) write_report(a.report, hexdom::comparison_table(rows, hexdom::TableFormat::json));
+  if (!g.quiet && a.format == hexdom::TableFormat::text)
+    for (std::size_t i = 0; i + 1 < rows.size(); i += 2) {
+      const double f = rows[i].result.stats.hex_ratio_volume, s = rows[i + 1].result.stats.hex_ratio_volume;
+      std::cout << rows[i].input << " (h = " << rows[i].result.size << "): smooth "
+                << (s > f ? "beats" : s == f ? "ties" : "loses to") << " frontal by volume\n";
+    }
   return 0;
 }
 
@@ -191,6 +238,7 @@ int main(int argc, char** argv) {
   mesh->add_option("--feature-angle", mesh_args.options.feature_angle, "Sharp-edge angle in degrees")
       ->check(CLI::Range(0.0, 180.0));
   mesh->add_flag("--binary", mesh_args.binary, "Binary .msh instead of ASCII");
+  mesh->add_option("--report", mesh_args.report, "Write a JSON report (docs/report-schema.md)");
   add_recombine_options(mesh, mesh_args.options.recombine);
   const std::map<std::string, hexdom::Insertion> insertions{{"smooth", hexdom::Insertion::smooth},
                                                             {"frontal", hexdom::Insertion::frontal}};
@@ -205,6 +253,24 @@ int main(int argc, char** argv) {
   std::string surface_mode = "keep";
   mesh->add_option("--surface", surface_mode, "keep: the input triangles are the boundary (resample: not built yet)")
       ->check(CLI::IsMember({"keep", "resample"}));
+
+  CompareArgs compare_args;
+  auto* compare = app.add_subcommand("compare", "Frontal against smoothness-ordered insertion: the paper's Table 1");
+  compare->add_option("inputs", compare_args.inputs, "Surface files")->required();
+  compare->add_option("--size", compare_args.sizes, "Target edge length (default: diagonal / 25)")
+      ->check(CLI::PositiveNumber)->expected(1);
+  compare->add_option("--sizes", compare_args.sizes, "Several sizes, comma separated")->delimiter(',')
+      ->check(CLI::PositiveNumber);
+  const std::map<std::string, hexdom::TableFormat> formats{{"text", hexdom::TableFormat::text},
+                                                           {"markdown", hexdom::TableFormat::markdown},
+                                                           {"csv", hexdom::TableFormat::csv},
+                                                           {"json", hexdom::TableFormat::json}};
+  compare->add_option("--format", compare_args.format, "text (default) | markdown | csv | json")
+      ->transform(CLI::CheckedTransformer(formats));
+  compare->add_option("--report", compare_args.report, "Write every run's JSON report to this file");
+  compare->add_option("--smooth-iterations", compare_args.options.frames.iterations, "Frame smoothing sweeps")
+      ->check(CLI::NonNegativeNumber);
+  add_recombine_options(compare, compare_args.options.recombine);
 
   FieldArgs field_args;
   auto* field = app.add_subcommand("field", "Cross field, 3D frame field and smoothness, for inspection");
@@ -229,9 +295,7 @@ int main(int argc, char** argv) {
   add_recombine_options(recombine, mesh_args.options.recombine);
 
   // Registered now so that scripts see the final interface; built by later stages.
-  const char* planned[][2] = {
-      {"surface", "Resample the boundary along the cross field"},
-      {"compare", "Frontal against smoothness-ordered insertion, side by side"}};
+  const char* planned[][2] = {{"surface", "Resample the boundary along the cross field"}};
   std::vector<CLI::App*> not_built;
   for (const auto& p : planned) {
     auto* sub = app.add_subcommand(p[0], std::string(p[1]) + " (not implemented yet)");
@@ -264,6 +328,7 @@ int main(int argc, char** argv) {
     }
     if (recombine->parsed()) return run_recombine(g, input, mesh_args);
     if (field->parsed()) return run_field(g, input, field_args);
+    if (compare->parsed()) return run_compare(g, compare_args);
     for (auto* sub : not_built)
       if (sub->parsed()) {
         std::cerr << "hexdom: '" << sub->get_name() << "' is not implemented yet\n";

@@ -1,8 +1,15 @@
 #include "hexdom/report.hpp"
 
+#include <sys/resource.h>
+
 #include <cstdio>
+#include <algorithm>
+#include <array>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "hexdom/quality.hpp"
 
 namespace hexdom {
 
@@ -20,7 +27,164 @@ std::string format(const char* fmt, double v) {
   return buffer;
 }
 
+ordered_json stats_json(const MeshStats& s) {
+  ordered_json j;
+  j["vertices"] = s.vertices;
+  j["cells"] = s.cells;
+  ordered_json types = ordered_json::object();
+  for (int t = 0; t < cell_type_count; ++t) {
+    const CellTypeStats& c = s.by_type[t];
+    types[std::string(cell_type_name(static_cast<CellType>(t)))] = {{"count", c.count},
+                                                                     {"volume", c.volume},
+                                                                     {"min_quality", c.min_quality},
+                                                                     {"mean_quality", c.mean_quality},
+                                                                     {"inverted", c.inverted}};
+  }
+  j["cells_by_type"] = types;
+  j["volume"] = s.volume;
+  j["hex_ratio"] = {{"number", s.hex_ratio_number}, {"volume", s.hex_ratio_volume}};
+  j["boundary"] = {{"triangles", s.boundary_triangles},
+                   {"quads", s.boundary_quads},
+                   {"enclosed_volume", s.boundary_volume}};
+  j["conformity"] = {{"conforming", s.conforming()},
+                     {"interior_faces", s.interior_faces},
+                     {"non_manifold_faces", s.non_manifold_faces},
+                     {"hanging_quads", s.hanging_quads}};
+  j["validity"] = {{"valid", s.valid()}, {"inverted_cells", s.inverted_cells}, {"zero_volume_cells", s.zero_volume_cells}};
+  return j;
+}
+
+const char* insertion_name(Insertion i) { return i == Insertion::smooth ? "smooth" : "frontal"; }
+
+double total_seconds(const MeshResult& r) {
+  double t = 0;
+  for (const auto& s : r.timings) t += s.seconds;
+  return t;
+}
+
+double seconds_per_sweep(const MeshResult& r) {
+  for (const auto& s : r.timings)
+    if (s.stage == "smoothing") return r.frames.sweeps ? s.seconds / r.frames.sweeps : 0.0;
+  return 0.0;
+}
+
 }  // namespace
+
+std::size_t peak_memory() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return static_cast<std::size_t>(ru.ru_maxrss) * 1024;
+}
+
+std::string to_json(const MeshResult& r, const std::string& input, const MeshOptions& o) {
+  ordered_json j;
+  j["schema"] = "hexdom.mesh";
+  j["schema_version"] = report_schema_version;
+  j["input"] = input;
+  j["options"] = {{"size", r.size},
+                  {"insertion", insertion_name(o.insertion.mode)},
+                  {"exclusion", o.insertion.exclusion > 0 ? o.insertion.exclusion
+                                                          : (o.insertion.mode == Insertion::smooth ? 0.61 : 0.70)},
+                  {"smooth_iterations", o.frames.iterations},
+                  {"min_quality", o.recombine.min_quality},
+                  {"conformity", o.recombine.conformity == Conformity::conforming ? "conforming" : "none"}};
+  j["stats"] = stats_json(r.stats);
+  // Quality histograms: ten bins of the scaled Jacobian over [0, 1] per cell type (inverted cells in bin 0).
+  ordered_json hist = ordered_json::object();
+  std::array<std::array<std::size_t, 10>, cell_type_count> bins{};
+  for (const Cell& c : r.mesh.cells) {
+    const double q = scaled_jacobian(r.mesh, c);
+    bins[static_cast<int>(c.type)][std::clamp(static_cast<int>(q * 10), 0, 9)]++;
+  }
+  for (int t = 0; t < cell_type_count; ++t) hist[std::string(cell_type_name(static_cast<CellType>(t)))] = bins[t];
+  j["quality_histograms"] = hist;
+  j["points"] = {{"inserted", r.inserted_points}, {"steiner", r.steiner_points}};
+  j["frame_field"] = {{"nodes", r.frames.nodes},
+                      {"sweeps", r.frames.sweeps},
+                      {"energy_before", r.frames.energy_before},
+                      {"energy_after", r.frames.energy_after},
+                      {"smoothness_mean", r.frames.smoothness_mean}};
+  const RecombineStats& rs = r.recombination;
+  j["recombination"] = {{"hex_candidates", rs.hex_candidates},   {"prism_candidates", rs.prism_candidates},
+                        {"conflicts", rs.conflicts},             {"greedy_hexes", rs.greedy_hexes},
+                        {"hexes_from_local_search", rs.hexes_from_local_search},
+                        {"given_back", rs.dropped_for_conformity}, {"closing_pyramids", rs.closing_pyramids},
+                        {"closing_stars", rs.closing_stars},     {"remeshed_cavities", rs.remeshed_cavities}};
+  ordered_json timings = ordered_json::object();
+  for (const auto& t : r.timings) timings[t.stage] = t.seconds;
+  j["timings"] = timings;
+  j["total_seconds"] = total_seconds(r);
+  j["peak_memory_bytes"] = peak_memory();
+  return j.dump(2);
+}
+
+std::string comparison_table(const std::vector<ComparisonRow>& rows, TableFormat f) {
+  std::ostringstream o;
+  if (f == TableFormat::json) {
+    ordered_json j = ordered_json::array();
+    for (const auto& row : rows) j.push_back(nlohmann::ordered_json::parse(to_json(row.result, row.input, row.options)));
+    return j.dump(2) + "\n";
+  }
+  const char* head[] = {"input", "size", "insertion", "vertices", "elements", "s/iteration", "hex #", "hex vol",
+                        "hexahedra", "prisms", "pyramids", "tetrahedra", "min quality", "total s"};
+  auto cells = [](const ComparisonRow& row) {
+    const MeshStats& s = row.result.stats;
+    double q = 1;
+    for (const auto& t : s.by_type)
+      if (t.count) q = std::min(q, t.min_quality);
+    return std::vector<std::string>{row.input,
+                                    format("%.4g", row.result.size),
+                                    insertion_name(row.options.insertion.mode),
+                                    std::to_string(s.vertices),
+                                    std::to_string(s.cells),
+                                    format("%.4f", seconds_per_sweep(row.result)),
+                                    format("%.1f", 100 * s.hex_ratio_number),
+                                    format("%.1f", 100 * s.hex_ratio_volume),
+                                    std::to_string(s.by_type[3].count),
+                                    std::to_string(s.by_type[2].count),
+                                    std::to_string(s.by_type[1].count),
+                                    std::to_string(s.by_type[0].count),
+                                    format("%.3f", q),
+                                    format("%.2f", total_seconds(row.result))};
+  };
+  if (f == TableFormat::csv) {
+    for (std::size_t k = 0; k < std::size(head); ++k) o << (k ? "," : "") << head[k];
+    o << "\n";
+    for (const auto& row : rows) {
+      const auto c = cells(row);
+      for (std::size_t k = 0; k < c.size(); ++k) o << (k ? "," : "") << c[k];
+      o << "\n";
+    }
+    return o.str();
+  }
+  if (f == TableFormat::markdown) {
+    o << "|";
+    for (const char* h : head) o << " " << h << " |";
+    o << "\n|";
+    for (std::size_t k = 0; k < std::size(head); ++k) o << (k < 3 ? "---|" : "---:|");
+    o << "\n";
+    for (const auto& row : rows) {
+      o << "|";
+      for (const auto& c : cells(row)) o << " " << c << " |";
+      o << "\n";
+    }
+    return o.str();
+  }
+  // Plain text: aligned columns.
+  std::vector<std::vector<std::string>> all{std::vector<std::string>(std::begin(head), std::end(head))};
+  for (const auto& row : rows) all.push_back(cells(row));
+  std::vector<std::size_t> width(all[0].size(), 0);
+  for (const auto& r : all)
+    for (std::size_t k = 0; k < r.size(); ++k) width[k] = std::max(width[k], r[k].size());
+  for (const auto& r : all) {
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      const std::string pad(width[k] - r[k].size(), ' ');
+      o << (k ? "  " : "") << (k < 3 ? r[k] + pad : pad + r[k]);
+    }
+    o << "\n";
+  }
+  return o.str();
+}
 
 std::string to_json(const SurfaceReport& r, const std::string& input) {
   ordered_json j;
@@ -56,28 +220,7 @@ std::string to_json(const MeshStats& s, const std::string& input) {
   j["schema"] = "hexdom.stats";
   j["schema_version"] = report_schema_version;
   j["input"] = input;
-  j["vertices"] = s.vertices;
-  j["cells"] = s.cells;
-  ordered_json types = ordered_json::object();
-  for (int t = 0; t < cell_type_count; ++t) {
-    const CellTypeStats& c = s.by_type[t];
-    types[std::string(cell_type_name(static_cast<CellType>(t)))] = {{"count", c.count},
-                                                                     {"volume", c.volume},
-                                                                     {"min_quality", c.min_quality},
-                                                                     {"mean_quality", c.mean_quality},
-                                                                     {"inverted", c.inverted}};
-  }
-  j["cells_by_type"] = types;
-  j["volume"] = s.volume;
-  j["hex_ratio"] = {{"number", s.hex_ratio_number}, {"volume", s.hex_ratio_volume}};
-  j["boundary"] = {{"triangles", s.boundary_triangles},
-                   {"quads", s.boundary_quads},
-                   {"enclosed_volume", s.boundary_volume}};
-  j["conformity"] = {{"conforming", s.conforming()},
-                     {"interior_faces", s.interior_faces},
-                     {"non_manifold_faces", s.non_manifold_faces},
-                     {"hanging_quads", s.hanging_quads}};
-  j["validity"] = {{"valid", s.valid()}, {"inverted_cells", s.inverted_cells}, {"zero_volume_cells", s.zero_volume_cells}};
+  j.update(stats_json(s));
   return j.dump(2);
 }
 

@@ -225,3 +225,49 @@ TEST(Cli, MeshIsTheSameWhateverTheThreads) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, CompareGivesTheTableInEveryFormat) {
+  const std::string cube = fixtures::data("paper/cube_h0.1.stl");
+  const CommandResult csv = hexdom("compare -q " + cube + " --sizes 0.2,0.15 --format csv");
+  ASSERT_EQ(csv.code, 0) << csv.err;
+  EXPECT_EQ(lines(csv.out), 5);  // header + (frontal, smooth) x 2 sizes
+  EXPECT_EQ(csv.out.rfind("input,size,insertion,vertices,elements,s/iteration,hex #,hex vol", 0), 0u) << csv.out;
+  EXPECT_NE(csv.out.find(",frontal,"), std::string::npos);
+  EXPECT_NE(csv.out.find(",smooth,"), std::string::npos);
+  const CommandResult md = hexdom("compare -q " + cube + " --size 0.2 --format markdown");
+  ASSERT_EQ(md.code, 0) << md.err;
+  EXPECT_EQ(md.out.rfind("| input | size |", 0), 0u);
+  const CommandResult js = hexdom("compare -q " + cube + " --size 0.2 --format json");
+  ASSERT_EQ(js.code, 0) << js.err;
+  const auto doc = nlohmann::json::parse(js.out);
+  ASSERT_EQ(doc.size(), 2u);
+  EXPECT_EQ(doc[0]["options"]["insertion"], "frontal");
+  EXPECT_EQ(doc[1]["options"]["insertion"], "smooth");
+  EXPECT_EQ(doc[1]["schema"], "hexdom.mesh");
+  EXPECT_EQ(doc[1]["stats"]["conformity"]["conforming"], true);
+  EXPECT_EQ(hexdom("compare -q " + fixtures::data("bad/man.off")).code, 4);
+}
+
+TEST(Cli, MeshReportFollowsTheSchema) {
+  const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_report_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const CommandResult r = hexdom("mesh -q " + fixtures::data("paper/cube_h0.1.stl") + " -o " + (dir / "m.vtu").string() +
+                                 " --size 0.2 --report " + (dir / "m.json").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(slurp(dir / "m.json"));
+  EXPECT_EQ(doc["schema"], "hexdom.mesh");
+  EXPECT_EQ(doc["schema_version"], 1);
+  EXPECT_GT(doc["peak_memory_bytes"].get<double>(), 1e6);
+  std::size_t histogram = 0, cells = 0;
+  for (const auto& [type, bins] : doc["quality_histograms"].items()) {
+    for (const auto& b : bins) histogram += b.get<std::size_t>();
+    cells += doc["stats"]["cells_by_type"][type]["count"].get<std::size_t>();
+  }
+  EXPECT_EQ(histogram, cells);
+  EXPECT_EQ(cells, doc["stats"]["cells"].get<std::size_t>());
+  EXPECT_TRUE(doc["timings"].contains("point insertion"));
+}
+
+}  // namespace
