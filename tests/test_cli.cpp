@@ -90,7 +90,8 @@ TEST(Cli, UnreadableInputExitsThree) {
 }
 
 TEST(Cli, NotBuiltYetExitsSixtyFour) {
-  EXPECT_EQ(hexdom("compare " + fixtures::data("real/joint.off")).code, 64);
+  EXPECT_EQ(hexdom("surface " + fixtures::data("real/joint.off") + " -o x.vtu").code, 64);
+  EXPECT_EQ(hexdom("mesh " + fixtures::data("real/joint.off") + " -o x.vtu --surface resample").code, 64);
 }
 
 TEST(Cli, StatsJson) {
