@@ -142,13 +142,15 @@ double smoothing_sweep(FrameField& f, const FrameFieldOptions& o) {
       // Among rough neighbours only (weights 1e-3) the node barely moves: what comes from a singularity spreads
       // slowly, as the paper intends.
       Vec3 sum{0, 0, 0};
-      double total = 0;
+      double total = 0, before = 0;
       for (int k = f.offset[v]; k < f.offset[v + 1]; ++k) {
         const int w = f.neighbours[k];
         const double c = f.smoothness[w] >= o.smooth_threshold ? 1.0 : o.low_weight;
         const Quaternion target = closest_representative(f.frame[v], f.frame[w]);
-        sum = sum + c * rotation_vector(target * conjugate(f.frame[v]));
+        const Vec3 r = rotation_vector(target * conjugate(f.frame[v]));
+        sum = sum + c * r;
         total += c;
+        before += dot(r, r);  // |r| is the frame distance: the target is the closest representative
       }
       if (total <= 0) return;
       // Taken only if it lowers the node's share of the energy (sum of d^2 to its neighbours), halved once if not:
@@ -162,7 +164,6 @@ double smoothing_sweep(FrameField& f, const FrameFieldOptions& o) {
         }
         return e;
       };
-      const double before = local_energy(f.frame[v]);
       Vec3 step = (1.0 / std::max(total, 1.0)) * sum;
       for (int attempt = 0; attempt < 2; ++attempt, step = 0.5 * step) {
         const Quaternion moved = normalized(from_rotation_vector(step) * f.frame[v]);

@@ -19,6 +19,8 @@ struct RealCase {
   double volume;  // from data/real/SOURCES.md (the independent checker)
 };
 
+void PrintTo(const RealCase& c, std::ostream* os) { *os << c.file; }
+
 class RealSurface : public ::testing::TestWithParam<RealCase> {};
 
 TEST_P(RealSurface, ReadsAndValidates) {
@@ -59,6 +61,8 @@ struct BadCase {
   bool valid_after_repair;
   const char* refusal;  // start of the refusal
 };
+
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.file; }
 
 class BadSurface : public ::testing::TestWithParam<BadCase> {};
 
