@@ -304,19 +304,9 @@ TetgenResult tetrahedralize(const Surface& surface, const TetgenOptions& options
   m.boundary = std::move(boundary);
 
   // Points no kept tet uses (interior points TetGen dropped, points of removed regions) leave the mesh.
-  std::vector<int> remap(m.points.size(), -1);
-  std::vector<Point> used;
-  for (Tet& t : m.tets)
-    for (int& v : t) {
-      if (remap[v] < 0) {
-        remap[v] = static_cast<int>(used.size());
-        used.push_back(m.points[v]);
-      }
-      v = remap[v];
-    }
+  const std::vector<int> remap = compact_points(m.points, m.tets);
   for (Triangle& t : m.boundary)
     for (int& v : t) v = remap[v];
-  m.points = std::move(used);
   // Which given points made it: TetGen copies coordinates exactly, so an exact lookup tells.
   std::vector<Point> sorted = m.points;
   std::sort(sorted.begin(), sorted.end());

@@ -77,18 +77,9 @@ std::size_t weld_vertices(Surface& s) {
 }
 
 void drop_unused_vertices(Surface& s, SurfaceReport& r) {
-  std::vector<int> remap(s.points.size(), -1);
-  std::vector<Point> used;
-  for (Triangle& t : s.triangles)
-    for (int& v : t) {
-      if (remap[v] < 0) {
-        remap[v] = static_cast<int>(used.size());
-        used.push_back(s.points[v]);
-      }
-      v = remap[v];
-    }
-  r.unused_vertices = s.points.size() - used.size();
-  s.points = std::move(used);
+  const std::size_t before = s.points.size();
+  compact_points(s.points, s.triangles);
+  r.unused_vertices = before - s.points.size();
 }
 
 Vec3 normal(const Surface& s, const Triangle& t) {

@@ -5,6 +5,7 @@
 
 #include "hexdom/mixed_mesh.hpp"
 #include "hexdom/quality.hpp"
+#include "hexdom/surface.hpp"
 
 namespace fixtures {
 
@@ -63,6 +64,24 @@ inline MixedMesh hanging_quad() {
   m.cells.push_back(positive_tet(m.points, 4, 5, 6, 8));
   m.cells.push_back(positive_tet(m.points, 4, 6, 7, 8));
   return m;
+}
+
+// Two nested cubes, the outer [0,3]^3 and the inner [1,2]^3, both with outward triangles: a solid with a cavity once
+// the inner one is turned inward.
+inline hexdom::Surface nested_cubes() {
+  hexdom::Surface s;
+  auto add_cube = [&](double lo, double hi) {
+    const int b = static_cast<int>(s.points.size());
+    for (int k = 0; k < 8; ++k) s.points.push_back({k & 1 ? hi : lo, k & 2 ? hi : lo, k & 4 ? hi : lo});
+    const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    for (const auto& q : quads) {
+      s.triangles.push_back({b + q[0], b + q[1], b + q[2]});
+      s.triangles.push_back({b + q[0], b + q[2], b + q[3]});
+    }
+  };
+  add_cube(0, 3);
+  add_cube(1, 2);
+  return s;
 }
 
 }  // namespace fixtures

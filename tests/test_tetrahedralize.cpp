@@ -51,18 +51,7 @@ TEST(Tetrahedralize, RealPartsFill) {
 }
 
 TEST(Tetrahedralize, CavityIsLeftEmpty) {
-  Surface s;
-  auto add_cube = [&](double lo, double hi) {
-    const int b = static_cast<int>(s.points.size());
-    for (int k = 0; k < 8; ++k) s.points.push_back({k & 1 ? hi : lo, k & 2 ? hi : lo, k & 4 ? hi : lo});
-    const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-    for (const auto& q : quads) {
-      s.triangles.push_back({b + q[0], b + q[1], b + q[2]});
-      s.triangles.push_back({b + q[0], b + q[2], b + q[3]});
-    }
-  };
-  add_cube(0, 3);
-  add_cube(1, 2);
+  Surface s = fixtures::nested_cubes();
   ASSERT_TRUE(check_surface(s).valid());
   const TetgenResult t = tetrahedralize(s, {});
   expect_fills(s, t.mesh, 26.0);

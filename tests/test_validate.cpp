@@ -108,19 +108,8 @@ TEST(Validate, RepairedCubeIsTheCube) {
 }
 
 TEST(Validate, CavityStaysInwardAndVolumeSubtracts) {
-  // Two nested cubes: the outer [0,3]^3 and a cavity [1,2]^3, both read outward; the repair turns the inner one.
-  Surface s;
-  auto add_cube = [&](double lo, double hi) {
-    const int b = static_cast<int>(s.points.size());
-    for (int k = 0; k < 8; ++k) s.points.push_back({k & 1 ? hi : lo, k & 2 ? hi : lo, k & 4 ? hi : lo});
-    const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-    for (const auto& q : quads) {
-      s.triangles.push_back({b + q[0], b + q[1], b + q[2]});
-      s.triangles.push_back({b + q[0], b + q[2], b + q[3]});
-    }
-  };
-  add_cube(0, 3);
-  add_cube(1, 2);
+  // The repair turns the inner cube inward.
+  Surface s = fixtures::nested_cubes();
   const SurfaceReport r = check_surface(s);
   ASSERT_TRUE(r.valid()) << r.refusal;
   EXPECT_EQ(r.components, 2u);

@@ -3,6 +3,7 @@
 #pragma once
 #include <array>
 #include <cmath>
+#include <vector>
 
 namespace hexdom {
 
@@ -30,5 +31,23 @@ struct BoundingBox {
   }
   double diagonal() const { return norm(max - min); }
 };
+
+// Drops the points no element refers to, numbering the rest in order of first use, and renumbers the elements
+// (any containers of int indices). Returns the old-to-new map (-1 for a dropped point).
+template <class Elements>
+std::vector<int> compact_points(std::vector<Point>& points, Elements& elements) {
+  std::vector<int> remap(points.size(), -1);
+  std::vector<Point> used;
+  for (auto& element : elements)
+    for (int& v : element) {
+      if (remap[v] < 0) {
+        remap[v] = static_cast<int>(used.size());
+        used.push_back(points[v]);
+      }
+      v = remap[v];
+    }
+  points = std::move(used);
+  return remap;
+}
 
 }  // namespace hexdom

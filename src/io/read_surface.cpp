@@ -97,18 +97,7 @@ Surface read_msh_surface(const std::string& path) {
     add_polygon(path, s, poly);
     s.patch.resize(s.triangles.size(), c.physical[e] != 0 ? c.physical[e] : c.entity[e]);
   }
-  // Drop the nodes no triangle uses (a volume mesh's interior nodes, CAD points).
-  std::vector<int> remap(s.points.size(), -1);
-  std::vector<Point> used;
-  for (Triangle& t : s.triangles)
-    for (int& v : t) {
-      if (remap[v] < 0) {
-        remap[v] = static_cast<int>(used.size());
-        used.push_back(s.points[v]);
-      }
-      v = remap[v];
-    }
-  s.points = std::move(used);
+  compact_points(s.points, s.triangles);  // a volume mesh's interior nodes, CAD points
   return s;
 }
 
