@@ -56,6 +56,7 @@ add_library(hexdom_core
   src/frame_field.cpp
   src/nearest.cpp
   src/point_insertion.cpp
+  src/boundary_resample.cpp
   src/recombine/candidates.cpp
   src/recombine/conflicts.cpp
   src/recombine/select.cpp

@@ -11,6 +11,7 @@
 
 #include "hexdom/atomic_file.hpp"
 #include "hexdom/error.hpp"
+#include "hexdom/inside.hpp"
 #include "hexdom/io.hpp"
 #include "hexdom/pipeline.hpp"
 #include "hexdom/report.hpp"
@@ -154,6 +155,42 @@ int run_field(const Global& g, const std::string& input, const FieldArgs& a) {
   return 0;
 }
 
+struct SurfaceArgs {
+  std::string output;
+  double size = 0;
+  hexdom::Insertion mode = hexdom::Insertion::smooth;
+};
+
+int run_surface(const Global& g, const std::string& input, const SurfaceArgs& a) {
+  hexdom::SurfaceReport report;
+  const hexdom::Surface in = hexdom::read_valid_surface(input, &report);
+  const hexdom::FeatureGraph f = hexdom::detect_features(in);
+  const hexdom::SurfaceCrossField c = hexdom::solve_cross_field(in, f);
+  hexdom::ResampleOptions o;
+  o.size = a.size > 0 ? a.size : report.box.diagonal() / hexdom::default_size_divisor;
+  o.mode = a.mode;
+  const hexdom::ResampledBoundary r = hexdom::resample_boundary(in, f, c, o);
+  if (!r.resampled) throw Error(ExitCode::meshing_failed, input + ": cannot resample the boundary: " + r.why_not);
+  std::vector<hexdom::PointArray> pd{{"smoothness", 1, r.smoothness}, {"order", 1, {}}};
+  for (int k : r.order) pd[1].values.push_back(k);
+  std::vector<hexdom::CellArray> cd{{"patch", {}}};
+  for (int p : r.surface.patch) cd[0].values.push_back(p);
+  hexdom::write_surface(r.surface, a.output, pd, cd);
+  if (g.quiet) return 0;
+  hexdom::Surface copy = r.surface;
+  const hexdom::SurfaceReport out = hexdom::check_surface(copy);
+  const hexdom::InsideTest on_new(r.surface), on_old(in);
+  double to_new = 0, to_old = 0;
+  for (const auto& p : in.points) to_new = std::max(to_new, on_new.distance(p));
+  for (const auto& p : r.surface.points) to_old = std::max(to_old, on_old.distance(p));
+  std::cout << "wrote " << a.output << " (size h = " << o.size << ")\n"
+            << r.curve_points << " points on feature curves, " << r.patch_points << " on patches, "
+            << r.surface.triangles.size() << " triangles, genus " << out.genus << ", smallest angle " << out.min_angle
+            << " deg\n"
+            << "distance input -> new " << to_new / o.size << " h, new -> input " << to_old / o.size << " h (vertices)\n";
+  return 0;
+}
+
 int run_mesh(const Global& g, const std::string& input, const MeshArgs& a) {
   const hexdom::Progress progress = [&](const std::string& s) {
     if (!g.quiet) std::cerr << "hexdom: " << s << "\n";
@@ -163,6 +200,7 @@ int run_mesh(const Global& g, const std::string& input, const MeshArgs& a) {
   hexdom::WriteOptions w;
   w.binary = a.binary;
   hexdom::write_mesh(r.mesh, a.output, w);
+  if (!r.resample_note.empty()) std::cerr << "hexdom: " << input << ": boundary kept: " << r.resample_note << "\n";
   if (!a.report.empty()) write_report(a.report, hexdom::to_json(r, input, a.options));
   print_result(g, a.output, r);
   return 0;
@@ -250,9 +288,20 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.1, 1.5));
   mesh->add_option("--smooth-iterations", mesh_args.options.frames.iterations, "Frame smoothing sweeps (default 20)")
       ->check(CLI::NonNegativeNumber);
-  std::string surface_mode = "keep";
-  mesh->add_option("--surface", surface_mode, "keep: the input triangles are the boundary (resample: not built yet)")
+  std::string surface_mode = "resample";
+  mesh->add_option("--surface", surface_mode,
+                   "resample (default): new boundary points along the cross field (planar and disk-like patches; "
+                   "else the input is kept, saying why); keep: the input triangles are the boundary")
       ->check(CLI::IsMember({"keep", "resample"}));
+
+  SurfaceArgs surface_args;
+  auto* surface_cmd = app.add_subcommand("surface", "Resample the boundary along the cross field");
+  surface_cmd->add_option("input", input, "Surface file")->required();
+  surface_cmd->add_option("-o,--output", surface_args.output, "Output surface (.vtu or .msh)")->required();
+  surface_cmd->add_option("--size", surface_args.size, "Spacing h (default: diagonal / 25)")->check(CLI::PositiveNumber);
+  surface_cmd->add_option("--insertion", surface_args.mode, "smooth (default) | frontal")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, hexdom::Insertion>{
+          {"smooth", hexdom::Insertion::smooth}, {"frontal", hexdom::Insertion::frontal}}));
 
   CompareArgs compare_args;
   auto* compare = app.add_subcommand("compare", "Frontal against smoothness-ordered insertion: the paper's Table 1");
@@ -294,16 +343,6 @@ int main(int argc, char** argv) {
   recombine->add_flag("--binary", mesh_args.binary, "Binary .msh instead of ASCII");
   add_recombine_options(recombine, mesh_args.options.recombine);
 
-  // Registered now so that scripts see the final interface; built by later stages.
-  const char* planned[][2] = {{"surface", "Resample the boundary along the cross field"}};
-  std::vector<CLI::App*> not_built;
-  for (const auto& p : planned) {
-    auto* sub = app.add_subcommand(p[0], std::string(p[1]) + " (not implemented yet)");
-    sub->allow_extras();
-    sub->fallthrough(false);
-    not_built.push_back(sub);
-  }
-
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -320,20 +359,13 @@ int main(int argc, char** argv) {
     if (check->parsed()) return run_check(g, input, json, feature_angle);
     if (stats->parsed()) return run_stats(g, input, json);
     if (mesh->parsed()) {
-      if (surface_mode == "resample") {
-        std::cerr << "hexdom: --surface resample is not implemented yet\n";
-        return static_cast<int>(ExitCode::not_implemented);
-      }
+      mesh_args.options.resample_surface = surface_mode == "resample";
       return run_mesh(g, input, mesh_args);
     }
     if (recombine->parsed()) return run_recombine(g, input, mesh_args);
     if (field->parsed()) return run_field(g, input, field_args);
     if (compare->parsed()) return run_compare(g, compare_args);
-    for (auto* sub : not_built)
-      if (sub->parsed()) {
-        std::cerr << "hexdom: '" << sub->get_name() << "' is not implemented yet\n";
-        return static_cast<int>(ExitCode::not_implemented);
-      }
+    if (surface_cmd->parsed()) return run_surface(g, input, surface_args);
   } catch (const Error& e) {
     std::cerr << "hexdom: " << e.what() << "\n";
     return static_cast<int>(e.code());

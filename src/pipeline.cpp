@@ -51,27 +51,46 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
 
   // The frame field on a background mesh at the target size, then the points along it (section 3.4). The boundary is
   // the input surface as it is (boundary resampling is not built yet).
-  const FeatureGraph features = detect_features(surface, options.feature_angle);
-  const SurfaceCrossField cross = solve_cross_field(surface, features);
+  FeatureGraph features = detect_features(surface, options.feature_angle);
+  SurfaceCrossField cross = solve_cross_field(surface, features);
   clock.lap("features and cross field");
+  Surface resampled;
+  const Surface* boundary = &surface;
+  if (options.resample_surface) {
+    say("resampling the boundary");
+    ResampleOptions ro;
+    ro.size = r.size;
+    ro.mode = options.insertion.mode;
+    ResampledBoundary b = resample_boundary(surface, features, cross, ro);
+    if (b.resampled) {
+      resampled = std::move(b.surface);
+      boundary = &resampled;
+      features = detect_features(resampled, options.feature_angle);
+      cross = solve_cross_field(resampled, features);
+    } else {
+      r.resample_note = b.why_not;
+      say("boundary kept as it is: " + b.why_not);
+    }
+    clock.lap("boundary resampling");
+  }
   say("frame field");
   FrameFieldOptions frames = options.frames;
   frames.size = r.size;
-  const FrameField field = build_frame_field(surface, features, cross, frames);
+  const FrameField field = build_frame_field(*boundary, features, cross, frames);
   r.frames = field.stats;
   r.timings.push_back({"background mesh", field.stats.seconds_background});
   r.timings.push_back({"smoothing", field.stats.seconds_smoothing});
   clock.restart();
   say(std::string(options.insertion.mode == Insertion::smooth ? "smoothness-ordered" : "frontal") + " point insertion");
-  const InsertedPoints inserted = insert_points(field, surface, options.insertion);
+  const InsertedPoints inserted = insert_points(field, *boundary, options.insertion);
   r.inserted_points = inserted.points.size();
   clock.lap("point insertion");
 
-  say("tetrahedralizing " + std::to_string(surface.points.size() + inserted.points.size()) + " points");
+  say("tetrahedralizing " + std::to_string(boundary->points.size() + inserted.points.size()) + " points");
   TetgenOptions tetgen;
   tetgen.refine = false;  // the points are the method's: no quality refinement that would add more
   tetgen.interior_points = inserted.points;
-  TetgenResult tets = tetrahedralize(surface, tetgen);
+  TetgenResult tets = tetrahedralize(*boundary, tetgen);
   r.steiner_points = tets.steiner_points;
   clock.lap("tetrahedralize");
 

@@ -89,9 +89,13 @@ TEST(Cli, UnreadableInputExitsThree) {
   EXPECT_EQ(hexdom("stats " + fixtures::data("real/joint.off")).code, 3);
 }
 
-TEST(Cli, NotBuiltYetExitsSixtyFour) {
-  EXPECT_EQ(hexdom("surface " + fixtures::data("real/joint.off") + " -o x.vtu").code, 64);
-  EXPECT_EQ(hexdom("mesh " + fixtures::data("real/joint.off") + " -o x.vtu --surface resample").code, 64);
+TEST(Cli, SurfaceResamplesTheBoundary) {
+  const fs::path out = fs::temp_directory_path() / ("hexdom_cli_surface_" + std::to_string(::getpid()) + ".vtu");
+  const CommandResult r = hexdom("surface " + fixtures::data("paper/cube_h0.1.stl") + " -o " + out.string() + " --size 0.1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("116 points on feature curves"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("genus 0"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(out));
 }
 
 TEST(Cli, StatsJson) {

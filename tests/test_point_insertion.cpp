@@ -27,6 +27,7 @@ std::string grid_cube_file(int n) {
 TEST(Pipeline, GridCubeIsAlmostAllHexes) {
   MeshOptions o;
   o.size = 0.1;
+  o.resample_surface = false;  // --surface keep: the grid is the boundary
   const MeshResult r = mesh_file(grid_cube_file(10), o);
   EXPECT_EQ(r.inserted_points, 729u);  // the 9^3 interior lattice, exactly
   EXPECT_TRUE(r.stats.valid());
@@ -71,10 +72,11 @@ TEST(PointInsertion, KeptPointsRespectTheRules) {
 }
 
 // The paper's claim on its Fig. 6 case: ordering by smoothness gives more hexahedra than the frontal order, all else
-// equal. (The boundary is the input STL here, not resampled, so both are far below the paper's figures.)
+// equal, with the input STL kept as the boundary (`--surface keep`).
 TEST(Pipeline, SmoothBeatsFrontalOnTheCubeHemisphere) {
   MeshOptions o;
   o.size = 0.08;
+  o.resample_surface = false;  // --surface keep
   const MeshResult smooth = mesh_file(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o);
   o.insertion.mode = Insertion::frontal;
   const MeshResult frontal = mesh_file(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o);

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "hexdom/boundary_resample.hpp"
 #include "hexdom/cross_field.hpp"
 #include "hexdom/features.hpp"
 #include "hexdom/frame_field.hpp"
@@ -17,6 +18,7 @@ namespace hexdom {
 
 struct MeshOptions {
   double size = 0.0;            // target edge length h; 0: the bounding-box diagonal / default_size_divisor
+  bool resample_surface = true;  // boundary resampled along the cross field (false, or when that fails: the input's)
   double feature_angle = 35.0;  // degrees
   FrameFieldOptions frames;     // its size is set from `size`
   InsertionOptions insertion;
@@ -36,6 +38,7 @@ struct MeshResult {
   double size = 0.0;  // the h actually used
   std::size_t steiner_points = 0;
   std::size_t inserted_points = 0;
+  std::string resample_note;  // why the boundary was kept when resampling was asked for
   FrameFieldStats frames;
   RecombineStats recombination;
   std::vector<StageTime> timings;

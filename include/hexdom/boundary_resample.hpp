@@ -1,0 +1,35 @@
+// Boundary resampling (the end of the paper's section 3.4): feature curves sampled at spacing h, then points on
+// each smooth patch laid along the cross field by the same smoothness-ordered (or frontal) insertion as in the
+// volume, then a new triangulation of exactly those points, patch by patch in a parametrisation (planar patches:
+// their plane; disk-like patches: Tutte's barycentric map, CGAL). Watertight by construction: patches share the
+// sampled curves.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "hexdom/cross_field.hpp"
+#include "hexdom/features.hpp"
+#include "hexdom/point_insertion.hpp"
+#include "hexdom/surface.hpp"
+
+namespace hexdom {
+
+struct ResampleOptions {
+  double size = 0.0;   // h (required)
+  Insertion mode = Insertion::smooth;
+  double exclusion = 0.7;  // kept points at least this * h apart (L-infinity in the cross's frame)
+};
+
+struct ResampledBoundary {
+  bool resampled = false;     // false: a patch could not be parametrised; `surface` is then the input
+  std::string why_not;        // the reason, naming the patch
+  Surface surface;            // with `patch` per triangle
+  std::vector<double> smoothness;  // per vertex (2D cross-field smoothness there)
+  std::vector<int> order;          // per vertex: insertion order (curve points first, -1 for them)
+  std::size_t curve_points = 0, patch_points = 0;
+};
+
+ResampledBoundary resample_boundary(const Surface& surface, const FeatureGraph& features,
+                                    const SurfaceCrossField& cross, const ResampleOptions& options);
+
+}  // namespace hexdom

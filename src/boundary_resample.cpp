@@ -1,0 +1,375 @@
+#include "hexdom/boundary_resample.hpp"
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/Barycentric_mapping_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/parameterize.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/Polygon_mesh_processing/border.h>
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <map>
+#include <queue>
+
+#include "hexdom/nearest.hpp"
+#include "hexdom/validate.hpp"
+
+namespace hexdom {
+
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P3 = K::Point_3;
+using P2 = K::Point_2;
+using Mesh = CGAL::Surface_mesh<P3>;
+using Tri3 = K::Triangle_3;
+using TriIt = std::vector<Tri3>::const_iterator;
+using Primitive = CGAL::AABB_triangle_primitive<K, TriIt>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+
+struct FaceInfo {
+  int nesting = -1;
+};
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
+using Fb = CGAL::Triangulation_face_base_with_info_2<FaceInfo, K, CGAL::Constrained_triangulation_face_base_2<K>>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+
+struct CurvePoint {
+  Point p;
+  int a, b;  // the input edge it lies on (a == b at an input vertex)
+  double t;  // position along it
+};
+
+// Where a sampled point lies in a patch: its triangle and barycentric coordinates.
+struct OnPatch {
+  int triangle;
+  std::array<double, 3> bary;
+};
+
+std::array<double, 3> barycentric(const Point& q, const Point& a, const Point& b, const Point& c) {
+  const Vec3 v0 = b - a, v1 = c - a, v2 = q - a;
+  const double d00 = dot(v0, v0), d01 = dot(v0, v1), d11 = dot(v1, v1), d20 = dot(v2, v0), d21 = dot(v2, v1);
+  const double den = d00 * d11 - d01 * d01;
+  if (den == 0) return {1, 0, 0};
+  const double v = (d11 * d20 - d01 * d21) / den, w = (d00 * d21 - d01 * d20) / den;
+  return {1 - v - w, v, w};
+}
+
+Vec3 unit(const Vec3& v) {
+  const double l = norm(v);
+  return l > 0 ? (1.0 / l) * v : Vec3{0, 0, 0};
+}
+
+}  // namespace
+
+ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& f, const SurfaceCrossField& field,
+                                    const ResampleOptions& o) {
+  ResampledBoundary out;
+  out.surface = s;
+  const double h = o.size;
+  const int nt = static_cast<int>(s.triangles.size());
+
+  // Edge -> triangles, to know which patches a curve separates.
+  std::map<std::array<int, 2>, std::vector<int>> edge_tris;
+  for (int t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int a = s.triangles[t][k], b = s.triangles[t][(k + 1) % 3];
+      edge_tris[{std::min(a, b), std::max(a, b)}].push_back(t);
+    }
+
+  // 1. Feature curves: a whole number of near-equal segments of length about h; their end vertices are kept.
+  std::vector<CurvePoint> points;   // curve points first, then patch points (as CurvePoint with a = -1)
+  std::map<int, int> at_vertex;      // input vertex -> new point
+  struct Segment {
+    int a, b;         // new points
+    int patch[2];
+  };
+  std::vector<Segment> segments;
+  auto vertex_point = [&](int v) {
+    const auto [it, fresh] = at_vertex.emplace(v, static_cast<int>(points.size()));
+    if (fresh) points.push_back({s.points[v], v, v, 0.0});
+    return it->second;
+  };
+  for (const auto& chain : f.curves) {
+    if (chain.size() < 2) continue;
+    std::vector<double> acc{0.0};
+    for (std::size_t i = 1; i < chain.size(); ++i) acc.push_back(acc.back() + norm(s.points[chain[i]] - s.points[chain[i - 1]]));
+    const bool closed = chain.front() == chain.back();
+    const int n = std::max(closed ? 3 : 1, static_cast<int>(std::lround(acc.back() / h)));
+    const auto& tris = edge_tris[{std::min(chain[0], chain[1]), std::max(chain[0], chain[1])}];
+    const int pa = f.patch[tris[0]], pb = tris.size() > 1 ? f.patch[tris[1]] : pa;
+    int prev = vertex_point(chain.front());
+    std::size_t seg = 1;
+    for (int k = 1; k < n; ++k) {
+      const double target = acc.back() * k / n;
+      while (seg + 1 < acc.size() && acc[seg] < target) ++seg;
+      const double t = (target - acc[seg - 1]) / std::max(1e-300, acc[seg] - acc[seg - 1]);
+      const int a = chain[seg - 1], b = chain[seg];
+      const int id = static_cast<int>(points.size());
+      points.push_back({(1 - t) * s.points[a] + t * s.points[b], a, b, t});
+      segments.push_back({prev, id, {pa, pb}});
+      prev = id;
+    }
+    segments.push_back({prev, vertex_point(chain.back()), {pa, pb}});
+  }
+  out.curve_points = points.size();
+
+  // Per patch: its triangles, a parametrisation, the points laid along the cross field, a triangulation.
+  std::vector<std::vector<int>> patch_tris(f.patch_count);
+  for (int t = 0; t < nt; ++t) patch_tris[f.patch[t]].push_back(t);
+  const NearestPoints nearest_vertex(s.points);
+  std::vector<Triangle> result;
+  std::vector<int> result_patch;
+  std::vector<double> smooth(points.size(), 1.0);
+  std::vector<int> order(points.size(), -1);
+  int inserted = 0;
+
+  for (int p = 0; p < f.patch_count; ++p) {
+    const auto& tris = patch_tris[p];
+    // Local mesh of the patch.
+    std::map<int, int> local;
+    std::vector<int> global;
+    Mesh mesh;
+    std::vector<Mesh::Vertex_index> vh;
+    for (int t : tris)
+      for (int v : s.triangles[t])
+        if (local.emplace(v, static_cast<int>(global.size())).second) {
+          global.push_back(v);
+          vh.push_back(mesh.add_vertex(P3(s.points[v][0], s.points[v][1], s.points[v][2])));
+        }
+    for (int t : tris)
+      mesh.add_face(vh[local[s.triangles[t][0]]], vh[local[s.triangles[t][1]]], vh[local[s.triangles[t][2]]]);
+    // UV of the patch's vertices: its plane when flat, else Tutte's map of a disk.
+    Vec3 mean{0, 0, 0};
+    for (int t : tris) {
+      const Triangle& x = s.triangles[t];
+      mean = mean + cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]]);
+    }
+    const Vec3 nbar = unit(mean);
+    bool planar = true;
+    for (int t : tris) {
+      const Triangle& x = s.triangles[t];
+      planar = planar && dot(unit(cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]])), nbar) > 0.9995;
+    }
+    std::vector<P2> uv(global.size());
+    if (planar) {
+      const Vec3 e1 = unit(std::fabs(nbar[0]) < 0.9 ? cross(nbar, Vec3{1, 0, 0}) : cross(nbar, Vec3{0, 1, 0}));
+      const Vec3 e2 = cross(nbar, e1);
+      for (std::size_t i = 0; i < global.size(); ++i) uv[i] = P2(dot(s.points[global[i]], e1), dot(s.points[global[i]], e2));
+    } else {
+      std::vector<Mesh::Halfedge_index> borders;
+      CGAL::Polygon_mesh_processing::extract_boundary_cycles(mesh, std::back_inserter(borders));
+      const long chi = static_cast<long>(mesh.number_of_vertices()) - static_cast<long>(mesh.number_of_edges()) +
+                       static_cast<long>(mesh.number_of_faces());
+      if (borders.size() != 1 || chi != 1) {
+        out.why_not = "patch " + std::to_string(p) + " is curved and not a disk (" + std::to_string(borders.size()) +
+                      " border loops)";
+        out.surface = s;
+        return out;
+      }
+      namespace SMP = CGAL::Surface_mesh_parameterization;
+      auto uvmap = mesh.add_property_map<Mesh::Vertex_index, P2>("v:uv").first;
+      using Border = SMP::Circular_border_arc_length_parameterizer_3<Mesh>;
+      SMP::Barycentric_mapping_parameterizer_3<Mesh, Border> param;
+      if (SMP::parameterize(mesh, param, borders[0], uvmap) != SMP::OK) {
+        out.why_not = "patch " + std::to_string(p) + " could not be parametrised";
+        out.surface = s;
+        return out;
+      }
+      for (std::size_t i = 0; i < global.size(); ++i) uv[i] = uvmap[vh[i]];
+    }
+    auto uv_of_vertex = [&](int v) { return uv[local.at(v)]; };
+    auto uv_on = [&](const OnPatch& on) {
+      const Triangle& x = s.triangles[on.triangle];
+      double u = 0, w = 0;
+      for (int k = 0; k < 3; ++k) {
+        const P2 q = uv_of_vertex(x[k]);
+        u += on.bary[k] * q.x();
+        w += on.bary[k] * q.y();
+      }
+      return P2(u, w);
+    };
+
+    // The patch's points: its curve points, then points laid along the cross field.
+    std::vector<int> ids;        // new point ids in this patch
+    std::vector<P2> ids_uv;
+    std::map<int, std::size_t> slot;
+    auto add = [&](int id, const P2& q) {
+      if (slot.emplace(id, ids.size()).second) {
+        ids.push_back(id);
+        ids_uv.push_back(q);
+      }
+    };
+    std::vector<std::array<int, 2>> constraints;
+    for (const Segment& g : segments) {
+      if (g.patch[0] != p && g.patch[1] != p) continue;
+      for (int e : {g.a, g.b}) {
+        const CurvePoint& c = points[e];
+        add(e, c.a == c.b ? uv_of_vertex(c.a)
+                          : P2((1 - c.t) * uv_of_vertex(c.a).x() + c.t * uv_of_vertex(c.b).x(),
+                               (1 - c.t) * uv_of_vertex(c.a).y() + c.t * uv_of_vertex(c.b).y()));
+      }
+      constraints.push_back({g.a, g.b});
+    }
+    if (constraints.empty()) {
+      out.why_not = "patch " + std::to_string(p) + " has no feature curve around it";
+      out.surface = s;
+      return out;
+    }
+    std::vector<Tri3> tri3;
+    for (int t : tris) {
+      const Triangle& x = s.triangles[t];
+      tri3.emplace_back(P3(s.points[x[0]][0], s.points[x[0]][1], s.points[x[0]][2]),
+                        P3(s.points[x[1]][0], s.points[x[1]][1], s.points[x[1]][2]),
+                        P3(s.points[x[2]][0], s.points[x[2]][1], s.points[x[2]][2]));
+    }
+    Tree tree(tri3.cbegin(), tri3.cend());
+    tree.accelerate_distance_queries();
+    std::vector<Point> kept;  // this patch's points so far (3D), for the exclusion test
+    for (int id : ids) kept.push_back(points[id].p);
+    using Entry = std::pair<double, int>;
+    std::priority_queue<Entry> heap;  // (smoothness, -index): highest smoothness, then lowest index
+    std::deque<int> fifo;
+    auto smooth_at = [&](const Point& q) { return field.smoothness[nearest_vertex.nearest(q)]; };
+    auto push = [&](int k) {
+      if (o.mode == Insertion::smooth) heap.push({smooth_at(kept[k]), -k});
+      else fifo.push_back(k);
+    };
+    for (std::size_t k = 0; k < kept.size(); ++k) push(static_cast<int>(k));
+    const double r = o.exclusion * h;
+    while (!heap.empty() || !fifo.empty()) {
+      int k;
+      if (o.mode == Insertion::smooth) k = -heap.top().second, heap.pop();
+      else k = fifo.front(), fifo.pop_front();
+      const Point q0 = kept[k];
+      const int vtx = nearest_vertex.nearest(q0);
+      // The cross of the nearest input vertex, turned into this patch's tangent plane: at a feature vertex the
+      // vertex normal is a compromise between the faces, the patch's own triangle normal is not.
+      const auto at = tree.closest_point_and_primitive(P3(q0[0], q0[1], q0[2]));
+      const Triangle& tq = s.triangles[tris[static_cast<std::size_t>(at.second - tri3.cbegin())]];
+      const Vec3 nt = unit(cross(s.points[tq[1]] - s.points[tq[0]], s.points[tq[2]] - s.points[tq[0]]));
+      Vec3 t1 = field.d1[vtx] - dot(field.d1[vtx], nt) * nt;
+      if (norm(t1) < 0.3) t1 = field.d2[vtx] - dot(field.d2[vtx], nt) * nt;
+      t1 = unit(t1);
+      const Vec3 d[2] = {t1, cross(nt, t1)};
+      for (const Vec3& dir : d)
+        for (double sign : {-1.0, 1.0}) {
+          const Point c = q0 + (sign * h) * dir;
+          const auto hit = tree.closest_point_and_primitive(P3(c[0], c[1], c[2]));
+          const Point q{hit.first.x(), hit.first.y(), hit.first.z()};
+          if (norm(q - c) > 0.5 * h) continue;  // walked off the patch
+          const int vq = nearest_vertex.nearest(q);
+          const Vec3 a1 = field.d1[vq], a2 = field.d2[vq];
+          bool close = false;
+          for (const Point& x : kept)
+            if (std::fabs(dot(x - q, a1)) < r && std::fabs(dot(x - q, a2)) < r && norm(x - q) < 1.5 * r) {
+              close = true;
+              break;
+            }
+          if (close) continue;
+          // Not too close to the patch's border between its samples.
+          bool near_border = false;
+          for (const auto& g : constraints) {
+            const Point& A = points[g[0]].p;
+            const Vec3 AB = points[g[1]].p - A;
+            const double t = std::clamp(dot(q - A, AB) / std::max(1e-300, dot(AB, AB)), 0.0, 1.0);
+            if (norm(q - (A + t * AB)) < 0.4 * h) {
+              near_border = true;
+              break;
+            }
+          }
+          if (near_border) continue;
+          const int tri = tris[static_cast<std::size_t>(hit.second - tri3.cbegin())];
+          const Triangle& x = s.triangles[tri];
+          const OnPatch on{tri, barycentric(q, s.points[x[0]], s.points[x[1]], s.points[x[2]])};
+          const int id = static_cast<int>(points.size());
+          points.push_back({q, -1, -1, 0.0});
+          smooth.push_back(smooth_at(q));
+          order.push_back(inserted++);
+          add(id, uv_on(on));
+          kept.push_back(q);
+          push(static_cast<int>(kept.size()) - 1);
+        }
+    }
+    // Constrained Delaunay in the parametrisation; the faces inside the border (odd nesting) are the patch's.
+    CDT cdt;
+    std::vector<CDT::Vertex_handle> handle(ids.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      handle[i] = cdt.insert(ids_uv[i]);
+      handle[i]->info() = ids[i];
+    }
+    for (const auto& g : constraints) cdt.insert_constraint(handle[slot[g[0]]], handle[slot[g[1]]]);
+    std::deque<std::pair<CDT::Face_handle, int>> todo{{cdt.infinite_face(), 0}};
+    while (!todo.empty()) {
+      auto [fh, level] = todo.front();
+      todo.pop_front();
+      if (fh->info().nesting != -1) continue;
+      fh->info().nesting = level;
+      for (int i = 0; i < 3; ++i) {
+        const CDT::Face_handle nb = fh->neighbor(i);
+        if (nb->info().nesting != -1) continue;
+        if (cdt.is_constrained(CDT::Edge(fh, i))) todo.emplace_back(nb, level + 1);
+        else todo.emplace_front(nb, level);
+      }
+    }
+    // Orientation: the parametrisation keeps or mirrors the outward side; one input triangle tells which.
+    const Triangle& t0 = s.triangles[tris[0]];
+    const bool flip = CGAL::orientation(uv_of_vertex(t0[0]), uv_of_vertex(t0[1]), uv_of_vertex(t0[2])) == CGAL::CLOCKWISE;
+    std::size_t vertices_in_cdt = 0;
+    for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) ++vertices_in_cdt;
+    if (vertices_in_cdt != ids.size()) {
+      out.why_not = "patch " + std::to_string(p) + ": two sampled points coincide in its parametrisation";
+      out.surface = s;
+      return out;
+    }
+    for (auto fh = cdt.finite_faces_begin(); fh != cdt.finite_faces_end(); ++fh) {
+      if (fh->info().nesting % 2 != 1) continue;
+      Triangle t{fh->vertex(0)->info(), fh->vertex(1)->info(), fh->vertex(2)->info()};
+      if (flip) std::swap(t[1], t[2]);
+      result.push_back(t);
+      result_patch.push_back(p);
+    }
+    out.patch_points += ids.size() - constraints.size();
+  }
+  out.patch_points = points.size() - out.curve_points;
+
+  Surface r;
+  for (const CurvePoint& c : points) r.points.push_back(c.p);
+  r.triangles = result;
+  r.patch = result_patch;
+  Surface check = r;
+  const SurfaceReport report = check_surface(check);
+  const long chi_in = static_cast<long>(s.points.size()) - static_cast<long>(edge_tris.size()) + nt;
+  const long chi_out = static_cast<long>(report.vertices) - static_cast<long>(report.edges) +
+                       static_cast<long>(report.triangles);
+  if (report.valid() && chi_in != chi_out) {
+    out.why_not = "the resampled boundary changed the topology (Euler characteristic " + std::to_string(chi_in) +
+                  " -> " + std::to_string(chi_out) + ")";
+    out.surface = s;
+    return out;
+  }
+  if (!report.valid() || report.flipped_triangles != 0) {
+    out.why_not = "the resampled boundary is not a valid solid (" +
+                  (report.valid() ? std::to_string(report.flipped_triangles) + " triangles the wrong way"
+                                  : report.refusal) + ")";
+    out.surface = s;
+    return out;
+  }
+  out.resampled = true;
+  out.surface = std::move(r);
+  out.smoothness = std::move(smooth);
+  out.order = std::move(order);
+  return out;
+}
+
+}  // namespace hexdom

@@ -1,0 +1,133 @@
+// Boundary resampling: a valid, watertight boundary of the same topology, on the input surface, features kept.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fixtures.hpp"
+#include "hexdom/boundary_resample.hpp"
+#include "hexdom/inside.hpp"
+#include "hexdom/pipeline.hpp"
+#include "hexdom/validate.hpp"
+
+using namespace hexdom;
+
+namespace {
+
+ResampledBoundary resample(const Surface& s, double h) {
+  const FeatureGraph f = detect_features(s);
+  const SurfaceCrossField c = solve_cross_field(s, f);
+  ResampleOptions o;
+  o.size = h;
+  return resample_boundary(s, f, c, o);
+}
+
+// Largest distance from the points of `a` to the surface `b`.
+double one_sided(const Surface& a, const Surface& b) {
+  const InsideTest on_b(b);
+  double worst = 0;
+  for (const Point& p : a.points) worst = std::max(worst, on_b.distance(p));
+  return worst;
+}
+
+TEST(BoundaryResample, CubeFacesBecomeGrids) {
+  const Surface cube = read_valid_surface(fixtures::data("paper/cube_h0.1.stl"));
+  const ResampledBoundary r = resample(cube, 0.1);
+  ASSERT_TRUE(r.resampled) << r.why_not;
+  Surface s = r.surface;
+  const SurfaceReport rep = check_surface(s);
+  EXPECT_TRUE(rep.valid()) << rep.refusal;
+  EXPECT_EQ(rep.genus, 0);
+  EXPECT_EQ(rep.flipped_triangles, 0u);
+  EXPECT_NEAR(rep.volume, 1.0, 1e-12);  // planar faces: the new boundary is the cube exactly
+  // A regular 10 x 10 grid on every face has 8 + 12*9 + 6*81 = 602 points.
+  EXPECT_EQ(r.curve_points, 8u + 12u * 9u);
+  EXPECT_NEAR(static_cast<double>(s.points.size()), 602.0, 0.03 * 602);
+  EXPECT_LT(one_sided(s, cube), 1e-12);
+  EXPECT_LT(one_sided(cube, s), 1e-12);
+}
+
+TEST(BoundaryResample, CubeHemisphereKeepsTheRimAndTheShape) {
+  const Surface input = read_valid_surface(fixtures::data("paper/cube_hemisphere_h0.05.stl"));
+  const double h = 0.08;
+  const ResampledBoundary r = resample(input, h);
+  ASSERT_TRUE(r.resampled) << r.why_not;
+  Surface s = r.surface;
+  const SurfaceReport rep = check_surface(s);
+  EXPECT_TRUE(rep.valid()) << rep.refusal;
+  EXPECT_EQ(rep.genus, 0);
+  EXPECT_EQ(rep.components, 1u);
+  // Every new point is on the input surface; the input is within a tenth of h of the new one.
+  EXPECT_LT(one_sided(s, input), 1e-9);
+  const double back = one_sided(input, s);
+  std::printf("cube + half-sphere, h = %g: %zu points (%zu on curves), input to new surface %.3g h\n", h,
+              s.points.size(), r.curve_points, back / h);
+  EXPECT_LT(back, 0.1 * h);
+  // The rim circle (centre (0.5, 0.5, 1), radius 0.5) is kept as a chain of mesh edges: its points are curve points.
+  std::size_t on_rim = 0;
+  for (std::size_t i = 0; i < r.curve_points; ++i) {
+    const Point& p = r.surface.points[i];  // (check_surface renumbers its copy)
+    if (std::fabs(p[2] - 1) < 1e-9 && std::fabs(std::hypot(p[0] - 0.5, p[1] - 0.5) - 0.5) < 1e-3) ++on_rim;
+  }
+  EXPECT_NEAR(static_cast<double>(on_rim), 3.14159 / h, 2.0);
+}
+
+// A curved patch that is not a disk (a cylinder's side) cannot be parametrised: the input is kept, saying why.
+TEST(BoundaryResample, FallsBackAndSaysWhy) {
+  Surface cyl;
+  const int around = 32, rings = 4;
+  for (int r = 0; r <= rings; ++r)
+    for (int k = 0; k < around; ++k) {
+      const double t = 2 * 3.14159265358979 * k / around;
+      cyl.points.push_back({std::cos(t), std::sin(t), 2.0 * r / rings});
+    }
+  const int c0 = static_cast<int>(cyl.points.size());
+  cyl.points.push_back({0, 0, 0});
+  cyl.points.push_back({0, 0, 2});
+  auto id = [&](int r, int k) { return r * around + (k % around); };
+  for (int r = 0; r < rings; ++r)
+    for (int k = 0; k < around; ++k) {
+      cyl.triangles.push_back({id(r, k), id(r, k + 1), id(r + 1, k + 1)});
+      cyl.triangles.push_back({id(r, k), id(r + 1, k + 1), id(r + 1, k)});
+    }
+  for (int k = 0; k < around; ++k) {
+    cyl.triangles.push_back({c0, id(0, k + 1), id(0, k)});
+    cyl.triangles.push_back({c0 + 1, id(rings, k), id(rings, k + 1)});
+  }
+  ASSERT_TRUE(check_surface(cyl).valid());
+  const ResampledBoundary r = resample(cyl, 0.3);
+  EXPECT_FALSE(r.resampled);
+  EXPECT_NE(r.why_not.find("not a disk"), std::string::npos) << r.why_not;
+  EXPECT_EQ(r.surface.triangles.size(), cyl.triangles.size());
+}
+
+TEST(Pipeline, ResampledCubeIsAlmostAllHexes) {
+  MeshOptions o;
+  o.size = 0.1;
+  o.resample_surface = true;
+  const MeshResult r = mesh_file(fixtures::data("paper/cube_h0.1.stl"), o);
+  EXPECT_TRUE(r.resample_note.empty()) << r.resample_note;
+  EXPECT_TRUE(r.stats.valid());
+  EXPECT_TRUE(r.stats.conforming());
+  EXPECT_NEAR(r.stats.volume, 1.0, 1e-9);
+  std::printf("cube (h0.1 STL) resampled, h = 0.1: %zu vertices, %zu cells, hex ratio %.1f %% / %.1f %%\n",
+              r.stats.vertices, r.stats.cells, 100 * r.stats.hex_ratio_number, 100 * r.stats.hex_ratio_volume);
+  EXPECT_GE(r.stats.hex_ratio_volume, 0.94);
+}
+
+TEST(Pipeline, ResampledCubeHemisphere) {
+  MeshOptions o;
+  o.size = 0.08;
+  o.resample_surface = true;
+  const MeshResult r = mesh_file(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o);
+  EXPECT_TRUE(r.resample_note.empty()) << r.resample_note;
+  EXPECT_TRUE(r.stats.valid());
+  EXPECT_TRUE(r.stats.conforming());
+  EXPECT_NEAR(r.stats.boundary_volume, r.stats.volume, 1e-9 * r.stats.volume);
+  // Within the resampling's discretisation error of the input's volume.
+  EXPECT_NEAR(r.stats.volume, r.surface.volume, 5e-3 * r.surface.volume);
+  std::printf("cube + half-sphere resampled, h = 0.08: %zu vertices, %zu cells, hex ratio %.1f %% / %.1f %%\n",
+              r.stats.vertices, r.stats.cells, 100 * r.stats.hex_ratio_number, 100 * r.stats.hex_ratio_volume);
+  EXPECT_GE(r.stats.hex_ratio_volume, 0.6);
+}
+
+}  // namespace
