@@ -41,7 +41,9 @@ TEST(BoundaryResample, CubeFacesBecomeGrids) {
   EXPECT_NEAR(rep.volume, 1.0, 1e-12);  // planar faces: the new boundary is the cube exactly
   // A regular 10 x 10 grid on every face has 8 + 12*9 + 6*81 = 602 points.
   EXPECT_EQ(r.curve_points, 8u + 12u * 9u);
-  EXPECT_NEAR(static_cast<double>(s.points.size()), 602.0, 0.03 * 602);
+  EXPECT_EQ(s.points.size(), 602u);
+  EXPECT_EQ(r.patch_points, 6u * 81u);
+  EXPECT_GT(rep.min_angle, 30.0);  // near right isosceles pairs
   EXPECT_LT(one_sided(s, cube), 1e-12);
   EXPECT_LT(one_sided(cube, s), 1e-12);
 }
@@ -111,7 +113,7 @@ TEST(Pipeline, ResampledCubeIsAlmostAllHexes) {
   EXPECT_NEAR(r.stats.volume, 1.0, 1e-9);
   std::printf("cube (h0.1 STL) resampled, h = 0.1: %zu vertices, %zu cells, hex ratio %.1f %% / %.1f %%\n",
               r.stats.vertices, r.stats.cells, 100 * r.stats.hex_ratio_number, 100 * r.stats.hex_ratio_volume);
-  EXPECT_GE(r.stats.hex_ratio_volume, 0.94);
+  EXPECT_GE(r.stats.hex_ratio_volume, 0.99);
 }
 
 TEST(Pipeline, ResampledCubeHemisphere) {
