@@ -127,6 +127,19 @@ double frame_energy(const FrameField& f) {
   return e;
 }
 
+double weighted_frame_energy(const FrameField& f, const FrameFieldOptions& o) {
+  double e = 0;
+  auto c = [&](int v) { return f.smoothness[v] >= o.smooth_threshold ? 1.0 : o.low_weight; };
+  for (int v = 0; v < static_cast<int>(f.frame.size()); ++v)
+    for (int k = f.offset[v]; k < f.offset[v + 1]; ++k) {
+      const int w = f.neighbours[k];
+      if (w < v) continue;
+      const double d = frame_distance(f.frame[v], f.frame[w]);
+      e += (c(v) + c(w)) * d * d;
+    }
+  return e;
+}
+
 double smoothing_sweep(FrameField& f, const FrameFieldOptions& o) {
   f.smoothness = frame_smoothness(f, o.estimator);
   const int n = static_cast<int>(f.frame.size());
@@ -141,6 +154,7 @@ double smoothing_sweep(FrameField& f, const FrameFieldOptions& o) {
       // weight once that is above 1 (the plain sum would turn a node N times too far among smooth neighbours).
       // Among rough neighbours only (weights 1e-3) the node barely moves: what comes from a singularity spreads
       // slowly, as the paper intends.
+      const double cv = f.smoothness[v] >= o.smooth_threshold ? 1.0 : o.low_weight;
       Vec3 sum{0, 0, 0};
       double total = 0, before = 0;
       for (int k = f.offset[v]; k < f.offset[v + 1]; ++k) {
@@ -150,17 +164,19 @@ double smoothing_sweep(FrameField& f, const FrameFieldOptions& o) {
         const Vec3 r = rotation_vector(target * conjugate(f.frame[v]));
         sum = sum + c * r;
         total += c;
-        before += dot(r, r);  // |r| is the frame distance: the target is the closest representative
+        before += (c + cv) * dot(r, r);  // |r| is the frame distance: the target is the closest representative
       }
       if (total <= 0) return;
-      // Taken only if it lowers the node's share of the energy (sum of d^2 to its neighbours), halved once if not:
-      // the neighbours are fixed during the update and nodes of one colour are not adjacent, so every sweep lowers
-      // the field energy.
+      // Taken only if it lowers the node's share of the weighted energy sum over edges of (c_u + c_v) d(u, v)^2,
+      // halved once if not: the weights are fixed for the sweep, the neighbours during the update, and nodes of one
+      // colour are not adjacent, so every sweep lowers the weighted energy. (The unweighted energy may rise where a
+      // rough node turns towards its smooth neighbours, which is what the weights are for.)
       auto local_energy = [&](const Quaternion& q) {
         double e = 0;
         for (int k = f.offset[v]; k < f.offset[v + 1]; ++k) {
-          const double d = frame_distance(q, f.frame[f.neighbours[k]]);
-          e += d * d;
+          const int w = f.neighbours[k];
+          const double d = frame_distance(q, f.frame[w]);
+          e += ((f.smoothness[w] >= o.smooth_threshold ? 1.0 : o.low_weight) + cv) * d * d;
         }
         return e;
       };

@@ -184,18 +184,18 @@ TEST(FrameField, SmoothingLowersTheEnergyAndIsDeterministic) {
     ASSERT_EQ(one.field.frame[v].y, two.field.frame[v].y);
     ASSERT_EQ(one.field.frame[v].z, two.field.frame[v].z);
   }
-  // Sweep by sweep, the energy does not go up.
+  // Sweep by sweep, the weighted energy (weights of the sweep's smoothness) does not go up.
   Field f = field_of(s, 0.1, [] {
     FrameFieldOptions z;
     z.iterations = 0;
     return z;
   }());
-  double e = frame_energy(f.field);
   for (int i = 0; i < 10; ++i) {
+    f.field.smoothness = frame_smoothness(f.field, o.estimator);  // what the sweep computes first
+    const double before = weighted_frame_energy(f.field, o);
     smoothing_sweep(f.field, o);
-    const double next = frame_energy(f.field);
-    EXPECT_LE(next, e * (1 + 1e-9)) << "sweep " << i;
-    e = next;
+    const double after = weighted_frame_energy(f.field, o);
+    EXPECT_LE(after, before * (1 + 1e-12)) << "sweep " << i;
   }
 }
 

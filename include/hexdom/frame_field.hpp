@@ -54,5 +54,7 @@ FrameField build_frame_field(const Surface& surface, const FeatureGraph& feature
 double smoothing_sweep(FrameField& field, const FrameFieldOptions& options);
 std::vector<double> frame_smoothness(const FrameField& field, SmoothnessEstimator estimator);
 double frame_energy(const FrameField& field);
+// Sum over edges of (c_u + c_v) d^2 with the weights of the current smoothness: what each sweep lowers.
+double weighted_frame_energy(const FrameField& field, const FrameFieldOptions& options);
 
 }  // namespace hexdom
