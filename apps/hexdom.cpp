@@ -187,7 +187,9 @@ int run_surface(const Global& g, const std::string& input, const SurfaceArgs& a)
             << r.curve_points << " points on feature curves, " << r.patch_points << " on patches, "
             << r.surface.triangles.size() << " triangles, genus " << out.genus << ", smallest angle " << out.min_angle
             << " deg\n"
-            << "distance input -> new " << to_new / o.size << " h, new -> input " << to_old / o.size << " h (vertices)\n";
+            << "distance input -> new " << to_new / o.size << " h, new -> input " << to_old / o.size << " h (vertices)\n"
+            << "quad-pairing ratio " << 100 * hexdom::quad_pairing_ratio(r.surface) << " % (input: "
+            << 100 * hexdom::quad_pairing_ratio(in) << " %)\n";
   return 0;
 }
 

@@ -44,6 +44,7 @@ TEST(BoundaryResample, CubeFacesBecomeGrids) {
   EXPECT_EQ(s.points.size(), 602u);
   EXPECT_EQ(r.patch_points, 6u * 81u);
   EXPECT_GT(rep.min_angle, 30.0);  // near right isosceles pairs
+  EXPECT_GE(quad_pairing_ratio(r.surface), 0.99);
   EXPECT_LT(one_sided(s, cube), 1e-12);
   EXPECT_LT(one_sided(cube, s), 1e-12);
 }
@@ -64,6 +65,9 @@ TEST(BoundaryResample, CubeHemisphereKeepsTheRimAndTheShape) {
   std::printf("cube + half-sphere, h = %g: %zu points (%zu on curves), input to new surface %.3g h\n", h,
               s.points.size(), r.curve_points, back / h);
   EXPECT_LT(back, 0.1 * h);
+  const double pairing = quad_pairing_ratio(r.surface);
+  std::printf("quad-pairing ratio: %.1f %% (input %.1f %%)\n", 100 * pairing, 100 * quad_pairing_ratio(input));
+  EXPECT_GE(pairing, 0.90);
   // The rim circle (centre (0.5, 0.5, 1), radius 0.5) is kept as a chain of mesh edges: its points are curve points.
   std::size_t on_rim = 0;
   for (std::size_t i = 0; i < r.curve_points; ++i) {

@@ -29,6 +29,11 @@ struct ResampledBoundary {
   std::size_t curve_points = 0, patch_points = 0;
 };
 
+// The fraction of triangles that pair into quads whose corner angles are all within 45-135 degrees (two triangles
+// across an edge, on one patch): greedy by how square the quad is, then one pass of augmenting paths of length 3.
+// Not a maximum matching (no Blossom in Debian's C++ packages), a lower bound of it.
+double quad_pairing_ratio(const Surface& surface);
+
 ResampledBoundary resample_boundary(const Surface& surface, const FeatureGraph& features,
                                     const SurfaceCrossField& cross, const ResampleOptions& options);
 
