@@ -1,5 +1,6 @@
 #include "hexdom/frame_field.hpp"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -102,9 +103,11 @@ void build_adjacency(FrameField& f) {
 std::vector<double> frame_smoothness(const FrameField& f, SmoothnessEstimator estimator) {
   const int n = static_cast<int>(f.frame.size());
   std::vector<double> s(n, 1.0);
-  tbb::parallel_for(0, n, [&](int v) {
+  // Blocks of nodes, not single ones: the per-task overhead was a tenth of the sweep.
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& range) {
+   for (int v = range.begin(); v != range.end(); ++v) {
     const int b = f.offset[v], e = f.offset[v + 1];
-    if (b == e) return;
+    if (b == e) continue;
     double sum = 0;
     for (int k = b; k < e; ++k) {
       const Quaternion& other = f.frame[f.neighbours[k]];
@@ -112,6 +115,7 @@ std::vector<double> frame_smoothness(const FrameField& f, SmoothnessEstimator es
                                                      : frame_distance(f.frame[v], other);
     }
     s[v] = std::clamp(1.0 - sum / (e - b) / (pi / 4), 0.0, 1.0);
+   }
   });
   return s;
 }
@@ -148,7 +152,8 @@ double smoothing_sweep(FrameField& f, const FrameFieldOptions& o) {
     if (f.colour[v] >= 0) by_colour[f.colour[v]].push_back(v);
   std::vector<double> rotation(n, 0.0);
   for (const auto& nodes : by_colour)
-    tbb::parallel_for(std::size_t{0}, nodes.size(), [&](std::size_t i) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nodes.size(), 256), [&](const tbb::blocked_range<std::size_t>& range) {
+     for (std::size_t i = range.begin(); i != range.end(); ++i) {
       const int v = nodes[i];
       // The paper's eq. (5): the weighted sum of the minimal rotations towards the neighbours, divided by the total
       // weight once that is above 1 (the plain sum would turn a node N times too far among smooth neighbours).
@@ -166,7 +171,7 @@ double smoothing_sweep(FrameField& f, const FrameFieldOptions& o) {
         total += c;
         before += (c + cv) * dot(r, r);  // |r| is the frame distance: the target is the closest representative
       }
-      if (total <= 0) return;
+      if (total <= 0) continue;
       // Taken only if it lowers the node's share of the weighted energy sum over edges of (c_u + c_v) d(u, v)^2,
       // halved once if not: the weights are fixed for the sweep, the neighbours during the update, and nodes of one
       // colour are not adjacent, so every sweep lowers the weighted energy. (The unweighted energy may rise where a
@@ -186,9 +191,10 @@ double smoothing_sweep(FrameField& f, const FrameFieldOptions& o) {
         if (local_energy(moved) < before) {
           rotation[v] = norm(step);
           f.frame[v] = moved;
-          return;
+          break;
         }
       }
+     }
     });
   return *std::max_element(rotation.begin(), rotation.end());
 }
