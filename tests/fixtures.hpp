@@ -1,6 +1,7 @@
 // Hand-built meshes with known answers, shared by the tests.
 #pragma once
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "hexdom/mixed_mesh.hpp"
@@ -81,6 +82,32 @@ inline hexdom::Surface nested_cubes() {
   };
   add_cube(0, 3);
   add_cube(1, 2);
+  return s;
+}
+
+// A closed cylinder of radius 1 and height 2 on the z axis: `around` segments, `rings` rows, caps fanned from the
+// centre.
+inline hexdom::Surface cylinder(int around, int rings) {
+  hexdom::Surface s;
+  const double pi = 3.14159265358979323846;
+  for (int r = 0; r <= rings; ++r)
+    for (int k = 0; k < around; ++k) {
+      const double t = 2 * pi * k / around;
+      s.points.push_back({std::cos(t), std::sin(t), 2.0 * r / rings});
+    }
+  const int centre = static_cast<int>(s.points.size());
+  s.points.push_back({0, 0, 0});
+  s.points.push_back({0, 0, 2});
+  auto id = [&](int r, int k) { return r * around + (k % around); };
+  for (int r = 0; r < rings; ++r)
+    for (int k = 0; k < around; ++k) {
+      s.triangles.push_back({id(r, k), id(r, k + 1), id(r + 1, k + 1)});
+      s.triangles.push_back({id(r, k), id(r + 1, k + 1), id(r + 1, k)});
+    }
+  for (int k = 0; k < around; ++k) {
+    s.triangles.push_back({centre, id(0, k + 1), id(0, k)});
+    s.triangles.push_back({centre + 1, id(rings, k), id(rings, k + 1)});
+  }
   return s;
 }
 

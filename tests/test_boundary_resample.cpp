@@ -79,26 +79,7 @@ TEST(BoundaryResample, CubeHemisphereKeepsTheRimAndTheShape) {
 
 // A curved patch that is not a disk (a cylinder's side) cannot be parametrised: the input is kept, saying why.
 TEST(BoundaryResample, FallsBackAndSaysWhy) {
-  Surface cyl;
-  const int around = 32, rings = 4;
-  for (int r = 0; r <= rings; ++r)
-    for (int k = 0; k < around; ++k) {
-      const double t = 2 * 3.14159265358979 * k / around;
-      cyl.points.push_back({std::cos(t), std::sin(t), 2.0 * r / rings});
-    }
-  const int c0 = static_cast<int>(cyl.points.size());
-  cyl.points.push_back({0, 0, 0});
-  cyl.points.push_back({0, 0, 2});
-  auto id = [&](int r, int k) { return r * around + (k % around); };
-  for (int r = 0; r < rings; ++r)
-    for (int k = 0; k < around; ++k) {
-      cyl.triangles.push_back({id(r, k), id(r, k + 1), id(r + 1, k + 1)});
-      cyl.triangles.push_back({id(r, k), id(r + 1, k + 1), id(r + 1, k)});
-    }
-  for (int k = 0; k < around; ++k) {
-    cyl.triangles.push_back({c0, id(0, k + 1), id(0, k)});
-    cyl.triangles.push_back({c0 + 1, id(rings, k), id(rings, k + 1)});
-  }
+  Surface cyl = fixtures::cylinder(32, 4);
   ASSERT_TRUE(check_surface(cyl).valid());
   const ResampledBoundary r = resample(cyl, 0.3);
   EXPECT_FALSE(r.resampled);

@@ -111,34 +111,10 @@ TEST(FrameField, UnitCubeIsAxisAligned) {
   }
 }
 
-// A closed cylinder (radius 1, height 2) triangulated here: frames follow the axis and the radius away from it.
-Surface cylinder(int around, int rings) {
-  Surface s;
-  for (int r = 0; r <= rings; ++r)
-    for (int k = 0; k < around; ++k) {
-      const double t = 2 * pi * k / around;
-      s.points.push_back({std::cos(t), std::sin(t), 2.0 * r / rings});
-    }
-  const int bottom = static_cast<int>(s.points.size());
-  s.points.push_back({0, 0, 0});
-  s.points.push_back({0, 0, 2});
-  auto id = [&](int r, int k) { return r * around + (k % around); };
-  for (int r = 0; r < rings; ++r)
-    for (int k = 0; k < around; ++k) {
-      s.triangles.push_back({id(r, k), id(r, k + 1), id(r + 1, k + 1)});
-      s.triangles.push_back({id(r, k), id(r + 1, k + 1), id(r + 1, k)});
-    }
-  for (int k = 0; k < around; ++k) {
-    s.triangles.push_back({bottom, id(0, k + 1), id(0, k)});
-    s.triangles.push_back({bottom + 1, id(rings, k), id(rings, k + 1)});
-  }
-  return s;
-}
-
 // Away from the caps, every frame has an axis along the cylinder's; near the wall another one is radial. (Inside,
 // the field has singular lines parallel to the axis, as a 4-symmetric field that is radial on the wall must.)
 TEST(FrameField, CylinderFollowsAxisAndRadius) {
-  Surface s = cylinder(64, 16);
+  Surface s = fixtures::cylinder(64, 16);
   ASSERT_TRUE(check_surface(s).valid());
   const Field f = field_of(s, 0.15);
   EXPECT_EQ(f.features.curves.size(), 2u);  // the two rims
