@@ -54,6 +54,13 @@ int run_stats(const Global& g, const std::string& input, bool json) {
   return 0;
 }
 
+// Progress lines on stderr, none with -q.
+hexdom::Progress progress_lines(const Global& g) {
+  return [quiet = g.quiet](const std::string& s) {
+    if (!quiet) std::cerr << "hexdom: " << s << "\n";
+  };
+}
+
 struct MeshArgs {
   std::string output;
   std::string report;
@@ -114,9 +121,7 @@ void print_result(const Global& g, const std::string& output, const hexdom::Mesh
 }
 
 int run_recombine(const Global& g, const std::string& input, const MeshArgs& a) {
-  const hexdom::Progress progress = [&](const std::string& s) {
-    if (!g.quiet) std::cerr << "hexdom: " << s << "\n";
-  };
+  const hexdom::Progress progress = progress_lines(g);
   const hexdom::MeshResult r = hexdom::recombine_file(input, a.options.recombine, progress);
   hexdom::WriteOptions w;
   w.binary = a.binary;
@@ -131,9 +136,7 @@ struct FieldArgs {
 };
 
 int run_field(const Global& g, const std::string& input, const FieldArgs& a) {
-  const hexdom::Progress progress = [&](const std::string& s) {
-    if (!g.quiet) std::cerr << "hexdom: " << s << "\n";
-  };
+  const hexdom::Progress progress = progress_lines(g);
   if (std::filesystem::path(a.output).extension() != ".vtu")
     throw Error(ExitCode::usage, a.output + ": the field is written as .vtu");
   const hexdom::FieldResult r = hexdom::field_file(input, a.options, progress);
@@ -194,9 +197,7 @@ int run_surface(const Global& g, const std::string& input, const SurfaceArgs& a)
 }
 
 int run_mesh(const Global& g, const std::string& input, const MeshArgs& a) {
-  const hexdom::Progress progress = [&](const std::string& s) {
-    if (!g.quiet) std::cerr << "hexdom: " << s << "\n";
-  };
+  const hexdom::Progress progress = progress_lines(g);
   const hexdom::MeshResult r = hexdom::mesh_file(input, a.options, progress);
   for (const std::string& repair : r.surface.repairs) std::cerr << "hexdom: " << input << ": repaired: " << repair << "\n";
   hexdom::WriteOptions w;
