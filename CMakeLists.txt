@@ -20,7 +20,9 @@ include(CGAL_TBB_support)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 QUIET CONFIG)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML FiltersVerdict)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOImage FiltersVerdict FiltersExtraction
+  FiltersGeometry RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType InteractionStyle)
+find_package(X11 REQUIRED)  # the pictures check the display before VTK's X window would abort on a bad one
 
 # TetGen ships neither a CMake nor a pkg-config file.
 find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
@@ -63,6 +65,8 @@ add_library(hexdom_core
   src/recombine/conform.cpp
   src/recombine/recombine.cpp
   src/report.cpp
+  src/picture/picture.cpp
+  src/picture/display.cpp
   src/io/atomic_file.cpp
   src/io/read_surface.cpp
   src/io/read_msh.cpp
@@ -75,7 +79,7 @@ target_compile_options(hexdom_core PRIVATE ${HEXDOM_WARNINGS})
 target_compile_definitions(hexdom_core PUBLIC HEXDOM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(hexdom_core
   PUBLIC TBB::tbb
-  PRIVATE CGAL::CGAL CGAL::TBB_support Eigen3::Eigen nlohmann_json::nlohmann_json hexdom::tetgen ${VTK_LIBRARIES})
+  PRIVATE CGAL::CGAL CGAL::TBB_support Eigen3::Eigen nlohmann_json::nlohmann_json hexdom::tetgen ${VTK_LIBRARIES} X11::X11)
 vtk_module_autoinit(TARGETS hexdom_core MODULES ${VTK_LIBRARIES})
 
 # ---- the command-line tool ----

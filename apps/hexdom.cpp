@@ -7,13 +7,16 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "hexdom/atomic_file.hpp"
 #include "hexdom/error.hpp"
 #include "hexdom/inside.hpp"
 #include "hexdom/io.hpp"
+#include "hexdom/picture.hpp"
 #include "hexdom/pipeline.hpp"
+#include "hexdom/tet_mesh.hpp"
 #include "hexdom/report.hpp"
 #include "hexdom/stats.hpp"
 #include "hexdom/validate.hpp"
@@ -61,11 +64,41 @@ hexdom::Progress progress_lines(const Global& g) {
   };
 }
 
+// `--picture FILE.png [--cut x|y|z|nx,ny,nz] [--picture-size WxH]`, shared by mesh, compare and field.
+struct PictureArgs {
+  std::string png, order_png;
+  std::string cut = "x";
+  std::string size = "1200x900";
+
+  // Parsed before the pipeline runs, so that a typo fails in a second, not after the mesh.
+  hexdom::PictureOptions options() const {
+    for (const std::string* f : {&png, &order_png})
+      if (!f->empty() && std::filesystem::path(*f).extension() != ".png")
+        throw Error(ExitCode::usage, *f + ": pictures are written as .png");
+    hexdom::PictureOptions o;
+    o.cut = hexdom::parse_cut(cut);
+    char x = 0;
+    std::istringstream in(size);
+    if (!(in >> o.width >> x >> o.height) || x != 'x' || !(in >> std::ws).eof())
+      throw Error(ExitCode::usage, "--picture-size '" + size + "': expected WIDTHxHEIGHT, e.g. 1200x900");
+    return o;
+  }
+};
+
+std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+
+void add_picture_options(CLI::App* sub, PictureArgs& p, const std::string& what) {
+  sub->add_option("--picture", p.png, "Write a PNG cut view: " + what);
+  sub->add_option("--cut", p.cut, "Normal of the cut plane through the centre: x (default) | y | z | nx,ny,nz");
+  sub->add_option("--picture-size", p.size, "Picture size in pixels, WIDTHxHEIGHT (default 1200x900)");
+}
+
 struct MeshArgs {
   std::string output;
   std::string report;
   bool binary = false;
   hexdom::MeshOptions options;
+  PictureArgs picture;
 };
 
 void write_report(const std::string& path, const std::string& text) {
@@ -133,14 +166,25 @@ int run_recombine(const Global& g, const std::string& input, const MeshArgs& a) 
 struct FieldArgs {
   std::string output;
   hexdom::FieldOptions options;
+  PictureArgs picture;
 };
 
 int run_field(const Global& g, const std::string& input, const FieldArgs& a) {
   const hexdom::Progress progress = progress_lines(g);
   if (std::filesystem::path(a.output).extension() != ".vtu")
     throw Error(ExitCode::usage, a.output + ": the field is written as .vtu");
+  a.picture.options();
   const hexdom::FieldResult r = hexdom::field_file(input, a.options, progress);
   const std::string surface_file = hexdom::write_field(r, a.output);
+  if (!a.picture.png.empty()) {
+    const hexdom::MixedMesh background = hexdom::to_mixed_mesh(r.field.mesh);
+    std::ostringstream caption;
+    caption << r.field.stats.nodes << " nodes   smoothness min " << r.field.stats.smoothness_min << ", mean "
+            << r.field.stats.smoothness_mean;
+    hexdom::write_picture({{&background, file_name(input) + ": frame-field smoothness", caption.str(), "smoothness",
+                            r.field.smoothness}},
+                          a.picture.options(), a.picture.png);
+  }
   if (g.quiet) return 0;
   const hexdom::FrameFieldStats& s = r.field.stats;
   std::cout << "wrote " << a.output << " (background mesh and frames) and " << surface_file << " (cross field)\n"
@@ -197,12 +241,20 @@ int run_surface(const Global& g, const std::string& input, const SurfaceArgs& a)
 }
 
 int run_mesh(const Global& g, const std::string& input, const MeshArgs& a) {
+  a.picture.options();
   const hexdom::Progress progress = progress_lines(g);
   const hexdom::MeshResult r = hexdom::mesh_file(input, a.options, progress);
   for (const std::string& repair : r.surface.repairs) std::cerr << "hexdom: " << input << ": repaired: " << repair << "\n";
   hexdom::WriteOptions w;
   w.binary = a.binary;
+  w.point_data = {{"order", 1, r.point_order}, {"smoothness", 1, r.point_smoothness}};
   hexdom::write_mesh(r.mesh, a.output, w);
+  if (!a.picture.png.empty())
+    hexdom::write_picture({{&r.mesh, file_name(input), hexdom::cut_caption(r.stats), {}, {}}}, a.picture.options(),
+                          a.picture.png);
+  if (!a.picture.order_png.empty())
+    hexdom::write_picture({{&r.mesh, file_name(input) + ": insertion order", hexdom::cut_caption(r.stats), "order", r.point_order}},
+                          a.picture.options(), a.picture.order_png);
   if (!r.resample_note.empty()) std::cerr << "hexdom: " << input << ": boundary kept: " << r.resample_note << "\n";
   if (!a.report.empty()) write_report(a.report, hexdom::to_json(r, input, a.options));
   print_result(g, a.output, r);
@@ -215,9 +267,11 @@ struct CompareArgs {
   hexdom::TableFormat format = hexdom::TableFormat::text;
   std::string report;
   hexdom::MeshOptions options;
+  PictureArgs picture;
 };
 
 int run_compare(const Global& g, const CompareArgs& a) {
+  a.picture.options();
   std::vector<hexdom::ComparisonRow> rows;
   const std::vector<double> sizes = a.sizes.empty() ? std::vector<double>{0.0} : a.sizes;
   for (const std::string& input : a.inputs)
@@ -230,9 +284,22 @@ int run_compare(const Global& g, const CompareArgs& a) {
           std::cerr << "hexdom: " << input << ", " << (mode == hexdom::Insertion::smooth ? "smooth" : "frontal")
                     << " insertion\n";
         row.result = hexdom::mesh_file(input, row.options);
-        row.result.mesh = {};  // only the figures are kept
+        if (a.picture.png.empty()) row.result.mesh = {};  // only the figures are kept
         rows.push_back(std::move(row));
       }
+  if (!a.picture.png.empty()) {
+    std::vector<hexdom::PicturePanel> panels;
+    for (const hexdom::ComparisonRow& row : rows) {
+      std::ostringstream title;
+      title << file_name(row.input) << ", "
+            << (row.options.insertion.mode == hexdom::Insertion::smooth ? "smooth" : "frontal") << ", h = "
+            << row.result.size;
+      panels.push_back({&row.result.mesh, title.str(), hexdom::cut_caption(row.result.stats), {}, {}});
+    }
+    hexdom::PictureOptions o = a.picture.options();
+    o.width *= static_cast<int>(panels.size()) / 2;  // the given width per frontal/smooth pair
+    hexdom::write_picture(panels, o, a.picture.png);
+  }
   std::cout << hexdom::comparison_table(rows, a.format);
   if (!a.report.empty()) write_report(a.report, hexdom::comparison_table(rows, hexdom::TableFormat::json));
   if (!g.quiet && a.format == hexdom::TableFormat::text)
@@ -281,6 +348,9 @@ int main(int argc, char** argv) {
   mesh->add_flag("--binary", mesh_args.binary, "Binary .msh instead of ASCII");
   mesh->add_option("--report", mesh_args.report, "Write a JSON report (docs/report-schema.md)");
   add_recombine_options(mesh, mesh_args.options.recombine);
+  add_picture_options(mesh, mesh_args.picture, "cells coloured by type, as the paper's Figs. 6, 8, 9");
+  mesh->add_option("--picture-order", mesh_args.picture.order_png,
+                   "Write a PNG cut view coloured by insertion order (the paper's Fig. 5(d))");
   const std::map<std::string, hexdom::Insertion> insertions{{"smooth", hexdom::Insertion::smooth},
                                                             {"frontal", hexdom::Insertion::frontal}};
   mesh->add_option("--insertion", mesh_args.options.insertion.mode,
@@ -323,6 +393,7 @@ int main(int argc, char** argv) {
   compare->add_option("--smooth-iterations", compare_args.options.frames.iterations, "Frame smoothing sweeps")
       ->check(CLI::NonNegativeNumber);
   add_recombine_options(compare, compare_args.options.recombine);
+  add_picture_options(compare, compare_args.picture, "frontal and smooth side by side");
 
   FieldArgs field_args;
   auto* field = app.add_subcommand("field", "Cross field, 3D frame field and smoothness, for inspection");
@@ -339,6 +410,7 @@ int main(int argc, char** argv) {
   field->add_option("--estimator", field_args.options.frames.estimator,
                     "Smoothness estimator: minimal-rotation (default) | paper")
       ->transform(CLI::CheckedTransformer(estimators));
+  add_picture_options(field, field_args.picture, "the smoothness on the background mesh (the paper's Fig. 7)");
 
   auto* recombine = app.add_subcommand("recombine", "Recombine a tetrahedral mesh into a hex-dominant one");
   recombine->add_option("input", input, "Tetrahedral mesh (.msh 2.2/4.1, .vtu), made by anyone")->required();

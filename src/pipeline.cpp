@@ -3,6 +3,8 @@
 #include <chrono>
 #include <filesystem>
 #include <cmath>
+#include <limits>
+#include <map>
 
 #include "hexdom/error.hpp"
 #include "hexdom/io.hpp"
@@ -30,6 +32,30 @@ class Stopwatch {
   std::vector<StageTime>& log_;
   std::chrono::steady_clock::time_point start_;
 };
+
+// Labels every mesh point with its insertion order and smoothness. TetGen and the recombination copy coordinates
+// exactly and may renumber, so points are matched by coordinates.
+void label_points(MeshResult& r, const Surface& boundary, const FrameField& field, const InsertedPoints& inserted) {
+  std::map<Point, std::pair<double, double>> label;
+  std::map<Point, double> field_smoothness;
+  for (std::size_t v = 0; v < field.mesh.points.size(); ++v)
+    if (field.boundary[v]) field_smoothness.emplace(field.mesh.points[v], field.smoothness[v]);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const Point& p : boundary.points) {
+    const auto it = field_smoothness.find(p);
+    label.emplace(p, std::make_pair(0.0, it == field_smoothness.end() ? nan : it->second));
+  }
+  for (std::size_t k = 0; k < inserted.points.size(); ++k)
+    label.emplace(inserted.points[k], std::make_pair(static_cast<double>(k + 1), inserted.smoothness[k]));
+  r.point_order.assign(r.mesh.points.size(), nan);
+  r.point_smoothness.assign(r.mesh.points.size(), nan);
+  for (std::size_t v = 0; v < r.mesh.points.size(); ++v) {
+    const auto it = label.find(r.mesh.points[v]);
+    if (it == label.end()) continue;
+    r.point_order[v] = it->second.first;
+    r.point_smoothness[v] = it->second.second;
+  }
+}
 
 }  // namespace
 
@@ -98,6 +124,7 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   r.mesh = recombine(tets.mesh, options.recombine, &r.recombination);
   clock.lap("recombine");
   r.stats = compute_stats(r.mesh);
+  label_points(r, *boundary, field, inserted);
   clock.lap("statistics");
   return r;
 }

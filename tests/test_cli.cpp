@@ -8,54 +8,36 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli_runner.hpp"
 #include "fixtures.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CommandResult {
-  int code;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
-CommandResult hexdom(const std::string& args) {
-  const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string cmd = std::string(HEXDOM_EXE) + " " + args + " >" + (dir / "out").string() + " 2>" +
-                          (dir / "err").string() + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
-}
-
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 TEST(Cli, VersionAndHelp) {
-  EXPECT_EQ(hexdom("--version").code, 0);
-  const CommandResult help = hexdom("--help");
+  EXPECT_EQ(run_hexdom("--version").code, 0);
+  const CommandResult help = run_hexdom("--help");
   EXPECT_EQ(help.code, 0);
   for (const char* sub : {"check", "stats", "mesh", "surface", "field", "recombine", "compare"})
     EXPECT_NE(help.out.find(sub), std::string::npos) << sub;
-  EXPECT_EQ(hexdom("check --help").code, 0);
+  EXPECT_EQ(run_hexdom("check --help").code, 0);
 }
 
 TEST(Cli, UsageErrorsExitTwo) {
-  EXPECT_EQ(hexdom("").code, 2);
-  EXPECT_EQ(hexdom("check").code, 2);
-  EXPECT_EQ(hexdom("frobnicate").code, 2);
-  EXPECT_EQ(hexdom("check x.stl --feature-angle 500").code, 2);
+  EXPECT_EQ(run_hexdom("").code, 2);
+  EXPECT_EQ(run_hexdom("check").code, 2);
+  EXPECT_EQ(run_hexdom("frobnicate").code, 2);
+  EXPECT_EQ(run_hexdom("check x.stl --feature-angle 500").code, 2);
 }
 
 TEST(Cli, CheckValidAndJson) {
-  const CommandResult r = hexdom("check " + fixtures::data("real/joint.off"));
+  const CommandResult r = run_hexdom("check " + fixtures::data("real/joint.off"));
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("genus 2"), std::string::npos) << r.out;
-  const CommandResult j = hexdom("check --json " + fixtures::data("real/pinion.off"));
+  const CommandResult j = run_hexdom("check --json " + fixtures::data("real/pinion.off"));
   ASSERT_EQ(j.code, 0) << j.err;
   const auto doc = nlohmann::json::parse(j.out);
   EXPECT_EQ(doc["valid"], true);
@@ -71,7 +53,7 @@ TEST(Cli, BadFilesGetTheirAnswer) {
                                                {"cow.off", 4},        {"boeing.off", 0}, {"cube-shuffled.off", 0}};
   for (const auto& [file, code] : cases) {
     const std::string path = fixtures::data(std::string("bad/") + file);
-    const CommandResult r = hexdom("check -q " + path);
+    const CommandResult r = run_hexdom("check -q " + path);
     EXPECT_EQ(r.code, code) << file << ": " << r.err;
     if (code != 0) {
       EXPECT_EQ(lines(r.err), 1) << r.err;
@@ -83,15 +65,15 @@ TEST(Cli, BadFilesGetTheirAnswer) {
 }
 
 TEST(Cli, UnreadableInputExitsThree) {
-  const CommandResult r = hexdom("check /nonexistent/part.stl");
+  const CommandResult r = run_hexdom("check /nonexistent/part.stl");
   EXPECT_EQ(r.code, 3);
   EXPECT_EQ(lines(r.err), 1);
-  EXPECT_EQ(hexdom("stats " + fixtures::data("real/joint.off")).code, 3);
+  EXPECT_EQ(run_hexdom("stats " + fixtures::data("real/joint.off")).code, 3);
 }
 
 TEST(Cli, SurfaceResamplesTheBoundary) {
   const fs::path out = fs::temp_directory_path() / ("hexdom_cli_surface_" + std::to_string(::getpid()) + ".vtu");
-  const CommandResult r = hexdom("surface " + fixtures::data("paper/cube_h0.1.stl") + " -o " + out.string() + " --size 0.1");
+  const CommandResult r = run_hexdom("surface " + fixtures::data("paper/cube_h0.1.stl") + " -o " + out.string() + " --size 0.1");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("116 points on feature curves"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("genus 0"), std::string::npos) << r.out;
@@ -105,7 +87,7 @@ TEST(Cli, StatsJson) {
     out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n8\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n"
            "5 0 0 1\n6 1 0 1\n7 1 1 1\n8 0 1 1\n$EndNodes\n$Elements\n1\n1 5 2 1 1 1 2 3 4 5 6 7 8\n$EndElements\n";
   }
-  const CommandResult r = hexdom("stats --json " + p.string());
+  const CommandResult r = run_hexdom("stats --json " + p.string());
   ASSERT_EQ(r.code, 0) << r.err;
   const auto doc = nlohmann::json::parse(r.out);
   EXPECT_EQ(doc["cells_by_type"]["hexahedron"]["count"], 1);
@@ -123,10 +105,10 @@ TEST(Cli, MeshWritesAValidMesh) {
   fs::create_directories(dir);
   for (const char* name : {"cube.vtu", "cube.msh"}) {
     const fs::path out = dir / name;
-    const CommandResult r = hexdom("mesh -q " + fixtures::data("paper/cube_h0.1.stl") + " -o " + out.string() + " --size 0.2");
+    const CommandResult r = run_hexdom("mesh -q " + fixtures::data("paper/cube_h0.1.stl") + " -o " + out.string() + " --size 0.2");
     ASSERT_EQ(r.code, 0) << r.err;
     ASSERT_TRUE(fs::exists(out));
-    const CommandResult s = hexdom("stats --json " + out.string());
+    const CommandResult s = run_hexdom("stats --json " + out.string());
     ASSERT_EQ(s.code, 0) << s.err;
     const auto doc = nlohmann::json::parse(s.out);
     EXPECT_EQ(doc["validity"]["valid"], true);
@@ -140,12 +122,12 @@ TEST(Cli, MeshWritesAValidMesh) {
 TEST(Cli, MeshOfBadInputWritesNothing) {
   const fs::path out = fs::temp_directory_path() / ("hexdom_cli_bad_" + std::to_string(::getpid()) + ".vtu");
   for (const char* f : {"bad/man.off", "bad/mech-holes-shark.off", "bad/cow.off"}) {
-    const CommandResult r = hexdom("mesh -q " + fixtures::data(f) + " -o " + out.string());
+    const CommandResult r = run_hexdom("mesh -q " + fixtures::data(f) + " -o " + out.string());
     EXPECT_EQ(r.code, 4) << f << ": " << r.err;
     EXPECT_EQ(lines(r.err), 1) << r.err;
     EXPECT_FALSE(fs::exists(out));
   }
-  const CommandResult w = hexdom("mesh -q " + fixtures::data("real/joint.off") + " -o /nonexistent/dir/x.vtu");
+  const CommandResult w = run_hexdom("mesh -q " + fixtures::data("real/joint.off") + " -o /nonexistent/dir/x.vtu");
   EXPECT_EQ(w.code, 6) << w.err;
 }
 
@@ -159,15 +141,15 @@ TEST(Cli, RecombineATetMeshFile) {
   // A tet mesh made by TetGen through `mesh --level hex` is not what we want here: write an all-tet one by
   // recombining with no candidates allowed (min quality 1 keeps every tet), then recombine that file for real.
   const fs::path tets = dir / "tets.msh", out = dir / "out.vtu";
-  CommandResult r = hexdom("mesh -q " + fixtures::data("real/t20_data_gmsh.msh") + " -o " + tets.string() +
+  CommandResult r = run_hexdom("mesh -q " + fixtures::data("real/t20_data_gmsh.msh") + " -o " + tets.string() +
                            " --min-quality 1");
   ASSERT_EQ(r.code, 0) << r.err;
-  r = hexdom("stats --json " + tets.string());
+  r = run_hexdom("stats --json " + tets.string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["cells"], nlohmann::json::parse(r.out)["cells_by_type"]["tetrahedron"]["count"]);
-  r = hexdom("recombine -q " + tets.string() + " -o " + out.string());
+  r = run_hexdom("recombine -q " + tets.string() + " -o " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
-  r = hexdom("stats --json " + out.string());
+  r = run_hexdom("stats --json " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   const auto doc = nlohmann::json::parse(r.out);
   EXPECT_EQ(doc["conformity"]["conforming"], true);
@@ -175,11 +157,11 @@ TEST(Cli, RecombineATetMeshFile) {
   EXPECT_GT(doc["cells_by_type"]["hexahedron"]["count"].get<int>(), 0);
   // A mixed mesh is not a tet mesh: refused, nothing written.
   const fs::path again = dir / "again.vtu";
-  r = hexdom("recombine -q " + out.string() + " -o " + again.string());
+  r = run_hexdom("recombine -q " + out.string() + " -o " + again.string());
   EXPECT_EQ(r.code, 4) << r.err;
   EXPECT_EQ(lines(r.err), 1);
   EXPECT_FALSE(fs::exists(again));
-  EXPECT_EQ(hexdom("recombine " + tets.string() + " -o x.vtu --level cubes").code, 2);
+  EXPECT_EQ(run_hexdom("recombine " + tets.string() + " -o x.vtu --level cubes").code, 2);
 }
 
 }  // namespace
@@ -190,7 +172,7 @@ TEST(Cli, FieldWritesTheFrameFieldAndTheCrossField) {
   const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_field_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path out = dir / "field.vtu";
-  const CommandResult r = hexdom("field " + fixtures::data("paper/cube_h0.1.stl") + " -o " + out.string() + " --size 0.25");
+  const CommandResult r = run_hexdom("field " + fixtures::data("paper/cube_h0.1.stl") + " -o " + out.string() + " --size 0.25");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("smoothness: min 1"), std::string::npos) << r.out;  // the cube's field is smooth everywhere
   EXPECT_NE(r.out.find("energy"), std::string::npos);
@@ -206,8 +188,8 @@ TEST(Cli, FieldWritesTheFrameFieldAndTheCrossField) {
   ::pclose(pipe);
   EXPECT_NE(got.find("'u', 'v', 'w'"), std::string::npos) << got;
   EXPECT_NE(got.find("'cross_d1', 'cross_d2'"), std::string::npos) << got;
-  EXPECT_EQ(hexdom("field " + fixtures::data("paper/cube_h0.1.stl") + " -o " + (dir / "f.msh").string()).code, 2);
-  EXPECT_EQ(hexdom("field " + fixtures::data("bad/man.off") + " -o " + (dir / "bad.vtu").string()).code, 4);
+  EXPECT_EQ(run_hexdom("field " + fixtures::data("paper/cube_h0.1.stl") + " -o " + (dir / "f.msh").string()).code, 2);
+  EXPECT_EQ(run_hexdom("field " + fixtures::data("bad/man.off") + " -o " + (dir / "bad.vtu").string()).code, 4);
   EXPECT_FALSE(fs::exists(dir / "bad.vtu"));
 }
 
@@ -220,7 +202,7 @@ TEST(Cli, MeshIsTheSameWhateverTheThreads) {
   const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_det_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   for (int t : {1, 2}) {
-    const CommandResult r = hexdom("mesh -q --threads " + std::to_string(t) + " " +
+    const CommandResult r = run_hexdom("mesh -q --threads " + std::to_string(t) + " " +
                                    fixtures::data("paper/cube_hemisphere_h0.05.stl") + " -o " +
                                    (dir / ("t" + std::to_string(t) + ".msh")).string() + " --size 0.12");
     ASSERT_EQ(r.code, 0) << r.err;
@@ -235,16 +217,16 @@ namespace {
 
 TEST(Cli, CompareGivesTheTableInEveryFormat) {
   const std::string cube = fixtures::data("paper/cube_h0.1.stl");
-  const CommandResult csv = hexdom("compare -q " + cube + " --sizes 0.2,0.15 --format csv");
+  const CommandResult csv = run_hexdom("compare -q " + cube + " --sizes 0.2,0.15 --format csv");
   ASSERT_EQ(csv.code, 0) << csv.err;
   EXPECT_EQ(lines(csv.out), 5);  // header + (frontal, smooth) x 2 sizes
   EXPECT_EQ(csv.out.rfind("input,size,insertion,vertices,elements,s/iteration,hex #,hex vol", 0), 0u) << csv.out;
   EXPECT_NE(csv.out.find(",frontal,"), std::string::npos);
   EXPECT_NE(csv.out.find(",smooth,"), std::string::npos);
-  const CommandResult md = hexdom("compare -q " + cube + " --size 0.2 --format markdown");
+  const CommandResult md = run_hexdom("compare -q " + cube + " --size 0.2 --format markdown");
   ASSERT_EQ(md.code, 0) << md.err;
   EXPECT_EQ(md.out.rfind("| input | size |", 0), 0u);
-  const CommandResult js = hexdom("compare -q " + cube + " --size 0.2 --format json");
+  const CommandResult js = run_hexdom("compare -q " + cube + " --size 0.2 --format json");
   ASSERT_EQ(js.code, 0) << js.err;
   const auto doc = nlohmann::json::parse(js.out);
   ASSERT_EQ(doc.size(), 2u);
@@ -252,13 +234,13 @@ TEST(Cli, CompareGivesTheTableInEveryFormat) {
   EXPECT_EQ(doc[1]["options"]["insertion"], "smooth");
   EXPECT_EQ(doc[1]["schema"], "hexdom.mesh");
   EXPECT_EQ(doc[1]["stats"]["conformity"]["conforming"], true);
-  EXPECT_EQ(hexdom("compare -q " + fixtures::data("bad/man.off")).code, 4);
+  EXPECT_EQ(run_hexdom("compare -q " + fixtures::data("bad/man.off")).code, 4);
 }
 
 TEST(Cli, MeshReportFollowsTheSchema) {
   const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_report_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const CommandResult r = hexdom("mesh -q " + fixtures::data("paper/cube_h0.1.stl") + " -o " + (dir / "m.vtu").string() +
+  const CommandResult r = run_hexdom("mesh -q " + fixtures::data("paper/cube_h0.1.stl") + " -o " + (dir / "m.vtu").string() +
                                  " --size 0.2 --report " + (dir / "m.json").string());
   ASSERT_EQ(r.code, 0) << r.err;
   const auto doc = nlohmann::json::parse(slurp(dir / "m.json"));

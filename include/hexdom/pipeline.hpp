@@ -42,6 +42,9 @@ struct MeshResult {
   FrameFieldStats frames;
   RecombineStats recombination;
   std::vector<StageTime> timings;
+  // Per point of `mesh` (the paper's Fig. 5(d)): when it joined (0 for the boundary seeds, k for the k-th inserted
+  // point) and the frame-field smoothness there; NaN for points TetGen or the recombination added.
+  std::vector<double> point_order, point_smoothness;
 };
 
 // Progress messages ("stage: detail"), for the CLI to print or not.

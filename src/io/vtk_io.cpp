@@ -15,6 +15,7 @@
 #include "hexdom/error.hpp"
 #include "hexdom/quality.hpp"
 #include "mesh_formats.hpp"
+#include "vtk_grid.hpp"
 
 namespace hexdom::detail {
 
@@ -35,14 +36,14 @@ void add_point_arrays(vtkUnstructuredGrid* grid, const std::vector<PointArray>& 
 bool write_grid(vtkUnstructuredGrid* grid, const std::string& path);
 }  // namespace
 
-bool write_vtu(const MixedMesh& mesh, const std::string& path, const WriteOptions& options) {
+vtkSmartPointer<vtkUnstructuredGrid> to_vtk_grid(const MixedMesh& mesh, const std::vector<PointArray>& point_data) {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.points.size()));
   for (std::size_t i = 0; i < mesh.points.size(); ++i)
     points->SetPoint(static_cast<vtkIdType>(i), mesh.points[i].data());
 
-  vtkNew<vtkUnstructuredGrid> grid;
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
   grid->SetPoints(points);
   grid->Allocate(static_cast<vtkIdType>(mesh.cells.size()));
   vtkNew<vtkIntArray> type_array, region_array;
@@ -62,8 +63,12 @@ bool write_vtu(const MixedMesh& mesh, const std::string& path, const WriteOption
   grid->GetCellData()->AddArray(type_array);
   grid->GetCellData()->AddArray(quality_array);
   grid->GetCellData()->AddArray(region_array);
-  add_point_arrays(grid, options.point_data, mesh.points.size());
-  return write_grid(grid, path);
+  add_point_arrays(grid, point_data, mesh.points.size());
+  return grid;
+}
+
+bool write_vtu(const MixedMesh& mesh, const std::string& path, const WriteOptions& options) {
+  return write_grid(to_vtk_grid(mesh, options.point_data), path);
 }
 
 namespace {
