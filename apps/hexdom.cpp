@@ -85,6 +85,15 @@ struct PictureArgs {
   }
 };
 
+void add_frame_init_option(CLI::App* sub, hexdom::FrameFieldOptions& o) {
+  const std::map<std::string, hexdom::FrameInit> inits{{"smoothest", hexdom::FrameInit::smoothest},
+                                                       {"nearest", hexdom::FrameInit::nearest}};
+  sub->add_option("--frame-init", o.init,
+                  "Interior frames before smoothing: smoothest (grown from the smoothest boundary first, default) | "
+                  "nearest (the nearest boundary node's, the paper)")
+      ->transform(CLI::CheckedTransformer(inits));
+}
+
 std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
 void add_picture_options(CLI::App* sub, PictureArgs& p, const std::string& what) {
@@ -361,6 +370,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.1, 1.5));
   mesh->add_option("--smooth-iterations", mesh_args.options.frames.iterations, "Frame smoothing sweeps (default 20)")
       ->check(CLI::NonNegativeNumber);
+  add_frame_init_option(mesh, mesh_args.options.frames);
   std::string surface_mode = "resample";
   mesh->add_option("--surface", surface_mode,
                    "resample (default): new boundary points along the cross field (planar and disk-like patches; "
@@ -392,6 +402,7 @@ int main(int argc, char** argv) {
   compare->add_option("--report", compare_args.report, "Write every run's JSON report to this file");
   compare->add_option("--smooth-iterations", compare_args.options.frames.iterations, "Frame smoothing sweeps")
       ->check(CLI::NonNegativeNumber);
+  add_frame_init_option(compare, compare_args.options.frames);
   add_recombine_options(compare, compare_args.options.recombine);
   add_picture_options(compare, compare_args.picture, "frontal and smooth side by side");
 
@@ -403,6 +414,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   field->add_option("--smooth-iterations", field_args.options.frames.iterations, "Smoothing sweeps at most (default 20)")
       ->check(CLI::NonNegativeNumber);
+  add_frame_init_option(field, field_args.options.frames);
   field->add_option("--feature-angle", field_args.options.feature_angle, "Sharp-edge angle in degrees")
       ->check(CLI::Range(0.0, 180.0));
   const std::map<std::string, hexdom::SmoothnessEstimator> estimators{

@@ -297,6 +297,12 @@ ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& f, con
       out.surface = s;
       return out;
     }
+    // The step on this patch: the mean length of its border segments. The curves are split into whole numbers of
+    // segments, a little off h; stepping by h would leave a seam where the rows from opposite sides meet.
+    double hp = 0;
+    for (const auto& g : constraints) hp += norm(points[g[1]].p - points[g[0]].p);
+    hp /= static_cast<double>(constraints.size());
+    if (!(hp > 0.5 * h && hp < 2 * h)) hp = h;
     std::vector<Tri3> tri3;
     for (int t : tris) {
       const Triangle& x = s.triangles[t];
@@ -317,7 +323,7 @@ ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& f, con
       else fifo.push_back(k);
     };
     for (std::size_t k = 0; k < kept.size(); ++k) push(static_cast<int>(k));
-    const double r = o.exclusion * h;
+    const double r = o.exclusion * hp;
     while (!heap.empty() || !fifo.empty()) {
       int k;
       if (o.mode == Insertion::smooth) k = -heap.top().second, heap.pop();
@@ -335,10 +341,10 @@ ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& f, con
       const Vec3 d[2] = {t1, cross(nt, t1)};
       for (const Vec3& dir : d)
         for (double sign : {-1.0, 1.0}) {
-          const Point c = q0 + (sign * h) * dir;
+          const Point c = q0 + (sign * hp) * dir;
           const auto hit = tree.closest_point_and_primitive(P3(c[0], c[1], c[2]));
           const Point q{hit.first.x(), hit.first.y(), hit.first.z()};
-          if (norm(q - c) > 0.5 * h) continue;  // walked off the patch
+          if (norm(q - c) > 0.5 * hp) continue;  // walked off the patch
           const int vq = nearest_vertex.nearest(q);
           const Vec3 a1 = field.d1[vq], a2 = field.d2[vq];
           bool close = false;
@@ -354,7 +360,7 @@ ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& f, con
             const Point& A = points[g[0]].p;
             const Vec3 AB = points[g[1]].p - A;
             const double t = std::clamp(dot(q - A, AB) / std::max(1e-300, dot(AB, AB)), 0.0, 1.0);
-            if (norm(q - (A + t * AB)) < 0.4 * h) {
+            if (norm(q - (A + t * AB)) < 0.4 * hp) {
               near_border = true;
               break;
             }
@@ -441,6 +447,27 @@ ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& f, con
   out.smoothness = std::move(smooth);
   out.order = std::move(order);
   return out;
+}
+
+std::vector<double> boundary_spacing(const Surface& surface, const FeatureGraph& features, double h) {
+  const std::size_t n = surface.points.size();
+  std::vector<double> sum(n, 0.0);
+  std::vector<int> count(n, 0);
+  for (const auto& curve : features.curves)
+    for (std::size_t i = 0; i + 1 < curve.size(); ++i) {
+      const double l = norm(surface.points[curve[i + 1]] - surface.points[curve[i]]);
+      for (int v : {curve[i], curve[i + 1]}) sum[v] += l, ++count[v];
+    }
+  std::vector<Point> on_curve;
+  std::vector<double> curve_spacing;
+  for (std::size_t v = 0; v < n; ++v)
+    if (count[v] > 0) on_curve.push_back(surface.points[v]), curve_spacing.push_back(sum[v] / count[v]);
+  if (on_curve.empty()) return std::vector<double>(n, h);
+  const NearestPoints nearest(on_curve);
+  std::vector<double> spacing(n);
+  for (std::size_t v = 0; v < n; ++v)
+    spacing[v] = count[v] > 0 ? sum[v] / count[v] : curve_spacing[nearest.nearest(surface.points[v])];
+  return spacing;
 }
 
 }  // namespace hexdom

@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <queue>
+#include <tuple>
 
 #include "hexdom/error.hpp"
 #include "hexdom/nearest.hpp"
@@ -96,6 +98,45 @@ void build_adjacency(FrameField& f) {
     colours = std::max(colours, static_cast<std::size_t>(c) + 1);
   }
   f.stats.colours = colours;
+}
+
+// The smoothest-first initialisation: a Dijkstra growth over the background mesh's edges from every boundary node,
+// ordered first by the source's smoothness (in bins of `bin`, highest first), then by path length. Each interior
+// node takes the frame of the node it was reached from. Where the nearest-node start lets every boundary patch claim
+// the volume next to it (so a curved patch's radial frames fill a half-sphere), this lets the smooth regions claim
+// the volume first and leaves the rough patches a thin layer, which the smoothing then blends.
+void grow_from_smoothest(FrameField& f, const std::vector<double>& source_smoothness, double bin) {
+  const int n = static_cast<int>(f.frame.size());
+  std::vector<int> level(n, -1);  // the source's smoothness bin, higher is better
+  std::vector<double> dist(n, HUGE_VAL);
+  using Key = std::tuple<int, double, int>;  // (-level, distance, node): the smallest pops first
+  std::priority_queue<Key, std::vector<Key>, std::greater<>> queue;
+  const int bins = static_cast<int>(std::ceil(1.0 / bin));
+  for (int v = 0; v < n; ++v)
+    if (f.boundary[v]) {
+      level[v] = std::clamp(static_cast<int>(source_smoothness[v] / bin), 0, bins);
+      dist[v] = 0;
+      queue.emplace(-level[v], 0.0, v);
+    }
+  std::vector<char> done(n, 0);
+  while (!queue.empty()) {
+    const auto [neg_level, d, v] = queue.top();
+    queue.pop();
+    if (done[v]) continue;
+    done[v] = 1;
+    for (int k = f.offset[v]; k < f.offset[v + 1]; ++k) {
+      const int w = f.neighbours[k];
+      if (f.boundary[w] || done[w]) continue;
+      const double dw = d + norm(f.mesh.points[w] - f.mesh.points[v]);
+      if (-neg_level > level[w] || (-neg_level == level[w] && dw < dist[w])) {
+        level[w] = -neg_level;
+        dist[w] = dw;
+        f.frame[w] = f.frame[v];
+        f.size[w] = f.size[v];
+        queue.emplace(neg_level, dw, w);
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -219,21 +260,35 @@ FrameField build_frame_field(const Surface& surface, const FeatureGraph& feature
   f.boundary.assign(n, 0);
   std::vector<Point> boundary_points;
   std::vector<int> boundary_nodes;
+  f.size.assign(n, h);
   for (std::size_t v = 0; v < n; ++v) {
     const auto it = surface_index.find(f.mesh.points[v]);
     if (it == surface_index.end()) continue;
     f.boundary[v] = 1;
     f.frame[v] = on_surface[it->second];
+    if (!o.boundary_size.empty()) f.size[v] = o.boundary_size.at(it->second);
     boundary_points.push_back(f.mesh.points[v]);
     boundary_nodes.push_back(static_cast<int>(v));
   }
   if (boundary_nodes.empty()) throw Error(ExitCode::meshing_failed, "frame field: the background mesh has no surface node");
-  // Interior nodes start from the nearest boundary node's frame (the paper's initialisation).
-  const NearestPoints nearest(boundary_points);
-  for (std::size_t v = 0; v < n; ++v)
-    if (!f.boundary[v]) f.frame[v] = f.frame[boundary_nodes[nearest.nearest(f.mesh.points[v])]];
-  f.size.assign(n, h);
   build_adjacency(f);
+  if (o.init == FrameInit::nearest) {
+    // Interior nodes start from the nearest boundary node's frame (the paper's initialisation).
+    const NearestPoints nearest(boundary_points);
+    for (std::size_t v = 0; v < n; ++v)
+      if (!f.boundary[v]) {
+        const int b = boundary_nodes[nearest.nearest(f.mesh.points[v])];
+        f.frame[v] = f.frame[b];
+        f.size[v] = f.size[b];
+      }
+  } else {
+    std::vector<double> source(n, 0.0);
+    for (std::size_t v = 0; v < n; ++v) {
+      const auto it = surface_index.find(f.mesh.points[v]);
+      if (it != surface_index.end()) source[v] = cross.smoothness[it->second];
+    }
+    grow_from_smoothest(f, source, o.init_bin);
+  }
   f.stats.nodes = n;
   f.stats.boundary_nodes = boundary_nodes.size();
   const auto t1 = std::chrono::steady_clock::now();

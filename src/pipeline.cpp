@@ -102,6 +102,7 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   say("frame field");
   FrameFieldOptions frames = options.frames;
   frames.size = r.size;
+  if (boundary == &resampled) frames.boundary_size = boundary_spacing(resampled, features, r.size);
   const FrameField field = build_frame_field(*boundary, features, cross, frames);
   r.frames = field.stats;
   r.timings.push_back({"background mesh", field.stats.seconds_background});

@@ -18,4 +18,9 @@ target_compile_definitions(hexdom_tests PRIVATE
   HEXDOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HEXDOM_EXE="$<TARGET_FILE:hexdom>")
 add_dependencies(hexdom_tests hexdom)
-gtest_discover_tests(hexdom_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(hexdom_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60
+  TEST_FILTER "-PaperSize.*")
+# The paper's size (Table 1's row, ~16 k vertices): longer, labelled, still in the default run (`ctest -LE paper`
+# leaves it out, `ctest -L paper` runs it alone).
+gtest_discover_tests(hexdom_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60
+  TEST_FILTER "PaperSize.*" TEST_SUFFIX ".paper" PROPERTIES LABELS paper)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "fixtures.hpp"
+#include "pipeline_runs.hpp"
 #include "hexdom/boundary_resample.hpp"
 #include "hexdom/inside.hpp"
 #include "hexdom/pipeline.hpp"
@@ -87,34 +88,64 @@ TEST(BoundaryResample, FallsBackAndSaysWhy) {
   EXPECT_EQ(r.surface.triangles.size(), cyl.triangles.size());
 }
 
+// At h = 0.1 the curves divide into whole segments of h; at 0.08 they are split into 13 of 0.0769, and the surface
+// rows and the volume lattice must take that spacing, or the rows from opposite faces meet in a seam of prisms.
 TEST(Pipeline, ResampledCubeIsAlmostAllHexes) {
-  MeshOptions o;
-  o.size = 0.1;
-  o.resample_surface = true;
-  const MeshResult r = mesh_file(fixtures::data("paper/cube_h0.1.stl"), o);
-  EXPECT_TRUE(r.resample_note.empty()) << r.resample_note;
-  EXPECT_TRUE(r.stats.valid());
-  EXPECT_TRUE(r.stats.conforming());
-  EXPECT_NEAR(r.stats.volume, 1.0, 1e-9);
-  std::printf("cube (h0.1 STL) resampled, h = 0.1: %zu vertices, %zu cells, hex ratio %.1f %% / %.1f %%\n",
-              r.stats.vertices, r.stats.cells, 100 * r.stats.hex_ratio_number, 100 * r.stats.hex_ratio_volume);
-  EXPECT_GE(r.stats.hex_ratio_volume, 0.99);
+  for (double h : {0.1, 0.08}) {
+    MeshOptions o;
+    o.size = h;
+    o.resample_surface = true;
+    const MeshResult r = mesh_file(fixtures::data("paper/cube_h0.1.stl"), o);
+    EXPECT_TRUE(r.resample_note.empty()) << r.resample_note;
+    EXPECT_TRUE(r.stats.valid());
+    EXPECT_TRUE(r.stats.conforming());
+    EXPECT_NEAR(r.stats.volume, 1.0, 1e-9);
+    std::printf("cube (h0.1 STL) resampled, h = %g: %zu vertices, %zu cells, hex ratio %.1f %% / %.1f %%\n", h,
+                r.stats.vertices, r.stats.cells, 100 * r.stats.hex_ratio_number, 100 * r.stats.hex_ratio_volume);
+    EXPECT_GE(r.stats.hex_ratio_volume, 0.99) << h;
+    EXPECT_GE(r.stats.hex_ratio_number, 0.9) << h;
+  }
 }
 
+// The paper's Fig. 6 case at a size the default suite can afford (3.5 k vertices): valid, conforming, the volume
+// kept, the hex ratio above a floor, and the smooth order ahead of the frontal one with everything else equal.
 TEST(Pipeline, ResampledCubeHemisphere) {
   MeshOptions o;
   o.size = 0.08;
   o.resample_surface = true;
-  const MeshResult r = mesh_file(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o);
-  EXPECT_TRUE(r.resample_note.empty()) << r.resample_note;
-  EXPECT_TRUE(r.stats.valid());
-  EXPECT_TRUE(r.stats.conforming());
-  EXPECT_NEAR(r.stats.boundary_volume, r.stats.volume, 1e-9 * r.stats.volume);
-  // Within the resampling's discretisation error of the input's volume.
-  EXPECT_NEAR(r.stats.volume, r.surface.volume, 5e-3 * r.surface.volume);
-  std::printf("cube + half-sphere resampled, h = 0.08: %zu vertices, %zu cells, hex ratio %.1f %% / %.1f %%\n",
-              r.stats.vertices, r.stats.cells, 100 * r.stats.hex_ratio_number, 100 * r.stats.hex_ratio_volume);
-  EXPECT_GE(r.stats.hex_ratio_volume, 0.6);
+  const auto [r, frontal] = smooth_and_frontal(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o,
+                                               "cube + half-sphere resampled, h = 0.08");
+  for (const MeshResult* m : {&r, &frontal}) {
+    EXPECT_TRUE(m->resample_note.empty()) << m->resample_note;
+    EXPECT_TRUE(m->stats.valid());
+    EXPECT_TRUE(m->stats.conforming());
+    EXPECT_NEAR(m->stats.boundary_volume, m->stats.volume, 1e-9 * m->stats.volume);
+    // Within the resampling's discretisation error of the input's volume.
+    EXPECT_NEAR(m->stats.volume, m->surface.volume, 5e-3 * m->surface.volume);
+  }
+  EXPECT_GE(r.stats.hex_ratio_number, 0.42);
+  EXPECT_GE(r.stats.hex_ratio_volume, 0.83);
+  EXPECT_GT(r.stats.hex_ratio_number, frontal.stats.hex_ratio_number);
+  EXPECT_GT(r.stats.hex_ratio_volume, frontal.stats.hex_ratio_volume);
+}
+
+// The paper's size (h = 0.045, about 16 k vertices, the paper's Table 1 row): labelled `paper` in ctest. The paper's
+// 81.1 % / 95.5 % are not reached (docs/BENCHMARKS.md); the floors are what this implementation does, with margin.
+TEST(PaperSize, CubeHemisphereSmoothBeatsFrontal) {
+  MeshOptions o;
+  o.size = 0.045;
+  const auto [smooth, frontal] = smooth_and_frontal(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o,
+                                                    "cube + half-sphere, h = 0.045");
+  for (const MeshResult* m : {&smooth, &frontal}) {
+    EXPECT_TRUE(m->stats.valid());
+    EXPECT_TRUE(m->stats.conforming());
+    EXPECT_GT(m->stats.vertices, 14000u);
+    EXPECT_LT(m->stats.vertices, 19000u);
+  }
+  EXPECT_GE(smooth.stats.hex_ratio_number, 0.60);
+  EXPECT_GE(smooth.stats.hex_ratio_volume, 0.91);
+  EXPECT_GT(smooth.stats.hex_ratio_number, frontal.stats.hex_ratio_number + 0.05);
+  EXPECT_GT(smooth.stats.hex_ratio_volume, frontal.stats.hex_ratio_volume);
 }
 
 }  // namespace

@@ -200,4 +200,34 @@ TEST(FrameField, CubeHemisphereIsRoughUnderTheRim) {
   EXPECT_GT(far_sum / far, 0.98);
 }
 
+// The paper's Fig. 7 text: "the cross field in the center of the half-sphere and in the cube is clearly not affected
+// by the surrounding boundaries". Growing the interior from the smoothest boundary first gives that; starting from
+// the nearest boundary node leaves the half-sphere's radial frames inside it. Measured: interior nodes of the
+// half-sphere (z > 1.05, 0.15 to 0.4 from its centre) whose frame is within 10 degrees of the cube's axes.
+TEST(FrameField, HalfSphereCentreFollowsTheCube) {
+  const Surface s = read_valid_surface(fixtures::data("paper/cube_hemisphere_h0.05.stl"));
+  double aligned[2] = {0, 0};
+  int count = 0;
+  for (FrameInit init : {FrameInit::smoothest, FrameInit::nearest}) {
+    FrameFieldOptions o;
+    o.init = init;
+    const Field f = field_of(s, 0.05, o);
+    int n = 0, good = 0;
+    for (std::size_t v = 0; v < f.field.frame.size(); ++v) {
+      const Point& p = f.field.mesh.points[v];
+      const double r = std::hypot(p[0] - 0.5, p[1] - 0.5, p[2] - 1.0);
+      if (f.field.boundary[v] || p[2] < 1.05 || r < 0.15 || r > 0.4) continue;
+      ++n;
+      good += axis_aligned(f.field.frame[v], 1 - std::cos(10 * pi / 180));
+    }
+    ASSERT_GT(n, 30);
+    aligned[init == FrameInit::nearest] = static_cast<double>(good) / n;
+    count = n;
+  }
+  std::printf("half-sphere inside (%d nodes) cube-aligned: %.0f %% grown from the smoothest, %.0f %% from the nearest\n",
+              count, 100 * aligned[0], 100 * aligned[1]);
+  EXPECT_GE(aligned[0], 0.8);
+  EXPECT_LT(aligned[1], aligned[0] - 0.3);
+}
+
 }  // namespace

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "fixtures.hpp"
+#include "pipeline_runs.hpp"
 #include "hexdom/inside.hpp"
 #include "hexdom/io.hpp"
 #include "hexdom/pipeline.hpp"
@@ -77,9 +78,8 @@ TEST(Pipeline, SmoothBeatsFrontalOnTheCubeHemisphere) {
   MeshOptions o;
   o.size = 0.08;
   o.resample_surface = false;  // --surface keep
-  const MeshResult smooth = mesh_file(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o);
-  o.insertion.mode = Insertion::frontal;
-  const MeshResult frontal = mesh_file(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o);
+  const auto [smooth, frontal] = smooth_and_frontal(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o,
+                                                    "cube + half-sphere, --surface keep, h = 0.08");
   for (const MeshResult* r : {&smooth, &frontal}) {
     EXPECT_TRUE(r->stats.valid());
     EXPECT_TRUE(r->stats.conforming());
@@ -88,9 +88,6 @@ TEST(Pipeline, SmoothBeatsFrontalOnTheCubeHemisphere) {
     // flat triangles: the volumes differ by that bulge only.
     EXPECT_NEAR(r->stats.volume, r->surface.volume, 2e-4 * r->surface.volume);
   }
-  std::printf("cube + half-sphere, h = 0.08: smooth %.1f %% / %.1f %% (%zu vertices), frontal %.1f %% / %.1f %% (%zu)\n",
-              100 * smooth.stats.hex_ratio_number, 100 * smooth.stats.hex_ratio_volume, smooth.stats.vertices,
-              100 * frontal.stats.hex_ratio_number, 100 * frontal.stats.hex_ratio_volume, frontal.stats.vertices);
   EXPECT_GT(smooth.stats.hex_ratio_volume, frontal.stats.hex_ratio_volume);
   EXPECT_GE(smooth.stats.hex_ratio_volume, 0.25);
 }

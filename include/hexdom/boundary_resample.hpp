@@ -34,6 +34,12 @@ struct ResampledBoundary {
 // Not a maximum matching (no Blossom in Debian's C++ packages), a lower bound of it.
 double quad_pairing_ratio(const Surface& surface);
 
+// The spacing the resampled boundary actually has, per vertex: along the feature curves (split into whole numbers of
+// segments, so a little off h) the mean length of the adjacent curve segments; elsewhere that of the nearest curve
+// vertex; h where there is no curve. The volume points are laid at this spacing so that their lattice ends on the
+// boundary's grid instead of drifting by the rounding of every curve.
+std::vector<double> boundary_spacing(const Surface& surface, const FeatureGraph& features, double h);
+
 ResampledBoundary resample_boundary(const Surface& surface, const FeatureGraph& features,
                                     const SurfaceCrossField& cross, const ResampleOptions& options);
 

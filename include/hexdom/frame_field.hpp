@@ -16,6 +16,12 @@ enum class SmoothnessEstimator {
   paper              // the same with the paper's two-rotation estimate alpha1 + alpha2
 };
 
+// How interior frames start before smoothing.
+enum class FrameInit {
+  nearest,   // the nearest boundary node's frame (the paper's section 3.2)
+  smoothest  // grown from the boundary, the smoothest boundary regions first (docs/algorithms.md)
+};
+
 struct FrameFieldOptions {
   double size = 0.0;             // background edge length h; 0: bounding-box diagonal / 25
   int iterations = 20;           // smoothing sweeps at most (the paper: 20)
@@ -23,6 +29,11 @@ struct FrameFieldOptions {
   double smooth_threshold = 0.85;  // neighbours at least this smooth get weight 1 ...
   double low_weight = 1e-3;        // ... the others this (Gmsh's values)
   SmoothnessEstimator estimator = SmoothnessEstimator::minimal_rotation;
+  FrameInit init = FrameInit::smoothest;
+  double init_bin = 0.05;  // smoothest: boundary smoothness compared in steps of this, then distance decides
+  // Per surface vertex: the target spacing there (boundary_spacing of a resampled boundary). Interior nodes take the
+  // size of the boundary node their frame came from. Empty: `size` everywhere.
+  std::vector<double> boundary_size;
 };
 
 struct FrameFieldStats {
