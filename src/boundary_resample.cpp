@@ -453,20 +453,27 @@ std::vector<double> boundary_spacing(const Surface& surface, const FeatureGraph&
   const std::size_t n = surface.points.size();
   std::vector<double> sum(n, 0.0);
   std::vector<int> count(n, 0);
-  for (const auto& curve : features.curves)
+  for (const auto& curve : features.curves) {
+    // Only curves of three segments or more say what the lattice should fit: a short curve is one segment of
+    // whatever length it has.
+    if (curve.size() < 4) continue;
     for (std::size_t i = 0; i + 1 < curve.size(); ++i) {
       const double l = norm(surface.points[curve[i + 1]] - surface.points[curve[i]]);
       for (int v : {curve[i], curve[i + 1]}) sum[v] += l, ++count[v];
     }
+  }
+  // Rounding a curve of at least 3 h to whole segments changes the spacing by a sixth at most; more means the
+  // resampling had to do something else there, and h is the better guess.
+  auto clamp = [h](double s) { return std::clamp(s, 0.8 * h, 1.25 * h); };
   std::vector<Point> on_curve;
   std::vector<double> curve_spacing;
   for (std::size_t v = 0; v < n; ++v)
-    if (count[v] > 0) on_curve.push_back(surface.points[v]), curve_spacing.push_back(sum[v] / count[v]);
+    if (count[v] > 0) on_curve.push_back(surface.points[v]), curve_spacing.push_back(clamp(sum[v] / count[v]));
   if (on_curve.empty()) return std::vector<double>(n, h);
   const NearestPoints nearest(on_curve);
   std::vector<double> spacing(n);
   for (std::size_t v = 0; v < n; ++v)
-    spacing[v] = count[v] > 0 ? sum[v] / count[v] : curve_spacing[nearest.nearest(surface.points[v])];
+    spacing[v] = count[v] > 0 ? clamp(sum[v] / count[v]) : curve_spacing[nearest.nearest(surface.points[v])];
   return spacing;
 }
 

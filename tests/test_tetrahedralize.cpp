@@ -84,3 +84,39 @@ TEST(Tetrahedralize, TetgenFailureIsAnError) {
 }
 
 }  // namespace
+
+namespace {
+
+// Two tets under an apex over a square whose corner 1 sits 1e-9 below the others, and the flat tet that closes the
+// square from below (what TetGen must make under two input triangles folded the wrong way). Peeling it leaves a
+// closed boundary with the square split along the other diagonal, and the two tets.
+TEST(PeelFlatTets, FlipsTheBoundaryEdgeUnderAFlatTet) {
+  TetMesh m;
+  m.points = {{0, 0, 0}, {1, 0, -1e-9}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 1}};
+  m.tets = {{0, 1, 2, 4}, {0, 2, 3, 4}, {0, 1, 2, 3}};
+  m.boundary = {{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}, {0, 3, 1}, {1, 3, 2}};
+  const Point centre{0.5, 0.5, 0.3};
+  for (Tet& t : m.tets) {
+    const Point& a = m.points[t[0]];
+    if (det3(m.points[t[1]] - a, m.points[t[2]] - a, m.points[t[3]] - a) < 0) std::swap(t[0], t[1]);
+  }
+  for (Triangle& f : m.boundary) {
+    const Vec3 n = cross(m.points[f[1]] - m.points[f[0]], m.points[f[2]] - m.points[f[0]]);
+    if (dot(n, m.points[f[0]] - centre) < 0) std::swap(f[1], f[2]);
+  }
+  m.boundary_patch.assign(m.boundary.size(), 7);
+  const MeshStats before = compute_stats(to_mixed_mesh(m));
+  ASSERT_TRUE(before.conforming());
+  EXPECT_EQ(peel_flat_boundary_tets(m, 1e-12), 0u) << "the flat tet's volume is above this bound";
+  EXPECT_EQ(peel_flat_boundary_tets(m, 1e-6), 1u);
+  ASSERT_EQ(m.tets.size(), 2u);
+  ASSERT_EQ(m.boundary.size(), 6u);
+  const MeshStats after = compute_stats(to_mixed_mesh(m));
+  EXPECT_TRUE(after.conforming());
+  EXPECT_EQ(after.interior_faces, 1u);
+  EXPECT_NEAR(after.boundary_volume, after.volume, 1e-15);
+  EXPECT_NEAR(after.volume, before.volume, 1e-9);
+  for (int p : m.boundary_patch) EXPECT_EQ(p, 7);
+}
+
+}  // namespace

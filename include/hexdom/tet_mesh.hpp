@@ -26,4 +26,11 @@ namespace hexdom {
 // The tet mesh as a mixed mesh (all cells tetrahedra, boundary triangles with their patch), for writing and stats.
 MixedMesh to_mixed_mesh(const TetMesh& tets);
 
+// Removes the flat tets (volume at most `max_volume`) that lie on the boundary by two faces: TetGen, bound by `Y` to
+// the input's triangles, must put one under every pair of near-coplanar input triangles that fold the wrong way.
+// Peeling one flips the boundary edge between the two faces: the surface moves by the tet's thickness, the volume by
+// at most `max_volume`. Tets with three or four boundary faces are kept (peeling would drop a boundary vertex).
+// Returns how many were peeled.
+std::size_t peel_flat_boundary_tets(TetMesh& tets, double max_volume);
+
 }  // namespace hexdom

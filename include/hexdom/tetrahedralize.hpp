@@ -20,6 +20,7 @@ struct TetgenResult {
   TetMesh mesh;
   std::size_t steiner_points = 0;     // points TetGen added beyond the input and interior points
   std::size_t dropped_points = 0;     // interior points TetGen did not use (outside, or duplicates)
+  std::size_t peeled_tets = 0;        // flat tets on the boundary removed (peel_flat_boundary_tets)
 };
 
 // Runs TetGen in a worker process (forked once, reused): TetGen 1.5 frees memory twice on its error paths, which

@@ -1,0 +1,46 @@
+// Every real surface in data/real meshes end to end at the default size (bounding-box diagonal / 25): valid,
+// conforming, the cells filling exactly what their boundary faces enclose, and that within the resampling's
+// discretisation error of the input's volume (0.5 %: measured at most 0.37 %, fandisk, whose blends the resampled
+// boundary cuts; the inputs kept as they are move by the bulge of their boundary quads only, below 0.03 %).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "fixtures.hpp"
+#include "hexdom/pipeline.hpp"
+
+using namespace hexdom;
+
+namespace {
+
+class RealMesh : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
+  const MeshResult r = mesh_file(fixtures::data(std::string("real/") + GetParam()), MeshOptions{});
+  const MeshStats& s = r.stats;
+  EXPECT_EQ(s.inverted_cells, 0u);
+  EXPECT_EQ(s.zero_volume_cells, 0u);
+  EXPECT_EQ(s.hanging_quads, 0u);
+  EXPECT_EQ(s.non_manifold_faces, 0u);
+  EXPECT_NEAR(s.boundary_volume, s.volume, 1e-9 * s.volume);
+  EXPECT_NEAR(s.volume, r.surface.volume, 5e-3 * r.surface.volume);
+  EXPECT_GT(s.by_type[static_cast<int>(CellType::hex)].count, 0u);
+  std::printf("%s: %zu vertices, %zu cells, hex ratio %.1f %% / %.1f %%, volume %+.3f %%%s\n", GetParam(), s.vertices,
+              s.cells, 100 * s.hex_ratio_number, 100 * s.hex_ratio_volume,
+              100 * (s.volume - r.surface.volume) / r.surface.volume, r.resample_note.empty() ? ", resampled" : "");
+}
+
+INSTANTIATE_TEST_SUITE_P(Real, RealMesh,
+                         ::testing::Values("fandisk.off", "joint.off", "anchor.off", "couplingdown.off", "turbine.off",
+                                           "cheese.off", "pinion.off", "TR12J_OCC.stl", "hinge.stl", "lever.stl",
+                                           "M3x10_screw.stl", "frame_gmsh.msh", "t20_data_gmsh.msh",
+                                           "linkrods_gmsh.msh", "armadillo.off", "refined_elephant.off", "knot1.off",
+                                           "femur.off"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& ch : n)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
+
+}  // namespace
