@@ -240,7 +240,7 @@ int run_surface(const Global& g, const std::string& input, const SurfaceArgs& a)
   for (const auto& p : in.points) to_new = std::max(to_new, on_new.distance(p));
   for (const auto& p : r.surface.points) to_old = std::max(to_old, on_old.distance(p));
   std::cout << "wrote " << a.output << " (size h = " << o.size << ")\n"
-            << r.curve_points << " points on feature curves, " << r.patch_points << " on patches, "
+            << r.curve_points << " points on feature curves (" << r.seams << " seams), " << r.patch_points << " on patches, "
             << r.surface.triangles.size() << " triangles, genus " << out.genus << ", smallest angle " << out.min_angle
             << " deg\n"
             << "distance input -> new " << to_new / o.size << " h, new -> input " << to_old / o.size << " h (vertices)\n"

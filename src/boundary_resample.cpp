@@ -17,10 +17,13 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <cstdio>
 #include <map>
 #include <queue>
 
+#include "hexdom/error.hpp"
 #include "hexdom/nearest.hpp"
+#include "hexdom/patch_cuts.hpp"
 #include "hexdom/validate.hpp"
 
 namespace hexdom {
@@ -143,9 +146,12 @@ double quad_pairing_ratio(const Surface& s) {
   return static_cast<double>(matched) / nt;
 }
 
-ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& f, const SurfaceCrossField& field,
-                                    const ResampleOptions& o) {
+namespace {
+ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& features, const SurfaceCrossField& field,
+                                   const ResampleOptions& o) {
   ResampledBoundary out;
+  FeatureGraph f = features;
+  out.seams = add_seams(s, f);
   out.surface = s;
   const double h = o.size;
   const int nt = static_cast<int>(s.triangles.size());
@@ -221,19 +227,15 @@ ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& f, con
     for (int t : tris)
       mesh.add_face(vh[local[s.triangles[t][0]]], vh[local[s.triangles[t][1]]], vh[local[s.triangles[t][2]]]);
     // UV of the patch's vertices: its plane when flat, else Tutte's map of a disk.
-    Vec3 mean{0, 0, 0};
-    for (int t : tris) {
-      const Triangle& x = s.triangles[t];
-      mean = mean + cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]]);
-    }
-    const Vec3 nbar = unit(mean);
-    bool planar = true;
-    for (int t : tris) {
-      const Triangle& x = s.triangles[t];
-      planar = planar && dot(unit(cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]])), nbar) > 0.9995;
-    }
+    const bool planar = patch_is_planar(s, tris);
     std::vector<P2> uv(global.size());
     if (planar) {
+      Vec3 mean{0, 0, 0};
+      for (int t : tris) {
+        const Triangle& x = s.triangles[t];
+        mean = mean + cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]]);
+      }
+      const Vec3 nbar = unit(mean);
       const Vec3 e1 = unit(std::fabs(nbar[0]) < 0.9 ? cross(nbar, Vec3{1, 0, 0}) : cross(nbar, Vec3{0, 1, 0}));
       const Vec3 e2 = cross(nbar, e1);
       for (std::size_t i = 0; i < global.size(); ++i) uv[i] = P2(dot(s.points[global[i]], e1), dot(s.points[global[i]], e2));
@@ -259,7 +261,12 @@ ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& f, con
       }
       for (std::size_t i = 0; i < global.size(); ++i) uv[i] = uvmap[vh[i]];
     }
-    auto uv_of_vertex = [&](int v) { return uv[local.at(v)]; };
+    auto uv_of_vertex = [&](int v) {
+      const auto it = local.find(v);
+      if (it == local.end())  // a curve said to border this patch does not touch it: the patches are inconsistent
+        throw Error(ExitCode::meshing_failed, "patch " + std::to_string(p) + ": a curve on its border leaves it");
+      return uv[it->second];
+    };
     auto uv_on = [&](const OnPatch& on) {
       const Triangle& x = s.triangles[on.triangle];
       double u = 0, w = 0;
@@ -426,6 +433,7 @@ ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& f, con
   r.patch = result_patch;
   Surface check = r;
   const SurfaceReport report = check_surface(check);
+
   const long chi_in = static_cast<long>(s.points.size()) - static_cast<long>(edge_tris.size()) + nt;
   const long chi_out = static_cast<long>(report.vertices) - static_cast<long>(report.edges) +
                        static_cast<long>(report.triangles);
@@ -442,11 +450,39 @@ ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& f, con
     out.surface = s;
     return out;
   }
+  // Chords at spacing h cut into curved parts (gear teeth, small fillets): past the tolerance the input is better.
+  double volume_in = 0;
+  for (const Triangle& t : s.triangles) volume_in += det3(s.points[t[0]], s.points[t[1]], s.points[t[2]]) / 6;
+  const double change = (report.volume - volume_in) / volume_in;
+  if (!(std::fabs(change) <= o.max_volume_change)) {
+    char text[160];
+    std::snprintf(text, sizeof text, "the resampled boundary would change the volume by %+.2f %% (more than %.2g %%): "
+                  "h is coarse for the curvature, try a smaller --size", 100 * change, 100 * o.max_volume_change);
+    out.why_not = text;
+    out.surface = s;
+    return out;
+  }
   out.resampled = true;
   out.surface = std::move(r);
   out.smoothness = std::move(smooth);
   out.order = std::move(order);
   return out;
+}
+
+}  // namespace
+
+// A patch the resampling cannot handle keeps the input boundary, saying why; it never fails the run.
+ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& features, const SurfaceCrossField& field,
+                                    const ResampleOptions& o) {
+  try {
+    return resample_patches(s, features, field, o);
+  } catch (const Error& e) {
+    if (e.code() != ExitCode::meshing_failed) throw;
+    ResampledBoundary out;
+    out.surface = s;
+    out.why_not = e.what();
+    return out;
+  }
 }
 
 std::vector<double> boundary_spacing(const Surface& surface, const FeatureGraph& features, double h) {

@@ -7,6 +7,7 @@
 #include "pipeline_runs.hpp"
 #include "hexdom/boundary_resample.hpp"
 #include "hexdom/inside.hpp"
+#include "hexdom/patch_cuts.hpp"
 #include "hexdom/pipeline.hpp"
 #include "hexdom/validate.hpp"
 
@@ -78,14 +79,51 @@ TEST(BoundaryResample, CubeHemisphereKeepsTheRimAndTheShape) {
   EXPECT_NEAR(static_cast<double>(on_rim), 3.14159 / h, 2.0);
 }
 
-// A curved patch that is not a disk (a cylinder's side) cannot be parametrised: the input is kept, saying why.
-TEST(BoundaryResample, FallsBackAndSaysWhy) {
+// A cylinder's side (two border loops) is cut by two seams into two disks, each resampled; the result is a valid
+// closed surface of the same genus whose circles are still chains of edges.
+TEST(BoundaryResample, CutsACylinderSideIntoDisks) {
   Surface cyl = fixtures::cylinder(32, 4);
   ASSERT_TRUE(check_surface(cyl).valid());
-  const ResampledBoundary r = resample(cyl, 0.3);
+  const ResampledBoundary r = resample(cyl, 0.15);
+  ASSERT_TRUE(r.resampled) << r.why_not;
+  EXPECT_EQ(r.seams, 2u);
+  Surface out = r.surface;
+  const SurfaceReport rep = check_surface(out);
+  EXPECT_TRUE(rep.valid()) << rep.refusal;
+  EXPECT_EQ(rep.genus, 0);
+  const FeatureGraph g = detect_features(r.surface);
+  EXPECT_EQ(g.patch_count, 3) << "the caps and the side: seams are not sharp";
+  EXPECT_GE(quad_pairing_ratio(r.surface), 0.8);
+}
+
+// The seams themselves: the side's two circles joined twice, the side split into two patches, every circle cut at
+// the seams' ends (two arcs each), the ends corners.
+TEST(PatchCuts, TwoSeamsSplitACylinderSide) {
+  const Surface cyl = fixtures::cylinder(32, 4);
+  FeatureGraph f = detect_features(cyl);
+  ASSERT_EQ(f.patch_count, 3);
+  const std::size_t curves_before = f.curves.size();
+  ASSERT_EQ(add_seams(cyl, f), 2u);
+  EXPECT_EQ(f.patch_count, 4);
+  EXPECT_EQ(f.curves.size(), curves_before + 2 + 2) << "each circle in two arcs, plus the two seams";
+  for (const auto& c : f.curves) {
+    EXPECT_TRUE(f.is_corner[c.front()]) << "every curve ends at a corner";
+    EXPECT_TRUE(f.is_corner[c.back()]);
+  }
+  // A cube's faces are planar: nothing to cut.
+  const Surface cube = read_valid_surface(fixtures::data("paper/cube_h0.1.stl"));
+  FeatureGraph g = detect_features(cube);
+  EXPECT_EQ(add_seams(cube, g), 0u);
+}
+
+// A closed smooth patch with no border (a knot) cannot be opened by seams between loops: the input is kept, saying
+// why.
+TEST(BoundaryResample, FallsBackAndSaysWhy) {
+  const Surface knot = read_valid_surface(fixtures::data("real/knot1.off"));
+  const ResampledBoundary r = resample(knot, 0.1);
   EXPECT_FALSE(r.resampled);
   EXPECT_NE(r.why_not.find("not a disk"), std::string::npos) << r.why_not;
-  EXPECT_EQ(r.surface.triangles.size(), cyl.triangles.size());
+  EXPECT_EQ(r.surface.triangles.size(), knot.triangles.size());
 }
 
 // At h = 0.1 the curves divide into whole segments of h; at 0.08 they are split into 13 of 0.0769, and the surface

@@ -18,6 +18,7 @@ struct ResampleOptions {
   double size = 0.0;   // h (required)
   Insertion mode = Insertion::smooth;
   double exclusion = 0.7;  // kept points at least this * h apart (L-infinity in the cross's frame)
+  double max_volume_change = 0.005;  // relative: a resampled boundary enclosing more or less than this is refused
 };
 
 struct ResampledBoundary {
@@ -27,6 +28,7 @@ struct ResampledBoundary {
   std::vector<double> smoothness;  // per vertex (2D cross-field smoothness there)
   std::vector<int> order;          // per vertex: insertion order (curve points first, -1 for them)
   std::size_t curve_points = 0, patch_points = 0;
+  std::size_t seams = 0;  // cuts that opened curved patches with several border loops into disks (patch_cuts.hpp)
 };
 
 // The fraction of triangles that pair into quads whose corner angles are all within 45-135 degrees (two triangles
