@@ -2,6 +2,7 @@
 #include <tbb/global_control.h>
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -174,6 +175,7 @@ int run_recombine(const Global& g, const std::string& input, const MeshArgs& a) 
 
 struct FieldArgs {
   std::string output;
+  std::string report;
   hexdom::FieldOptions options;
   PictureArgs picture;
 };
@@ -185,6 +187,7 @@ int run_field(const Global& g, const std::string& input, const FieldArgs& a) {
   a.picture.options();
   const hexdom::FieldResult r = hexdom::field_file(input, a.options, progress);
   const std::string surface_file = hexdom::write_field(r, a.output);
+  if (!a.report.empty()) write_report(a.report, hexdom::to_json(r, input, a.options));
   if (!a.picture.png.empty()) {
     const hexdom::MixedMesh background = hexdom::to_mixed_mesh(r.field.mesh);
     std::ostringstream caption;
@@ -213,19 +216,34 @@ int run_field(const Global& g, const std::string& input, const FieldArgs& a) {
 
 struct SurfaceArgs {
   std::string output;
+  std::string report;
   double size = 0;
   hexdom::Insertion mode = hexdom::Insertion::smooth;
 };
 
 int run_surface(const Global& g, const std::string& input, const SurfaceArgs& a) {
+  auto t0 = std::chrono::steady_clock::now();
+  auto lap = [&t0](std::vector<hexdom::StageTime>& log, const char* stage) {
+    const auto now = std::chrono::steady_clock::now();
+    log.push_back({stage, std::chrono::duration<double>(now - t0).count()});
+    t0 = now;
+  };
+  hexdom::SurfaceRun run;
   hexdom::SurfaceReport report;
   const hexdom::Surface in = hexdom::read_valid_surface(input, &report);
+  lap(run.timings, "read and validate");
   const hexdom::FeatureGraph f = hexdom::detect_features(in);
   const hexdom::SurfaceCrossField c = hexdom::solve_cross_field(in, f);
-  hexdom::ResampleOptions o;
-  o.size = a.size > 0 ? a.size : report.box.diagonal() / hexdom::default_size_divisor;
-  o.mode = a.mode;
-  const hexdom::ResampledBoundary r = hexdom::resample_boundary(in, f, c, o);
+  lap(run.timings, "features and cross field");
+  run.options.size = a.size > 0 ? a.size : report.box.diagonal() / hexdom::default_size_divisor;
+  run.options.mode = a.mode;
+  run.result = hexdom::resample_boundary(in, f, c, run.options);
+  lap(run.timings, "boundary resampling");
+  const hexdom::ResampledBoundary& r = run.result;
+  if (r.resampled) run.measures = hexdom::measure_resampling(in, r, run.options.size);
+  lap(run.timings, "measures");
+  // The report is written either way: a batch job wants to know why a boundary was not resampled.
+  if (!a.report.empty()) write_report(a.report, hexdom::to_json(run, input));
   if (!r.resampled) throw Error(ExitCode::meshing_failed, input + ": cannot resample the boundary: " + r.why_not);
   std::vector<hexdom::PointArray> pd{{"smoothness", 1, r.smoothness}, {"order", 1, {}}};
   for (int k : r.order) pd[1].values.push_back(k);
@@ -233,19 +251,13 @@ int run_surface(const Global& g, const std::string& input, const SurfaceArgs& a)
   for (int p : r.surface.patch) cd[0].values.push_back(p);
   hexdom::write_surface(r.surface, a.output, pd, cd);
   if (g.quiet) return 0;
-  hexdom::Surface copy = r.surface;
-  const hexdom::SurfaceReport out = hexdom::check_surface(copy);
-  const hexdom::InsideTest on_new(r.surface), on_old(in);
-  double to_new = 0, to_old = 0;
-  for (const auto& p : in.points) to_new = std::max(to_new, on_new.distance(p));
-  for (const auto& p : r.surface.points) to_old = std::max(to_old, on_old.distance(p));
-  std::cout << "wrote " << a.output << " (size h = " << o.size << ")\n"
-            << r.curve_points << " points on feature curves (" << r.seams << " seams), " << r.patch_points << " on patches, "
-            << r.surface.triangles.size() << " triangles, genus " << out.genus << ", smallest angle " << out.min_angle
-            << " deg\n"
-            << "distance input -> new " << to_new / o.size << " h, new -> input " << to_old / o.size << " h (vertices)\n"
-            << "quad-pairing ratio " << 100 * hexdom::quad_pairing_ratio(r.surface) << " % (input: "
-            << 100 * hexdom::quad_pairing_ratio(in) << " %)\n";
+  const hexdom::ResampleMeasures& m = run.measures;
+  std::cout << "wrote " << a.output << " (size h = " << run.options.size << ")\n"
+            << r.curve_points << " points on feature curves (" << r.seams << " seams), " << r.patch_points
+            << " on patches, " << r.surface.triangles.size() << " triangles, genus " << m.genus << ", smallest angle "
+            << m.min_angle << " deg\n"
+            << "distance input -> new " << m.input_to_new << " h, new -> input " << m.new_to_input << " h (vertices)\n"
+            << "quad-pairing ratio " << 100 * m.pairing << " % (input: " << 100 * m.input_pairing << " %)\n";
   return 0;
 }
 
@@ -382,6 +394,7 @@ int main(int argc, char** argv) {
   surface_cmd->add_option("input", input, "Surface file")->required();
   surface_cmd->add_option("-o,--output", surface_args.output, "Output surface (.vtu or .msh)")->required();
   surface_cmd->add_option("--size", surface_args.size, "Spacing h (default: diagonal / 25)")->check(CLI::PositiveNumber);
+  surface_cmd->add_option("--report", surface_args.report, "Write a JSON report (docs/report-schema.md)");
   surface_cmd->add_option("--insertion", surface_args.mode, "smooth (default) | frontal")
       ->transform(CLI::CheckedTransformer(std::map<std::string, hexdom::Insertion>{
           {"smooth", hexdom::Insertion::smooth}, {"frontal", hexdom::Insertion::frontal}}));
@@ -423,6 +436,7 @@ int main(int argc, char** argv) {
                     "Smoothness estimator: minimal-rotation (default) | paper")
       ->transform(CLI::CheckedTransformer(estimators));
   add_picture_options(field, field_args.picture, "the smoothness on the background mesh (the paper's Fig. 7)");
+  field->add_option("--report", field_args.report, "Write a JSON report (docs/report-schema.md)");
 
   auto* recombine = app.add_subcommand("recombine", "Recombine a tetrahedral mesh into a hex-dominant one");
   recombine->add_option("input", input, "Tetrahedral mesh (.msh 2.2/4.1, .vtu), made by anyone")->required();

@@ -56,11 +56,19 @@ ordered_json stats_json(const MeshStats& s) {
 
 const char* insertion_name(Insertion i) { return i == Insertion::smooth ? "smooth" : "frontal"; }
 
-double total_seconds(const MeshResult& r) {
+ordered_json timings_json(const std::vector<StageTime>& timings) {
+  ordered_json j = ordered_json::object();
+  for (const auto& t : timings) j[t.stage] = t.seconds;
+  return j;
+}
+
+double sum_seconds(const std::vector<StageTime>& timings) {
   double t = 0;
-  for (const auto& s : r.timings) t += s.seconds;
+  for (const auto& s : timings) t += s.seconds;
   return t;
 }
+
+double total_seconds(const MeshResult& r) { return sum_seconds(r.timings); }
 
 double seconds_per_sweep(const MeshResult& r) {
   for (const auto& s : r.timings)
@@ -110,10 +118,65 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
                         {"hexes_from_local_search", rs.hexes_from_local_search},
                         {"given_back", rs.dropped_for_conformity}, {"closing_pyramids", rs.closing_pyramids},
                         {"closing_stars", rs.closing_stars},     {"remeshed_cavities", rs.remeshed_cavities}};
-  ordered_json timings = ordered_json::object();
-  for (const auto& t : r.timings) timings[t.stage] = t.seconds;
-  j["timings"] = timings;
+  j["timings"] = timings_json(r.timings);
   j["total_seconds"] = total_seconds(r);
+  j["peak_memory_bytes"] = peak_memory();
+  return j.dump(2);
+}
+
+std::string to_json(const FieldResult& r, const std::string& input, const FieldOptions& o) {
+  const FrameFieldStats& s = r.field.stats;
+  ordered_json j;
+  j["schema"] = "hexdom.field";
+  j["schema_version"] = report_schema_version;
+  j["input"] = input;
+  j["options"] = {{"size", r.field.size.empty() ? 0.0 : r.field.size[0]},
+                  {"smooth_iterations", o.frames.iterations},
+                  {"estimator", o.frames.estimator == SmoothnessEstimator::paper ? "paper" : "minimal-rotation"},
+                  {"frame_init", o.frames.init == FrameInit::nearest ? "nearest" : "smoothest"},
+                  {"feature_angle", o.feature_angle}};
+  j["surface"] = {{"vertices", r.surface.points.size()},     {"triangles", r.surface.triangles.size()},
+                  {"sharp_edges", r.features.edges.size()},  {"curves", r.features.curves.size()},
+                  {"corners", r.features.corners.size()},    {"patches", r.features.patch_count},
+                  {"unconstrained_components", r.cross.unconstrained_components}};
+  // Smoothness histogram: ten bins over [0, 1].
+  std::array<std::size_t, 10> bins{};
+  for (double v : r.field.smoothness) bins[std::clamp(static_cast<int>(v * 10), 0, 9)]++;
+  j["frame_field"] = {{"nodes", s.nodes},
+                      {"boundary_nodes", s.boundary_nodes},
+                      {"colours", s.colours},
+                      {"sweeps", s.sweeps},
+                      {"last_max_rotation", s.last_max_rotation},
+                      {"energy_before", s.energy_before},
+                      {"energy_after", s.energy_after},
+                      {"smoothness_min", s.smoothness_min},
+                      {"smoothness_mean", s.smoothness_mean},
+                      {"smoothness_histogram", bins},
+                      {"seconds_per_sweep", s.sweeps ? s.seconds_smoothing / s.sweeps : 0.0}};
+  j["timings"] = timings_json(r.timings);
+  j["total_seconds"] = sum_seconds(r.timings);
+  j["peak_memory_bytes"] = peak_memory();
+  return j.dump(2);
+}
+
+std::string to_json(const SurfaceRun& run, const std::string& input) {
+  const ResampledBoundary& r = run.result;
+  ordered_json j;
+  j["schema"] = "hexdom.surface";
+  j["schema_version"] = report_schema_version;
+  j["input"] = input;
+  j["options"] = {{"size", run.options.size}, {"insertion", insertion_name(run.options.mode)},
+                  {"exclusion", run.options.exclusion}, {"max_volume_change", run.options.max_volume_change}};
+  j["resampled"] = r.resampled;
+  if (!r.resampled) j["why_not"] = r.why_not;
+  j["points"] = {{"curves", r.curve_points}, {"patches", r.patch_points}, {"seams", r.seams}};
+  j["triangles"] = r.surface.triangles.size();
+  j["genus"] = run.measures.genus;
+  j["min_angle_degrees"] = run.measures.min_angle;
+  j["distance"] = {{"input_to_new_h", run.measures.input_to_new}, {"new_to_input_h", run.measures.new_to_input}};
+  j["quad_pairing"] = {{"resampled", run.measures.pairing}, {"input", run.measures.input_pairing}};
+  j["timings"] = timings_json(run.timings);
+  j["total_seconds"] = sum_seconds(run.timings);
   j["peak_memory_bytes"] = peak_memory();
   return j.dump(2);
 }

@@ -257,4 +257,39 @@ TEST(Cli, MeshReportFollowsTheSchema) {
   EXPECT_TRUE(doc["timings"].contains("point insertion"));
 }
 
+// field and surface reports: their schema, their figures consistent with what was computed.
+TEST(Cli, FieldAndSurfaceReports) {
+  const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_report_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  CommandResult r = run_hexdom("field -q " + fixtures::data("paper/cube_h0.1.stl") + " -o " + (dir / "f.vtu").string() +
+                               " --size 0.2 --report " + (dir / "f.json").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto doc = nlohmann::json::parse(slurp(dir / "f.json"));
+  EXPECT_EQ(doc["schema"], "hexdom.field");
+  std::size_t nodes = 0;
+  for (const auto& b : doc["frame_field"]["smoothness_histogram"]) nodes += b.get<std::size_t>();
+  EXPECT_EQ(nodes, doc["frame_field"]["nodes"].get<std::size_t>());
+  EXPECT_EQ(doc["surface"]["patches"], 6);
+  EXPECT_LE(doc["frame_field"]["energy_after"].get<double>(), doc["frame_field"]["energy_before"].get<double>());
+
+  r = run_hexdom("surface -q " + fixtures::data("paper/cube_h0.1.stl") + " -o " + (dir / "s.vtu").string() +
+                 " --size 0.1 --report " + (dir / "s.json").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  doc = nlohmann::json::parse(slurp(dir / "s.json"));
+  EXPECT_EQ(doc["schema"], "hexdom.surface");
+  EXPECT_EQ(doc["resampled"], true);
+  EXPECT_GE(doc["quad_pairing"]["resampled"].get<double>(), 0.99);
+  EXPECT_LT(doc["distance"]["new_to_input_h"].get<double>(), 1e-9);
+
+  // Not resampled: exit 5, and the report says why.
+  fs::remove(dir / "k.vtu");
+  r = run_hexdom("surface -q " + fixtures::data("real/knot1.off") + " -o " + (dir / "k.vtu").string() + " --report " +
+                 (dir / "k.json").string());
+  EXPECT_EQ(r.code, 5);
+  EXPECT_FALSE(fs::exists(dir / "k.vtu"));
+  doc = nlohmann::json::parse(slurp(dir / "k.json"));
+  EXPECT_EQ(doc["resampled"], false);
+  EXPECT_NE(doc["why_not"].get<std::string>().find("not a disk"), std::string::npos);
+}
+
 }  // namespace

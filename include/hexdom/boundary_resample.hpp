@@ -42,6 +42,15 @@ double quad_pairing_ratio(const Surface& surface);
 // boundary's grid instead of drifting by the rounding of every curve.
 std::vector<double> boundary_spacing(const Surface& surface, const FeatureGraph& features, double h);
 
+// How close the resampled boundary stays to the input and how well it pairs into quads, for `hexdom surface`.
+struct ResampleMeasures {
+  double input_to_new = 0, new_to_input = 0;  // largest vertex-to-surface distances, in units of h
+  double min_angle = 0;                       // degrees
+  int genus = 0;
+  double pairing = 0, input_pairing = 0;      // quad_pairing_ratio of the new surface and of the input
+};
+ResampleMeasures measure_resampling(const Surface& input, const ResampledBoundary& resampled, double h);
+
 ResampledBoundary resample_boundary(const Surface& surface, const FeatureGraph& features,
                                     const SurfaceCrossField& cross, const ResampleOptions& options);
 

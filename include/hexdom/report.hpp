@@ -18,6 +18,18 @@ std::string to_json(const MeshStats& stats, const std::string& input);
 // `hexdom mesh --report`: input, options, counts, ratios, quality histograms, conformity, timings, peak memory.
 std::string to_json(const MeshResult& result, const std::string& input, const MeshOptions& options);
 
+// `hexdom field --report`: options, the features found, the frame field's figures, timings, peak memory.
+std::string to_json(const FieldResult& result, const std::string& input, const FieldOptions& options);
+
+// `hexdom surface --report`: options, whether and why not resampled, counts, distances, quad pairing, timings.
+struct SurfaceRun {
+  ResampleOptions options;
+  ResampledBoundary result;
+  ResampleMeasures measures;
+  std::vector<StageTime> timings;
+};
+std::string to_json(const SurfaceRun& run, const std::string& input);
+
 // `hexdom compare`: the paper's Table 1, one row per run.
 struct ComparisonRow {
   std::string input;
