@@ -1,7 +1,10 @@
 // The hexdom command line: parses, calls the library, prints. No algorithm lives here.
 #include <tbb/global_control.h>
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -58,12 +61,47 @@ int run_stats(const Global& g, const std::string& input, bool json) {
   return 0;
 }
 
-// Progress lines on stderr, none with -q.
-hexdom::Progress progress_lines(const Global& g) {
-  return [quiet = g.quiet](const std::string& s) {
-    if (!quiet) std::cerr << "hexdom: " << s << "\n";
-  };
-}
+// Progress on stderr, nothing with -q: one line per stage; on a terminal the line of a long stage carries a bar and a
+// percentage, redrawn at most ten times a second, closed when the next stage begins or the printer goes away.
+class ProgressPrinter {
+ public:
+  explicit ProgressPrinter(const Global& g) : quiet_(g.quiet), tty_(isatty(STDERR_FILENO) != 0) {}
+  ~ProgressPrinter() { close_line(); }
+  void finish() { close_line(); }  // before the results go to stdout
+  ProgressPrinter(const ProgressPrinter&) = delete;
+  ProgressPrinter& operator=(const ProgressPrinter&) = delete;
+
+  hexdom::Progress callback() {
+    if (quiet_) return {};
+    return [this](const std::string& message, double fraction) { show(message, fraction); };
+  }
+
+ private:
+  void show(const std::string& message, double fraction) {
+    if (fraction < 0) {
+      close_line();
+      if (tty_) std::cerr << "hexdom: " << message << std::flush, open_ = true, message_ = message;
+      else std::cerr << "hexdom: " << message << "\n";
+      return;
+    }
+    if (!tty_ || message != message_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    const int filled = static_cast<int>(20 * std::clamp(fraction, 0.0, 1.0));
+    std::cerr << "\r\033[Khexdom: " << message << " [" << std::string(filled, '#') << std::string(20 - filled, ' ')
+              << "] " << static_cast<int>(100 * std::clamp(fraction, 0.0, 1.0)) << " %" << std::flush;
+  }
+  void close_line() {
+    if (open_) std::cerr << "\n";
+    open_ = false;
+  }
+
+  bool quiet_, tty_;
+  bool open_ = false;
+  std::string message_;
+  std::chrono::steady_clock::time_point last_{};
+};
 
 // `--picture FILE.png [--cut x|y|z|nx,ny,nz] [--picture-size WxH]`, shared by mesh, compare and field.
 struct PictureArgs {
@@ -164,8 +202,10 @@ void print_result(const Global& g, const std::string& output, const hexdom::Mesh
 }
 
 int run_recombine(const Global& g, const std::string& input, const MeshArgs& a) {
-  const hexdom::Progress progress = progress_lines(g);
+  ProgressPrinter printer(g);
+  const hexdom::Progress progress = printer.callback();
   const hexdom::MeshResult r = hexdom::recombine_file(input, a.options.recombine, progress);
+  printer.finish();
   hexdom::WriteOptions w;
   w.binary = a.binary;
   hexdom::write_mesh(r.mesh, a.output, w);
@@ -181,11 +221,13 @@ struct FieldArgs {
 };
 
 int run_field(const Global& g, const std::string& input, const FieldArgs& a) {
-  const hexdom::Progress progress = progress_lines(g);
+  ProgressPrinter printer(g);
+  const hexdom::Progress progress = printer.callback();
   if (std::filesystem::path(a.output).extension() != ".vtu")
     throw Error(ExitCode::usage, a.output + ": the field is written as .vtu");
   a.picture.options();
   const hexdom::FieldResult r = hexdom::field_file(input, a.options, progress);
+  printer.finish();
   const std::string surface_file = hexdom::write_field(r, a.output);
   if (!a.report.empty()) write_report(a.report, hexdom::to_json(r, input, a.options));
   if (!a.picture.png.empty()) {
@@ -263,8 +305,10 @@ int run_surface(const Global& g, const std::string& input, const SurfaceArgs& a)
 
 int run_mesh(const Global& g, const std::string& input, const MeshArgs& a) {
   a.picture.options();
-  const hexdom::Progress progress = progress_lines(g);
+  ProgressPrinter printer(g);
+  const hexdom::Progress progress = printer.callback();
   const hexdom::MeshResult r = hexdom::mesh_file(input, a.options, progress);
+  printer.finish();
   for (const std::string& repair : r.surface.repairs) std::cerr << "hexdom: " << input << ": repaired: " << repair << "\n";
   hexdom::WriteOptions w;
   w.binary = a.binary;
@@ -377,6 +421,9 @@ int main(int argc, char** argv) {
   mesh->add_option("--insertion", mesh_args.options.insertion.mode,
                    "Point insertion queue: smooth (by frame-field smoothness, default) | frontal (FIFO, the baseline)")
       ->transform(CLI::CheckedTransformer(insertions));
+  mesh->add_option("--seed", mesh_args.options.insertion.seed,
+                   "Ties in the insertion queue broken by a hash of this seed instead of by age (0, the default); "
+                   "each seed gives its own mesh, the same one every time");
   mesh->add_option("--exclusion", mesh_args.options.insertion.exclusion,
                    "Kept points at least this * h apart (default 0.61 smooth, 0.70 frontal)")
       ->check(CLI::Range(0.1, 1.5));
@@ -416,6 +463,7 @@ int main(int argc, char** argv) {
   compare->add_option("--smooth-iterations", compare_args.options.frames.iterations, "Frame smoothing sweeps")
       ->check(CLI::NonNegativeNumber);
   add_frame_init_option(compare, compare_args.options.frames);
+  compare->add_option("--seed", compare_args.options.insertion.seed, "Tie-break seed of the insertion queue (0: by age)");
   add_recombine_options(compare, compare_args.options.recombine);
   add_picture_options(compare, compare_args.picture, "frontal and smooth side by side");
 

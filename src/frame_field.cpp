@@ -296,6 +296,7 @@ FrameField build_frame_field(const Surface& surface, const FeatureGraph& feature
 
   f.stats.energy_before = frame_energy(f);
   for (int sweep = 0; sweep < o.iterations; ++sweep) {
+    report(o.progress, static_cast<double>(sweep) / o.iterations);
     f.stats.last_max_rotation = smoothing_sweep(f, o);
     ++f.stats.sweeps;
     if (f.stats.last_max_rotation < o.tolerance) break;

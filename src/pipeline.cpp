@@ -33,6 +33,12 @@ class Stopwatch {
   std::chrono::steady_clock::time_point start_;
 };
 
+// A stage's fractions, passed on with the stage's message.
+StageProgress fraction_of(const Progress& progress, const std::string& message) {
+  if (!progress) return {};
+  return [progress, message](double f) { progress(message, f); };
+}
+
 // Labels every mesh point with its insertion order and smoothness. TetGen and the recombination copy coordinates
 // exactly and may renumber, so points are matched by coordinates.
 void label_points(MeshResult& r, const Surface& boundary, const FrameField& field, const InsertedPoints& inserted) {
@@ -61,7 +67,7 @@ void label_points(MeshResult& r, const Surface& boundary, const FrameField& fiel
 
 MeshResult mesh_file(const std::string& input, const MeshOptions& options, const Progress& progress) {
   auto say = [&](const std::string& s) {
-    if (progress) progress(s);
+    if (progress) progress(s, -1.0);
   };
   MeshResult r;
   Stopwatch clock(r.timings);
@@ -102,14 +108,19 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   say("frame field");
   FrameFieldOptions frames = options.frames;
   frames.size = r.size;
+  frames.progress = fraction_of(progress, "frame field");
   if (boundary == &resampled) frames.boundary_size = boundary_spacing(resampled, features, r.size);
   const FrameField field = build_frame_field(*boundary, features, cross, frames);
   r.frames = field.stats;
   r.timings.push_back({"background mesh", field.stats.seconds_background});
   r.timings.push_back({"smoothing", field.stats.seconds_smoothing});
   clock.restart();
-  say(std::string(options.insertion.mode == Insertion::smooth ? "smoothness-ordered" : "frontal") + " point insertion");
-  const InsertedPoints inserted = insert_points(field, *boundary, options.insertion);
+  const std::string inserting =
+      std::string(options.insertion.mode == Insertion::smooth ? "smoothness-ordered" : "frontal") + " point insertion";
+  say(inserting);
+  InsertionOptions insertion = options.insertion;
+  insertion.progress = fraction_of(progress, inserting);
+  const InsertedPoints inserted = insert_points(field, *boundary, insertion);
   r.inserted_points = inserted.points.size();
   clock.lap("point insertion");
 
@@ -121,8 +132,11 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   r.steiner_points = tets.steiner_points;
   clock.lap("tetrahedralize");
 
-  say("recombining " + std::to_string(tets.mesh.tets.size()) + " tetrahedra");
-  r.mesh = recombine(tets.mesh, options.recombine, &r.recombination);
+  const std::string recombining = "recombining " + std::to_string(tets.mesh.tets.size()) + " tetrahedra";
+  say(recombining);
+  RecombineOptions recombine_options = options.recombine;
+  recombine_options.progress = fraction_of(progress, recombining);
+  r.mesh = recombine(tets.mesh, recombine_options, &r.recombination);
   clock.lap("recombine");
   r.stats = compute_stats(r.mesh);
   label_points(r, *boundary, field, inserted);
@@ -132,7 +146,7 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
 
 FieldResult field_file(const std::string& input, const FieldOptions& options, const Progress& progress) {
   auto say = [&](const std::string& s) {
-    if (progress) progress(s);
+    if (progress) progress(s, -1.0);
   };
   FieldResult r;
   Stopwatch clock(r.timings);
@@ -148,6 +162,7 @@ FieldResult field_file(const std::string& input, const FieldOptions& options, co
   clock.lap("cross field");
   say("frame field");
   FrameFieldOptions frames = options.frames;
+  frames.progress = fraction_of(progress, "frame field");
   if (!(frames.size > 0)) frames.size = r.report.box.diagonal() / default_size_divisor;
   r.field = build_frame_field(r.surface, r.features, r.cross, frames);
   r.timings.push_back({"background mesh", r.field.stats.seconds_background});
@@ -191,11 +206,14 @@ std::string write_field(const FieldResult& r, const std::string& path) {
 MeshResult recombine_file(const std::string& input, const RecombineOptions& options, const Progress& progress) {
   MeshResult r;
   Stopwatch clock(r.timings);
-  if (progress) progress("reading " + input);
+  if (progress) progress("reading " + input, -1.0);
   const TetMesh tets = tet_mesh_of(read_mesh(input), input);
   clock.lap("read");
-  if (progress) progress("recombining " + std::to_string(tets.tets.size()) + " tetrahedra");
-  r.mesh = recombine(tets, options, &r.recombination);
+  const std::string message = "recombining " + std::to_string(tets.tets.size()) + " tetrahedra";
+  if (progress) progress(message, -1.0);
+  RecombineOptions with_progress = options;
+  with_progress.progress = fraction_of(progress, message);
+  r.mesh = recombine(tets, with_progress, &r.recombination);
   clock.lap("recombine");
   r.stats = compute_stats(r.mesh);
   clock.lap("statistics");

@@ -257,6 +257,42 @@ TEST(Cli, MeshReportFollowsTheSchema) {
   EXPECT_TRUE(doc["timings"].contains("point insertion"));
 }
 
+// --seed: another tie-break order, so another mesh, the same one every time; both valid and conforming.
+TEST(Cli, SeedGivesItsOwnMeshEveryTime) {
+  const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_seed_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string in = fixtures::data("paper/cube_hemisphere_h0.05.stl") + " --size 0.12 -o ";
+  for (const char* name : {"a.msh", "b.msh", "c.msh"})
+    ASSERT_EQ(run_hexdom("-q mesh " + in + (dir / name).string() + (name[0] == 'c' ? "" : " --seed 7")).code, 0);
+  EXPECT_EQ(slurp(dir / "a.msh"), slurp(dir / "b.msh"));
+  EXPECT_NE(slurp(dir / "a.msh"), slurp(dir / "c.msh"));
+  for (const char* name : {"a.msh", "c.msh"}) {
+    const auto doc = nlohmann::json::parse(run_hexdom("stats --json " + (dir / name).string()).out);
+    EXPECT_EQ(doc["validity"]["valid"], true);
+    EXPECT_EQ(doc["conformity"]["conforming"], true);
+  }
+}
+
+// On a terminal the long stages draw a bar and a percentage; elsewhere, one plain line per stage.
+TEST(Cli, ProgressBarOnATerminalOnly) {
+  const std::string cmd = "-v mesh " + fixtures::data("paper/cube_hemisphere_h0.05.stl") + " --size 0.08 -o " +
+                          (fs::temp_directory_path() / ("hexdom_progress_" + std::to_string(::getpid()) + ".vtu")).string();
+  const CommandResult plain = run_hexdom(cmd);
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  EXPECT_EQ(plain.err.find('%'), std::string::npos) << plain.err;
+  EXPECT_NE(plain.err.find("hexdom: frame field\n"), std::string::npos) << plain.err;
+  if (std::system("command -v script > /dev/null 2>&1") != 0) GTEST_SKIP() << "no `script` to fake a terminal";
+  // util-linux's script runs the command on a pseudo-terminal.
+  const fs::path log = fs::temp_directory_path() / ("hexdom_progress_" + std::to_string(::getpid()) + ".log");
+  const int status = std::system(("script -qec '" + std::string(HEXDOM_EXE) + " " + cmd + "' /dev/null > " +
+                                  log.string() + " 2>&1 < /dev/null").c_str());
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 0);
+  const std::string seen = slurp(log);
+  EXPECT_NE(seen.find("] "), std::string::npos) << seen;
+  EXPECT_NE(seen.find(" %"), std::string::npos) << seen;
+  EXPECT_EQ(run_hexdom("-q " + cmd).err, "");
+}
+
 // field and surface reports: their schema, their figures consistent with what was computed.
 TEST(Cli, FieldAndSurfaceReports) {
   const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_report_" + std::to_string(::getpid()));

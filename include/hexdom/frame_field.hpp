@@ -7,6 +7,7 @@
 #include "hexdom/cross_field.hpp"
 #include "hexdom/features.hpp"
 #include "hexdom/frame.hpp"
+#include "hexdom/progress.hpp"
 #include "hexdom/tet_mesh.hpp"
 
 namespace hexdom {
@@ -34,6 +35,7 @@ struct FrameFieldOptions {
   // Per surface vertex: the target spacing there (boundary_spacing of a resampled boundary). Interior nodes take the
   // size of the boundary node their frame came from. Empty: `size` everywhere.
   std::vector<double> boundary_size;
+  StageProgress progress;  // after each smoothing sweep
 };
 
 struct FrameFieldStats {

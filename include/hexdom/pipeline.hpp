@@ -47,8 +47,9 @@ struct MeshResult {
   std::vector<double> point_order, point_smoothness;
 };
 
-// Progress messages ("stage: detail"), for the CLI to print or not.
-using Progress = std::function<void(const std::string&)>;
+// Progress, for the CLI to show or not: (message, -1) when a stage begins, (message, fraction in [0, 1]) as a long
+// stage (smoothing, point insertion, recombination) goes on.
+using Progress = std::function<void(const std::string& message, double fraction)>;
 
 MeshResult mesh_file(const std::string& input, const MeshOptions& options, const Progress& progress = {});
 

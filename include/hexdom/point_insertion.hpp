@@ -4,9 +4,11 @@
 // baseline of Carrier Baudouin et al.).
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "hexdom/frame_field.hpp"
+#include "hexdom/progress.hpp"
 #include "hexdom/surface.hpp"
 
 namespace hexdom {
@@ -17,6 +19,8 @@ struct InsertionOptions {
   Insertion mode = Insertion::smooth;
   double exclusion = 0.0;     // k: kept points are at least k*h apart in L-infinity; 0: 0.61 smooth, 0.70 frontal (Gmsh)
   double boundary_gap = 0.5;  // kept points are at least this * h from the surface
+  std::uint64_t seed = 0;     // 0: ties in smoothness go to the older point; else to a hash of (seed, index)
+  StageProgress progress;     // popped / (popped + queued), now and then
 };
 
 struct InsertedPoints {

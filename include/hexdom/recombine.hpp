@@ -5,6 +5,7 @@
 #include <string>
 
 #include "hexdom/mixed_mesh.hpp"
+#include "hexdom/progress.hpp"
 #include "hexdom/tet_mesh.hpp"
 
 namespace hexdom {
@@ -20,6 +21,7 @@ struct RecombineOptions {
   double min_quality = 0.3;       // minimum scaled Jacobian of a candidate
   double max_warp_degrees = 20.0; // largest angle between the two triangle normals of a candidate's quad face
   double local_search_seconds = 1.0;  // (1,2)-swap improvement after greedy; 0: none
+  StageProgress progress;  // at the end of each phase (candidates, conflicts, selection, conformity)
 };
 
 struct RecombineStats {

@@ -100,11 +100,13 @@ MixedMesh recombine(const TetMesh& tets, const RecombineOptions& options, Recomb
   std::vector<Candidate> cand = hex_candidates(adj, co);
   stats.hex_candidates = cand.size();
   stats.seconds_candidates = seconds_since(clock);
+  report(options.progress, 0.3);
 
   // Hexes first (greedy, then swaps): the priority of Gmsh's levels.
   ConflictGraph graph = conflict_graph(cand, tets.tets.size());
   stats.conflicts = graph.edges();
   stats.seconds_conflicts = seconds_since(clock);
+  report(options.progress, 0.4);
   std::vector<double> weight(cand.size());
   for (std::size_t i = 0; i < cand.size(); ++i) weight[i] = weight_of(cand[i], options.weight);
   const std::vector<char> none(cand.size(), 0);
@@ -114,6 +116,7 @@ MixedMesh recombine(const TetMesh& tets, const RecombineOptions& options, Recomb
   const std::vector<double> ones(cand.size(), 1.0);
   stats.hexes_from_local_search = improve_by_swaps(graph, ones, chosen, none, options.local_search_seconds);
   stats.seconds_selection = seconds_since(clock);
+  report(options.progress, 0.5);
 
   // Then prisms, among the tets the chosen hexes left and compatible with them: only those can ever be chosen, so
   // the conflict graph is built on them alone (it is much smaller than one over every candidate).
@@ -157,6 +160,7 @@ MixedMesh recombine(const TetMesh& tets, const RecombineOptions& options, Recomb
     stats.seconds_selection += seconds_since(clock);
   }
 
+  report(options.progress, 0.7);
   MixedMesh out = conform(adj, cand, chosen, options, stats);
   stats.seconds_conformity = seconds_since(clock);
   if (stats_out) *stats_out = stats;
