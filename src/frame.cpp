@@ -115,9 +115,11 @@ Quaternion closest_representative(const Quaternion& a, const Quaternion& b) {
 double frame_distance(const Quaternion& a, const Quaternion& b) {
   const Quaternion r = conjugate(a) * b;
   // |w| of r*s over the symmetries s is |<r, conj(s)>|: the largest of the three families below.
-  std::array<double, 4> c{std::fabs(r.w), std::fabs(r.x), std::fabs(r.y), std::fabs(r.z)};
-  std::sort(c.begin(), c.end());
-  const double best = std::max({c[3], 0.5 * (c[0] + c[1] + c[2] + c[3]), (c[2] + c[3]) * std::sqrt(0.5)});
+  // The largest and second largest |component| without a sort: this is the inner loop of the smoothing.
+  const double a0 = std::fabs(r.w), a1 = std::fabs(r.x), a2 = std::fabs(r.y), a3 = std::fabs(r.z);
+  const double hi01 = std::max(a0, a1), lo01 = std::min(a0, a1), hi23 = std::max(a2, a3), lo23 = std::min(a2, a3);
+  const double first = std::max(hi01, hi23), second = std::max(std::min(hi01, hi23), std::max(lo01, lo23));
+  const double best = std::max({first, 0.5 * (a0 + a1 + a2 + a3), (first + second) * std::sqrt(0.5)});
   return 2.0 * std::acos(std::min(1.0, best));
 }
 

@@ -83,6 +83,13 @@ void build_adjacency(FrameField& f) {
   }
   f.neighbours.clear();
   for (auto& l : nb) f.neighbours.insert(f.neighbours.end(), l.begin(), l.end());
+  f.reverse.resize(f.neighbours.size());
+  for (std::size_t v = 0; v < n; ++v)
+    for (int k = f.offset[v]; k < f.offset[v + 1]; ++k) {
+      const int w = f.neighbours[k];
+      const auto first = f.neighbours.begin() + f.offset[w], last = f.neighbours.begin() + f.offset[w + 1];
+      f.reverse[k] = static_cast<int>(std::lower_bound(first, last, static_cast<int>(v)) - f.neighbours.begin());
+    }
   // Greedy colouring of the interior nodes in index order: deterministic, so the parallel sweep is too.
   f.colour.assign(n, -1);
   std::size_t colours = 0;
@@ -143,20 +150,29 @@ void grow_from_smoothest(FrameField& f, const std::vector<double>& source_smooth
 
 std::vector<double> frame_smoothness(const FrameField& f, SmoothnessEstimator estimator) {
   const int n = static_cast<int>(f.frame.size());
-  std::vector<double> s(n, 1.0);
+  // Each edge's distance once (on its entry from the smaller node), then each node's mean over its entries. The
+  // paper's estimate is not symmetric: it is taken from each node's side.
+  const bool symmetric = estimator == SmoothnessEstimator::minimal_rotation;
+  std::vector<double> d(f.neighbours.size());
   // Blocks of nodes, not single ones: the per-task overhead was a tenth of the sweep.
   tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& range) {
-   for (int v = range.begin(); v != range.end(); ++v) {
-    const int b = f.offset[v], e = f.offset[v + 1];
-    if (b == e) continue;
-    double sum = 0;
-    for (int k = b; k < e; ++k) {
-      const Quaternion& other = f.frame[f.neighbours[k]];
-      sum += estimator == SmoothnessEstimator::paper ? paper_frame_distance(f.frame[v], other)
-                                                     : frame_distance(f.frame[v], other);
+    for (int v = range.begin(); v != range.end(); ++v)
+      for (int k = f.offset[v]; k < f.offset[v + 1]; ++k) {
+        const int w = f.neighbours[k];
+        if (symmetric && w < v) continue;
+        d[k] = !symmetric ? paper_frame_distance(f.frame[v], f.frame[w])
+                                                       : frame_distance(f.frame[v], f.frame[w]);
+      }
+  });
+  std::vector<double> s(n, 1.0);
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& range) {
+    for (int v = range.begin(); v != range.end(); ++v) {
+      const int b = f.offset[v], e = f.offset[v + 1];
+      if (b == e) continue;
+      double sum = 0;
+      for (int k = b; k < e; ++k) sum += !symmetric || f.neighbours[k] > v ? d[k] : d[f.reverse[k]];
+      s[v] = std::clamp(1.0 - sum / (e - b) / (pi / 4), 0.0, 1.0);
     }
-    s[v] = std::clamp(1.0 - sum / (e - b) / (pi / 4), 0.0, 1.0);
-   }
   });
   return s;
 }
@@ -227,6 +243,7 @@ double smoothing_sweep(FrameField& f, const FrameFieldOptions& o) {
         return e;
       };
       Vec3 step = (1.0 / std::max(total, 1.0)) * sum;
+      if (dot(step, step) < 1e-24) continue;  // aligned with its neighbours already (most of a smooth field)
       for (int attempt = 0; attempt < 2; ++attempt, step = 0.5 * step) {
         const Quaternion moved = normalized(from_rotation_vector(step) * f.frame[v]);
         if (local_energy(moved) < before) {

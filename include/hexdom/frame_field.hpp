@@ -54,6 +54,7 @@ struct FrameField {
   std::vector<double> size;        // per node: the target edge length there
   std::vector<char> boundary;      // per node: on the surface (frame fixed)
   std::vector<int> offset, neighbours;  // node adjacency (CSR)
+  std::vector<int> reverse;             // per CSR entry v -> w: the index of the entry w -> v
   std::vector<int> colour;         // interior nodes: independent sets swept in parallel; -1 on the boundary
   FrameFieldStats stats;
 };

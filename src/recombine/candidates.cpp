@@ -283,13 +283,15 @@ std::vector<Candidate> hex_candidates(const Adjacency& adj, const CandidateOptio
   });
 }
 
-std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOptions& o) {
+std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOptions& o, const std::vector<char>& used) {
   const std::vector<Point>& p = adj.mesh().points;
   const double corner_min = o.min_quality * std::sqrt(3.0) / 2.0;  // a prism corner's scaled Jacobian, unscaled
   return for_each_vertex(static_cast<int>(p.size()), [&](int v0, std::vector<Candidate>& out) {
     thread_local QuadsAround quads;
     thread_local std::vector<int> s5, scratch;
     thread_local Candidate c;
+    auto is_used = [&](int t) { return !used.empty() && used[t] != 0; };
+    if (std::all_of(adj.tets_begin(v0), adj.tets_end(v0), is_used)) return;  // every tet around it is taken
     quads.build(adj, v0);
     const int k = quads.size();
     // Found once: v0 the smallest vertex; at v0 the triangle neighbours (v1, v2) and the edge v3 are fixed by
@@ -312,7 +314,8 @@ std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOpt
               const int v5 = *q5;
               if (v5 == v1 || v5 == v4 || !adj.face(v3, v4, v5) || !adj.edge(v4, v5)) continue;
               const std::array<int, 8> v{v0, v1, v2, v3, v4, v5, -1, -1};
-              if (make_candidate(adj, CellType::prism, v, o, c)) out.push_back(c);
+              if (make_candidate(adj, CellType::prism, v, o, c) && std::none_of(c.tets.begin(), c.tets.end(), is_used))
+                out.push_back(c);
             }
           }
         }

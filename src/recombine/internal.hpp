@@ -48,7 +48,10 @@ struct CandidateOptions {
 // Every hexahedron (and prism) whose volume is exactly tiled by tets of the mesh, each found once:
 // vertex-based enumeration as in Pellerin, Johnen, Verhetsel & Remacle, pruned by corner quality.
 std::vector<Candidate> hex_candidates(const Adjacency& adj, const CandidateOptions& o);
-std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOptions& o);
+// Prisms made of tets none of which is marked in `used` (empty: all): the hexes chosen first take most of the mesh,
+// and a prism on one of their tets could never be chosen — skipping them keeps the candidates few.
+std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOptions& o,
+                                        const std::vector<char>& used = {});
 
 // Is this labelled cell exactly tiled by tets of the mesh (and of good enough quality)? Fills tets/slivers.
 bool make_candidate(const Adjacency& adj, CellType type, const std::array<int, 8>& v, const CandidateOptions& o,

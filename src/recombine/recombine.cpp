@@ -130,7 +130,7 @@ MixedMesh recombine(const TetMesh& tets, const RecombineOptions& options, Recomb
         for (int k = 0; k < 8; ++k) hexes_at[cand[i].v[k]].push_back(static_cast<int>(kept.size()));
         kept.push_back(std::move(cand[i]));
       }
-    std::vector<Candidate> prisms = prism_candidates(adj, co);
+    std::vector<Candidate> prisms = prism_candidates(adj, co, used);
     stats.prism_candidates = prisms.size();
     std::vector<Candidate> free_prisms;
     for (Candidate& p : prisms) {
