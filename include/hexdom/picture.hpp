@@ -35,7 +35,7 @@ struct PictureOptions {
   CutPlane cut;
 };
 
-// The paper's caption: "N = <vertices>   H# = <hex ratio by number>   Hvol = <by volume>".
+// The paper's caption (its Fig. 6): "N = <number of cells>   H# = <hex ratio by number>   Hvol = <by volume>".
 std::string cut_caption(const MeshStats& stats);
 
 // The paper's colours (RGB in [0, 1]), indexed by CellType; the tests look for them in the picture.
