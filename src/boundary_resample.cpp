@@ -6,7 +6,7 @@
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/Surface_mesh_parameterization/Barycentric_mapping_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
@@ -226,7 +226,7 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& feature
         }
     for (int t : tris)
       mesh.add_face(vh[local[s.triangles[t][0]]], vh[local[s.triangles[t][1]]], vh[local[s.triangles[t][2]]]);
-    // UV of the patch's vertices: its plane when flat, else Tutte's map of a disk.
+    // UV of the patch's vertices: its plane when flat, else the mean-value map of a disk onto a circle.
     const bool planar = patch_is_planar(s, tris);
     std::vector<P2> uv(global.size());
     if (planar) {
@@ -253,7 +253,7 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& feature
       namespace SMP = CGAL::Surface_mesh_parameterization;
       auto uvmap = mesh.add_property_map<Mesh::Vertex_index, P2>("v:uv").first;
       using Border = SMP::Circular_border_arc_length_parameterizer_3<Mesh>;
-      SMP::Barycentric_mapping_parameterizer_3<Mesh, Border> param;
+      SMP::Mean_value_coordinates_parameterizer_3<Mesh, Border> param;
       if (SMP::parameterize(mesh, param, borders[0], uvmap) != SMP::OK) {
         out.why_not = "patch " + std::to_string(p) + " could not be parametrised";
         out.surface = s;

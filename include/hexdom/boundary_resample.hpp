@@ -1,7 +1,7 @@
 // Boundary resampling (the end of the paper's section 3.4): feature curves sampled at spacing h, then points on
 // each smooth patch laid along the cross field by the same smoothness-ordered (or frontal) insertion as in the
 // volume, then a new triangulation of exactly those points, patch by patch in a parametrisation (planar patches:
-// their plane; disk-like patches: Tutte's barycentric map, CGAL). Watertight by construction: patches share the
+// their plane; disk-like patches: Floater's mean-value map, CGAL). Watertight by construction: patches share the
 // sampled curves.
 #pragma once
 #include <string>
