@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -146,6 +147,44 @@ void grow_from_smoothest(FrameField& f, const std::vector<double>& source_smooth
   }
 }
 
+// Renumbers the nodes along a Morton (Z-order) curve: neighbours in space become neighbours in memory, so a sweep's
+// reads of the neighbours' frames stay in cache as the mesh grows (TetGen's numbering follows its insertion order).
+// Ties (same cell of the 2^21 grid) keep TetGen's order: deterministic.
+void sort_along_morton_curve(TetMesh& m, const BoundingBox& box) {
+  const std::size_t n = m.points.size();
+  auto spread = [](std::uint64_t x) {  // 21 bits to every third of 63
+    x &= 0x1FFFFF;
+    x = (x | x << 32) & 0x1F00000000FFFFull;
+    x = (x | x << 16) & 0x1F0000FF0000FFull;
+    x = (x | x << 8) & 0x100F00F00F00F00Full;
+    x = (x | x << 4) & 0x10C30C30C30C30C3ull;
+    x = (x | x << 2) & 0x1249249249249249ull;
+    return x;
+  };
+  std::vector<std::pair<std::uint64_t, int>> key(n);
+  const double scale = 2097151.0 / std::max(box.diagonal(), 1e-300);
+  for (std::size_t v = 0; v < n; ++v) {
+    std::uint64_t code = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double t = std::clamp((m.points[v][k] - box.min[k]) * scale, 0.0, 2097151.0);
+      code |= spread(static_cast<std::uint64_t>(t)) << k;
+    }
+    key[v] = {code, static_cast<int>(v)};
+  }
+  std::sort(key.begin(), key.end());
+  std::vector<int> new_index(n);
+  std::vector<Point> points(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    new_index[key[i].second] = static_cast<int>(i);
+    points[i] = m.points[key[i].second];
+  }
+  m.points = std::move(points);
+  for (Tet& t : m.tets)
+    for (int& v : t) v = new_index[v];
+  for (Triangle& t : m.boundary)
+    for (int& v : t) v = new_index[v];
+}
+
 }  // namespace
 
 std::vector<double> frame_smoothness(const FrameField& f, SmoothnessEstimator estimator) {
@@ -267,6 +306,7 @@ FrameField build_frame_field(const Surface& surface, const FeatureGraph& feature
   TetgenOptions tg;
   tg.max_volume = h * h * h / (6.0 * std::sqrt(2.0));
   f.mesh = tetrahedralize(surface, tg).mesh;
+  sort_along_morton_curve(f.mesh, box);
   const std::size_t n = f.mesh.points.size();
 
   // Surface nodes by their exact coordinates (TetGen keeps them as given).
