@@ -24,6 +24,7 @@
 #include "hexdom/error.hpp"
 #include "hexdom/nearest.hpp"
 #include "hexdom/patch_cuts.hpp"
+#include "hexdom/point_grid.hpp"
 #include "hexdom/validate.hpp"
 
 namespace hexdom {
@@ -321,6 +322,8 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& feature
     tree.accelerate_distance_queries();
     std::vector<Point> kept;  // this patch's points so far (3D), for the exclusion test
     for (int id : ids) kept.push_back(points[id].p);
+    PointGrid near_kept(o.exclusion * hp);
+    for (std::size_t i = 0; i < kept.size(); ++i) near_kept.add(kept[i], static_cast<int>(i));
     using Entry = std::pair<double, int>;
     std::priority_queue<Entry> heap;  // (smoothness, -index): highest smoothness, then lowest index
     std::deque<int> fifo;
@@ -354,12 +357,10 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& feature
           if (norm(q - c) > 0.5 * hp) continue;  // walked off the patch
           const int vq = nearest_vertex.nearest(q);
           const Vec3 a1 = field.d1[vq], a2 = field.d2[vq];
-          bool close = false;
-          for (const Point& x : kept)
-            if (std::fabs(dot(x - q, a1)) < r && std::fabs(dot(x - q, a2)) < r && norm(x - q) < 1.5 * r) {
-              close = true;
-              break;
-            }
+          const bool close = near_kept.any(q, 1.5 * r, [&](int i) {
+            const Vec3 d = kept[i] - q;
+            return std::fabs(dot(d, a1)) < r && std::fabs(dot(d, a2)) < r && norm(d) < 1.5 * r;
+          });
           if (close) continue;
           // Not too close to the patch's border between its samples.
           bool near_border = false;
@@ -382,6 +383,7 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& feature
           order.push_back(inserted++);
           add(id, uv_on(on));
           kept.push_back(q);
+          near_kept.add(q, static_cast<int>(kept.size()) - 1);
           push(static_cast<int>(kept.size()) - 1);
         }
     }

@@ -8,48 +8,10 @@
 
 #include "hexdom/inside.hpp"
 #include "hexdom/nearest.hpp"
+#include "hexdom/point_grid.hpp"
 
 namespace hexdom {
 
-namespace {
-
-// Kept points hashed on a uniform grid whose cell is the exclusion radius: the L-infinity ball in any frame fits in
-// the 5^3 cells around (its Euclidean radius is at most sqrt(3) times the exclusion).
-class Grid {
- public:
-  explicit Grid(double cell) : cell_(cell) {}
-  void add(const Point& p, int id) { cells_[key(cell_of(p))].push_back(id); }
-  // Is any kept point within L-infinity distance `r` of p in the frame with axes `a`?
-  bool any_within(const Point& p, const std::array<Vec3, 3>& a, double r, const std::vector<Point>& pts) const {
-    const std::array<long, 3> c = cell_of(p);
-    const int reach = static_cast<int>(std::ceil(std::sqrt(3.0) * r / cell_));
-    for (long i = c[0] - reach; i <= c[0] + reach; ++i)
-      for (long j = c[1] - reach; j <= c[1] + reach; ++j)
-        for (long k = c[2] - reach; k <= c[2] + reach; ++k) {
-          const auto it = cells_.find(key({i, j, k}));
-          if (it == cells_.end()) continue;
-          for (int id : it->second) {
-            const Vec3 d = pts[id] - p;
-            if (std::fabs(dot(d, a[0])) < r && std::fabs(dot(d, a[1])) < r && std::fabs(dot(d, a[2])) < r) return true;
-          }
-        }
-    return false;
-  }
-
- private:
-  std::array<long, 3> cell_of(const Point& p) const {
-    return {static_cast<long>(std::floor(p[0] / cell_)), static_cast<long>(std::floor(p[1] / cell_)),
-            static_cast<long>(std::floor(p[2] / cell_))};
-  }
-  static std::uint64_t key(const std::array<long, 3>& c) {
-    const auto u = [](long x) { return static_cast<std::uint64_t>(x + (1 << 20)) & 0x1FFFFF; };
-    return (u(c[0]) << 42) | (u(c[1]) << 21) | u(c[2]);
-  }
-  double cell_;
-  std::unordered_map<std::uint64_t, std::vector<int>> cells_;
-};
-
-}  // namespace
 
 InsertedPoints insert_points(const FrameField& field, const Surface& surface, const InsertionOptions& o) {
   InsertedPoints out;
@@ -63,7 +25,7 @@ InsertedPoints insert_points(const FrameField& field, const Surface& surface, co
   // kept interior points. Their frame, size and smoothness are those of the nearest background node.
   std::vector<Point> pts;
   std::vector<int> node;  // background node of each point
-  Grid grid(k * h_min);
+  PointGrid grid(k * h_min);
   for (std::size_t v = 0; v < field.mesh.points.size(); ++v)
     if (field.boundary[v]) {
       grid.add(field.mesh.points[v], static_cast<int>(pts.size()));
@@ -119,7 +81,13 @@ InsertedPoints insert_points(const FrameField& field, const Surface& surface, co
           ++out.near_boundary;
           continue;
         }
-        if (grid.any_within(c, axes(field.frame[cn]), k * ch, pts)) {
+        // The L-infinity ball of radius k*ch in the candidate's frame lies within sqrt(3) k ch of it.
+        const std::array<Vec3, 3> ca = axes(field.frame[cn]);
+        const double r = k * ch;
+        if (grid.any(c, std::sqrt(3.0) * r, [&](int id) {
+              const Vec3 d = pts[id] - c;
+              return std::fabs(dot(d, ca[0])) < r && std::fabs(dot(d, ca[1])) < r && std::fabs(dot(d, ca[2])) < r;
+            })) {
           ++out.too_close;
           continue;
         }
