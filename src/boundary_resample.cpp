@@ -8,6 +8,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Square_border_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
@@ -253,9 +254,65 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& feature
       }
       namespace SMP = CGAL::Surface_mesh_parameterization;
       auto uvmap = mesh.add_property_map<Mesh::Vertex_index, P2>("v:uv").first;
-      using Border = SMP::Circular_border_arc_length_parameterizer_3<Mesh>;
-      SMP::Mean_value_coordinates_parameterizer_3<Mesh, Border> param;
-      if (SMP::parameterize(mesh, param, borders[0], uvmap) != SMP::OK) {
+      // The border on a square when it has four corners or more (its straight runs stay straight: on a circle, three
+      // consecutive border points always make an ear, and two pieces sharing a seam would both take it), else on a
+      // circle. Corners: the curve corners nearest to the quarters of the border's length.
+      std::vector<Mesh::Vertex_index> ring;
+      std::vector<double> at{0.0};
+      for (Mesh::Halfedge_index he : CGAL::halfedges_around_face(borders[0], mesh)) {
+        ring.push_back(mesh.source(he));
+        at.push_back(at.back() + std::sqrt(CGAL::squared_distance(mesh.point(mesh.source(he)), mesh.point(mesh.target(he)))));
+      }
+      std::vector<std::size_t> corner_at;
+      for (std::size_t i = 0; i < ring.size(); ++i)
+        if (f.is_corner[global[ring[i].idx()]]) corner_at.push_back(i);
+      std::vector<Mesh::Vertex_index> square;
+      if (corner_at.size() >= 4) {
+        const double start = at[corner_at[0]], length = at.back();
+        square.push_back(ring[corner_at[0]]);
+        std::size_t last = 0;
+        for (int q = 1; q < 4; ++q) {
+          const double target = start + q * length / 4;
+          std::size_t best = last + 1;
+          for (std::size_t c = last + 1; c + (4 - q) <= corner_at.size(); ++c)
+            if (std::fabs(at[corner_at[c]] - target) < std::fabs(at[corner_at[best]] - target)) best = c;
+          square.push_back(ring[corner_at[best]]);
+          last = best;
+        }
+      }
+      // Both borders when there are four corners, the one whose map keeps the triangles' angles better wins: the
+      // triangulation is Delaunay in the parameter plane, so angle distortion there is bad triangles on the surface.
+      auto angle_error = [&](const decltype(uvmap)& map) {
+        double e = 0;
+        for (auto fh : mesh.faces()) {
+          std::array<Mesh::Vertex_index, 3> c;
+          int k = 0;
+          for (auto vd : CGAL::vertices_around_face(mesh.halfedge(fh), mesh)) c[k++] = vd;
+          for (int i = 0; i < 3; ++i) {
+            const auto a = c[i], b = c[(i + 1) % 3], d = c[(i + 2) % 3];
+            const K::Vector_3 u3 = mesh.point(b) - mesh.point(a), w3 = mesh.point(d) - mesh.point(a);
+            const K::Vector_2 u2 = map[b] - map[a], w2 = map[d] - map[a];
+            const double t3 = std::atan2(std::sqrt(CGAL::cross_product(u3, w3).squared_length()), u3 * w3);
+            const double t2 = std::atan2(std::fabs(u2.x() * w2.y() - u2.y() * w2.x()), u2 * w2);
+            e += std::fabs(t3 - t2);
+          }
+        }
+        return e;
+      };
+      using Circle = SMP::Circular_border_arc_length_parameterizer_3<Mesh>;
+      SMP::Mean_value_coordinates_parameterizer_3<Mesh, Circle> on_circle;
+      SMP::Error_code status = SMP::parameterize(mesh, on_circle, borders[0], uvmap);
+      if (square.size() == 4) {
+        auto square_map = mesh.add_property_map<Mesh::Vertex_index, P2>("v:uv_square").first;
+        using Square = SMP::Square_border_arc_length_parameterizer_3<Mesh>;
+        SMP::Mean_value_coordinates_parameterizer_3<Mesh, Square> on_square(Square(square[0], square[1], square[2], square[3]));
+        if (SMP::parameterize(mesh, on_square, borders[0], square_map) == SMP::OK &&
+            (status != SMP::OK || angle_error(square_map) < angle_error(uvmap))) {
+          for (auto vd : mesh.vertices()) uvmap[vd] = square_map[vd];
+          status = SMP::OK;
+        }
+      }
+      if (status != SMP::OK) {
         out.why_not = "patch " + std::to_string(p) + " could not be parametrised";
         out.surface = s;
         return out;
