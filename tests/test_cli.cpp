@@ -281,8 +281,8 @@ TEST(Cli, ProgressBarOnATerminalOnly) {
   ASSERT_EQ(plain.code, 0) << plain.err;
   EXPECT_EQ(plain.err.find('%'), std::string::npos) << plain.err;
   EXPECT_NE(plain.err.find("hexdom: frame field\n"), std::string::npos) << plain.err;
-  if (std::system("command -v script > /dev/null 2>&1") != 0) GTEST_SKIP() << "no `script` to fake a terminal";
-  // util-linux's script runs the command on a pseudo-terminal.
+  // util-linux's script (Debian's essential bsdutils) runs the command on a pseudo-terminal.
+  ASSERT_EQ(std::system("command -v script > /dev/null 2>&1"), 0) << "no `script` (bsdutils) to fake a terminal";
   const fs::path log = fs::temp_directory_path() / ("hexdom_progress_" + std::to_string(::getpid()) + ".log");
   const int status = std::system(("script -qec '" + std::string(HEXDOM_EXE) + " " + cmd + "' /dev/null > " +
                                   log.string() + " 2>&1 < /dev/null").c_str());
