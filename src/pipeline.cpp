@@ -41,11 +41,10 @@ StageProgress fraction_of(const Progress& progress, const std::string& message) 
 
 // Labels every mesh point with its insertion order and smoothness. TetGen and the recombination copy coordinates
 // exactly and may renumber, so points are matched by coordinates.
-void label_points(MeshResult& r, const Surface& boundary, const FrameField& field, const InsertedPoints& inserted) {
+// `field_smoothness`: the frame field's smoothness at its boundary nodes, by coordinates.
+void label_points(MeshResult& r, const Surface& boundary, const std::map<Point, double>& field_smoothness,
+                  const InsertedPoints& inserted) {
   std::map<Point, std::pair<double, double>> label;
-  std::map<Point, double> field_smoothness;
-  for (std::size_t v = 0; v < field.mesh.points.size(); ++v)
-    if (field.boundary[v]) field_smoothness.emplace(field.mesh.points[v], field.smoothness[v]);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const Point& p : boundary.points) {
     const auto it = field_smoothness.find(p);
@@ -110,17 +109,23 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   frames.size = r.size;
   frames.progress = fraction_of(progress, "frame field");
   if (boundary == &resampled) frames.boundary_size = boundary_spacing(resampled, features, r.size);
-  const FrameField field = build_frame_field(*boundary, features, cross, frames);
-  r.frames = field.stats;
-  r.timings.push_back({"background mesh", field.stats.seconds_background});
-  r.timings.push_back({"smoothing", field.stats.seconds_smoothing});
-  clock.restart();
-  const std::string inserting =
-      std::string(options.insertion.mode == Insertion::smooth ? "smoothness-ordered" : "frontal") + " point insertion";
-  say(inserting);
-  InsertionOptions insertion = options.insertion;
-  insertion.progress = fraction_of(progress, inserting);
-  const InsertedPoints inserted = insert_points(field, *boundary, insertion);
+  InsertedPoints inserted;
+  std::map<Point, double> boundary_smoothness;
+  {
+    const FrameField field = build_frame_field(*boundary, features, cross, frames);
+    r.frames = field.stats;
+    r.timings.push_back({"background mesh", field.stats.seconds_background});
+    r.timings.push_back({"smoothing", field.stats.seconds_smoothing});
+    clock.restart();
+    const std::string inserting =
+        std::string(options.insertion.mode == Insertion::smooth ? "smoothness-ordered" : "frontal") + " point insertion";
+    say(inserting);
+    InsertionOptions insertion = options.insertion;
+    insertion.progress = fraction_of(progress, inserting);
+    inserted = insert_points(field, *boundary, insertion);
+    for (std::size_t v = 0; v < field.mesh.points.size(); ++v)
+      if (field.boundary[v]) boundary_smoothness.emplace(field.mesh.points[v], field.smoothness[v]);
+  }  // the background mesh and its frames are not needed past here: freed before TetGen and the recombination
   r.inserted_points = inserted.points.size();
   clock.lap("point insertion");
 
@@ -139,7 +144,7 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   r.mesh = recombine(tets.mesh, recombine_options, &r.recombination);
   clock.lap("recombine");
   r.stats = compute_stats(r.mesh);
-  label_points(r, *boundary, field, inserted);
+  label_points(r, *boundary, boundary_smoothness, inserted);
   clock.lap("statistics");
   return r;
 }
