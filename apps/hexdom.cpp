@@ -264,26 +264,11 @@ struct SurfaceArgs {
 };
 
 int run_surface(const Global& g, const std::string& input, const SurfaceArgs& a) {
-  auto t0 = std::chrono::steady_clock::now();
-  auto lap = [&t0](std::vector<hexdom::StageTime>& log, const char* stage) {
-    const auto now = std::chrono::steady_clock::now();
-    log.push_back({stage, std::chrono::duration<double>(now - t0).count()});
-    t0 = now;
-  };
-  hexdom::SurfaceRun run;
-  hexdom::SurfaceReport report;
-  const hexdom::Surface in = hexdom::read_valid_surface(input, &report);
-  lap(run.timings, "read and validate");
-  const hexdom::FeatureGraph f = hexdom::detect_features(in);
-  const hexdom::SurfaceCrossField c = hexdom::solve_cross_field(in, f);
-  lap(run.timings, "features and cross field");
-  run.options.size = a.size > 0 ? a.size : report.box.diagonal() / hexdom::default_size_divisor;
-  run.options.mode = a.mode;
-  run.result = hexdom::resample_boundary(in, f, c, run.options);
-  lap(run.timings, "boundary resampling");
+  hexdom::ResampleOptions options;
+  options.size = a.size;
+  options.mode = a.mode;
+  const hexdom::SurfaceRun run = hexdom::surface_file(input, options);
   const hexdom::ResampledBoundary& r = run.result;
-  if (r.resampled) run.measures = hexdom::measure_resampling(in, r, run.options.size);
-  lap(run.timings, "measures");
   // The report is written either way: a batch job wants to know why a boundary was not resampled.
   if (!a.report.empty()) write_report(a.report, hexdom::to_json(run, input));
   if (!r.resampled) throw Error(ExitCode::meshing_failed, input + ": cannot resample the boundary: " + r.why_not);

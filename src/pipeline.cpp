@@ -208,6 +208,24 @@ std::string write_field(const FieldResult& r, const std::string& path) {
   return sfile.string();
 }
 
+SurfaceRun surface_file(const std::string& input, const ResampleOptions& options) {
+  SurfaceRun run;
+  Stopwatch clock(run.timings);
+  SurfaceReport report;
+  const Surface in = read_valid_surface(input, &report);
+  clock.lap("read and validate");
+  const FeatureGraph f = detect_features(in);
+  const SurfaceCrossField c = solve_cross_field(in, f);
+  clock.lap("features and cross field");
+  run.options = options;
+  if (!(run.options.size > 0)) run.options.size = report.box.diagonal() / default_size_divisor;
+  run.result = resample_boundary(in, f, c, run.options);
+  clock.lap("boundary resampling");
+  if (run.result.resampled) run.measures = measure_resampling(in, run.result, run.options.size);
+  clock.lap("measures");
+  return run;
+}
+
 MeshResult recombine_file(const std::string& input, const RecombineOptions& options, const Progress& progress) {
   MeshResult r;
   Stopwatch clock(r.timings);

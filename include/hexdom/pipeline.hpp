@@ -71,6 +71,16 @@ FieldResult field_file(const std::string& input, const FieldOptions& options, co
 // the surface with its cross field next to it (`<stem>_surface.vtu`). Returns the second path.
 std::string write_field(const FieldResult& field, const std::string& path);
 
+// `hexdom surface`: the boundary resampled along the cross field, and how close and quad-friendly it is. A boundary
+// that cannot be resampled is not an error here (`result.resampled` is false, `result.why_not` says why).
+struct SurfaceRun {
+  ResampleOptions options;  // the size actually used (0 in: the bounding-box diagonal / default_size_divisor)
+  ResampledBoundary result;
+  ResampleMeasures measures;  // when resampled
+  std::vector<StageTime> timings;
+};
+SurfaceRun surface_file(const std::string& input, const ResampleOptions& options);
+
 // `hexdom recombine`: a tet mesh file (anyone's) in, the recombined mesh out.
 MeshResult recombine_file(const std::string& input, const RecombineOptions& options, const Progress& progress = {});
 

@@ -22,12 +22,6 @@ std::string to_json(const MeshResult& result, const std::string& input, const Me
 std::string to_json(const FieldResult& result, const std::string& input, const FieldOptions& options);
 
 // `hexdom surface --report`: options, whether and why not resampled, counts, distances, quad pairing, timings.
-struct SurfaceRun {
-  ResampleOptions options;
-  ResampledBoundary result;
-  ResampleMeasures measures;
-  std::vector<StageTime> timings;
-};
 std::string to_json(const SurfaceRun& run, const std::string& input);
 
 // `hexdom compare`: the paper's Table 1, one row per run.
