@@ -175,7 +175,7 @@ void add_recombine_options(CLI::App* sub, hexdom::RecombineOptions& o) {
       ->transform(CLI::CheckedTransformer(weights));
   sub->add_option("--min-quality", o.min_quality, "Smallest scaled Jacobian of a candidate cell (default 0.3)")
       ->check(CLI::Range(0.0, 1.0));
-  sub->add_option("--local-search", o.local_search_seconds, "Seconds of swap search after greedy (default 1)")
+  sub->add_option("--local-search", o.local_search_passes, "Passes of swap search after greedy (default 4)")
       ->check(CLI::NonNegativeNumber);
 }
 
@@ -187,7 +187,7 @@ void print_result(const Global& g, const std::string& output, const hexdom::Mesh
   const hexdom::RecombineStats& s = r.recombination;
   if (r.inserted_points > 0) std::cout << "points: " << r.inserted_points << " inserted along the frame field\n";
   std::cout << "recombination: " << s.hex_candidates << " hex and " << s.prism_candidates << " prism candidates, "
-            << s.conflicts << " conflicts; " << s.greedy_hexes << " hexes by greedy, +" << s.hexes_from_local_search
+            << s.conflicting_candidates << " left out for conflicts; " << s.greedy_hexes << " hexes by greedy, +" << s.hexes_from_local_search
             << " by swaps; " << s.dropped_for_conformity << " given back, " << s.closing_pyramids << " pyramids, "
             << s.closing_stars << " stars, " << s.remeshed_cavities << " cavities remeshed to conform\n"
             << "recombination time: candidates " << s.seconds_candidates << " s, conflicts " << s.seconds_conflicts

@@ -114,7 +114,7 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
                       {"smoothness_mean", r.frames.smoothness_mean}};
   const RecombineStats& rs = r.recombination;
   j["recombination"] = {{"hex_candidates", rs.hex_candidates},   {"prism_candidates", rs.prism_candidates},
-                        {"conflicts", rs.conflicts},             {"greedy_hexes", rs.greedy_hexes},
+                        {"conflicting_candidates", rs.conflicting_candidates},             {"greedy_hexes", rs.greedy_hexes},
                         {"hexes_from_local_search", rs.hexes_from_local_search},
                         {"given_back", rs.dropped_for_conformity}, {"closing_pyramids", rs.closing_pyramids},
                         {"closing_stars", rs.closing_stars},     {"remeshed_cavities", rs.remeshed_cavities}};

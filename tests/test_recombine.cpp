@@ -34,10 +34,10 @@ TEST(Recombine, PaperFigure2EightHexes) {
 
   const Adjacency adj(tets);
   const std::vector<Candidate> cand = hex_candidates(adj, {0.3, 20.0});
-  const ConflictGraph g = conflict_graph(cand, tets.tets.size());
+  const ConflictGraph g = conflict_graph(cand);
   std::vector<double> w(cand.size());
   for (std::size_t i = 0; i < cand.size(); ++i) w[i] = cand[i].quality;
-  const auto greedy = greedy_select(g, w, std::vector<char>(cand.size(), 0));
+  const auto greedy = greedy_select(Conflicts(cand), w, std::vector<char>(cand.size(), 0));
   const auto exact = exact_select(g, std::vector<double>(cand.size(), 1.0));
   EXPECT_EQ(std::count(greedy.begin(), greedy.end(), 1), 8);
   EXPECT_EQ(std::count(exact.begin(), exact.end(), 1), 8);
@@ -122,28 +122,34 @@ TEST(Recombine, JitteredLatticeIsAlmostAllHexes) {
   EXPECT_GE(sum / 4, 0.98);
 }
 
-// Greedy against the exact maximum on conflict graphs of unstructured tets: how far from optimal the paper's
-// heuristic is. TetGen's refinement of the cube with a low quality floor gives many overlapping candidates; the
-// exact search runs on subgraphs of 60 of them.
-TEST(Recombine, GreedyIsCloseToTheExactMaximum) {
+// TetGen's refinement of the cube: with a low quality floor its tets give many overlapping candidates.
+TetMesh refined_cube_tets() {
   const Surface cube = read_valid_surface(fixtures::data("paper/cube_h0.1.stl"));
   TetgenOptions to;
   to.max_volume = 2e-3;
-  const TetMesh tets = tetrahedralize(cube, to).mesh;
+  return tetrahedralize(cube, to).mesh;
+}
+const CandidateOptions loose{0.1, 40.0};
+
+// Greedy against the exact maximum on conflict graphs of unstructured tets: how far from optimal the paper's
+// heuristic is. The exact search runs on subgraphs of 60 candidates.
+TEST(Recombine, GreedyIsCloseToTheExactMaximum) {
+  const TetMesh tets = refined_cube_tets();
   const Adjacency adj(tets);
-  const std::vector<Candidate> cand = hex_candidates(adj, {0.1, 40.0});
+  const std::vector<Candidate> cand = hex_candidates(adj, loose);
   ASSERT_GE(cand.size(), 180u);
   long greedy_total = 0, exact_total = 0;
   for (int start = 0; start + 60 <= 180; start += 60) {
     // Renumber candidates start..start+59 as 0..59.
     std::vector<Candidate> part(cand.begin() + start, cand.begin() + start + 60);
-    const ConflictGraph g = conflict_graph(part, tets.tets.size());
+    const ConflictGraph g = conflict_graph(part);
+    const Conflicts conflicts(part);
     std::vector<double> q(part.size()), ones(part.size(), 1.0);
     for (std::size_t i = 0; i < part.size(); ++i) q[i] = part[i].quality;
     const std::vector<char> none(part.size(), 0);
-    std::vector<char> greedy = greedy_select(g, q, none);
+    std::vector<char> greedy = greedy_select(conflicts, q, none);
     const long g0 = std::count(greedy.begin(), greedy.end(), 1);
-    improve_by_swaps(g, ones, greedy, none, 1.0);
+    improve_by_swaps(conflicts, ones, greedy, none, 100);
     const long g1 = std::count(greedy.begin(), greedy.end(), 1);
     const std::vector<char> exact = exact_select(g, ones);
     const long e = std::count(exact.begin(), exact.end(), 1);
@@ -160,6 +166,48 @@ TEST(Recombine, GreedyIsCloseToTheExactMaximum) {
     exact_total += e;
   }
   EXPECT_GE(static_cast<double>(greedy_total), 0.8 * static_cast<double>(exact_total));
+}
+
+// Conflicts are found from the candidates at each vertex, never by comparing all pairs: on TetGen's overlapping
+// candidates of the cube (hexes and prisms together), every pair is compared here, and the greedy selection made
+// with them must be independent and maximal.
+TEST(Recombine, ConflictsFoundPerVertexAreAllThePairwiseOnes) {
+  const TetMesh tets = refined_cube_tets();
+  const Adjacency adj(tets);
+  std::vector<Candidate> cand = hex_candidates(adj, loose);
+  std::vector<Candidate> prisms = prism_candidates(adj, loose);
+  prisms.resize(std::min<std::size_t>(prisms.size(), 400));
+  cand.insert(cand.end(), prisms.begin(), prisms.end());
+  ASSERT_GE(cand.size(), 500u);
+  const ConflictGraph g = conflict_graph(cand);
+  const Conflicts conflicts(cand);
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < cand.size(); ++i) {
+    std::vector<int> expected;
+    for (std::size_t j = 0; j < cand.size(); ++j) {
+      if (i == j) continue;
+      bool share = false;
+      for (int t : cand[i].tets) share = share || std::count(cand[j].tets.begin(), cand[j].tets.end(), t) > 0;
+      if (share || !compatible(cand[i], cand[j])) expected.push_back(static_cast<int>(j));
+    }
+    pairs += expected.size();
+    const std::vector<int> row(g.adj.begin() + g.off[i], g.adj.begin() + g.off[i + 1]);
+    EXPECT_EQ(row, expected) << "candidate " << i;
+  }
+  EXPECT_GT(pairs, cand.size());  // the candidates do overlap
+  std::vector<double> q(cand.size());
+  for (std::size_t i = 0; i < cand.size(); ++i) q[i] = cand[i].quality;
+  std::size_t rejected = 0;
+  const std::vector<char> chosen = greedy_select(conflicts, q, std::vector<char>(cand.size(), 0), &rejected);
+  EXPECT_EQ(rejected + std::count(chosen.begin(), chosen.end(), 1), cand.size());
+  for (std::size_t i = 0; i < cand.size(); ++i) {
+    bool blocked = false;
+    for (std::size_t k = g.off[i]; k < g.off[i + 1]; ++k) {
+      EXPECT_FALSE(chosen[i] && chosen[g.adj[k]]);
+      blocked = blocked || chosen[g.adj[k]];
+    }
+    EXPECT_TRUE(chosen[i] || blocked) << "candidate " << i << " was free and left out";
+  }
 }
 
 TEST(Recombine, EveryLevelAndWeightGivesAValidMesh) {

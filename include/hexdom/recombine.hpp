@@ -1,5 +1,5 @@
 // Recombination of a tetrahedral mesh into a conforming hex-dominant mesh (the paper's section 2):
-// candidate cells from the tets, a conflict graph, a maximum-weight independent set, then conformity.
+// candidate cells from the tets, their conflicts, a maximum-weight independent set, then conformity.
 #pragma once
 #include <cstddef>
 #include <string>
@@ -20,14 +20,14 @@ struct RecombineOptions {
   Conformity conformity = Conformity::conforming;
   double min_quality = 0.3;       // minimum scaled Jacobian of a candidate
   double max_warp_degrees = 20.0; // largest angle between the two triangle normals of a candidate's quad face
-  double local_search_seconds = 1.0;  // (1,2)-swap improvement after greedy; 0: none
+  int local_search_passes = 4;  // sweeps of (1,2)-swap improvement after greedy; 0: none
   StageProgress progress;  // at the end of each phase (candidates, conflicts, selection, conformity)
 };
 
 struct RecombineStats {
   std::size_t tets_in = 0;
   std::size_t hex_candidates = 0, prism_candidates = 0;
-  std::size_t conflicts = 0;  // edges of the conflict graph
+  std::size_t conflicting_candidates = 0;  // candidates the greedy selection left out for a conflict
   std::size_t greedy_hexes = 0, hexes_from_local_search = 0;
   std::size_t selected_hexes = 0, selected_prisms = 0;
   std::size_t dropped_for_conformity = 0;  // selected cells given back to tets because a quad face could not be closed

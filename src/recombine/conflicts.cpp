@@ -1,4 +1,5 @@
-// The conflict graph: candidates that share a tet, or whose faces could not meet in a conforming mesh.
+// Which candidates conflict: sharing a tet, or faces that could not meet in a conforming mesh. Answered on demand
+// from the candidates at each vertex; no graph is stored (at a million cells it had 111 M edges and was the peak).
 #include <algorithm>
 
 #include "internal.hpp"
@@ -57,6 +58,12 @@ bool faces_meet_cleanly(const Candidate& x, unsigned mx, const Candidate& y, uns
   return true;
 }
 
+bool share_tet(const Candidate& a, const Candidate& b) {
+  for (int t : a.tets)
+    if (std::find(b.tets.begin(), b.tets.end(), t) != b.tets.end()) return true;
+  return false;
+}
+
 }  // namespace
 
 bool compatible(const Candidate& a, const Candidate& b) {
@@ -64,53 +71,36 @@ bool compatible(const Candidate& a, const Candidate& b) {
   return faces_meet_cleanly(a, ma, b, mb) && faces_meet_cleanly(b, mb, a, ma);
 }
 
-ConflictGraph conflict_graph(const std::vector<Candidate>& c, std::size_t tet_count) {
-  const int n = static_cast<int>(c.size());
-  std::vector<std::pair<int, int>> pairs;
-  // Sharing a tet (flat tets on quad faces excepted: neighbours may both touch one).
-  std::vector<std::vector<int>> by_tet(tet_count);
-  for (int i = 0; i < n; ++i)
-    for (int t : c[i].tets) by_tet[t].push_back(i);
-  for (const auto& list : by_tet)
-    for (std::size_t a = 0; a < list.size(); ++a)
-      for (std::size_t b = a + 1; b < list.size(); ++b) pairs.emplace_back(list[a], list[b]);
-  // Touching (two or more common vertices) in a way no conforming mesh allows.
+Conflicts::Conflicts(const std::vector<Candidate>& c) : c_(c) {
   std::size_t vertex_count = 0;
   for (const Candidate& x : c)
     for (int k = 0; k < node_count(x.type); ++k) vertex_count = std::max<std::size_t>(vertex_count, x.v[k] + 1);
-  std::vector<std::vector<int>> by_vertex(vertex_count);
-  for (int i = 0; i < n; ++i)
-    for (int k = 0; k < node_count(c[i].type); ++k) by_vertex[c[i].v[k]].push_back(i);
-  std::vector<int> seen(n, -1), count(n, 0);
-  std::vector<int> touched;
-  for (int i = 0; i < n; ++i) {
-    touched.clear();
-    for (int k = 0; k < node_count(c[i].type); ++k)
-      for (int j : by_vertex[c[i].v[k]]) {
-        if (j <= i) continue;
-        if (seen[j] != i) {
-          seen[j] = i;
-          count[j] = 0;
-          touched.push_back(j);
-        }
-        ++count[j];
-      }
-    for (int j : touched)
-      if (count[j] >= 2 && !compatible(c[i], c[j])) pairs.emplace_back(i, j);
-  }
-  for (auto& p : pairs)
-    if (p.first > p.second) std::swap(p.first, p.second);
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  off_.assign(vertex_count + 1, 0);
+  for (const Candidate& x : c)
+    for (int k = 0; k < node_count(x.type); ++k) ++off_[x.v[k] + 1];
+  for (std::size_t v = 0; v < vertex_count; ++v) off_[v + 1] += off_[v];
+  at_.resize(off_.back());
+  std::vector<std::size_t> fill(off_.begin(), off_.end() - 1);
+  for (std::size_t i = 0; i < c.size(); ++i)  // ascending within each vertex
+    for (int k = 0; k < node_count(c[i].type); ++k) at_[fill[c[i].v[k]]++] = static_cast<int>(i);
+}
 
+bool Conflicts::conflict(int i, int j) const {
+  // Candidates sharing a tet share its four vertices; with fewer than two common vertices nothing can clash.
+  return i != j && (share_tet(c_[i], c_[j]) || !compatible(c_[i], c_[j]));
+}
+
+ConflictGraph conflict_graph(const std::vector<Candidate>& c) {
+  const Conflicts conflicts(c);
+  Conflicts::Scratch s;
+  std::vector<int> row;
   ConflictGraph g;
-  g.off.assign(n + 1, 0);
-  for (const auto& [a, b] : pairs) ++g.off[a + 1], ++g.off[b + 1];
-  for (int i = 0; i < n; ++i) g.off[i + 1] += g.off[i];
-  g.adj.resize(g.off[n]);
-  std::vector<std::size_t> fill(g.off.begin(), g.off.end() - 1);
-  for (const auto& [a, b] : pairs) g.adj[fill[a]++] = b, g.adj[fill[b]++] = a;
-  for (int i = 0; i < n; ++i) std::sort(g.adj.begin() + g.off[i], g.adj.begin() + g.off[i + 1]);
+  g.off.assign(1, 0);
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    conflicts.neighbours(static_cast<int>(i), s, row);
+    g.adj.insert(g.adj.end(), row.begin(), row.end());
+    g.off.push_back(g.adj.size());
+  }
   return g;
 }
 

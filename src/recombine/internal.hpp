@@ -1,7 +1,9 @@
 // Internal to src/recombine: the tet mesh's adjacency, candidate cells, the conflict graph.
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "hexdom/mixed_mesh.hpp"
@@ -61,19 +63,78 @@ bool make_candidate(const Adjacency& adj, CellType type, const std::array<int, 8
 // common edge, or a common face of the same kind.
 bool compatible(const Candidate& a, const Candidate& b);
 
-// Conflict graph in CSR form: neighbours of candidate i are adj[off[i] .. off[i+1]).
+// Which candidates conflict (share a tet, or touch in a way no conforming mesh allows), asked candidate by
+// candidate: the candidates at each vertex are indexed, the pairs are never stored.
+class Conflicts {
+ public:
+  struct Scratch {  // reused between queries: marks and counts per candidate
+    std::vector<unsigned> stamp;
+    std::vector<int> count;
+    unsigned generation = 0;
+  };
+  explicit Conflicts(const std::vector<Candidate>& candidates);
+  std::size_t size() const { return c_.size(); }
+  std::size_t vertex_count() const { return off_.size() - 1; }
+  const Candidate& operator[](int i) const { return c_[i]; }
+  bool conflict(int i, int j) const;
+  // Every candidate in conflict with i, ascending.
+  void neighbours(int i, Scratch& s, std::vector<int>& out) const {
+    gather(i, s, out, [&](int v) { return std::pair(at_.data() + off_[v], at_.data() + off_[v + 1]); },
+           [](int) { return true; });
+  }
+  // Only the candidates j with keep(j) (tested before the costlier conflict test).
+  template <class Keep>
+  void neighbours_where(int i, Scratch& s, std::vector<int>& out, Keep keep) const {
+    gather(i, s, out, [&](int v) { return std::pair(at_.data() + off_[v], at_.data() + off_[v + 1]); }, keep);
+  }
+  // The core: among the candidates that lists(v) gives at each vertex v of i (a [begin, end) pointer pair).
+  // With first_only, it stops at the first conflict found.
+  template <class Lists, class Keep>
+  void gather(int i, Scratch& s, std::vector<int>& out, Lists lists, Keep keep, bool first_only = false) const;
+
+ private:
+  const std::vector<Candidate>& c_;
+  std::vector<std::size_t> off_;  // candidates at vertex v: at_[off_[v] .. off_[v+1])
+  std::vector<int> at_;
+};
+
+template <class Lists, class Keep>
+void Conflicts::gather(int i, Scratch& s, std::vector<int>& out, Lists lists, Keep keep, bool first_only) const {
+  out.clear();
+  if (s.stamp.size() < c_.size()) s.stamp.assign(c_.size(), 0), s.count.assign(c_.size(), 0), s.generation = 0;
+  if (++s.generation == 0) std::fill(s.stamp.begin(), s.stamp.end(), 0), s.generation = 1;
+  const Candidate& x = c_[i];
+  for (int k = 0; k < node_count(x.type); ++k) {
+    const auto [begin, end] = lists(x.v[k]);
+    for (const int* p = begin; p != end; ++p) {
+      const int j = *p;
+      if (j == i || !keep(j)) continue;
+      if (s.stamp[j] != s.generation) s.stamp[j] = s.generation, s.count[j] = 0;
+      // Fewer than two common vertices: nothing can clash. Tested once, at the second.
+      if (++s.count[j] == 2 && conflict(i, j)) {
+        out.push_back(j);
+        if (first_only) return;
+      }
+    }
+  }
+  std::sort(out.begin(), out.end());
+}
+
+// The whole conflict graph in CSR form (neighbours of i: adj[off[i] .. off[i+1])), for small cases: the exact
+// search and the tests.
 struct ConflictGraph {
   std::vector<std::size_t> off;
   std::vector<int> adj;
   std::size_t edges() const { return adj.size() / 2; }
 };
-ConflictGraph conflict_graph(const std::vector<Candidate>& candidates, std::size_t tet_count);
+ConflictGraph conflict_graph(const std::vector<Candidate>& candidates);
 
-// Maximum-weight independent set, greedy by weight (ties by index), then (1,2)-swaps for at most `seconds`.
-std::vector<char> greedy_select(const ConflictGraph& g, const std::vector<double>& weight,
-                                const std::vector<char>& forbidden);
-std::size_t improve_by_swaps(const ConflictGraph& g, const std::vector<double>& weight, std::vector<char>& chosen,
-                             const std::vector<char>& forbidden, double seconds);
+// Maximum-weight independent set, greedy by weight (ties by index); `rejected` counts the candidates left out for
+// a conflict. Then (1,2)-swaps, at most `passes` sweeps over the chosen ones.
+std::vector<char> greedy_select(const Conflicts& g, const std::vector<double>& weight,
+                                const std::vector<char>& forbidden, std::size_t* rejected = nullptr);
+std::size_t improve_by_swaps(const Conflicts& g, const std::vector<double>& weight, std::vector<char>& chosen,
+                             const std::vector<char>& forbidden, int passes);
 // Exact maximum-weight independent set by branch and bound, for small graphs (tests measure greedy against it).
 std::vector<char> exact_select(const ConflictGraph& g, const std::vector<double>& weight);
 

@@ -103,18 +103,17 @@ MixedMesh recombine(const TetMesh& tets, const RecombineOptions& options, Recomb
   report(options.progress, 0.3);
 
   // Hexes first (greedy, then swaps): the priority of Gmsh's levels.
-  ConflictGraph graph = conflict_graph(cand, tets.tets.size());
-  stats.conflicts = graph.edges();
+  const Conflicts conflicts(cand);
   stats.seconds_conflicts = seconds_since(clock);
   report(options.progress, 0.4);
   std::vector<double> weight(cand.size());
   for (std::size_t i = 0; i < cand.size(); ++i) weight[i] = weight_of(cand[i], options.weight);
   const std::vector<char> none(cand.size(), 0);
-  std::vector<char> chosen = greedy_select(graph, weight, none);
+  std::vector<char> chosen = greedy_select(conflicts, weight, none, &stats.conflicting_candidates);
   stats.greedy_hexes = static_cast<std::size_t>(std::count(chosen.begin(), chosen.end(), 1));
   // Swaps are judged by count: two hexes for one is a gain whatever their weights.
   const std::vector<double> ones(cand.size(), 1.0);
-  stats.hexes_from_local_search = improve_by_swaps(graph, ones, chosen, none, options.local_search_seconds);
+  stats.hexes_from_local_search = improve_by_swaps(conflicts, ones, chosen, none, options.local_search_passes);
   stats.seconds_selection = seconds_since(clock);
   report(options.progress, 0.5);
 
@@ -144,12 +143,14 @@ MixedMesh recombine(const TetMesh& tets, const RecombineOptions& options, Recomb
       if (ok) free_prisms.push_back(std::move(p));
     }
     stats.seconds_candidates += seconds_since(clock);
-    const ConflictGraph pg = conflict_graph(free_prisms, tets.tets.size());
-    stats.conflicts += pg.edges();
+    const Conflicts prism_conflicts(free_prisms);
     stats.seconds_conflicts += seconds_since(clock);
     std::vector<double> pw(free_prisms.size());
     for (std::size_t i = 0; i < free_prisms.size(); ++i) pw[i] = weight_of(free_prisms[i], options.weight);
-    const std::vector<char> pick = greedy_select(pg, pw, std::vector<char>(free_prisms.size(), 0));
+    std::size_t prisms_left_out = 0;
+    const std::vector<char> pick =
+        greedy_select(prism_conflicts, pw, std::vector<char>(free_prisms.size(), 0), &prisms_left_out);
+    stats.conflicting_candidates += prisms_left_out;
     cand = std::move(kept);
     chosen.assign(cand.size(), 1);
     for (std::size_t i = 0; i < free_prisms.size(); ++i)

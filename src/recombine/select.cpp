@@ -1,6 +1,5 @@
 // Maximum-weight independent set on the conflict graph: greedy (the paper), local search, and exact for tests.
 #include <algorithm>
-#include <chrono>
 #include <numeric>
 
 #include "internal.hpp"
@@ -16,62 +15,99 @@ std::vector<int> by_weight(const std::vector<double>& w) {
   return order;
 }
 
+// The chosen candidates at each vertex, kept up to date as the selection changes: a candidate's chosen
+// conflicts are then found among a few cells per vertex.
+class ChosenAt {
+ public:
+  explicit ChosenAt(const Conflicts& g) : g_(g), at_(g.vertex_count()) {}
+  void add(int i) {
+    for (int k = 0; k < node_count(g_[i].type); ++k) at_[g_[i].v[k]].push_back(i);
+  }
+  void remove(int i) {
+    for (int k = 0; k < node_count(g_[i].type); ++k) {
+      std::vector<int>& l = at_[g_[i].v[k]];
+      l.erase(std::find(l.begin(), l.end(), i));
+    }
+  }
+  // The chosen candidates in conflict with i (with first_only, one at most).
+  void conflicts_of(int i, Conflicts::Scratch& s, std::vector<int>& out, bool first_only = false) const {
+    g_.gather(
+        i, s, out, [&](int v) { return std::pair(at_[v].data(), at_[v].data() + at_[v].size()); },
+        [](int) { return true; }, first_only);
+  }
+
+ private:
+  const Conflicts& g_;
+  std::vector<std::vector<int>> at_;
+};
+
 }  // namespace
 
-std::vector<char> greedy_select(const ConflictGraph& g, const std::vector<double>& weight,
-                                const std::vector<char>& forbidden) {
+std::vector<char> greedy_select(const Conflicts& g, const std::vector<double>& weight,
+                                const std::vector<char>& forbidden, std::size_t* rejected) {
   const std::size_t n = weight.size();
-  std::vector<char> chosen(n, 0), blocked(n, 0);
+  std::vector<char> chosen(n, 0);
+  ChosenAt at(g);
+  Conflicts::Scratch scratch;
+  std::vector<int> hits;
+  std::size_t left_out = 0;
   for (int i : by_weight(weight)) {
-    if (blocked[i] || forbidden[i]) continue;
+    if (forbidden[i]) continue;
+    at.conflicts_of(i, scratch, hits, true);
+    if (!hits.empty()) {
+      ++left_out;
+      continue;
+    }
     chosen[i] = 1;
-    for (std::size_t k = g.off[i]; k < g.off[i + 1]; ++k) blocked[g.adj[k]] = 1;
+    at.add(i);
   }
+  if (rejected) *rejected = left_out;
   return chosen;
 }
 
-std::size_t improve_by_swaps(const ConflictGraph& g, const std::vector<double>& weight, std::vector<char>& chosen,
-                             const std::vector<char>& forbidden, double seconds) {
-  if (seconds <= 0) return 0;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+std::size_t improve_by_swaps(const Conflicts& g, const std::vector<double>& weight, std::vector<char>& chosen,
+                             const std::vector<char>& forbidden, int passes) {
   const int n = static_cast<int>(weight.size());
-  // tight[v]: how many chosen neighbours v has.
-  std::vector<int> tight(n, 0);
+  ChosenAt at(g);
   for (int v = 0; v < n; ++v)
-    if (chosen[v])
-      for (std::size_t k = g.off[v]; k < g.off[v + 1]; ++k) ++tight[g.adj[k]];
-  auto adjacent = [&](int a, int b) { return std::binary_search(g.adj.begin() + g.off[a], g.adj.begin() + g.off[a + 1], b); };
+    if (chosen[v]) at.add(v);
+  Conflicts::Scratch scratch;
+  std::vector<int> nb;
+  // tight[v]: how many chosen candidates v conflicts with.
+  std::vector<int> tight(n, 0);
+  for (int v = 0; v < n; ++v) {
+    at.conflicts_of(v, scratch, nb);
+    tight[v] = static_cast<int>(nb.size());
+  }
   auto set = [&](int v, bool on) {
     chosen[v] = on;
-    for (std::size_t k = g.off[v]; k < g.off[v + 1]; ++k) tight[g.adj[k]] += on ? 1 : -1;
+    on ? at.add(v) : at.remove(v);
+    g.neighbours(v, scratch, nb);
+    for (int u : nb) tight[u] += on ? 1 : -1;
   };
   std::size_t gained = 0;
   bool improved = true;
   std::vector<int> free1;
-  while (improved && std::chrono::steady_clock::now() < deadline) {
+  // A fixed number of passes, not a time: the same input gives the same mesh on any machine.
+  for (int pass = 0; pass < passes && improved; ++pass) {
     improved = false;
-    for (int v = 0; v < n; ++v)  // a free vertex: take it
+    for (int v = 0; v < n; ++v)  // a free candidate: take it
       if (!chosen[v] && !forbidden[v] && tight[v] == 0) set(v, true), ++gained, improved = true;
     for (int x = 0; x < n; ++x) {
       if (!chosen[x]) continue;
-      // Non-chosen neighbours whose only chosen neighbour is x: two of them that do not conflict replace x.
-      free1.clear();
-      for (std::size_t k = g.off[x]; k < g.off[x + 1]; ++k) {
-        const int y = g.adj[k];
-        if (!chosen[y] && !forbidden[y] && tight[y] == 1) free1.push_back(y);
-      }
+      // Candidates whose only chosen conflict is x: two of them that do not conflict replace x.
+      g.neighbours_where(x, scratch, free1, [&](int y) { return !chosen[y] && !forbidden[y] && tight[y] == 1; });
       bool swapped = false;
       for (std::size_t a = 0; a < free1.size() && !swapped; ++a)
         for (std::size_t b = a + 1; b < free1.size() && !swapped; ++b) {
           const int y = free1[a], z = free1[b];
-          if (weight[y] + weight[z] <= weight[x] || adjacent(y, z)) continue;
+          if (weight[y] + weight[z] <= weight[x] || g.conflict(y, z)) continue;
           set(x, false);
           set(y, true);
           set(z, true);
           ++gained;
           swapped = improved = true;
         }
-      if ((x & 1023) == 0 && std::chrono::steady_clock::now() >= deadline) break;
     }
   }
   return gained;
