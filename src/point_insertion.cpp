@@ -70,17 +70,11 @@ InsertedPoints insert_points(const FrameField& field, const Surface& surface, co
     const double h = field.size[n];
     for (int axis = 0; axis < 3; ++axis)
       for (double sign : {-1.0, 1.0}) {
+        // A candidate must pass all three tests; the cheap one that rejects most of them (the spacing) comes first,
+        // the surface's inside test and distance (AABB tree queries) only for the few left.
         const Point c = p + (sign * h) * a[axis];
-        if (!inside.inside(c)) {
-          ++out.outside;
-          continue;
-        }
         const int cn = nearest.nearest(c);
         const double ch = field.size[cn];
-        if (inside.distance(c) < o.boundary_gap * ch) {
-          ++out.near_boundary;
-          continue;
-        }
         // The L-infinity ball of radius k*ch in the candidate's frame lies within sqrt(3) k ch of it.
         const std::array<Vec3, 3> ca = axes(field.frame[cn]);
         const double r = k * ch;
@@ -89,6 +83,14 @@ InsertedPoints insert_points(const FrameField& field, const Surface& surface, co
               return std::fabs(dot(d, ca[0])) < r && std::fabs(dot(d, ca[1])) < r && std::fabs(dot(d, ca[2])) < r;
             })) {
           ++out.too_close;
+          continue;
+        }
+        if (!inside.inside(c)) {
+          ++out.outside;
+          continue;
+        }
+        if (inside.distance(c) < o.boundary_gap * ch) {
+          ++out.near_boundary;
           continue;
         }
         const int cid = static_cast<int>(pts.size());
