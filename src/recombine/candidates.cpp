@@ -113,9 +113,18 @@ std::vector<Candidate> for_each_vertex(int n, const F& per_vertex) {
   std::vector<std::vector<Candidate>> found(static_cast<std::size_t>(blocks));
   tbb::parallel_for(0, blocks, [&](int b) {
     for (int v0 = b * block; v0 < std::min(n, (b + 1) * block); ++v0) per_vertex(v0, found[b]);
+    found[b].shrink_to_fit();
   });
+  // Concatenated into storage of the exact size, each block freed once moved: the candidates are the
+  // recombination's largest data, and growing the result by doubling while every block was alive tripled them.
+  std::size_t total = 0;
+  for (const auto& f : found) total += f.size();
   std::vector<Candidate> out;
-  for (auto& f : found) out.insert(out.end(), std::make_move_iterator(f.begin()), std::make_move_iterator(f.end()));
+  out.reserve(total);
+  for (auto& f : found) {
+    out.insert(out.end(), std::make_move_iterator(f.begin()), std::make_move_iterator(f.end()));
+    std::vector<Candidate>().swap(f);
+  }
   return out;
 }
 
