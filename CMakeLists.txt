@@ -59,6 +59,7 @@ add_library(hexdom_core
   src/nearest.cpp
   src/point_insertion.cpp
   src/boundary_resample.cpp
+  src/patch_map.cpp
   src/patch_cuts.cpp
   src/resample_measures.cpp
   src/recombine/candidates.cpp

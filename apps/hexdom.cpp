@@ -277,6 +277,7 @@ int run_surface(const Global& g, const std::string& input, const SurfaceArgs& a)
   std::vector<hexdom::CellArray> cd{{"patch", {}}};
   for (int p : r.surface.patch) cd[0].values.push_back(p);
   hexdom::write_surface(r.surface, a.output, pd, cd);
+  if (!r.why_not.empty()) std::cerr << "hexdom: " << input << ": boundary partly kept: " << r.why_not << "\n";
   if (g.quiet) return 0;
   const hexdom::ResampleMeasures& m = run.measures;
   std::cout << "wrote " << a.output << " (size h = " << run.options.size << ")\n"
@@ -305,7 +306,9 @@ int run_mesh(const Global& g, const std::string& input, const MeshArgs& a) {
   if (!a.picture.order_png.empty())
     hexdom::write_picture({{&r.mesh, file_name(input) + ": insertion order", hexdom::cut_caption(r.stats), "order", r.point_order}},
                           a.picture.options(), a.picture.order_png);
-  if (!r.resample_note.empty()) std::cerr << "hexdom: " << input << ": boundary kept: " << r.resample_note << "\n";
+  if (!r.resample_note.empty())
+    std::cerr << "hexdom: " << input << ": boundary " << (r.boundary == "kept" ? "kept" : "partly kept") << ": "
+              << r.resample_note << "\n";
   if (!a.report.empty()) write_report(a.report, hexdom::to_json(r, input, a.options));
   print_result(g, a.output, r);
   return 0;

@@ -6,14 +6,8 @@
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
-#include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
-#include <CGAL/Surface_mesh_parameterization/Square_border_parameterizer_3.h>
-#include <CGAL/Surface_mesh_parameterization/parameterize.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
-#include <CGAL/boost/graph/helpers.h>
-#include <CGAL/Polygon_mesh_processing/border.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,6 +21,7 @@
 #include "hexdom/patch_cuts.hpp"
 #include "hexdom/point_grid.hpp"
 #include "hexdom/validate.hpp"
+#include "patch_map.hpp"
 
 namespace hexdom {
 
@@ -68,11 +63,6 @@ std::array<double, 3> barycentric(const Point& q, const Point& a, const Point& b
   if (den == 0) return {1, 0, 0};
   const double v = (d11 * d20 - d01 * d21) / den, w = (d00 * d21 - d01 * d20) / den;
   return {1 - v - w, v, w};
-}
-
-Vec3 unit(const Vec3& v) {
-  const double l = norm(v);
-  return l > 0 ? (1.0 / l) * v : Vec3{0, 0, 0};
 }
 
 }  // namespace
@@ -149,12 +139,18 @@ double quad_pairing_ratio(const Surface& s) {
 }
 
 namespace {
-ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& features, const SurfaceCrossField& field,
-                                   const ResampleOptions& o) {
+// One attempt with the patches marked in `keep` (numbered after the seams) keeping their input triangles and the
+// curves around them their input vertices. Patches found unusable are listed in `failed` (resampled is then false):
+// the caller keeps them too and tries again.
+ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, const SurfaceCrossField& field,
+                                   const ResampleOptions& o, const std::vector<char>& keep, std::vector<int>& failed) {
   ResampledBoundary out;
-  FeatureGraph f = features;
-  out.seams = add_seams(s, f);
   out.surface = s;
+  failed.clear();
+  auto fail = [&](int p, const std::string& why) {
+    if (failed.empty()) out.why_not = why;
+    failed.push_back(p);
+  };
   const double h = o.size;
   const int nt = static_cast<int>(s.triangles.size());
 
@@ -172,6 +168,7 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& feature
   struct Segment {
     int a, b;         // new points
     int patch[2];
+    bool resampled;   // false: an input edge (the curve borders a kept patch)
   };
   std::vector<Segment> segments;
   auto vertex_point = [&](int v) {
@@ -187,6 +184,11 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& feature
     const int n = std::max(closed ? 3 : 1, static_cast<int>(std::lround(acc.back() / h)));
     const auto& tris = edge_tris[{std::min(chain[0], chain[1]), std::max(chain[0], chain[1])}];
     const int pa = f.patch[tris[0]], pb = tris.size() > 1 ? f.patch[tris[1]] : pa;
+    if (keep[pa] || keep[pb]) {  // a kept patch's border stays as it is, on both sides
+      for (std::size_t i = 1; i < chain.size(); ++i)
+        segments.push_back({vertex_point(chain[i - 1]), vertex_point(chain[i]), {pa, pb}, false});
+      continue;
+    }
     int prev = vertex_point(chain.front());
     std::size_t seg = 1;
     for (int k = 1; k < n; ++k) {
@@ -196,10 +198,10 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& feature
       const int a = chain[seg - 1], b = chain[seg];
       const int id = static_cast<int>(points.size());
       points.push_back({(1 - t) * s.points[a] + t * s.points[b], a, b, t});
-      segments.push_back({prev, id, {pa, pb}});
+      segments.push_back({prev, id, {pa, pb}, true});
       prev = id;
     }
-    segments.push_back({prev, vertex_point(chain.back()), {pa, pb}});
+    segments.push_back({prev, vertex_point(chain.back()), {pa, pb}, true});
   }
   out.curve_points = points.size();
 
@@ -215,110 +217,27 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& feature
 
   for (int p = 0; p < f.patch_count; ++p) {
     const auto& tris = patch_tris[p];
-    // Local mesh of the patch.
-    std::map<int, int> local;
-    std::vector<int> global;
-    Mesh mesh;
-    std::vector<Mesh::Vertex_index> vh;
-    for (int t : tris)
-      for (int v : s.triangles[t])
-        if (local.emplace(v, static_cast<int>(global.size())).second) {
-          global.push_back(v);
-          vh.push_back(mesh.add_vertex(P3(s.points[v][0], s.points[v][1], s.points[v][2])));
-        }
-    for (int t : tris)
-      mesh.add_face(vh[local[s.triangles[t][0]]], vh[local[s.triangles[t][1]]], vh[local[s.triangles[t][2]]]);
-    // UV of the patch's vertices: its plane when flat, else the mean-value map of a disk onto a circle.
-    const bool planar = patch_is_planar(s, tris);
-    std::vector<P2> uv(global.size());
-    if (planar) {
-      Vec3 mean{0, 0, 0};
+    if (keep[p]) {  // its input triangles, on the input vertices of its border
       for (int t : tris) {
-        const Triangle& x = s.triangles[t];
-        mean = mean + cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]]);
-      }
-      const Vec3 nbar = unit(mean);
-      const Vec3 e1 = unit(std::fabs(nbar[0]) < 0.9 ? cross(nbar, Vec3{1, 0, 0}) : cross(nbar, Vec3{0, 1, 0}));
-      const Vec3 e2 = cross(nbar, e1);
-      for (std::size_t i = 0; i < global.size(); ++i) uv[i] = P2(dot(s.points[global[i]], e1), dot(s.points[global[i]], e2));
-    } else {
-      std::vector<Mesh::Halfedge_index> borders;
-      CGAL::Polygon_mesh_processing::extract_boundary_cycles(mesh, std::back_inserter(borders));
-      const long chi = static_cast<long>(mesh.number_of_vertices()) - static_cast<long>(mesh.number_of_edges()) +
-                       static_cast<long>(mesh.number_of_faces());
-      if (borders.size() != 1 || chi != 1) {
-        out.why_not = "patch " + std::to_string(p) + " is curved and not a disk (" + std::to_string(borders.size()) +
-                      " border loops)";
-        out.surface = s;
-        return out;
-      }
-      namespace SMP = CGAL::Surface_mesh_parameterization;
-      auto uvmap = mesh.add_property_map<Mesh::Vertex_index, P2>("v:uv").first;
-      // The border on a square when it has four corners or more (its straight runs stay straight: on a circle, three
-      // consecutive border points always make an ear, and two pieces sharing a seam would both take it), else on a
-      // circle. Corners: the curve corners nearest to the quarters of the border's length.
-      std::vector<Mesh::Vertex_index> ring;
-      std::vector<double> at{0.0};
-      for (Mesh::Halfedge_index he : CGAL::halfedges_around_face(borders[0], mesh)) {
-        ring.push_back(mesh.source(he));
-        at.push_back(at.back() + std::sqrt(CGAL::squared_distance(mesh.point(mesh.source(he)), mesh.point(mesh.target(he)))));
-      }
-      std::vector<std::size_t> corner_at;
-      for (std::size_t i = 0; i < ring.size(); ++i)
-        if (f.is_corner[global[ring[i].idx()]]) corner_at.push_back(i);
-      std::vector<Mesh::Vertex_index> square;
-      if (corner_at.size() >= 4) {
-        const double start = at[corner_at[0]], length = at.back();
-        square.push_back(ring[corner_at[0]]);
-        std::size_t last = 0;
-        for (int q = 1; q < 4; ++q) {
-          const double target = start + q * length / 4;
-          std::size_t best = last + 1;
-          for (std::size_t c = last + 1; c + (4 - q) <= corner_at.size(); ++c)
-            if (std::fabs(at[corner_at[c]] - target) < std::fabs(at[corner_at[best]] - target)) best = c;
-          square.push_back(ring[corner_at[best]]);
-          last = best;
+        Triangle x;
+        for (int k = 0; k < 3; ++k) {
+          const std::size_t before = points.size();
+          x[k] = vertex_point(s.triangles[t][k]);
+          if (points.size() > before) smooth.push_back(field.smoothness[s.triangles[t][k]]), order.push_back(-1);
         }
+        result.push_back(x);
+        result_patch.push_back(p);
       }
-      // Both borders when there are four corners, the one whose map keeps the triangles' angles better wins: the
-      // triangulation is Delaunay in the parameter plane, so angle distortion there is bad triangles on the surface.
-      auto angle_error = [&](const decltype(uvmap)& map) {
-        double e = 0;
-        for (auto fh : mesh.faces()) {
-          std::array<Mesh::Vertex_index, 3> c;
-          int k = 0;
-          for (auto vd : CGAL::vertices_around_face(mesh.halfedge(fh), mesh)) c[k++] = vd;
-          for (int i = 0; i < 3; ++i) {
-            const auto a = c[i], b = c[(i + 1) % 3], d = c[(i + 2) % 3];
-            const K::Vector_3 u3 = mesh.point(b) - mesh.point(a), w3 = mesh.point(d) - mesh.point(a);
-            const K::Vector_2 u2 = map[b] - map[a], w2 = map[d] - map[a];
-            const double t3 = std::atan2(std::sqrt(CGAL::cross_product(u3, w3).squared_length()), u3 * w3);
-            const double t2 = std::atan2(std::fabs(u2.x() * w2.y() - u2.y() * w2.x()), u2 * w2);
-            e += std::fabs(t3 - t2);
-          }
-        }
-        return e;
-      };
-      using Circle = SMP::Circular_border_arc_length_parameterizer_3<Mesh>;
-      SMP::Mean_value_coordinates_parameterizer_3<Mesh, Circle> on_circle;
-      SMP::Error_code status = SMP::parameterize(mesh, on_circle, borders[0], uvmap);
-      if (square.size() == 4) {
-        auto square_map = mesh.add_property_map<Mesh::Vertex_index, P2>("v:uv_square").first;
-        using Square = SMP::Square_border_arc_length_parameterizer_3<Mesh>;
-        SMP::Mean_value_coordinates_parameterizer_3<Mesh, Square> on_square(Square(square[0], square[1], square[2], square[3]));
-        if (SMP::parameterize(mesh, on_square, borders[0], square_map) == SMP::OK &&
-            (status != SMP::OK || angle_error(square_map) < angle_error(uvmap))) {
-          for (auto vd : mesh.vertices()) uvmap[vd] = square_map[vd];
-          status = SMP::OK;
-        }
-      }
-      if (status != SMP::OK) {
-        out.why_not = "patch " + std::to_string(p) + " could not be parametrised";
-        out.surface = s;
-        return out;
-      }
-      for (std::size_t i = 0; i < global.size(); ++i) uv[i] = uvmap[vh[i]];
+      ++out.kept_patches;
+      continue;
     }
+    resampling::PatchMap map;
+    if (const std::string why = resampling::map_patch(s, tris, f.is_corner, map); !why.empty()) {
+      fail(p, "patch " + std::to_string(p) + " " + why);
+      continue;
+    }
+    const std::map<int, int>& local = map.local;
+    const std::vector<P2>& uv = map.uv;
     auto uv_of_vertex = [&](int v) {
       const auto it = local.find(v);
       if (it == local.end())  // a curve said to border this patch does not touch it: the patches are inconsistent
@@ -358,15 +277,17 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& feature
       constraints.push_back({g.a, g.b});
     }
     if (constraints.empty()) {
-      out.why_not = "patch " + std::to_string(p) + " has no feature curve around it";
-      out.surface = s;
-      return out;
+      fail(p, "patch " + std::to_string(p) + " has no feature curve around it");
+      continue;
     }
     // The step on this patch: the mean length of its border segments. The curves are split into whole numbers of
     // segments, a little off h; stepping by h would leave a seam where the rows from opposite sides meet.
+    // Input edges (around kept patches) say nothing about it.
     double hp = 0;
-    for (const auto& g : constraints) hp += norm(points[g[1]].p - points[g[0]].p);
-    hp /= static_cast<double>(constraints.size());
+    int sampled = 0;
+    for (const Segment& g : segments)
+      if ((g.patch[0] == p || g.patch[1] == p) && g.resampled) hp += norm(points[g.b].p - points[g.a].p), ++sampled;
+    hp = sampled ? hp / sampled : h;
     if (!(hp > 0.5 * h && hp < 2 * h)) hp = h;
     std::vector<Tri3> tri3;
     for (int t : tris) {
@@ -452,6 +373,10 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& feature
       handle[i]->info() = ids[i];
     }
     for (const auto& g : constraints) cdt.insert_constraint(handle[slot[g[0]]], handle[slot[g[1]]]);
+    if (cdt.dimension() != 2) {  // all its points on one line of the plane
+      fail(p, "patch " + std::to_string(p) + " is flat in its parametrisation");
+      continue;
+    }
     std::deque<std::pair<CDT::Face_handle, int>> todo{{cdt.infinite_face(), 0}};
     while (!todo.empty()) {
       auto [fh, level] = todo.front();
@@ -471,9 +396,8 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& feature
     std::size_t vertices_in_cdt = 0;
     for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) ++vertices_in_cdt;
     if (vertices_in_cdt != ids.size()) {
-      out.why_not = "patch " + std::to_string(p) + ": two sampled points coincide in its parametrisation";
-      out.surface = s;
-      return out;
+      fail(p, "patch " + std::to_string(p) + ": two sampled points coincide in its parametrisation");
+      continue;
     }
     for (auto fh = cdt.finite_faces_begin(); fh != cdt.finite_faces_end(); ++fh) {
       if (fh->info().nesting % 2 != 1) continue;
@@ -485,6 +409,7 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& feature
     out.patch_points += ids.size() - constraints.size();
   }
   out.patch_points = points.size() - out.curve_points;
+  if (!failed.empty()) return out;
 
   Surface r;
   for (const CurvePoint& c : points) r.points.push_back(c.p);
@@ -503,6 +428,11 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& feature
     return out;
   }
   if (!report.valid() || report.flipped_triangles != 0) {
+    // Defects on resampled patches: those keep their input next time. On kept patches alone: nothing to try.
+    for (int t : report.defective)
+      if (!keep[result_patch[t]]) failed.push_back(result_patch[t]);
+    std::sort(failed.begin(), failed.end());
+    failed.erase(std::unique(failed.begin(), failed.end()), failed.end());
     out.why_not = "the resampled boundary is not a valid solid (" +
                   (report.valid() ? std::to_string(report.flipped_triangles) + " triangles the wrong way"
                                   : report.refusal) + ")";
@@ -519,6 +449,31 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& feature
                   "h is coarse for the curvature, try a smaller --size", 100 * change, 100 * o.max_volume_change);
     out.why_not = text;
     out.surface = s;
+    // Which patches moved it: each one's share of the enclosed volume, before and after (about a common centre; the
+    // borders moved a little too, so this is an estimate). The ones that moved it most, in the direction it moved,
+    // keep their input next time: as many as bring the estimate within half the tolerance (many small holes each
+    // move it a little).
+    BoundingBox box;
+    for (const Point& q : s.points) box.add(q);
+    const Point c = 0.5 * (box.min + box.max);
+    std::vector<double> delta(f.patch_count, 0.0);
+    auto share = [&](const Surface& x, const Triangle& t) {
+      return det3(x.points[t[0]] - c, x.points[t[1]] - c, x.points[t[2]] - c) / 6;
+    };
+    for (int t = 0; t < nt; ++t) delta[f.patch[t]] -= share(s, s.triangles[t]);
+    for (std::size_t t = 0; t < r.triangles.size(); ++t) delta[r.patch[t]] += share(r, r.triangles[t]);
+    const double sign = change > 0 ? 1.0 : -1.0;
+    std::vector<int> movers;
+    for (int p = 0; p < f.patch_count; ++p)
+      if (!keep[p] && sign * delta[p] > 0) movers.push_back(p);
+    std::stable_sort(movers.begin(), movers.end(), [&](int a, int b) { return sign * delta[a] > sign * delta[b]; });
+    double left = report.volume - volume_in;
+    for (int p : movers) {
+      if (std::fabs(left) <= 0.5 * o.max_volume_change * std::fabs(volume_in)) break;
+      failed.push_back(p);
+      left -= delta[p];
+    }
+    std::sort(failed.begin(), failed.end());
     return out;
   }
   out.resampled = true;
@@ -530,18 +485,64 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& feature
 
 }  // namespace
 
-// A patch the resampling cannot handle keeps the input boundary, saying why; it never fails the run.
+// Patches the resampling cannot handle keep their input triangles (and the curves around them their input vertices);
+// the others are resampled. When nothing can be resampled, or the whole fails a global check (topology, volume), the
+// input is kept, saying why; it never fails the run.
 ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& features, const SurfaceCrossField& field,
                                     const ResampleOptions& o) {
+  FeatureGraph f = features;
+  ResampledBoundary out;
   try {
-    return resample_patches(s, features, field, o);
+    const std::size_t seams = add_seams(s, f);
+    std::vector<char> keep(f.patch_count, 0);
+    std::vector<int> failed;
+    std::string first_reason;
+    // Each round keeps at least one more patch: at most one round per patch.
+    for (int round = 0; round <= f.patch_count; ++round) {
+      out = resample_patches(s, f, field, o, keep, failed);
+      if (first_reason.empty()) first_reason = out.why_not;
+      if (out.resampled || failed.empty()) break;
+      for (int p : failed) keep[p] = 1;
+      if (std::count(keep.begin(), keep.end(), 1) == f.patch_count) break;
+    }
+    out.seams = seams;
+    double kept_area = 0, area = 0;
+    for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+      const Triangle& x = s.triangles[t];
+      const double a = 0.5 * norm(cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]]));
+      area += a;
+      if (keep[f.patch[t]]) kept_area += a;
+    }
+    out.kept_area = area > 0 ? kept_area / area : 0;
+    // A boundary that is mostly input triangles with a few resampled patches meshes worse than the input alone
+    // (measured on the real parts: docs/BENCHMARKS.md): past max_kept_area the input is kept whole.
+    if (out.resampled && out.kept_area > o.max_kept_area) {
+      char text[200];
+      std::snprintf(text, sizeof text, "only %.0f %% of the area could be resampled (%zu of %d patches keep their "
+                    "input, first: %s)", 100 * (1 - out.kept_area), out.kept_patches, f.patch_count, first_reason.c_str());
+      const double kept_area = out.kept_area;
+      const std::size_t kept_patches = out.kept_patches;
+      out = ResampledBoundary{};
+      out.surface = s;
+      out.seams = seams;
+      out.kept_area = kept_area, out.kept_patches = kept_patches;
+      first_reason = text;
+      failed.clear();
+    }
+    if (!out.resampled) {
+      out.surface = s;
+      if (out.why_not.empty() || !failed.empty()) out.why_not = first_reason;
+    } else if (out.kept_patches > 0) {
+      out.why_not = std::to_string(out.kept_patches) + " of " + std::to_string(f.patch_count) +
+                    " patches keep their input triangles (first: " + first_reason + ")";
+    }
   } catch (const Error& e) {
     if (e.code() != ExitCode::meshing_failed) throw;
-    ResampledBoundary out;
+    out = ResampledBoundary{};
     out.surface = s;
     out.why_not = e.what();
-    return out;
   }
+  return out;
 }
 
 std::vector<double> boundary_spacing(const Surface& surface, const FeatureGraph& features, double h) {

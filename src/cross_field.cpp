@@ -16,11 +16,6 @@ namespace {
 using Complex = std::complex<double>;
 constexpr double pi = 3.14159265358979323846;
 
-Vec3 unit(const Vec3& v) {
-  const double l = norm(v);
-  return l > 0 ? (1.0 / l) * v : Vec3{0, 0, 0};
-}
-
 // A tangent direction at a vertex from a reference axis the normal is far from.
 Vec3 tangent_reference(const Vec3& n) {
   const Vec3 a = std::fabs(n[0]) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};

@@ -21,14 +21,15 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-Vec3 unit(const Vec3& v) {
+// The zero vector becomes x: a frame needs some axis.
+Vec3 unit_or_x(const Vec3& v) {
   const double l = norm(v);
   return l > 0 ? (1.0 / l) * v : Vec3{1, 0, 0};
 }
 
 Quaternion frame_of(const Vec3& u, const Vec3& v0) {
-  const Vec3 a = unit(u);
-  const Vec3 b = unit(v0 - dot(v0, a) * a);
+  const Vec3 a = unit_or_x(u);
+  const Vec3 b = unit_or_x(v0 - dot(v0, a) * a);
   return from_axes(a, b, cross(a, b));
 }
 
@@ -45,7 +46,7 @@ std::vector<Quaternion> surface_frames(const Surface& s, const FeatureGraph& f, 
     const Vec3 nn = cross(s.points[t[1]] - s.points[t[0]], s.points[t[2]] - s.points[t[0]]);
     const double a = norm(nn);
     for (int v : t)
-      if (a > best_area[v]) best_area[v] = a, face_normal[v] = unit(nn);
+      if (a > best_area[v]) best_area[v] = a, face_normal[v] = unit_or_x(nn);
   }
   std::vector<Quaternion> q(n);
   for (std::size_t v = 0; v < n; ++v) {
@@ -54,12 +55,12 @@ std::vector<Quaternion> surface_frames(const Surface& s, const FeatureGraph& f, 
       Vec3 a{1, 0, 0}, b{0, 1, 0};
       for (std::size_t i = 0; i < sharp[v].size(); ++i)
         for (std::size_t j = i + 1; j < sharp[v].size(); ++j) {
-          const Vec3 x = unit(s.points[sharp[v][i]] - s.points[v]), y = unit(s.points[sharp[v][j]] - s.points[v]);
+          const Vec3 x = unit_or_x(s.points[sharp[v][i]] - s.points[v]), y = unit_or_x(s.points[sharp[v][j]] - s.points[v]);
           if (std::fabs(dot(x, y)) < best) best = std::fabs(dot(x, y)), a = x, b = y;
         }
       q[v] = frame_of(a, b);
     } else if (f.on_feature[v] && !sharp[v].empty()) {
-      const Vec3 t = unit(s.points[sharp[v][0]] - s.points[v]);
+      const Vec3 t = unit_or_x(s.points[sharp[v][0]] - s.points[v]);
       const Vec3 m = face_normal[v];
       q[v] = frame_of(t, cross(m, t));
     } else {

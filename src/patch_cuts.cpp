@@ -9,11 +9,6 @@ namespace hexdom {
 
 namespace {
 
-Vec3 unit(const Vec3& v) {
-  const double l = norm(v);
-  return l > 0 ? (1.0 / l) * v : Vec3{0, 0, 0};
-}
-
 // Border loops of a patch: connected components of its border edges (edges with one side off the patch).
 std::vector<std::vector<int>> border_loops(const std::map<std::array<int, 2>, int>& border_count) {
   std::map<int, std::vector<int>> adj;

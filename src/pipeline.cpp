@@ -93,13 +93,15 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
     ro.size = r.size;
     ro.mode = options.insertion.mode;
     ResampledBoundary b = resample_boundary(surface, features, cross, ro);
+    r.boundary = b.resampled ? (b.kept_patches ? "partly resampled" : "resampled") : "kept";
+    r.resample_note = b.why_not;
     if (b.resampled) {
+      if (b.kept_patches) say("boundary partly resampled: " + b.why_not);
       resampled = std::move(b.surface);
       boundary = &resampled;
       features = detect_features(resampled, options.feature_angle);
       cross = solve_cross_field(resampled, features);
     } else {
-      r.resample_note = b.why_not;
       say("boundary kept as it is: " + b.why_not);
     }
     clock.lap("boundary resampling");

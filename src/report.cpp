@@ -107,6 +107,7 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
   for (int t = 0; t < cell_type_count; ++t) hist[std::string(cell_type_name(static_cast<CellType>(t)))] = bins[t];
   j["quality_histograms"] = hist;
   j["points"] = {{"inserted", r.inserted_points}, {"steiner", r.steiner_points}};
+  j["boundary"] = {{"resampling", r.boundary}, {"note", r.resample_note}};
   j["frame_field"] = {{"nodes", r.frames.nodes},
                       {"sweeps", r.frames.sweeps},
                       {"energy_before", r.frames.energy_before},
@@ -168,7 +169,9 @@ std::string to_json(const SurfaceRun& run, const std::string& input) {
   j["options"] = {{"size", run.options.size}, {"insertion", insertion_name(run.options.mode)},
                   {"exclusion", run.options.exclusion}, {"max_volume_change", run.options.max_volume_change}};
   j["resampled"] = r.resampled;
-  if (!r.resampled) j["why_not"] = r.why_not;
+  if (!r.why_not.empty()) j["why_not"] = r.why_not;
+  j["kept_patches"] = r.kept_patches;
+  j["kept_area"] = r.kept_area;
   j["points"] = {{"curves", r.curve_points}, {"patches", r.patch_points}, {"seams", r.seams}};
   j["triangles"] = r.surface.triangles.size();
   j["genus"] = run.measures.genus;

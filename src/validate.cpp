@@ -116,13 +116,15 @@ void count_edges(const Surface& s, SurfaceReport& r, UnionFind& components) {
     if (n == 1) ++r.boundary_edges;
     else if (n > 2) ++r.non_manifold_edges;
     else if (sides[i].forward == sides[i + 1].forward) ++r.misoriented_edges;
+    if (n != 2)
+      for (std::size_t k = i; k < j; ++k) r.defective.push_back(sides[k].tri);
     for (std::size_t k = i + 1; k < j; ++k) components.unite(sides[i].tri, sides[k].tri);
     i = j;
   }
 }
 
 // A vertex is non-manifold when the triangles around it form more than one fan (joined across shared edges).
-std::size_t count_non_manifold_vertices(const Surface& s) {
+std::size_t count_non_manifold_vertices(const Surface& s, std::vector<int>& defective) {
   std::vector<std::vector<int>> around(s.points.size());
   for (int t = 0; t < static_cast<int>(s.triangles.size()); ++t)
     for (int v : s.triangles[t]) around[v].push_back(t);
@@ -141,6 +143,7 @@ std::size_t count_non_manifold_vertices(const Surface& s) {
     for (std::size_t a = 1; a < fan.size(); ++a)
       if (uf.find(static_cast<int>(a)) != 0) {
         ++count;
+        defective.insert(defective.end(), fan.begin(), fan.end());
         break;
       }
   }
@@ -148,19 +151,23 @@ std::size_t count_non_manifold_vertices(const Surface& s) {
 }
 
 void count_degenerate(const Surface& s, SurfaceReport& r) {
-  std::vector<std::array<int, 3>> keys;
+  std::vector<std::pair<std::array<int, 3>, int>> keys;
   keys.reserve(s.triangles.size());
-  for (const Triangle& t : s.triangles) {
+  for (int i = 0; i < static_cast<int>(s.triangles.size()); ++i) {
+    const Triangle& t = s.triangles[i];
     const KPoint a(s.points[t[0]][0], s.points[t[0]][1], s.points[t[0]][2]);
     const KPoint b(s.points[t[1]][0], s.points[t[1]][1], s.points[t[1]][2]);
     const KPoint c(s.points[t[2]][0], s.points[t[2]][1], s.points[t[2]][2]);
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || CGAL::collinear(a, b, c)) ++r.degenerate_triangles;
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || CGAL::collinear(a, b, c))
+      ++r.degenerate_triangles, r.defective.push_back(i);
     std::array<int, 3> k = t;
     std::sort(k.begin(), k.end());
-    keys.push_back(k);
+    keys.emplace_back(k, i);
   }
   std::sort(keys.begin(), keys.end());
-  for (std::size_t i = 1; i < keys.size(); ++i) r.duplicate_triangles += keys[i] == keys[i - 1];
+  for (std::size_t i = 1; i < keys.size(); ++i)
+    if (keys[i].first == keys[i - 1].first)
+      ++r.duplicate_triangles, r.defective.push_back(keys[i].second), r.defective.push_back(keys[i - 1].second);
 }
 
 std::size_t count_sharp_edges(const Surface& s, double feature_angle) {
@@ -212,7 +219,7 @@ void repair_orientation(Surface& s, SurfaceReport& r) {
     const bool same = (tri[0] == s.triangles[t][0] && tri[1] == s.triangles[t][1]) ||
                       (tri[0] == s.triangles[t][1] && tri[1] == s.triangles[t][2]) ||
                       (tri[0] == s.triangles[t][2] && tri[1] == s.triangles[t][0]);
-    if (!same) ++r.flipped_triangles;
+    if (!same) ++r.flipped_triangles, r.defective.push_back(static_cast<int>(t));
     s.triangles[t++] = tri;
   }
 }
@@ -222,6 +229,7 @@ void find_self_intersections(const Surface& s, SurfaceReport& r) {
   std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
   CGAL::Polygon_mesh_processing::self_intersections<CGAL::Parallel_if_available_tag>(mesh, std::back_inserter(pairs));
   r.self_intersections = pairs.size();
+  for (const auto& [f, g] : pairs) r.defective.push_back(static_cast<int>(f)), r.defective.push_back(static_cast<int>(g));
   // The parallel search returns pairs in any order: report the smallest, so that messages are reproducible.
   for (const auto& [f, g] : pairs) {
     std::pair<int, int> p(std::min<int>(f, g), std::max<int>(f, g));
@@ -238,9 +246,7 @@ std::string plural(std::size_t n, const std::string& what) {
   return std::to_string(n) + " " + word;
 }
 
-}  // namespace
-
-SurfaceReport check_surface(Surface& s, const CheckOptions& options) {
+SurfaceReport check_and_repair(Surface& s, const CheckOptions& options) {
   SurfaceReport r;
   const std::size_t welded = weld_vertices(s);
   if (welded > 0) r.repairs.push_back("merged " + plural(welded, "vertex") + " repeated at the same coordinates");
@@ -253,7 +259,7 @@ SurfaceReport check_surface(Surface& s, const CheckOptions& options) {
   UnionFind components(s.triangles.size());
   count_edges(s, r, components);
   count_degenerate(s, r);
-  r.non_manifold_vertices = (r.non_manifold_edges == 0) ? count_non_manifold_vertices(s) : 0;
+  r.non_manifold_vertices = (r.non_manifold_edges == 0) ? count_non_manifold_vertices(s, r.defective) : 0;
   for (int t = 0; t < static_cast<int>(s.triangles.size()); ++t) r.components += components.find(t) == t;
 
   if (r.degenerate_triangles > 0)
@@ -288,6 +294,15 @@ SurfaceReport check_surface(Surface& s, const CheckOptions& options) {
                 std::to_string(r.intersecting_pair.first) + " and " + std::to_string(r.intersecting_pair.second) + ")";
   else if (!(r.volume > 0))
     r.refusal = "encloses no volume (" + std::to_string(r.volume) + ")";
+  return r;
+}
+
+}  // namespace
+
+SurfaceReport check_surface(Surface& s, const CheckOptions& options) {
+  SurfaceReport r = check_and_repair(s, options);
+  std::sort(r.defective.begin(), r.defective.end());
+  r.defective.erase(std::unique(r.defective.begin(), r.defective.end()), r.defective.end());
   return r;
 }
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "fixtures.hpp"
 #include "pipeline_runs.hpp"
@@ -124,6 +125,63 @@ TEST(BoundaryResample, FallsBackAndSaysWhy) {
   EXPECT_FALSE(r.resampled);
   EXPECT_NE(r.why_not.find("not a disk"), std::string::npos) << r.why_not;
   EXPECT_EQ(r.surface.triangles.size(), knot.triangles.size());
+}
+
+double default_size(const Surface& s) {
+  BoundingBox box;
+  for (const Point& p : s.points) box.add(p);
+  return box.diagonal() / 25;
+}
+
+// A CAD part (Gmsh's t20 tutorial surface) with cylinders the resampling cannot open: those patches keep their
+// input triangles, and so do the curves around them; the rest is resampled. The result is a valid solid of the same
+// genus and volume, and every kept triangle is there as it was.
+TEST(BoundaryResample, PatchesThatCannotBeResampledKeepTheirInput) {
+  const Surface input = read_valid_surface(fixtures::data("real/t20_data_gmsh.msh"));
+  SurfaceReport before;
+  {
+    Surface copy = input;
+    before = check_surface(copy);
+  }
+  const ResampledBoundary r = resample(input, default_size(input));
+  ASSERT_TRUE(r.resampled) << r.why_not;
+  EXPECT_GT(r.kept_patches, 0u);
+  EXPECT_GT(r.kept_area, 0.0);
+  EXPECT_LE(r.kept_area, 0.5);
+  EXPECT_NE(r.why_not.find("keep their input"), std::string::npos) << r.why_not;
+  Surface out = r.surface;
+  const SurfaceReport after = check_surface(out);
+  ASSERT_TRUE(after.valid()) << after.refusal;
+  EXPECT_EQ(after.flipped_triangles, 0u);
+  EXPECT_EQ(after.genus, before.genus);
+  EXPECT_NEAR(after.volume, before.volume, 0.005 * before.volume);
+  // The input's triangles found unchanged in the output (by their corner coordinates): at least the kept share.
+  std::set<std::array<Point, 3>> output;
+  for (const Triangle& t : r.surface.triangles) {
+    std::array<Point, 3> k{r.surface.points[t[0]], r.surface.points[t[1]], r.surface.points[t[2]]};
+    std::sort(k.begin(), k.end());
+    output.insert(k);
+  }
+  double same_area = 0, area = 0;
+  for (const Triangle& t : input.triangles) {
+    std::array<Point, 3> k{input.points[t[0]], input.points[t[1]], input.points[t[2]]};
+    const double a = 0.5 * norm(cross(k[1] - k[0], k[2] - k[0]));
+    std::sort(k.begin(), k.end());
+    area += a;
+    if (output.count(k)) same_area += a;
+  }
+  EXPECT_GE(same_area / area, r.kept_area - 1e-9);
+  EXPECT_LT(same_area / area, 0.9);  // and most of it is new
+}
+
+// When most of the area would keep its input, the input is kept whole, saying how much could be resampled.
+TEST(BoundaryResample, MostlyKeptBoundaryKeepsTheWholeInput) {
+  const Surface input = read_valid_surface(fixtures::data("real/cheese.off"));
+  const ResampledBoundary r = resample(input, default_size(input));
+  EXPECT_FALSE(r.resampled);
+  EXPECT_GT(r.kept_area, 0.5);
+  EXPECT_NE(r.why_not.find("of the area could be resampled"), std::string::npos) << r.why_not;
+  EXPECT_EQ(r.surface.triangles.size(), input.triangles.size());
 }
 
 // At h = 0.1 the curves divide into whole segments of h; at 0.08 they are split into 13 of 0.0769, and the surface

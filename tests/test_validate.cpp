@@ -126,6 +126,32 @@ TEST(Validate, DegenerateTriangleIsRefused) {
   const SurfaceReport r = check_surface(s);
   EXPECT_FALSE(r.valid());
   EXPECT_EQ(r.degenerate_triangles, 1u);
+  // The sliver, and the two triangles whose edge it shares (now an edge of three).
+  EXPECT_EQ(r.defective.size(), 3u);
+  EXPECT_EQ(r.defective.back(), static_cast<int>(s.triangles.size()) - 1);
+}
+
+// The triangles in a defect are listed (the boundary resampling keeps the input on the patches they belong to).
+TEST(Validate, ListsTheTrianglesOfEachDefect) {
+  Surface open = read_surface(fixtures::data("paper/cube_h0.1.stl"));
+  const std::array<Point, 3> removed{open.points[open.triangles[5][0]], open.points[open.triangles[5][1]],
+                                      open.points[open.triangles[5][2]]};
+  open.triangles.erase(open.triangles.begin() + 5);
+  SurfaceReport r = check_surface(open);  // welds the STL's vertices: compare corners by coordinates
+  EXPECT_FALSE(r.valid());
+  EXPECT_EQ(r.defective.size(), 3u);  // the three neighbours across the hole's edges
+  for (int t : r.defective) {
+    int shared = 0;
+    for (int v : open.triangles[t]) shared += std::count(removed.begin(), removed.end(), open.points[v]) > 0;
+    EXPECT_EQ(shared, 2) << "triangle " << t;
+  }
+  Surface twice = read_surface(fixtures::data("paper/cube_h0.1.stl"));
+  twice.triangles.push_back(twice.triangles[7]);
+  r = check_surface(twice);
+  EXPECT_EQ(r.duplicate_triangles, 1u);
+  // Both copies (and the neighbours whose edges now have three triangles).
+  EXPECT_TRUE(std::binary_search(r.defective.begin(), r.defective.end(), 7));
+  EXPECT_EQ(r.defective.back(), static_cast<int>(twice.triangles.size()) - 1);
 }
 
 TEST(Validate, ReadValidSurfaceThrowsWithTheFileName) {

@@ -19,11 +19,14 @@ struct ResampleOptions {
   Insertion mode = Insertion::smooth;
   double exclusion = 0.7;  // kept points at least this * h apart (L-infinity in the cross's frame)
   double max_volume_change = 0.005;  // relative: a resampled boundary enclosing more or less than this is refused
+  double max_kept_area = 0.5;  // patches that cannot be resampled keep their input; past this share of the area, all do
 };
 
 struct ResampledBoundary {
-  bool resampled = false;     // false: a patch could not be parametrised; `surface` is then the input
-  std::string why_not;        // the reason, naming the patch
+  bool resampled = false;     // false: nothing could be resampled; `surface` is then the input
+  std::string why_not;        // why not, naming the patch; when resampled, which patches kept their input and why
+  std::size_t kept_patches = 0;  // patches that kept their input triangles (not a disk, an invalid triangulation...)
+  double kept_area = 0;          // their share of the surface's area
   Surface surface;            // with `patch` per triangle
   std::vector<double> smoothness;  // per vertex (2D cross-field smoothness there)
   std::vector<int> order;          // per vertex: insertion order (curve points first, -1 for them)

@@ -19,6 +19,10 @@ inline Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+inline Vec3 unit(const Vec3& v) {  // the zero vector stays zero
+  const double l = norm(v);
+  return l > 0 ? (1.0 / l) * v : Vec3{0, 0, 0};
+}
 inline double det3(const Vec3& a, const Vec3& b, const Vec3& c) { return dot(a, cross(b, c)); }
 
 struct BoundingBox {

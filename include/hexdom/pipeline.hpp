@@ -38,7 +38,8 @@ struct MeshResult {
   double size = 0.0;  // the h actually used
   std::size_t steiner_points = 0;
   std::size_t inserted_points = 0;
-  std::string resample_note;  // why the boundary was kept when resampling was asked for
+  std::string boundary = "kept";  // "resampled", "partly resampled" (some patches kept their input) or "kept"
+  std::string resample_note;  // why the boundary, or some of its patches, kept the input triangles
   FrameFieldStats frames;
   RecombineStats recombination;
   std::vector<StageTime> timings;

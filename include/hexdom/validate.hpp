@@ -33,6 +33,7 @@ struct SurfaceReport {
   std::pair<int, int> intersecting_pair{-1, -1};  // the first one, by triangle index
   std::size_t misoriented_edges = 0;               // as read, before repair
   std::size_t flipped_triangles = 0;               // by the orientation repair
+  std::vector<int> defective;  // triangles in any defect above (flipped ones included), sorted, as numbered given
 
   std::vector<std::string> repairs;  // what was repaired, one sentence each
   std::string refusal;               // why the surface cannot be meshed; empty when valid

@@ -1,0 +1,119 @@
+// A patch's map to the plane, for the boundary resampling: its own plane when flat, else Floater's mean-value map
+// of the disk (CGAL) onto a circle or a square.
+#include "patch_map.hpp"
+
+#include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Square_border_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/parameterize.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <cmath>
+
+#include "hexdom/patch_cuts.hpp"
+
+namespace hexdom::resampling {
+
+std::string map_patch(const Surface& s, const std::vector<int>& tris, const std::vector<char>& is_corner, PatchMap& out) {
+  // Local mesh of the patch.
+  std::map<int, int>& local = out.local;
+  std::vector<int>& global = out.global;
+  Mesh mesh;
+  std::vector<Mesh::Vertex_index> vh;
+  for (int t : tris)
+    for (int v : s.triangles[t])
+      if (local.emplace(v, static_cast<int>(global.size())).second) {
+        global.push_back(v);
+        vh.push_back(mesh.add_vertex(P3(s.points[v][0], s.points[v][1], s.points[v][2])));
+      }
+  for (int t : tris)
+    mesh.add_face(vh[local[s.triangles[t][0]]], vh[local[s.triangles[t][1]]], vh[local[s.triangles[t][2]]]);
+  // UV of the patch's vertices: its plane when flat, else the mean-value map of a disk onto a circle.
+  const bool planar = patch_is_planar(s, tris);
+  std::vector<P2>& uv = out.uv;
+  uv.assign(global.size(), P2(0, 0));
+  if (planar) {
+    Vec3 mean{0, 0, 0};
+    for (int t : tris) {
+      const Triangle& x = s.triangles[t];
+      mean = mean + cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]]);
+    }
+    const Vec3 nbar = unit(mean);
+    const Vec3 e1 = unit(std::fabs(nbar[0]) < 0.9 ? cross(nbar, Vec3{1, 0, 0}) : cross(nbar, Vec3{0, 1, 0}));
+    const Vec3 e2 = cross(nbar, e1);
+    for (std::size_t i = 0; i < global.size(); ++i) uv[i] = P2(dot(s.points[global[i]], e1), dot(s.points[global[i]], e2));
+  } else {
+    std::vector<Mesh::Halfedge_index> borders;
+    CGAL::Polygon_mesh_processing::extract_boundary_cycles(mesh, std::back_inserter(borders));
+    const long chi = static_cast<long>(mesh.number_of_vertices()) - static_cast<long>(mesh.number_of_edges()) +
+                     static_cast<long>(mesh.number_of_faces());
+    if (borders.size() != 1 || chi != 1)
+      return "is curved and not a disk (" + std::to_string(borders.size()) + " border loops)";
+    namespace SMP = CGAL::Surface_mesh_parameterization;
+    auto uvmap = mesh.add_property_map<Mesh::Vertex_index, P2>("v:uv").first;
+    // The border on a square when it has four corners or more (its straight runs stay straight: on a circle, three
+    // consecutive border points always make an ear, and two pieces sharing a seam would both take it), else on a
+    // circle. Corners: the curve corners nearest to the quarters of the border's length.
+    std::vector<Mesh::Vertex_index> ring;
+    std::vector<double> at{0.0};
+    for (Mesh::Halfedge_index he : CGAL::halfedges_around_face(borders[0], mesh)) {
+      ring.push_back(mesh.source(he));
+      at.push_back(at.back() + std::sqrt(CGAL::squared_distance(mesh.point(mesh.source(he)), mesh.point(mesh.target(he)))));
+    }
+    std::vector<std::size_t> corner_at;
+    for (std::size_t i = 0; i < ring.size(); ++i)
+      if (is_corner[global[ring[i].idx()]]) corner_at.push_back(i);
+    std::vector<Mesh::Vertex_index> square;
+    if (corner_at.size() >= 4) {
+      const double start = at[corner_at[0]], length = at.back();
+      square.push_back(ring[corner_at[0]]);
+      std::size_t last = 0;
+      for (int q = 1; q < 4; ++q) {
+        const double target = start + q * length / 4;
+        std::size_t best = last + 1;
+        for (std::size_t c = last + 1; c + (4 - q) <= corner_at.size(); ++c)
+          if (std::fabs(at[corner_at[c]] - target) < std::fabs(at[corner_at[best]] - target)) best = c;
+        square.push_back(ring[corner_at[best]]);
+        last = best;
+      }
+    }
+    // Both borders when there are four corners, the one whose map keeps the triangles' angles better wins: the
+    // triangulation is Delaunay in the parameter plane, so angle distortion there is bad triangles on the surface.
+    auto angle_error = [&](const decltype(uvmap)& map) {
+      double e = 0;
+      for (auto fh : mesh.faces()) {
+        std::array<Mesh::Vertex_index, 3> c;
+        int k = 0;
+        for (auto vd : CGAL::vertices_around_face(mesh.halfedge(fh), mesh)) c[k++] = vd;
+        for (int i = 0; i < 3; ++i) {
+          const auto a = c[i], b = c[(i + 1) % 3], d = c[(i + 2) % 3];
+          const K::Vector_3 u3 = mesh.point(b) - mesh.point(a), w3 = mesh.point(d) - mesh.point(a);
+          const K::Vector_2 u2 = map[b] - map[a], w2 = map[d] - map[a];
+          const double t3 = std::atan2(std::sqrt(CGAL::cross_product(u3, w3).squared_length()), u3 * w3);
+          const double t2 = std::atan2(std::fabs(u2.x() * w2.y() - u2.y() * w2.x()), u2 * w2);
+          e += std::fabs(t3 - t2);
+        }
+      }
+      return e;
+    };
+    using Circle = SMP::Circular_border_arc_length_parameterizer_3<Mesh>;
+    SMP::Mean_value_coordinates_parameterizer_3<Mesh, Circle> on_circle;
+    SMP::Error_code status = SMP::parameterize(mesh, on_circle, borders[0], uvmap);
+    if (square.size() == 4) {
+      auto square_map = mesh.add_property_map<Mesh::Vertex_index, P2>("v:uv_square").first;
+      using Square = SMP::Square_border_arc_length_parameterizer_3<Mesh>;
+      SMP::Mean_value_coordinates_parameterizer_3<Mesh, Square> on_square(Square(square[0], square[1], square[2], square[3]));
+      if (SMP::parameterize(mesh, on_square, borders[0], square_map) == SMP::OK &&
+          (status != SMP::OK || angle_error(square_map) < angle_error(uvmap))) {
+        for (auto vd : mesh.vertices()) uvmap[vd] = square_map[vd];
+        status = SMP::OK;
+      }
+    }
+    if (status != SMP::OK) return "could not be parametrised";
+    for (std::size_t i = 0; i < global.size(); ++i) uv[i] = uvmap[vh[i]];
+  }
+  return {};
+}
+
+}  // namespace hexdom::resampling

@@ -1,0 +1,31 @@
+// A patch's map to the plane (boundary resampling): its plane when flat, else a mean-value map of the disk.
+#pragma once
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "hexdom/surface.hpp"
+
+namespace hexdom::resampling {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P3 = K::Point_3;
+using P2 = K::Point_2;
+using Mesh = CGAL::Surface_mesh<P3>;
+
+struct PatchMap {
+  std::map<int, int> local;  // input vertex -> index in the patch
+  std::vector<int> global;   // index in the patch -> input vertex
+  std::vector<P2> uv;        // per index
+};
+
+// Planar patches: their plane. Curved disks: the mean-value map with the border on a circle, or, when the border
+// has four curve corners or more, on a square at the corners nearest its quarters, whichever distorts the
+// triangles' angles less. Returns why it cannot (not a disk, the map failed); empty when `out` is filled.
+std::string map_patch(const Surface& surface, const std::vector<int>& triangles, const std::vector<char>& is_corner,
+                      PatchMap& out);
+
+}  // namespace hexdom::resampling
