@@ -20,7 +20,7 @@ struct RecombineOptions {
   Conformity conformity = Conformity::conforming;
   double min_quality = 0.3;       // minimum scaled Jacobian of a candidate
   double max_warp_degrees = 20.0; // largest angle between the two triangle normals of a candidate's quad face
-  int local_search_passes = 4;  // sweeps of (1,2)-swap improvement after greedy; 0: none
+  int local_search_passes = 1;  // sweeps of (1,2)-swap improvement after greedy; 0: none
   StageProgress progress;  // at the end of each phase (candidates, conflicts, selection, conformity)
 };
 

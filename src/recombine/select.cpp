@@ -67,6 +67,7 @@ std::vector<char> greedy_select(const Conflicts& g, const std::vector<double>& w
 
 std::size_t improve_by_swaps(const Conflicts& g, const std::vector<double>& weight, std::vector<char>& chosen,
                              const std::vector<char>& forbidden, int passes) {
+  if (passes <= 0) return 0;
   const int n = static_cast<int>(weight.size());
   ChosenAt at(g);
   for (int v = 0; v < n; ++v)
