@@ -3,6 +3,9 @@
 #include <chrono>
 #include <filesystem>
 #include <cmath>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <limits>
 #include <map>
 
@@ -16,6 +19,15 @@
 namespace hexdom {
 
 namespace {
+
+// glibc keeps freed heap for reuse, and the stages allocate differently: the background field's hundreds of MB of
+// small blocks, once freed, would stay in the process under the recombination's own. Handed back to the system, the
+// peak is the larger stage's instead of their sum (measured: docs/BENCHMARKS.md).
+void give_back_freed_memory() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+}
 
 class Stopwatch {
  public:
@@ -128,6 +140,7 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
     for (std::size_t v = 0; v < field.mesh.points.size(); ++v)
       if (field.boundary[v]) boundary_smoothness.emplace(field.mesh.points[v], field.smoothness[v]);
   }  // the background mesh and its frames are not needed past here: freed before TetGen and the recombination
+  give_back_freed_memory();
   r.inserted_points = inserted.points.size();
   clock.lap("point insertion");
 
@@ -137,6 +150,7 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   tetgen.interior_points = inserted.points;
   TetgenResult tets = tetrahedralize(*boundary, tetgen);
   r.steiner_points = tets.steiner_points;
+  give_back_freed_memory();
   clock.lap("tetrahedralize");
 
   const std::string recombining = "recombining " + std::to_string(tets.mesh.tets.size()) + " tetrahedra";
