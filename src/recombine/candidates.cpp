@@ -164,8 +164,9 @@ bool make_candidate(const Adjacency& adj, CellType type, const std::array<int, 8
   if (out.tets.empty()) return false;
   // The union of the tets must be bounded by exactly the cell's faces: one triangle for each triangular face, the
   // two triangles of one diagonal for each quad. Then the tets tile the cell.
-  std::vector<std::array<int, 3>> faces;
-  faces.reserve(4 * out.tets.size());
+  thread_local std::vector<std::array<int, 3>> faces, boundary;  // reused: this runs millions of times
+  faces.clear();
+  boundary.clear();
   for (int t : out.tets) {
     const Tet& tet = adj.mesh().tets[t];
     for (int k = 0; k < 4; ++k) {
@@ -175,7 +176,6 @@ bool make_candidate(const Adjacency& adj, CellType type, const std::array<int, 8
     }
   }
   std::sort(faces.begin(), faces.end());
-  std::vector<std::array<int, 3>> boundary;
   for (std::size_t i = 0; i < faces.size();) {
     std::size_t j = i + 1;
     while (j < faces.size() && faces[j] == faces[i]) ++j;
