@@ -125,7 +125,10 @@ MixedMesh recombine(const TetMesh& tets, const RecombineOptions& options, Recomb
     std::vector<Candidate> kept;
     for (std::size_t i = 0; i < cand.size(); ++i)
       if (chosen[i]) {
+        // Its flat tets too: a prism on one would meet the hex in four vertices that are not a face of both, which
+        // no conforming mesh allows; marked, the vertices around them are skipped by the prism enumeration.
         for (int t : cand[i].tets) used[t] = 1;
+        for (int t : cand[i].slivers) used[t] = 1;
         for (int k = 0; k < 8; ++k) hexes_at[cand[i].v[k]].push_back(static_cast<int>(kept.size()));
         kept.push_back(std::move(cand[i]));
       }
