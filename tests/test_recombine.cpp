@@ -168,9 +168,10 @@ TEST(Recombine, GreedyIsCloseToTheExactMaximum) {
   EXPECT_GE(static_cast<double>(greedy_total), 0.8 * static_cast<double>(exact_total));
 }
 
-// Conflicts are found from the candidates at each vertex, never by comparing all pairs: on TetGen's overlapping
-// candidates of the cube (hexes and prisms together), every pair is compared here, and the greedy selection made
-// with them must be independent and maximal.
+// Conflicts are found from the candidates at each vertex, never by comparing all pairs, and by the shape of the
+// contact alone (sharing a tet is not tested: it always makes a contact compatible() refuses). On TetGen's
+// overlapping candidates of the cube (hexes and prisms together) every pair is compared here against the full
+// definition, sharing a tet included, and the greedy selection made with them must be independent and maximal.
 TEST(Recombine, ConflictsFoundPerVertexAreAllThePairwiseOnes) {
   const TetMesh tets = refined_cube_tets();
   const Adjacency adj(tets);

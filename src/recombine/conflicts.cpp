@@ -58,12 +58,6 @@ bool faces_meet_cleanly(const Candidate& x, unsigned mx, const Candidate& y, uns
   return true;
 }
 
-bool share_tet(const Candidate& a, const Candidate& b) {
-  for (int t : a.tets)
-    if (std::find(b.tets.begin(), b.tets.end(), t) != b.tets.end()) return true;
-  return false;
-}
-
 }  // namespace
 
 bool compatible(const Candidate& a, const Candidate& b) {
@@ -86,8 +80,10 @@ Conflicts::Conflicts(const std::vector<Candidate>& c) : c_(c) {
 }
 
 bool Conflicts::conflict(int i, int j) const {
-  // Candidates sharing a tet share its four vertices; with fewer than two common vertices nothing can clash.
-  return i != j && (share_tet(c_[i], c_[j]) || !compatible(c_[i], c_[j]));
+  // Sharing a tet needs no test of its own: four vertices of a hex or a prism that are not one of its faces always
+  // put three on one of its quads or two on a quad's diagonal, which compatible() refuses (and a tet on a face is
+  // a flat one, not in `tets`). The tests compare both definitions on overlapping candidates.
+  return i != j && !compatible(c_[i], c_[j]);
 }
 
 ConflictGraph conflict_graph(const std::vector<Candidate>& c) {
