@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <tbb/parallel_sort.h>
+
 namespace hexdom {
 
 std::vector<CellFace> collect_faces(const std::vector<Cell>& cells) {
@@ -16,7 +18,8 @@ std::vector<CellFace> collect_faces(const std::vector<Cell>& cells) {
       faces.push_back(face);
     }
   }
-  std::sort(faces.begin(), faces.end(), [](const CellFace& a, const CellFace& b) {
+  // A total order (no two faces of one cell share a key): the parallel sort gives the one result on any thread count.
+  tbb::parallel_sort(faces.begin(), faces.end(), [](const CellFace& a, const CellFace& b) {
     return a.key != b.key ? a.key < b.key : a.cell < b.cell;
   });
   return faces;
