@@ -255,6 +255,32 @@ TEST(Cli, MeshReportFollowsTheSchema) {
   EXPECT_EQ(histogram, cells);
   EXPECT_EQ(cells, doc["stats"]["cells"].get<std::size_t>());
   EXPECT_TRUE(doc["timings"].contains("point insertion"));
+  EXPECT_EQ(doc["boundary"]["resampling"], "resampled");  // a cube: every face is a planar patch
+  EXPECT_EQ(doc["boundary"]["note"], "");
+  EXPECT_GT(doc["recombination"]["conflicting_candidates"].get<std::size_t>(), 0u);
+}
+
+// A part of which only some patches resample says so on stderr and in the report, and still meshes.
+TEST(Cli, PartlyResampledBoundaryIsReported) {
+  const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_partly_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const CommandResult r = run_hexdom("mesh -q " + fixtures::data("real/t20_data_gmsh.msh") + " -o " +
+                                     (dir / "m.vtu").string() + " --report " + (dir / "m.json").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("boundary partly kept: "), std::string::npos) << r.err;
+  const auto doc = nlohmann::json::parse(slurp(dir / "m.json"));
+  EXPECT_EQ(doc["boundary"]["resampling"], "partly resampled");
+  EXPECT_NE(doc["boundary"]["note"].get<std::string>().find("keep their input"), std::string::npos);
+  EXPECT_EQ(doc["stats"]["conformity"]["conforming"], true);
+  EXPECT_EQ(doc["stats"]["validity"]["valid"], true);
+  const CommandResult s = run_hexdom("surface " + fixtures::data("real/t20_data_gmsh.msh") + " -o " +
+                                     (dir / "s.vtu").string() + " --report " + (dir / "s.json").string());
+  ASSERT_EQ(s.code, 0) << s.err;
+  const auto surface = nlohmann::json::parse(slurp(dir / "s.json"));
+  EXPECT_EQ(surface["resampled"], true);
+  EXPECT_GT(surface["kept_patches"].get<int>(), 0);
+  EXPECT_LE(surface["kept_area"].get<double>(), 0.5);
+  fs::remove_all(dir);
 }
 
 // --seed: another tie-break order, so another mesh, the same one every time; both valid and conforming.
