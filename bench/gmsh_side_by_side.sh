@@ -17,6 +17,7 @@ if ! command -v gmsh > /dev/null; then
 fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+cd "$work"  # Gmsh writes debug views (cross0.pos, ...) into the current directory
 
 # Runs a command under GNU time; sets rc, secs, mem_mb.
 timed() {
