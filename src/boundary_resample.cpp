@@ -311,13 +311,23 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
       else fifo.push_back(k);
     };
     for (std::size_t k = 0; k < kept.size(); ++k) push(static_cast<int>(k));
-    const double r = o.exclusion * hp;
+    // The step where the patch curves: chords of length s on a radius R stray s^2 / 8R from it, kept under 0.15 h
+    // (the issue asks 0.2 h) by s <= sqrt(1.2 h R), down to half the patch's step at most.
+    const std::vector<double> kappa = resampling::patch_curvature(s, tris, map);
+    auto step_at = [&](const Point& q) {
+      const auto it = local.find(nearest_vertex.nearest(q));
+      if (it == local.end() || !(kappa[it->second] > 0)) return hp;
+      const double step = std::clamp(std::sqrt(1.2 * h / kappa[it->second]), 0.5 * hp, hp);
+      out.min_step = std::min(out.min_step, step / h);
+      return step;
+    };
     while (!heap.empty() || !fifo.empty()) {
       int k;
       if (o.mode == Insertion::smooth) k = -heap.top().second, heap.pop();
       else k = fifo.front(), fifo.pop_front();
       const Point q0 = kept[k];
       const int vtx = nearest_vertex.nearest(q0);
+      const double step = step_at(q0);
       // The cross of the nearest input vertex, turned into this patch's tangent plane: at a feature vertex the
       // vertex normal is a compromise between the faces, the patch's own triangle normal is not.
       const auto at = tree.closest_point_and_primitive(P3(q0[0], q0[1], q0[2]));
@@ -329,10 +339,11 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
       const Vec3 d[2] = {t1, cross(nt, t1)};
       for (const Vec3& dir : d)
         for (double sign : {-1.0, 1.0}) {
-          const Point c = q0 + (sign * hp) * dir;
+          const Point c = q0 + (sign * step) * dir;
           const auto hit = tree.closest_point_and_primitive(P3(c[0], c[1], c[2]));
           const Point q{hit.first.x(), hit.first.y(), hit.first.z()};
-          if (norm(q - c) > 0.5 * hp) continue;  // walked off the patch
+          if (norm(q - c) > 0.5 * step) continue;  // walked off the patch
+          const double r = o.exclusion * step_at(q);
           const int vq = nearest_vertex.nearest(q);
           const Vec3 a1 = field.d1[vq], a2 = field.d2[vq];
           const bool close = near_kept.any(q, 1.5 * r, [&](int i) {
@@ -346,7 +357,7 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
             const Point& A = points[g[0]].p;
             const Vec3 AB = points[g[1]].p - A;
             const double t = std::clamp(dot(q - A, AB) / std::max(1e-300, dot(AB, AB)), 0.0, 1.0);
-            if (norm(q - (A + t * AB)) < 0.4 * hp) {
+            if (norm(q - (A + t * AB)) < 0.4 * r / o.exclusion) {
               near_border = true;
               break;
             }

@@ -9,6 +9,7 @@
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "hexdom/patch_cuts.hpp"
@@ -114,6 +115,29 @@ std::string map_patch(const Surface& s, const std::vector<int>& tris, const std:
     for (std::size_t i = 0; i < global.size(); ++i) uv[i] = uvmap[vh[i]];
   }
   return {};
+}
+
+std::vector<double> patch_curvature(const Surface& s, const std::vector<int>& tris, const PatchMap& map) {
+  const std::size_t n = map.global.size();
+  std::vector<Vec3> normal(n, Vec3{0, 0, 0});
+  for (int t : tris) {
+    const Triangle& x = s.triangles[t];
+    const Vec3 a = cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]]);  // twice the area
+    for (int v : x) normal[map.local.at(v)] = normal[map.local.at(v)] + a;
+  }
+  for (Vec3& m : normal) m = unit(m);
+  std::vector<double> kappa(n, 0.0);
+  for (int t : tris)
+    for (int k = 0; k < 3; ++k) {
+      const int a = s.triangles[t][k], b = s.triangles[t][(k + 1) % 3];
+      const int la = map.local.at(a), lb = map.local.at(b);
+      const double length = norm(s.points[b] - s.points[a]);
+      if (!(length > 0)) continue;
+      const double angle = std::acos(std::clamp(dot(normal[la], normal[lb]), -1.0, 1.0));
+      kappa[la] = std::max(kappa[la], angle / length);
+      kappa[lb] = std::max(kappa[lb], angle / length);
+    }
+  return kappa;
 }
 
 }  // namespace hexdom::resampling

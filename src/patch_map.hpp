@@ -28,4 +28,9 @@ struct PatchMap {
 std::string map_patch(const Surface& surface, const std::vector<int>& triangles, const std::vector<char>& is_corner,
                       PatchMap& out);
 
+// Per vertex of the patch (its `local` numbering), the largest curvature across its edges within the patch: the
+// angle between the two ends' normals (area-weighted over the patch's own triangles, so a sharp edge on its border
+// does not count) over the edge's length. 0 on a plane; about 1/R on a cylinder of radius R.
+std::vector<double> patch_curvature(const Surface& surface, const std::vector<int>& triangles, const PatchMap& map);
+
 }  // namespace hexdom::resampling

@@ -172,6 +172,7 @@ std::string to_json(const SurfaceRun& run, const std::string& input) {
   if (!r.why_not.empty()) j["why_not"] = r.why_not;
   j["kept_patches"] = r.kept_patches;
   j["kept_area"] = r.kept_area;
+  j["min_step_h"] = r.min_step;
   j["points"] = {{"curves", r.curve_points}, {"patches", r.patch_points}, {"seams", r.seams}};
   j["triangles"] = r.surface.triangles.size();
   j["genus"] = run.measures.genus;

@@ -11,6 +11,7 @@
 #include "hexdom/patch_cuts.hpp"
 #include "hexdom/pipeline.hpp"
 #include "hexdom/validate.hpp"
+#include "../src/patch_map.hpp"
 
 using namespace hexdom;
 
@@ -131,6 +132,34 @@ double default_size(const Surface& s) {
   BoundingBox box;
   for (const Point& p : s.points) box.add(p);
   return box.diagonal() / 25;
+}
+
+// The curvature the resampling shortens its step by: about 1/R on a cylinder's side (R = 1 here), 0 on its caps.
+TEST(BoundaryResample, PatchCurvatureOfACylinder) {
+  Surface cyl = fixtures::cylinder(32, 4);
+  check_surface(cyl);
+  const FeatureGraph f = detect_features(cyl);
+  std::vector<std::vector<int>> tris(f.patch_count);
+  for (std::size_t t = 0; t < cyl.triangles.size(); ++t) tris[f.patch[t]].push_back(static_cast<int>(t));
+  int sides = 0, caps = 0;
+  for (int p = 0; p < f.patch_count; ++p) {
+    resampling::PatchMap map;
+    resampling::map_patch(cyl, tris[p], f.is_corner, map);  // fills the numbering even when it cannot map
+    const std::vector<double> kappa = resampling::patch_curvature(cyl, tris[p], map);
+    ASSERT_EQ(kappa.size(), map.global.size());
+    const bool flat = patch_is_planar(cyl, tris[p]);
+    for (std::size_t i = 0; i < kappa.size(); ++i) {
+      if (flat) {
+        EXPECT_NEAR(kappa[i], 0.0, 1e-6);  // acos near 1: rounding of order 1e-8
+      } else {
+        EXPECT_GT(kappa[i], 0.8);  // the chord angle over the chord: 2 sin(pi/32) / (2 pi / 32) of 1/R, and more
+        EXPECT_LT(kappa[i], 1.25);  // along the axis the normals agree
+      }
+    }
+    (flat ? caps : sides) += 1;
+  }
+  EXPECT_EQ(caps, 2);
+  EXPECT_GE(sides, 1);
 }
 
 // A CAD part (Gmsh's t20 tutorial surface) with cylinders the resampling cannot open: those patches keep their

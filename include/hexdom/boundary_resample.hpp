@@ -27,6 +27,7 @@ struct ResampledBoundary {
   std::string why_not;        // why not, naming the patch; when resampled, which patches kept their input and why
   std::size_t kept_patches = 0;  // patches that kept their input triangles (not a disk, an invalid triangulation...)
   double kept_area = 0;          // their share of the surface's area
+  double min_step = 1;           // the smallest step taken on a curved patch, in units of h (1: none smaller)
   Surface surface;            // with `patch` per triangle
   std::vector<double> smoothness;  // per vertex (2D cross-field smoothness there)
   std::vector<int> order;          // per vertex: insertion order (curve points first, -1 for them)
