@@ -417,7 +417,6 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
       result.push_back(t);
       result_patch.push_back(p);
     }
-    out.patch_points += ids.size() - constraints.size();
   }
   out.patch_points = points.size() - out.curve_points;
   if (!failed.empty()) return out;
@@ -531,14 +530,13 @@ ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& featur
       char text[200];
       std::snprintf(text, sizeof text, "only %.0f %% of the area could be resampled (%zu of %d patches keep their "
                     "input, first: %s)", 100 * (1 - out.kept_area), out.kept_patches, f.patch_count, first_reason.c_str());
-      const double kept_area = out.kept_area;
-      const std::size_t kept_patches = out.kept_patches;
-      out = ResampledBoundary{};
-      out.surface = s;
-      out.seams = seams;
-      out.kept_area = kept_area, out.kept_patches = kept_patches;
-      first_reason = text;
-      failed.clear();
+      ResampledBoundary whole;  // the input, with what was tried
+      whole.surface = s;
+      whole.seams = seams;
+      whole.kept_area = out.kept_area;
+      whole.kept_patches = out.kept_patches;
+      whole.why_not = text;
+      out = std::move(whole);
     }
     if (!out.resampled) {
       out.surface = s;

@@ -1,4 +1,4 @@
-// Internal to src/recombine: the tet mesh's adjacency, candidate cells, the conflict graph.
+// Internal to src/recombine: the tet mesh's adjacency, candidate cells, their conflicts, the selection.
 #pragma once
 #include <algorithm>
 #include <array>
@@ -79,8 +79,7 @@ class Conflicts {
   bool conflict(int i, int j) const;
   // Every candidate in conflict with i, ascending.
   void neighbours(int i, Scratch& s, std::vector<int>& out) const {
-    gather(i, s, out, [&](int v) { return std::pair(at_.data() + off_[v], at_.data() + off_[v + 1]); },
-           [](int) { return true; });
+    neighbours_where(i, s, out, [](int) { return true; });
   }
   // Only the candidates j with keep(j) (tested before the costlier conflict test).
   template <class Keep>

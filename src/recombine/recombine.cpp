@@ -118,7 +118,7 @@ MixedMesh recombine(const TetMesh& tets, const RecombineOptions& options, Recomb
   report(options.progress, 0.5);
 
   // Then prisms, among the tets the chosen hexes left and compatible with them: only those can ever be chosen, so
-  // the conflict graph is built on them alone (it is much smaller than one over every candidate).
+  // they are selected among themselves.
   if (options.level != RecombineLevel::hex) {
     std::vector<char> used(tets.tets.size(), 0);
     std::vector<std::vector<int>> hexes_at(tets.points.size());
