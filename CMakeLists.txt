@@ -60,6 +60,7 @@ add_library(hexdom_core
   src/point_insertion.cpp
   src/boundary_resample.cpp
   src/patch_map.cpp
+  src/patch_triangulation.cpp
   src/patch_cuts.cpp
   src/resample_measures.cpp
   src/recombine/candidates.cpp

@@ -282,7 +282,8 @@ int run_surface(const Global& g, const std::string& input, const SurfaceArgs& a)
   const hexdom::ResampleMeasures& m = run.measures;
   std::cout << "wrote " << a.output << " (size h = " << run.options.size << ")\n"
             << r.curve_points << " points on feature curves (" << r.seams << " seams), " << r.patch_points
-            << " on patches, " << r.surface.triangles.size() << " triangles, genus " << m.genus << ", smallest angle "
+            << " on patches (" << r.added_input_vertices << " of them input vertices, where the new faces strayed over "
+            << run.options.max_deviation << " h), " << r.surface.triangles.size() << " triangles, genus " << m.genus << ", smallest angle "
             << m.min_angle << " deg\n"
             << "distance input -> new " << m.input_to_new << " h, new -> input " << m.new_to_input << " h (vertices)\n"
             << "quad-pairing ratio " << 100 * m.pairing << " % (input: " << 100 * m.input_pairing << " %)\n";

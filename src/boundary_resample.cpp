@@ -3,11 +3,8 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
-#include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/Triangulation_face_base_with_info_2.h>
-#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
 #include <cmath>
@@ -22,6 +19,7 @@
 #include "hexdom/point_grid.hpp"
 #include "hexdom/validate.hpp"
 #include "patch_map.hpp"
+#include "patch_triangulation.hpp"
 
 namespace hexdom {
 
@@ -36,13 +34,6 @@ using TriIt = std::vector<Tri3>::const_iterator;
 using Primitive = CGAL::AABB_triangle_primitive<K, TriIt>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 
-struct FaceInfo {
-  int nesting = -1;
-};
-using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
-using Fb = CGAL::Triangulation_face_base_with_info_2<FaceInfo, K, CGAL::Constrained_triangulation_face_base_2<K>>;
-using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
-using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
 
 struct CurvePoint {
   Point p;
@@ -376,43 +367,48 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
           push(static_cast<int>(kept.size()) - 1);
         }
     }
-    // Constrained Delaunay in the parametrisation; the faces inside the border (odd nesting) are the patch's.
-    CDT cdt;
-    std::vector<CDT::Vertex_handle> handle(ids.size());
-    for (std::size_t i = 0; i < ids.size(); ++i) {
-      handle[i] = cdt.insert(ids_uv[i]);
-      handle[i]->info() = ids[i];
+    // Constrained Delaunay in the parametrisation. Where the rows of points leave a bump of the input between them
+    // (chords over a curved patch, long triangles along a border), the input vertices farther than max_deviation
+    // (0.2 h, the bound) from the new faces become points too, the farthest under each face first.
+    resampling::PatchPoints here, extras;
+    std::vector<int> extra_vertex;
+    for (std::size_t i = 0; i < ids.size(); ++i) here.uv.push_back(ids_uv[i]), here.xyz.push_back(points[ids[i]].p);
+    for (const auto& g : constraints) here.constraints.push_back({static_cast<int>(slot[g[0]]), static_cast<int>(slot[g[1]])});
+    {
+      std::map<std::array<int, 2>, int> edge_count;  // within the patch: once on its border
+      for (int t : tris)
+        for (int k = 0; k < 3; ++k) {
+          const int a = s.triangles[t][k], b = s.triangles[t][(k + 1) % 3];
+          ++edge_count[{std::min(a, b), std::max(a, b)}];
+        }
+      std::vector<char> on_border(map.global.size(), 0);
+      for (const auto& [e, count] : edge_count)
+        if (count == 1) on_border[local.at(e[0])] = on_border[local.at(e[1])] = 1;
+      for (std::size_t i = 0; i < map.global.size(); ++i)
+        if (!on_border[i] && !f.on_feature[map.global[i]]) {
+          extra_vertex.push_back(map.global[i]);
+          extras.uv.push_back(uv[i]);
+          extras.xyz.push_back(s.points[map.global[i]]);
+        }
     }
-    for (const auto& g : constraints) cdt.insert_constraint(handle[slot[g[0]]], handle[slot[g[1]]]);
-    if (cdt.dimension() != 2) {  // all its points on one line of the plane
-      fail(p, "patch " + std::to_string(p) + " is flat in its parametrisation");
+    const resampling::PatchTriangulation tri = resampling::triangulate_patch(here, extras, o.max_deviation * h);
+    if (!tri.why_not.empty()) {
+      fail(p, "patch " + std::to_string(p) + " " + tri.why_not);
       continue;
     }
-    std::deque<std::pair<CDT::Face_handle, int>> todo{{cdt.infinite_face(), 0}};
-    while (!todo.empty()) {
-      auto [fh, level] = todo.front();
-      todo.pop_front();
-      if (fh->info().nesting != -1) continue;
-      fh->info().nesting = level;
-      for (int i = 0; i < 3; ++i) {
-        const CDT::Face_handle nb = fh->neighbor(i);
-        if (nb->info().nesting != -1) continue;
-        if (cdt.is_constrained(CDT::Edge(fh, i))) todo.emplace_back(nb, level + 1);
-        else todo.emplace_front(nb, level);
-      }
+    std::vector<int> id_of(ids.begin(), ids.end());
+    for (int e : tri.added) {
+      const int v = extra_vertex[static_cast<std::size_t>(e)];
+      const std::size_t before = points.size();
+      id_of.push_back(vertex_point(v));
+      if (points.size() > before) smooth.push_back(field.smoothness[v]), order.push_back(-1);
     }
+    out.added_input_vertices += tri.added.size();
     // Orientation: the parametrisation keeps or mirrors the outward side; one input triangle tells which.
     const Triangle& t0 = s.triangles[tris[0]];
     const bool flip = CGAL::orientation(uv_of_vertex(t0[0]), uv_of_vertex(t0[1]), uv_of_vertex(t0[2])) == CGAL::CLOCKWISE;
-    std::size_t vertices_in_cdt = 0;
-    for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) ++vertices_in_cdt;
-    if (vertices_in_cdt != ids.size()) {
-      fail(p, "patch " + std::to_string(p) + ": two sampled points coincide in its parametrisation");
-      continue;
-    }
-    for (auto fh = cdt.finite_faces_begin(); fh != cdt.finite_faces_end(); ++fh) {
-      if (fh->info().nesting % 2 != 1) continue;
-      Triangle t{fh->vertex(0)->info(), fh->vertex(1)->info(), fh->vertex(2)->info()};
+    for (const auto& face : tri.faces) {
+      Triangle t{id_of[face[0]], id_of[face[1]], id_of[face[2]]};
       if (flip) std::swap(t[1], t[2]);
       result.push_back(t);
       result_patch.push_back(p);

@@ -167,12 +167,14 @@ std::string to_json(const SurfaceRun& run, const std::string& input) {
   j["schema_version"] = report_schema_version;
   j["input"] = input;
   j["options"] = {{"size", run.options.size}, {"insertion", insertion_name(run.options.mode)},
-                  {"exclusion", run.options.exclusion}, {"max_volume_change", run.options.max_volume_change}};
+                  {"exclusion", run.options.exclusion}, {"max_volume_change", run.options.max_volume_change},
+                  {"max_deviation_h", run.options.max_deviation}};
   j["resampled"] = r.resampled;
   if (!r.why_not.empty()) j["why_not"] = r.why_not;
   j["kept_patches"] = r.kept_patches;
   j["kept_area"] = r.kept_area;
   j["min_step_h"] = r.min_step;
+  j["added_input_vertices"] = r.added_input_vertices;
   j["points"] = {{"curves", r.curve_points}, {"patches", r.patch_points}, {"seams", r.seams}};
   j["triangles"] = r.surface.triangles.size();
   j["genus"] = run.measures.genus;

@@ -12,6 +12,7 @@
 #include "hexdom/pipeline.hpp"
 #include "hexdom/validate.hpp"
 #include "../src/patch_map.hpp"
+#include "../src/patch_triangulation.hpp"
 
 using namespace hexdom;
 
@@ -160,6 +161,51 @@ TEST(BoundaryResample, PatchCurvatureOfACylinder) {
   }
   EXPECT_EQ(caps, 2);
   EXPECT_GE(sides, 1);
+}
+
+// A square patch over a bump: the bump's top (0.3 above the corners' plane) is added, a point 0.086 from the faces
+// then over it is not (tolerance 0.1), nor one outside the border.
+TEST(BoundaryResample, PatchTriangulationAddsTheInputVerticesThatStray) {
+  resampling::PatchPoints square, extras;
+  for (const auto& [u, v] : std::vector<std::pair<double, double>>{{0, 0}, {1, 0}, {1, 1}, {0, 1}}) {
+    square.uv.emplace_back(u, v);
+    square.xyz.push_back({u, v, 0});
+  }
+  square.constraints = {{0, 1}, {1, 2}, {2, 3}, {3, 0}};
+  extras.uv = {{0.25, 0.5}, {0.5, 0.5}, {1.5, 0.5}};
+  extras.xyz = {{0.25, 0.5, 0.05}, {0.5, 0.5, 0.3}, {1.5, 0.5, 1.0}};
+  const resampling::PatchTriangulation flat = resampling::triangulate_patch(square, extras, 0.4);
+  EXPECT_TRUE(flat.why_not.empty());
+  EXPECT_TRUE(flat.added.empty());
+  EXPECT_EQ(flat.faces.size(), 2u);
+  const resampling::PatchTriangulation t = resampling::triangulate_patch(square, extras, 0.1);
+  ASSERT_TRUE(t.why_not.empty()) << t.why_not;
+  ASSERT_EQ(t.added, std::vector<int>{1});
+  EXPECT_EQ(t.faces.size(), 4u);
+  for (const auto& f : t.faces) {
+    EXPECT_NE(std::find(f.begin(), f.end(), 4), f.end());  // every face around the added point
+    EXPECT_GT(CGAL::orientation(f[0] < 4 ? square.uv[f[0]] : extras.uv[1], f[1] < 4 ? square.uv[f[1]] : extras.uv[1],
+                                f[2] < 4 ? square.uv[f[2]] : extras.uv[1]),
+              0);
+  }
+}
+
+// Fandisk at its default size: resampled whole, within the 0.2 h of the input both ways (an input vertex
+// under a long triangle along a border is added for that), the same genus.
+TEST(BoundaryResample, FandiskStaysWithinAFifthOfH) {
+  const Surface input = read_valid_surface(fixtures::data("real/fandisk.off"));
+  const double h = default_size(input);
+  const ResampledBoundary r = resample(input, h);
+  ASSERT_TRUE(r.resampled) << r.why_not;
+  EXPECT_EQ(r.kept_patches, 0u);
+  EXPECT_GT(r.added_input_vertices, 0u);
+  EXPECT_LE(one_sided(input, r.surface), 0.2 * h);
+  EXPECT_LE(one_sided(r.surface, input), 1e-9 * h);
+  Surface out = r.surface;
+  const SurfaceReport after = check_surface(out);
+  ASSERT_TRUE(after.valid()) << after.refusal;
+  EXPECT_EQ(after.genus, 0);
+  EXPECT_GE(quad_pairing_ratio(r.surface), 0.85);
 }
 
 // A CAD part (Gmsh's t20 tutorial surface) with cylinders the resampling cannot open: those patches keep their

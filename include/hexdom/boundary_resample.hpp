@@ -19,6 +19,7 @@ struct ResampleOptions {
   Insertion mode = Insertion::smooth;
   double exclusion = 0.7;  // kept points at least this * h apart (L-infinity in the cross's frame)
   double max_volume_change = 0.005;  // relative: a resampled boundary enclosing more or less than this is refused
+  double max_deviation = 0.2;  // input vertices farther than this * h from the new faces become points too
   double max_kept_area = 0.5;  // patches that cannot be resampled keep their input; past this share of the area, all do
 };
 
@@ -27,6 +28,7 @@ struct ResampledBoundary {
   std::string why_not;        // why not, naming the patch; when resampled, which patches kept their input and why
   std::size_t kept_patches = 0;  // patches that kept their input triangles (not a disk, an invalid triangulation...)
   double kept_area = 0;          // their share of the surface's area
+  std::size_t added_input_vertices = 0;  // input vertices made points (max_deviation)
   double min_step = 1;           // the smallest step taken on a curved patch, in units of h (1: none smaller)
   Surface surface;            // with `patch` per triangle
   std::vector<double> smoothness;  // per vertex (2D cross-field smoothness there)
