@@ -56,6 +56,7 @@ add_library(hexdom_core
   src/cross_field.cpp
   src/frame.cpp
   src/frame_field.cpp
+  src/frame_smoothing.cpp
   src/nearest.cpp
   src/point_insertion.cpp
   src/boundary_resample.cpp

@@ -247,7 +247,9 @@ int run_field(const Global& g, const std::string& input, const FieldArgs& a) {
             << r.features.patch_count << " patches" << (r.cross.unconstrained_components ? ", no feature on some component: smallest eigenvector" : "") << "\n"
             << "frame field: " << s.nodes << " nodes (" << s.boundary_nodes << " on the boundary), size h = "
             << (r.field.size.empty() ? 0 : r.field.size[0]) << "\n"
-            << "smoothing: " << s.sweeps << " sweeps over " << s.colours << " colours, largest rotation of the last "
+            << "smoothing: " << s.sweeps << " sweeps over " << s.colours << " colours, "
+            << (s.sweeps && s.nodes ? 100.0 * static_cast<double>(s.visits) / (s.sweeps * s.nodes) : 0.0)
+            << " % of the node visits made, largest rotation of the last "
             << s.last_max_rotation << " rad, energy " << s.energy_before << " -> " << s.energy_after << "\n"
             << "smoothness: min " << s.smoothness_min << ", mean " << s.smoothness_mean << "\n"
             << "time:";

@@ -1,8 +1,5 @@
 #include "hexdom/frame_field.hpp"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <cstdint>
 #include <chrono>
@@ -18,8 +15,6 @@
 namespace hexdom {
 
 namespace {
-
-constexpr double pi = 3.14159265358979323846;
 
 // The zero vector becomes x: a frame needs some axis.
 Vec3 unit_or_x(const Vec3& v) {
@@ -188,115 +183,6 @@ void sort_along_morton_curve(TetMesh& m, const BoundingBox& box) {
 
 }  // namespace
 
-std::vector<double> frame_smoothness(const FrameField& f, SmoothnessEstimator estimator) {
-  const int n = static_cast<int>(f.frame.size());
-  // Each edge's distance once (on its entry from the smaller node), then each node's mean over its entries. The
-  // paper's estimate is not symmetric: it is taken from each node's side.
-  const bool symmetric = estimator == SmoothnessEstimator::minimal_rotation;
-  std::vector<double> d(f.neighbours.size());
-  // Blocks of nodes, not single ones: the per-task overhead was a tenth of the sweep.
-  tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& range) {
-    for (int v = range.begin(); v != range.end(); ++v)
-      for (int k = f.offset[v]; k < f.offset[v + 1]; ++k) {
-        const int w = f.neighbours[k];
-        if (symmetric && w < v) continue;
-        d[k] = !symmetric ? paper_frame_distance(f.frame[v], f.frame[w])
-                                                       : frame_distance(f.frame[v], f.frame[w]);
-      }
-  });
-  std::vector<double> s(n, 1.0);
-  tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& range) {
-    for (int v = range.begin(); v != range.end(); ++v) {
-      const int b = f.offset[v], e = f.offset[v + 1];
-      if (b == e) continue;
-      double sum = 0;
-      for (int k = b; k < e; ++k) sum += !symmetric || f.neighbours[k] > v ? d[k] : d[f.reverse[k]];
-      s[v] = std::clamp(1.0 - sum / (e - b) / (pi / 4), 0.0, 1.0);
-    }
-  });
-  return s;
-}
-
-double frame_energy(const FrameField& f) {
-  double e = 0;
-  for (int v = 0; v < static_cast<int>(f.frame.size()); ++v)
-    for (int k = f.offset[v]; k < f.offset[v + 1]; ++k)
-      if (f.neighbours[k] > v) {
-        const double d = frame_distance(f.frame[v], f.frame[f.neighbours[k]]);
-        e += d * d;
-      }
-  return e;
-}
-
-double weighted_frame_energy(const FrameField& f, const FrameFieldOptions& o) {
-  double e = 0;
-  auto c = [&](int v) { return f.smoothness[v] >= o.smooth_threshold ? 1.0 : o.low_weight; };
-  for (int v = 0; v < static_cast<int>(f.frame.size()); ++v)
-    for (int k = f.offset[v]; k < f.offset[v + 1]; ++k) {
-      const int w = f.neighbours[k];
-      if (w < v) continue;
-      const double d = frame_distance(f.frame[v], f.frame[w]);
-      e += (c(v) + c(w)) * d * d;
-    }
-  return e;
-}
-
-double smoothing_sweep(FrameField& f, const FrameFieldOptions& o) {
-  f.smoothness = frame_smoothness(f, o.estimator);
-  const int n = static_cast<int>(f.frame.size());
-  std::vector<std::vector<int>> by_colour(f.stats.colours);
-  for (int v = 0; v < n; ++v)
-    if (f.colour[v] >= 0) by_colour[f.colour[v]].push_back(v);
-  std::vector<double> rotation(n, 0.0);
-  for (const auto& nodes : by_colour)
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nodes.size(), 256), [&](const tbb::blocked_range<std::size_t>& range) {
-     for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      const int v = nodes[i];
-      // The paper's eq. (5): the weighted sum of the minimal rotations towards the neighbours, divided by the total
-      // weight once that is above 1 (the plain sum would turn a node N times too far among smooth neighbours).
-      // Among rough neighbours only (weights 1e-3) the node barely moves: what comes from a singularity spreads
-      // slowly, as the paper intends.
-      const double cv = f.smoothness[v] >= o.smooth_threshold ? 1.0 : o.low_weight;
-      Vec3 sum{0, 0, 0};
-      double total = 0, before = 0;
-      for (int k = f.offset[v]; k < f.offset[v + 1]; ++k) {
-        const int w = f.neighbours[k];
-        const double c = f.smoothness[w] >= o.smooth_threshold ? 1.0 : o.low_weight;
-        const Quaternion target = closest_representative(f.frame[v], f.frame[w]);
-        const Vec3 r = rotation_vector(target * conjugate(f.frame[v]));
-        sum = sum + c * r;
-        total += c;
-        before += (c + cv) * dot(r, r);  // |r| is the frame distance: the target is the closest representative
-      }
-      if (total <= 0) continue;
-      // Taken only if it lowers the node's share of the weighted energy sum over edges of (c_u + c_v) d(u, v)^2,
-      // halved once if not: the weights are fixed for the sweep, the neighbours during the update, and nodes of one
-      // colour are not adjacent, so every sweep lowers the weighted energy. (The unweighted energy may rise where a
-      // rough node turns towards its smooth neighbours, which is what the weights are for.)
-      auto local_energy = [&](const Quaternion& q) {
-        double e = 0;
-        for (int k = f.offset[v]; k < f.offset[v + 1]; ++k) {
-          const int w = f.neighbours[k];
-          const double d = frame_distance(q, f.frame[w]);
-          e += ((f.smoothness[w] >= o.smooth_threshold ? 1.0 : o.low_weight) + cv) * d * d;
-        }
-        return e;
-      };
-      Vec3 step = (1.0 / std::max(total, 1.0)) * sum;
-      if (dot(step, step) < 1e-24) continue;  // aligned with its neighbours already (most of a smooth field)
-      for (int attempt = 0; attempt < 2; ++attempt, step = 0.5 * step) {
-        const Quaternion moved = normalized(from_rotation_vector(step) * f.frame[v]);
-        if (local_energy(moved) < before) {
-          rotation[v] = norm(step);
-          f.frame[v] = moved;
-          break;
-        }
-      }
-     }
-    });
-  return *std::max_element(rotation.begin(), rotation.end());
-}
-
 FrameField build_frame_field(const Surface& surface, const FeatureGraph& features, const SurfaceCrossField& cross,
                              const FrameFieldOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -353,9 +239,11 @@ FrameField build_frame_field(const Surface& surface, const FeatureGraph& feature
   f.stats.seconds_background = std::chrono::duration<double>(t1 - t0).count();
 
   f.stats.energy_before = frame_energy(f);
+  FrameSmoother smoother(f, o);
   for (int sweep = 0; sweep < o.iterations; ++sweep) {
     report(o.progress, static_cast<double>(sweep) / o.iterations);
-    f.stats.last_max_rotation = smoothing_sweep(f, o);
+    f.stats.last_max_rotation = smoother.sweep();
+    f.stats.visits += smoother.visited();
     ++f.stats.sweeps;
     if (f.stats.last_max_rotation < o.tolerance) break;
   }

@@ -147,6 +147,7 @@ std::string to_json(const FieldResult& r, const std::string& input, const FieldO
                       {"boundary_nodes", s.boundary_nodes},
                       {"colours", s.colours},
                       {"sweeps", s.sweeps},
+                      {"visited", s.sweeps && s.nodes ? static_cast<double>(s.visits) / (s.sweeps * s.nodes) : 0.0},
                       {"last_max_rotation", s.last_max_rotation},
                       {"energy_before", s.energy_before},
                       {"energy_after", s.energy_after},

@@ -175,6 +175,31 @@ TEST(FrameField, SmoothingLowersTheEnergyAndIsDeterministic) {
   }
 }
 
+// The smoother skips the nodes whose inputs did not change since their last visit: the same frames bit for bit as
+// sweeps that visit every node (each `smoothing_sweep` is a new smoother's first sweep), in fewer visits.
+TEST(FrameField, SkippingUnchangedNodesGivesTheSameField) {
+  const Surface s = read_valid_surface(fixtures::data("paper/cube_hemisphere_h0.05.stl"));
+  FrameFieldOptions o;
+  o.iterations = 0;
+  Field every = field_of(s, 0.08, o), skipping = every;
+  FrameSmoother smoother(skipping.field, o);
+  std::size_t visits = 0;
+  const std::size_t n = every.field.frame.size();
+  for (int i = 0; i < 12; ++i) {
+    const double a = smoothing_sweep(every.field, o);
+    const double b = smoother.sweep();
+    EXPECT_EQ(a, b) << "sweep " << i;
+    visits += smoother.visited();
+  }
+  for (std::size_t v = 0; v < n; ++v) {
+    ASSERT_EQ(every.field.frame[v].w, skipping.field.frame[v].w) << v;
+    ASSERT_EQ(every.field.frame[v].x, skipping.field.frame[v].x) << v;
+    ASSERT_EQ(every.field.frame[v].y, skipping.field.frame[v].y) << v;
+    ASSERT_EQ(every.field.frame[v].z, skipping.field.frame[v].z) << v;
+  }
+  EXPECT_LT(visits, 12 * n * 3 / 4);  // measured: about 45 %
+}
+
 }  // namespace
 
 namespace {

@@ -27,6 +27,9 @@ struct FrameFieldOptions {
   double size = 0.0;             // background edge length h; 0: bounding-box diagonal / 25
   int iterations = 20;           // smoothing sweeps at most (the paper: 20)
   double tolerance = 1e-4;       // stop when the largest rotation of a sweep is below this (radians)
+  // A node turns only by more than this (radians). Smaller turns move no point (1e-6 h at distance h) but spread
+  // through the whole field, costing visits and making an aligned region's smoothness 1 - 1e-9 instead of 1.
+  double min_rotation = 1e-6;
   double smooth_threshold = 0.85;  // neighbours at least this smooth get weight 1 ...
   double low_weight = 1e-3;        // ... the others this (Gmsh's values)
   SmoothnessEstimator estimator = SmoothnessEstimator::minimal_rotation;
@@ -41,6 +44,7 @@ struct FrameFieldOptions {
 struct FrameFieldStats {
   std::size_t nodes = 0, boundary_nodes = 0, colours = 0;
   int sweeps = 0;
+  std::size_t visits = 0;        // node visits over all sweeps (FrameSmoother skips the nodes whose inputs are unchanged)
   double last_max_rotation = 0;  // radians
   double energy_before = 0, energy_after = 0;  // sum over edges of d^2
   double smoothness_min = 0, smoothness_mean = 0;
@@ -63,8 +67,31 @@ struct FrameField {
 FrameField build_frame_field(const Surface& surface, const FeatureGraph& features, const SurfaceCrossField& cross,
                              const FrameFieldOptions& options);
 
-// The pieces, for tests and benchmarks: one Gauss-Seidel sweep over the colours (returns the largest rotation),
-// the smoothness of every node, the field energy.
+// Gauss-Seidel sweeps over the colours (src/frame_smoothing.cpp). Between sweeps it remembers what changed: a node
+// whose frame, neighbours' frames and weight classes are all as they were at its last visit would choose again not
+// to move, so it is not visited — the same field bit for bit as visiting every node, for the cost of the part of
+// the field still moving. The field must not be changed by anything else between its sweeps.
+class FrameSmoother {
+ public:
+  FrameSmoother(FrameField& field, const FrameFieldOptions& options);
+  double sweep();  // the smoothness, then one sweep; returns the largest rotation (radians)
+  std::size_t visited() const { return visited_; }  // nodes visited by the last sweep
+
+ private:
+  void update_weights();
+  bool must_visit(int v) const;
+  FrameField& f_;
+  const FrameFieldOptions& o_;
+  std::vector<std::vector<int>> by_colour_;
+  std::vector<double> distance_;                     // per CSR entry, as frame_smoothness
+  std::vector<int> visited_at_, moved_at_, changed_at_;  // phases (one per colour pass); -1: never
+  std::vector<char> heavy_;                          // weight class: smoothness >= threshold
+  int phase_ = 0, smoothness_phase_ = -1;
+  std::size_t visited_ = 0;
+};
+
+// The pieces, for tests and benchmarks: one sweep from scratch (a new FrameSmoother's first), the smoothness of
+// every node, the field energy.
 double smoothing_sweep(FrameField& field, const FrameFieldOptions& options);
 std::vector<double> frame_smoothness(const FrameField& field, SmoothnessEstimator estimator);
 double frame_energy(const FrameField& field);
