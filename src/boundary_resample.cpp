@@ -25,6 +25,8 @@ namespace hexdom {
 
 namespace {
 
+constexpr double pi = 3.14159265358979323846;
+
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using P3 = K::Point_3;
 using P2 = K::Point_2;
@@ -67,7 +69,6 @@ double quad_pairing_ratio(const Surface& s) {
       const int a = s.triangles[t][k], b = s.triangles[t][(k + 1) % 3];
       edge_tris[{std::min(a, b), std::max(a, b)}].push_back(t);
     }
-  constexpr double pi = 3.14159265358979323846;
   // How far from square the quad of two triangles across edge (a, b) is: the largest |corner - 90 deg|, or -1.
   auto badness = [&](int t1, int t2, int a, int b) {
     auto other = [&](int t) {
@@ -402,6 +403,22 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
       const std::size_t before = points.size();
       id_of.push_back(vertex_point(v));
       if (points.size() > before) smooth.push_back(field.smoothness[v]), order.push_back(-1);
+    }
+    // A sliver the input did not have (points of a seam's two sides, a border point next to a row) makes bad tets
+    // at the boundary: below 5 degrees and clearly below the input's own smallest angle there (three quarters of it:
+    // a curve point next to an input vertex can copy an input sliver to the last digits), the patch keeps its input.
+    double least = 4, least_input = 4;
+    for (const auto& face : tri.faces)
+      least = std::min(least, smallest_angle(points[id_of[face[0]]].p, points[id_of[face[1]]].p, points[id_of[face[2]]].p));
+    for (int t : tris)
+      least_input = std::min(least_input, smallest_angle(s.points[s.triangles[t][0]], s.points[s.triangles[t][1]],
+                                                         s.points[s.triangles[t][2]]));
+    if (least < std::min(0.75 * least_input, 5 * pi / 180)) {
+      char text[120];
+      std::snprintf(text, sizeof text, "patch %d would have a corner of %.2g degrees (its input: %.2g)", p,
+                    least * 180 / pi, least_input * 180 / pi);
+      fail(p, text);
+      continue;
     }
     out.added_input_vertices += tri.added.size();
     // Orientation: the parametrisation keeps or mirrors the outward side; one input triangle tells which.

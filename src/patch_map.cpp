@@ -4,6 +4,7 @@
 
 #include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Square_border_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
@@ -109,6 +110,31 @@ std::string map_patch(const Surface& s, const std::vector<int>& tris, const std:
           (status != SMP::OK || angle_error(square_map) < angle_error(uvmap))) {
         for (auto vd : mesh.vertices()) uvmap[vd] = square_map[vd];
         status = SMP::OK;
+      }
+    }
+    // The least-squares conformal map with a free border (Lévy et al.; CGAL's LSCM): a developable patch (a strip
+    // of a cylinder or a cone, the pieces a seam cuts a hole's side into) unrolls with no distortion at all, where a
+    // fixed circle or square squeezes a long strip into a fan of slivers. Taken when it keeps the angles clearly
+    // better (half the error: where both are good, as on the half-sphere, 0.0177 rad per corner either way, the
+    // fixed border stays) and folds no triangle (it is not guaranteed injective).
+    {
+      auto lscm_map = mesh.add_property_map<Mesh::Vertex_index, P2>("v:uv_lscm").first;
+      SMP::LSCM_parameterizer_3<Mesh> lscm;
+      if (SMP::parameterize(mesh, lscm, borders[0], lscm_map) == SMP::OK) {
+        int positive = 0, negative = 0;
+        for (auto fh : mesh.faces()) {
+          std::array<P2, 3> c;
+          int k = 0;
+          for (auto vd : CGAL::vertices_around_face(mesh.halfedge(fh), mesh)) c[k++] = lscm_map[vd];
+          const CGAL::Orientation o = CGAL::orientation(c[0], c[1], c[2]);
+          positive += o == CGAL::POSITIVE;
+          negative += o != CGAL::POSITIVE;
+        }
+        const bool injective_faces = positive == 0 || negative == 0;
+        if (injective_faces && (status != SMP::OK || angle_error(lscm_map) < 0.5 * angle_error(uvmap))) {
+          for (auto vd : mesh.vertices()) uvmap[vd] = lscm_map[vd];
+          status = SMP::OK;
+        }
       }
     }
     if (status != SMP::OK) return "could not be parametrised";

@@ -94,12 +94,7 @@ void measure(const Surface& s, SurfaceReport& r) {
     const Vec3 n = normal(s, t);
     area += 0.5 * norm(n);
     volume += det3(s.points[t[0]] - o, s.points[t[1]] - o, s.points[t[2]] - o) / 6.0;
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 a = s.points[t[(k + 1) % 3]] - s.points[t[k]], b = s.points[t[(k + 2) % 3]] - s.points[t[k]];
-      const double la = norm(a), lb = norm(b);
-      if (la > 0 && lb > 0) min_angle = std::min(min_angle, std::acos(std::clamp(dot(a, b) / (la * lb), -1.0, 1.0)));
-      else min_angle = 0;
-    }
+    min_angle = std::min(min_angle, smallest_angle(s.points[t[0]], s.points[t[1]], s.points[t[2]]));
   }
   r.min_angle = min_angle * 180.0 / pi;
   r.volume = volume;

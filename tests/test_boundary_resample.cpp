@@ -190,29 +190,33 @@ TEST(BoundaryResample, PatchTriangulationAddsTheInputVerticesThatStray) {
   }
 }
 
-// Fandisk at its default size: resampled whole, within the 0.2 h of the input both ways (an input vertex
-// under a long triangle along a border is added for that), the same genus.
-TEST(BoundaryResample, FandiskStaysWithinAFifthOfH) {
-  const Surface input = read_valid_surface(fixtures::data("real/fandisk.off"));
+// Fandisk and t20 (Gmsh's tutorial part: the sides of its holes are cut by seams into strips, which unroll flat
+// in the least-squares conformal map) at their default sizes: resampled whole, within the 0.2 h of the
+// input both ways, the same genus, pairing into quads.
+void expect_resampled_whole(const char* file, int genus, double pairing) {
+  const Surface input = read_valid_surface(fixtures::data(file));
   const double h = default_size(input);
   const ResampledBoundary r = resample(input, h);
   ASSERT_TRUE(r.resampled) << r.why_not;
-  EXPECT_EQ(r.kept_patches, 0u);
-  EXPECT_GT(r.added_input_vertices, 0u);
+  EXPECT_EQ(r.kept_patches, 0u) << r.why_not;
   EXPECT_LE(one_sided(input, r.surface), 0.2 * h);
   EXPECT_LE(one_sided(r.surface, input), 1e-9 * h);
   Surface out = r.surface;
   const SurfaceReport after = check_surface(out);
   ASSERT_TRUE(after.valid()) << after.refusal;
-  EXPECT_EQ(after.genus, 0);
-  EXPECT_GE(quad_pairing_ratio(r.surface), 0.85);
+  EXPECT_EQ(after.flipped_triangles, 0u);
+  EXPECT_EQ(after.genus, genus);
+  EXPECT_GE(quad_pairing_ratio(r.surface), pairing);
 }
 
-// A CAD part (Gmsh's t20 tutorial surface) with cylinders the resampling cannot open: those patches keep their
-// input triangles, and so do the curves around them; the rest is resampled. The result is a valid solid of the same
+TEST(BoundaryResample, FandiskStaysWithinAFifthOfH) { expect_resampled_whole("real/fandisk.off", 0, 0.9); }
+TEST(BoundaryResample, StripsOfACadPartUnrollFlat) { expect_resampled_whole("real/t20_data_gmsh.msh", 1, 0.9); }
+
+// A CAD part (joint.off) with patches the resampling cannot take (a volume change, too coarse an h for their
+// curvature): those patches keep their input triangles, and so do the curves around them; the rest is resampled. The result is a valid solid of the same
 // genus and volume, and every kept triangle is there as it was.
 TEST(BoundaryResample, PatchesThatCannotBeResampledKeepTheirInput) {
-  const Surface input = read_valid_surface(fixtures::data("real/t20_data_gmsh.msh"));
+  const Surface input = read_valid_surface(fixtures::data("real/joint.off"));
   SurfaceReport before;
   {
     Surface copy = input;

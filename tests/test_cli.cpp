@@ -264,7 +264,7 @@ TEST(Cli, MeshReportFollowsTheSchema) {
 TEST(Cli, PartlyResampledBoundaryIsReported) {
   const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_partly_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const CommandResult r = run_hexdom("mesh -q " + fixtures::data("real/t20_data_gmsh.msh") + " -o " +
+  const CommandResult r = run_hexdom("mesh -q " + fixtures::data("real/joint.off") + " -o " +
                                      (dir / "m.vtu").string() + " --report " + (dir / "m.json").string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("boundary partly kept: "), std::string::npos) << r.err;
@@ -273,7 +273,7 @@ TEST(Cli, PartlyResampledBoundaryIsReported) {
   EXPECT_NE(doc["boundary"]["note"].get<std::string>().find("keep their input"), std::string::npos);
   EXPECT_EQ(doc["stats"]["conformity"]["conforming"], true);
   EXPECT_EQ(doc["stats"]["validity"]["valid"], true);
-  const CommandResult s = run_hexdom("surface " + fixtures::data("real/t20_data_gmsh.msh") + " -o " +
+  const CommandResult s = run_hexdom("surface " + fixtures::data("real/joint.off") + " -o " +
                                      (dir / "s.vtu").string() + " --report " + (dir / "s.json").string());
   ASSERT_EQ(s.code, 0) << s.err;
   const auto surface = nlohmann::json::parse(slurp(dir / "s.json"));

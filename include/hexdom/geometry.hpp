@@ -24,6 +24,18 @@ inline Vec3 unit(const Vec3& v) {  // the zero vector stays zero
   return l > 0 ? (1.0 / l) * v : Vec3{0, 0, 0};
 }
 inline double det3(const Vec3& a, const Vec3& b, const Vec3& c) { return dot(a, cross(b, c)); }
+// The smallest corner angle of the triangle abc, in radians (0 when it has a zero-length side).
+inline double smallest_angle(const Point& a, const Point& b, const Point& c) {
+  const Point* p[3] = {&a, &b, &c};
+  double least = 4.0;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 u = *p[(k + 1) % 3] - *p[k], w = *p[(k + 2) % 3] - *p[k];
+    const double lu = norm(u), lw = norm(w);
+    if (!(lu > 0 && lw > 0)) return 0.0;
+    least = std::fmin(least, std::acos(std::fmax(-1.0, std::fmin(1.0, dot(u, w) / (lu * lw)))));
+  }
+  return least;
+}
 
 struct BoundingBox {
   Point min{HUGE_VAL, HUGE_VAL, HUGE_VAL};
