@@ -280,6 +280,7 @@ int run_surface(const Global& g, const std::string& input, const SurfaceArgs& a)
   for (int p : r.surface.patch) cd[0].values.push_back(p);
   hexdom::write_surface(r.surface, a.output, pd, cd);
   if (!r.why_not.empty()) std::cerr << "hexdom: " << input << ": boundary partly kept: " << r.why_not << "\n";
+  if (r.min_step < 0.99) std::cerr << "hexdom: " << input << ": " << hexdom::spacing_note(r) << "\n";
   if (g.quiet) return 0;
   const hexdom::ResampleMeasures& m = run.measures;
   std::cout << "wrote " << a.output << " (size h = " << run.options.size << ")\n"

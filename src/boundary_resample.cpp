@@ -172,8 +172,9 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
     if (chain.size() < 2) continue;
     std::vector<double> acc{0.0};
     for (std::size_t i = 1; i < chain.size(); ++i) acc.push_back(acc.back() + norm(s.points[chain[i]] - s.points[chain[i - 1]]));
-    const bool closed = chain.front() == chain.back();
-    const int n = std::max(closed ? 3 : 1, static_cast<int>(std::lround(acc.back() / h)));
+    const resampling::CurveSegments cut = resampling::curve_segments(s, chain, acc.back(), h);
+    const int n = cut.count;
+    if (cut.bent && acc.back() / n / h < out.min_step) out.min_step = acc.back() / n / h, out.min_step_at = s.points[chain[0]];
     const auto& tris = edge_tris[{std::min(chain[0], chain[1]), std::max(chain[0], chain[1])}];
     const int pa = f.patch[tris[0]], pb = tris.size() > 1 ? f.patch[tris[1]] : pa;
     if (keep[pa] || keep[pb]) {  // a kept patch's border stays as it is, on both sides
@@ -310,7 +311,7 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
       const auto it = local.find(nearest_vertex.nearest(q));
       if (it == local.end() || !(kappa[it->second] > 0)) return hp;
       const double step = std::clamp(std::sqrt(1.2 * h / kappa[it->second]), 0.5 * hp, hp);
-      out.min_step = std::min(out.min_step, step / h);
+      if (step < hp && step / h < out.min_step) out.min_step = step / h, out.min_step_at = q;
       return step;
     };
     while (!heap.empty() || !fifo.empty()) {

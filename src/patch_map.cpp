@@ -143,6 +143,22 @@ std::string map_patch(const Surface& s, const std::vector<int>& tris, const std:
   return {};
 }
 
+CurveSegments curve_segments(const Surface& s, const std::vector<int>& chain, double length, double h) {
+  const bool closed = chain.front() == chain.back();
+  int n = std::max(closed ? 3 : 1, static_cast<int>(std::lround(length / h)));
+  double turning = 0;
+  for (std::size_t i = 1; i + 1 < chain.size() + (closed ? 1 : 0); ++i) {
+    const std::size_t j = i + 1 < chain.size() ? i + 1 : 1;
+    turning += std::acos(std::clamp(dot(unit(s.points[chain[i]] - s.points[chain[i - 1]]),
+                                        unit(s.points[chain[j]] - s.points[chain[i]])), -1.0, 1.0));
+  }
+  if (turning > 0 && length > 0) {
+    const double step = std::max(0.5 * h, std::sqrt(1.2 * h * length / turning));
+    if (step < length / n) return {std::max(n, static_cast<int>(std::ceil(length / step))), true};
+  }
+  return {n, false};
+}
+
 std::vector<double> patch_curvature(const Surface& s, const std::vector<int>& tris, const PatchMap& map) {
   const std::size_t n = map.global.size();
   std::vector<Vec3> normal(n, Vec3{0, 0, 0});

@@ -33,4 +33,14 @@ std::string map_patch(const Surface& surface, const std::vector<int>& triangles,
 // does not count) over the edge's length. 0 on a plane; about 1/R on a cylinder of radius R.
 std::vector<double> patch_curvature(const Surface& surface, const std::vector<int>& triangles, const PatchMap& map);
 
+// How many near-equal segments a feature curve (a vertex chain, closed when it ends where it starts) of this length
+// is cut into: about h each (at least 3 on a closed curve), and more where it bends — its mean curvature kappa
+// (turning over length) gives chords within 0.15 h of it for segments up to sqrt(1.2 h / kappa), never below h / 2,
+// as on the patches.
+struct CurveSegments {
+  int count;
+  bool bent;  // more than the length alone asks: the curve's curvature shortened them
+};
+CurveSegments curve_segments(const Surface& surface, const std::vector<int>& chain, double length, double h);
+
 }  // namespace hexdom::resampling

@@ -109,6 +109,7 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
     r.resample_note = b.why_not;
     if (b.resampled) {
       if (b.kept_patches) say("boundary partly resampled: " + b.why_not);
+      if (b.min_step < 0.99) say(spacing_note(b));
       resampled = std::move(b.surface);
       boundary = &resampled;
       features = detect_features(resampled, options.feature_angle);

@@ -1,4 +1,7 @@
 #include "hexdom/boundary_resample.hpp"
+
+#include <cstdio>
+
 #include "hexdom/inside.hpp"
 #include "hexdom/validate.hpp"
 
@@ -18,6 +21,14 @@ ResampleMeasures measure_resampling(const Surface& input, const ResampledBoundar
   m.pairing = quad_pairing_ratio(r.surface);
   m.input_pairing = quad_pairing_ratio(input);
   return m;
+}
+
+std::string spacing_note(const ResampledBoundary& r) {
+  char text[200];
+  std::snprintf(text, sizeof text, "boundary spacing down to %.2f h where the surface bends (near %.6g, %.6g, %.6g), "
+                "so that its chords stay within 0.15 h of it", r.min_step, r.min_step_at[0], r.min_step_at[1],
+                r.min_step_at[2]);
+  return text;
 }
 
 }  // namespace hexdom

@@ -163,6 +163,30 @@ TEST(BoundaryResample, PatchCurvatureOfACylinder) {
   EXPECT_GE(sides, 1);
 }
 
+// A closed feature curve (a hole's rim, 64 vertices on a circle of radius R) is cut into enough segments that its
+// chords stay within 0.15 h of the circle, down to segments of h / 2; a rim of radius h or more keeps about h.
+TEST(BoundaryResample, BendingCurvesAreCutFiner) {
+  const double h = 1.0, pi = 3.14159265358979323846;
+  for (double R : {0.2, 0.3, 0.4, 0.6, 1.0, 2.0}) {
+    Surface s;
+    std::vector<int> chain;
+    for (int i = 0; i < 64; ++i) {
+      s.points.push_back({R * std::cos(2 * pi * i / 64), R * std::sin(2 * pi * i / 64), 0});
+      chain.push_back(i);
+    }
+    chain.push_back(0);
+    const double length = 64 * 2 * R * std::sin(pi / 64);
+    const resampling::CurveSegments cut = resampling::curve_segments(s, chain, length, h);
+    const double sagitta = R * (1 - std::cos(pi / cut.count));
+    if (length / cut.count > 0.5 * h + 1e-9) EXPECT_LE(sagitta, 0.15 * h) << "R = " << R;
+    EXPECT_GE(length / cut.count, 0.5 * h * (1 - 1.0 / cut.count)) << "R = " << R;  // the ceiling of length / (h/2)
+    const int plain = std::max(3, static_cast<int>(std::lround(length / h)));  // segments of about h
+    EXPECT_EQ(cut.bent, cut.count > plain) << "R = " << R;
+    if (R >= 1.0) EXPECT_FALSE(cut.bent) << "R = " << R;
+    if (R == 0.4 || R == 0.6) EXPECT_TRUE(cut.bent) << "R = " << R;  // about h each would stray 0.2 h, 0.18 h
+  }
+}
+
 // A square patch over a bump: the bump's top (0.3 above the corners' plane) is added, a point 0.086 from the faces
 // then over it is not (tolerance 0.1), nor one outside the border.
 TEST(BoundaryResample, PatchTriangulationAddsTheInputVerticesThatStray) {

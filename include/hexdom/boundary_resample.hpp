@@ -29,7 +29,8 @@ struct ResampledBoundary {
   std::size_t kept_patches = 0;  // patches that kept their input triangles (not a disk, an invalid triangulation...)
   double kept_area = 0;          // their share of the surface's area
   std::size_t added_input_vertices = 0;  // input vertices made points (max_deviation)
-  double min_step = 1;           // the smallest step taken on a curved patch, in units of h (1: none smaller)
+  double min_step = 1;           // the smallest step taken on a bending curve or a curved patch, in units of h (1: none)
+  Point min_step_at{0, 0, 0};    // where it was taken
   Surface surface;            // with `patch` per triangle
   std::vector<double> smoothness;  // per vertex (2D cross-field smoothness there)
   std::vector<int> order;          // per vertex: insertion order (curve points first, -1 for them)
@@ -56,6 +57,9 @@ struct ResampleMeasures {
   double pairing = 0, input_pairing = 0;      // quad_pairing_ratio of the new surface and of the input
 };
 ResampleMeasures measure_resampling(const Surface& input, const ResampledBoundary& resampled, double h);
+
+// The warning when the spacing went below h somewhere (min_step < 1): how far and where, in one line.
+std::string spacing_note(const ResampledBoundary& resampled);
 
 ResampledBoundary resample_boundary(const Surface& surface, const FeatureGraph& features,
                                     const SurfaceCrossField& cross, const ResampleOptions& options);
