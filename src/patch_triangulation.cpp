@@ -61,8 +61,10 @@ PatchTriangulation triangulate_patch(const PatchPoints& points, const PatchPoint
     out.why_not = "is flat in its parametrisation";
     return out;
   }
+  // Fewer vertices: two points at one place; more: two border segments cross (CGAL adds their intersection).
   if (static_cast<int>(cdt.number_of_vertices()) != n) {
-    out.why_not = "has two sampled points at one place in its parametrisation";
+    out.why_not = static_cast<int>(cdt.number_of_vertices()) < n ? "has two sampled points at one place in its parametrisation"
+                                                                  : "has a border that crosses itself in its parametrisation";
     return out;
   }
   auto xyz = [&](int i) -> const Point& { return i < n ? points.xyz[i] : extras.xyz[out.added[i - n]]; };
