@@ -6,7 +6,9 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
+#include <boost/variant/get.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace hexdom {
@@ -40,6 +42,44 @@ InsideTest::~InsideTest() = default;
 
 bool InsideTest::inside(const Point& p) const {
   return (*impl_->side)(KPoint(p[0], p[1], p[2])) == CGAL::ON_BOUNDED_SIDE;
+}
+
+InsideTest::Wall InsideTest::thinnest_wall() const {
+  const Mesh& m = impl_->mesh;
+  Wall wall;
+  const auto box = impl_->tree.bbox();
+  const double hair = 1e-6 * std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                       CGAL::square(box.zmax() - box.zmin()));
+  for (const auto v : m.vertices()) {
+    // The angle-blind area-weighted normal: pointing out on a closed, outward-oriented surface.
+    Kernel::Vector_3 n(0, 0, 0);
+    std::vector<Mesh::Face_index> own;  // the faces around it and around its neighbours: a sliver's far corner
+    for (const auto w : CGAL::vertices_around_target(m.halfedge(v), m))  // or a crack of the input is no wall
+      for (const auto f : CGAL::faces_around_target(m.halfedge(w), m))
+        if (f != Mesh::null_face()) own.push_back(f);
+    for (const auto f : CGAL::faces_around_target(m.halfedge(v), m)) {
+      if (f == Mesh::null_face()) continue;
+      own.push_back(f);
+      const auto h = m.halfedge(f);
+      n = n + CGAL::cross_product(m.point(m.target(h)) - m.point(m.source(h)),
+                                  m.point(m.target(m.next(h))) - m.point(m.source(h)));
+    }
+    if (n.squared_length() == 0) continue;
+    // From a hair inside: a face through the vertex that is not one of its own (a T-junction of the input, a sliver's
+    // far corner on it) would be a wall of thickness zero.
+    const Kernel::Vector_3 inward = -n / std::sqrt(n.squared_length());
+    const KPoint start = m.point(v) + hair * inward;
+    const Kernel::Ray_3 ray(start, inward);
+    const auto hit = impl_->tree.first_intersection(
+        ray, [&](Mesh::Face_index f) { return std::find(own.begin(), own.end(), f) != own.end(); });
+    if (!hit) continue;
+    const KPoint* q = boost::get<KPoint>(&hit->first);
+    if (!q) continue;  // along a face: no wall across
+    const double d = std::sqrt(CGAL::to_double(CGAL::squared_distance(*q, m.point(v))));
+    if (!(d > 2 * hair)) continue;
+    if (d < wall.thickness) wall.thickness = d, wall.at = {m.point(v).x(), m.point(v).y(), m.point(v).z()};
+  }
+  return wall;
 }
 
 double InsideTest::distance(const Point& p) const {

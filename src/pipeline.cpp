@@ -6,10 +6,12 @@
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
+#include <cstdio>
 #include <limits>
 #include <map>
 
 #include "hexdom/error.hpp"
+#include "hexdom/inside.hpp"
 #include "hexdom/io.hpp"
 #include "hexdom/point_insertion.hpp"
 #include "hexdom/recombine.hpp"
@@ -92,8 +94,22 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   r.size = options.size > 0 ? options.size : r.surface.box.diagonal() / default_size_divisor;
   if (!(r.size > 0) || !std::isfinite(r.size)) throw Error(ExitCode::usage, "mesh size must be positive");
 
-  // The frame field on a background mesh at the target size, then the points along it (section 3.4). The boundary is
-  // the input surface as it is (boundary resampling is not built yet).
+  // A wall thinner than h has no room for a hexahedron: say where, and what size would let them in.
+  {
+    const InsideTest::Wall wall = InsideTest(surface).thinnest_wall();
+    r.thinnest_wall = wall.thickness / r.size;
+    r.thinnest_wall_at = wall.at;
+    if (r.thinnest_wall < 1) {
+      char text[240];
+      std::snprintf(text, sizeof text, "the part is %.2f h thick near (%.6g, %.6g, %.6g): only tetrahedra, pyramids "
+                    "and prisms fit there (--size %.3g or less would let hexahedra in)", r.thinnest_wall, wall.at[0],
+                    wall.at[1], wall.at[2], wall.thickness / 2);
+      say(text);
+    }
+  }
+
+  // The frame field on a background mesh at the target size, then the points along it (section 3.4), the boundary
+  // resampled first.
   FeatureGraph features = detect_features(surface, options.feature_angle);
   SurfaceCrossField cross = solve_cross_field(surface, features);
   clock.lap("features and cross field");

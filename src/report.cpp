@@ -107,7 +107,8 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
   for (int t = 0; t < cell_type_count; ++t) hist[std::string(cell_type_name(static_cast<CellType>(t)))] = bins[t];
   j["quality_histograms"] = hist;
   j["points"] = {{"inserted", r.inserted_points}, {"steiner", r.steiner_points}};
-  j["boundary"] = {{"resampling", r.boundary}, {"note", r.resample_note}};
+  j["boundary"] = {{"resampling", r.boundary}, {"note", r.resample_note},
+                   {"thinnest_wall_h", std::isfinite(r.thinnest_wall) ? nlohmann::json(r.thinnest_wall) : nlohmann::json()}};
   j["frame_field"] = {{"nodes", r.frames.nodes},
                       {"sweeps", r.frames.sweeps},
                       {"energy_before", r.frames.energy_before},

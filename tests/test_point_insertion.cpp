@@ -1,6 +1,7 @@
 // Point insertion and the end-to-end pipeline (`hexdom mesh`).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 
@@ -90,6 +91,32 @@ TEST(Pipeline, SmoothBeatsFrontalOnTheCubeHemisphere) {
   }
   EXPECT_GT(smooth.stats.hex_ratio_volume, frontal.stats.hex_ratio_volume);
   EXPECT_GE(smooth.stats.hex_ratio_volume, 0.25);
+}
+
+// The thinnest wall: a cylinder of radius 1 and height 2 is 2 across (1.995 between the flats of its 32 sides);
+// squashed to 0.2, 0.2 thick (top centre to bottom centre). The pipeline says so when h is above it.
+TEST(InsideTest, ThinnestWallOfACylinderAndASlab) {
+  const Surface tall = fixtures::cylinder(32, 4);
+  EXPECT_NEAR(InsideTest(tall).thinnest_wall().thickness, 2.0, 0.01);
+  Surface slab = fixtures::cylinder(32, 1);
+  for (Point& p : slab.points) p[2] *= 0.1;
+  const InsideTest::Wall wall = InsideTest(slab).thinnest_wall();
+  EXPECT_NEAR(wall.thickness, 0.2, 1e-9);
+  EXPECT_NEAR(wall.at[0], 0.0, 1e-12);  // from a cap's centre
+  EXPECT_NEAR(wall.at[1], 0.0, 1e-12);
+  const fs::path file = fs::temp_directory_path() / ("hexdom_slab_" + std::to_string(::getpid()) + ".msh");
+  write_surface(slab, file.string());
+  std::vector<std::string> said;
+  MeshOptions o;
+  o.size = 0.5;
+  const MeshResult r = mesh_file(file.string(), o, [&](const std::string& s, double f) {
+    if (f < 0) said.push_back(s);
+  });
+  fs::remove(file);
+  EXPECT_NEAR(r.thinnest_wall, 0.4, 1e-9);
+  EXPECT_TRUE(std::any_of(said.begin(), said.end(), [](const std::string& s) {
+    return s.find("the part is 0.40 h thick near (") != std::string::npos;
+  }));
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Point-in-solid and distance-to-boundary queries on a closed surface (CGAL's AABB tree, exact side tests).
 // The header keeps CGAL out of its includers.
 #pragma once
+#include <cmath>
 #include <memory>
 
 #include "hexdom/surface.hpp"
@@ -16,6 +17,15 @@ class InsideTest {
 
   bool inside(const Point& p) const;     // strictly inside the solid (on the boundary counts as outside)
   double distance(const Point& p) const; // to the nearest point of the surface
+
+  // The thinnest wall: from every vertex, the distance along the inward vertex normal to the first face hit (the
+  // faces around it and around its neighbours skipped: a sliver's far corner is no wall); the smallest, and the
+  // vertex it starts from. HUGE_VAL when no ray hits.
+  struct Wall {
+    double thickness = HUGE_VAL;
+    Point at{0, 0, 0};
+  };
+  Wall thinnest_wall() const;
 
  private:
   struct Impl;

@@ -40,6 +40,8 @@ struct MeshResult {
   std::size_t inserted_points = 0;
   std::string boundary = "kept";  // "resampled", "partly resampled" (some patches kept their input) or "kept"
   std::string resample_note;  // why the boundary, or some of its patches, kept the input triangles
+  double thinnest_wall = HUGE_VAL;  // of the input, in units of h (InsideTest::thinnest_wall)
+  Point thinnest_wall_at{0, 0, 0};
   FrameFieldStats frames;
   RecombineStats recombination;
   std::vector<StageTime> timings;
