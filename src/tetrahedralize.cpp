@@ -23,8 +23,29 @@ namespace {
 // The child's answer, sent through a pipe: counts, then the arrays.
 struct Header {
   std::int64_t points, tets, faces;
-  std::int64_t status;  // 0 ok, otherwise TetGen's error code
+  std::int64_t status;   // 0 ok, otherwise TetGen's error code
+  std::int64_t regions;  // 1: a region number per tet follows the tets
 };
+
+// One connected piece (vertices joined through triangles): then TetGen's carving leaves only the inside, and the
+// regions need not be numbered — 8 bytes per tet less in TetGen, in the pipe and here (a tenth of the background
+// mesh's peak).
+bool one_piece(const Surface& s) {
+  std::vector<int> parent(s.points.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  auto root = [&](int v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (const Triangle& t : s.triangles)
+    for (int k = 1; k < 3; ++k) parent[root(t[k])] = root(t[0]);
+  int pieces = 0;
+  std::vector<char> used(s.points.size(), 0);
+  for (const Triangle& t : s.triangles)
+    for (int v : t) used[v] = 1;
+  for (std::size_t v = 0; v < parent.size(); ++v) pieces += used[v] && root(static_cast<int>(v)) == static_cast<int>(v);
+  return pieces == 1;
+}
 
 bool write_all(int fd, const void* data, std::size_t size) {
   const char* p = static_cast<const char*>(data);
@@ -50,9 +71,9 @@ bool read_all(int fd, void* data, std::size_t size) {
   return true;
 }
 
-std::string switches(const TetgenOptions& o) {
+std::string switches(const TetgenOptions& o, bool regions) {
   // p: the input is a surface; A: number the regions it encloses; Q: quiet; z: number from zero.
-  std::string s = "pAQz";
+  std::string s = regions ? "pAQz" : "pQz";
   if (o.keep_boundary) s += "Y";
   if (o.refine) s += "q" + std::to_string(o.radius_edge);
   if (o.max_volume > 0) {
@@ -65,7 +86,7 @@ std::string switches(const TetgenOptions& o) {
 
 // In the worker: run TetGen and send the result. False when the parent is gone.
 bool run_once(int fd, const Surface& surface, const TetgenOptions& options) {
-  Header header{0, 0, 0, 0};
+  Header header{0, 0, 0, 0, 0};
   try {
     // The interior points go into the PLC's point list as isolated vertices, which TetGen inserts: its 'i' switch
     // (a separate list) crashes TetGen 1.5 on some inputs together with 'Y'.
@@ -92,20 +113,22 @@ bool run_once(int fd, const Surface& surface, const TetgenOptions& options) {
       for (int k = 0; k < 3; ++k) f.polygonlist[0].vertexlist[k] = surface.triangles[t][k];
       in.facetmarkerlist[t] = static_cast<int>(t) + 1;  // 0 means "no marker" to TetGen
     }
-    std::string sw = switches(options);
+    std::string sw = switches(options, !one_piece(surface));
     tetrahedralize(sw.data(), &in, &out);
 
     header.points = out.numberofpoints;
     header.tets = out.numberoftetrahedra;
     header.faces = out.numberoftrifaces;
+    header.regions = out.numberoftetrahedronattributes > 0;
     bool ok = write_all(fd, &header, sizeof header);
     ok = ok && write_all(fd, out.pointlist, sizeof(REAL) * 3 * static_cast<std::size_t>(out.numberofpoints));
     ok = ok && write_all(fd, out.tetrahedronlist, sizeof(int) * 4 * static_cast<std::size_t>(out.numberoftetrahedra));
-    std::vector<double> region(static_cast<std::size_t>(out.numberoftetrahedra), 0.0);
-    if (out.numberoftetrahedronattributes > 0)
+    if (header.regions) {
+      std::vector<double> region(static_cast<std::size_t>(out.numberoftetrahedra));
       for (int t = 0; t < out.numberoftetrahedra; ++t)
         region[t] = out.tetrahedronattributelist[t * out.numberoftetrahedronattributes];
-    ok = ok && write_all(fd, region.data(), sizeof(double) * region.size());
+      ok = ok && write_all(fd, region.data(), sizeof(double) * region.size());
+    }
     ok = ok && write_all(fd, out.trifacelist, sizeof(int) * 3 * static_cast<std::size_t>(out.numberoftrifaces));
     std::vector<int> markers(static_cast<std::size_t>(out.numberoftrifaces), 0);
     if (out.trifacemarkerlist) std::copy(out.trifacemarkerlist, out.trifacemarkerlist + out.numberoftrifaces, markers.begin());
@@ -243,7 +266,7 @@ TetgenResult tetrahedralize(const Surface& surface, const TetgenOptions& options
   if (ok && h.status == 0) {
     std::vector<double> xyz(static_cast<std::size_t>(3 * h.points));
     m.tets.resize(static_cast<std::size_t>(h.tets));
-    region.resize(static_cast<std::size_t>(h.tets));
+    region.resize(h.regions ? static_cast<std::size_t>(h.tets) : 0);
     m.boundary.resize(static_cast<std::size_t>(h.faces));
     markers.resize(static_cast<std::size_t>(h.faces));
     ok = read_all(fd, xyz.data(), sizeof(double) * xyz.size()) &&
@@ -266,22 +289,24 @@ TetgenResult tetrahedralize(const Surface& surface, const TetgenOptions& options
     throw Error(ExitCode::meshing_failed, std::string("TetGen failed: ") + tetgen_reason(h.status));
   }
 
-  // Regions: TetGen numbers every closed region; those outside the solid (cavities) are dropped. One inside test
-  // per region, at the centroid of its first tet.
-  InsideTest inside(surface);
-  std::map<double, bool> keep;
-  std::vector<Tet> tets;
-  tets.reserve(m.tets.size());
-  for (std::size_t t = 0; t < m.tets.size(); ++t) {
-    auto it = keep.find(region[t]);
-    if (it == keep.end()) {
-      Point c{0, 0, 0};
-      for (int v : m.tets[t]) c = c + 0.25 * m.points[v];
-      it = keep.emplace(region[t], inside.inside(c)).first;
+  // Regions (several pieces: nested shells make cavities): TetGen numbers every closed region; those outside the
+  // solid are dropped. One inside test per region, at the centroid of its first tet. One piece: all is inside.
+  if (!region.empty()) {
+    InsideTest inside(surface);
+    std::map<double, bool> keep;
+    std::vector<Tet> tets;
+    tets.reserve(m.tets.size());
+    for (std::size_t t = 0; t < m.tets.size(); ++t) {
+      auto it = keep.find(region[t]);
+      if (it == keep.end()) {
+        Point c{0, 0, 0};
+        for (int v : m.tets[t]) c = c + 0.25 * m.points[v];
+        it = keep.emplace(region[t], inside.inside(c)).first;
+      }
+      if (it->second) tets.push_back(m.tets[t]);
     }
-    if (it->second) tets.push_back(m.tets[t]);
+    m.tets = std::move(tets);
   }
-  m.tets = std::move(tets);
   // Orientation: TetGen's convention is the mirror of Gmsh's; checked per tet rather than assumed.
   for (Tet& t : m.tets) {
     const Point& a = m.points[t[0]];
