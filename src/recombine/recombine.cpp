@@ -1,7 +1,11 @@
 // Recombination, in order: candidates, conflict graph, selection (hexes, then prisms), conformity.
 #include "hexdom/recombine.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -99,6 +103,12 @@ MixedMesh recombine(const TetMesh& tets, const RecombineOptions& options, Recomb
   const CandidateOptions co{options.min_quality, options.max_warp_degrees};
   std::vector<Candidate> cand = hex_candidates(adj, co);
   stats.hex_candidates = cand.size();
+  // The selection needs no tet lists (conflicts come from the shared vertices): they go now, and the chosen hexes
+  // find theirs again below (at a million cells, 6.8 M candidates for 0.87 M chosen).
+  for (Candidate& c : cand) {
+    std::vector<int>().swap(c.tets);
+    std::vector<int>().swap(c.slivers);
+  }
   stats.seconds_candidates = seconds_since(clock);
   report(options.progress, 0.3);
 
@@ -114,6 +124,19 @@ MixedMesh recombine(const TetMesh& tets, const RecombineOptions& options, Recomb
   // Swaps are judged by count: two hexes for one is a gain whatever their weights.
   const std::vector<double> ones(cand.size(), 1.0);
   stats.hexes_from_local_search = improve_by_swaps(conflicts, ones, chosen, none, options.local_search_passes);
+  {
+    std::vector<std::size_t> picked;
+    for (std::size_t i = 0; i < cand.size(); ++i)
+      if (chosen[i]) picked.push_back(i);
+    std::atomic<bool> tiled{true};
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, picked.size(), 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t k = r.begin(); k != r.end(); ++k) {
+        Candidate& c = cand[picked[k]];
+        if (!make_candidate(adj, c.type, c.v, co, c)) tiled = false;
+      }
+    });
+    if (!tiled) throw Error(ExitCode::meshing_failed, "recombination: a chosen hexahedron is no longer tiled by its tets");
+  }
   stats.seconds_selection = seconds_since(clock);
   report(options.progress, 0.5);
 
