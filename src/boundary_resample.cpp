@@ -36,7 +36,6 @@ using TriIt = std::vector<Tri3>::const_iterator;
 using Primitive = CGAL::AABB_triangle_primitive<K, TriIt>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 
-
 struct CurvePoint {
   Point p;
   int a, b;  // the input edge it lies on (a == b at an input vertex)
@@ -249,13 +248,14 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
     };
 
     // The patch's points: its curve points, then points laid along the cross field.
-    std::vector<int> ids;        // new point ids in this patch
-    std::vector<P2> ids_uv;
+    std::vector<int> ids;              // new point ids in this patch
+    resampling::PatchPoints here;      // the same points in the map and in space, and the border's segments
     std::map<int, std::size_t> slot;
     auto add = [&](int id, const P2& q) {
       if (slot.emplace(id, ids.size()).second) {
         ids.push_back(id);
-        ids_uv.push_back(q);
+        here.uv.push_back(q);
+        here.xyz.push_back(points[id].p);
       }
     };
     std::vector<std::array<int, 2>> constraints;
@@ -291,8 +291,7 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
     }
     Tree tree(tri3.cbegin(), tri3.cend());
     tree.accelerate_distance_queries();
-    std::vector<Point> kept;  // this patch's points so far (3D), for the exclusion test
-    for (int id : ids) kept.push_back(points[id].p);
+    std::vector<Point>& kept = here.xyz;  // this patch's points so far, for the exclusion test
     PointGrid near_kept(o.exclusion * hp);
     for (std::size_t i = 0; i < kept.size(); ++i) near_kept.add(kept[i], static_cast<int>(i));
     using Entry = std::pair<double, int>;
@@ -363,8 +362,7 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
           points.push_back({q, -1, -1, 0.0});
           smooth.push_back(smooth_at(q));
           order.push_back(inserted++);
-          add(id, uv_on(on));
-          kept.push_back(q);
+          add(id, uv_on(on));  // into `kept` too
           near_kept.add(q, static_cast<int>(kept.size()) - 1);
           push(static_cast<int>(kept.size()) - 1);
         }
@@ -372,27 +370,17 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
     // Constrained Delaunay in the parametrisation. Where the rows of points leave a bump of the input between them
     // (chords over a curved patch, long triangles along a border), the input vertices farther than max_deviation
     // (0.2 h, the bound) from the new faces become points too, the farthest under each face first.
-    resampling::PatchPoints here, extras;
+    // Candidates: the patch's input vertices off its border (a patch is bounded by sharp edges and seams, and
+    // both mark their vertices on_feature).
+    resampling::PatchPoints extras;
     std::vector<int> extra_vertex;
-    for (std::size_t i = 0; i < ids.size(); ++i) here.uv.push_back(ids_uv[i]), here.xyz.push_back(points[ids[i]].p);
     for (const auto& g : constraints) here.constraints.push_back({static_cast<int>(slot[g[0]]), static_cast<int>(slot[g[1]])});
-    {
-      std::map<std::array<int, 2>, int> edge_count;  // within the patch: once on its border
-      for (int t : tris)
-        for (int k = 0; k < 3; ++k) {
-          const int a = s.triangles[t][k], b = s.triangles[t][(k + 1) % 3];
-          ++edge_count[{std::min(a, b), std::max(a, b)}];
-        }
-      std::vector<char> on_border(map.global.size(), 0);
-      for (const auto& [e, count] : edge_count)
-        if (count == 1) on_border[local.at(e[0])] = on_border[local.at(e[1])] = 1;
-      for (std::size_t i = 0; i < map.global.size(); ++i)
-        if (!on_border[i] && !f.on_feature[map.global[i]]) {
-          extra_vertex.push_back(map.global[i]);
-          extras.uv.push_back(uv[i]);
-          extras.xyz.push_back(s.points[map.global[i]]);
-        }
-    }
+    for (std::size_t i = 0; i < map.global.size(); ++i)
+      if (!f.on_feature[map.global[i]]) {
+        extra_vertex.push_back(map.global[i]);
+        extras.uv.push_back(uv[i]);
+        extras.xyz.push_back(s.points[map.global[i]]);
+      }
     const resampling::PatchTriangulation tri = resampling::triangulate_patch(here, extras, o.max_deviation * h);
     if (!tri.why_not.empty()) {
       fail(p, "patch " + std::to_string(p) + " " + tri.why_not);

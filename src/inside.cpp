@@ -53,13 +53,14 @@ InsideTest::Wall InsideTest::thinnest_wall() const {
   for (const auto v : m.vertices()) {
     // The angle-blind area-weighted normal: pointing out on a closed, outward-oriented surface.
     Kernel::Vector_3 n(0, 0, 0);
-    std::vector<Mesh::Face_index> own;  // the faces around it and around its neighbours: a sliver's far corner
-    for (const auto w : CGAL::vertices_around_target(m.halfedge(v), m))  // or a crack of the input is no wall
+    // Skipped: the faces around its neighbours, which include its own (a sliver's far corner or a crack of the
+    // input is no wall).
+    std::vector<Mesh::Face_index> own;
+    for (const auto w : CGAL::vertices_around_target(m.halfedge(v), m))
       for (const auto f : CGAL::faces_around_target(m.halfedge(w), m))
         if (f != Mesh::null_face()) own.push_back(f);
     for (const auto f : CGAL::faces_around_target(m.halfedge(v), m)) {
       if (f == Mesh::null_face()) continue;
-      own.push_back(f);
       const auto h = m.halfedge(f);
       n = n + CGAL::cross_product(m.point(m.target(h)) - m.point(m.source(h)),
                                   m.point(m.target(m.next(h))) - m.point(m.source(h)));
