@@ -53,4 +53,36 @@ double scaled_jacobian(const std::vector<Point>& pts, CellType type, const int* 
   return std::clamp(worst * t.jacobian_scale, -1.0, 1.0);
 }
 
+double hex_jacobian_lower_bound(const std::vector<Point>& pts, const int* v) {
+  const Point* x[8];
+  for (int k = 0; k < 8; ++k) x[k] = &pts[v[k]];
+  // det J at u, v, w in {0, 1/2, 1}, then per direction to Bernstein form: c0 = f(0), c1 = 2 f(1/2) - (f(0) + f(1)) / 2,
+  // c2 = f(1).
+  double c[3][3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) {
+        const double a = 0.5 * i, b = 0.5 * j, w = 0.5 * k;
+        const Vec3 xu = ((1 - b) * (1 - w)) * (*x[1] - *x[0]) + (b * (1 - w)) * (*x[2] - *x[3]) +
+                        ((1 - b) * w) * (*x[5] - *x[4]) + (b * w) * (*x[6] - *x[7]);
+        const Vec3 xv = ((1 - a) * (1 - w)) * (*x[3] - *x[0]) + (a * (1 - w)) * (*x[2] - *x[1]) +
+                        ((1 - a) * w) * (*x[7] - *x[4]) + (a * w) * (*x[6] - *x[5]);
+        const Vec3 xw = ((1 - a) * (1 - b)) * (*x[4] - *x[0]) + (a * (1 - b)) * (*x[5] - *x[1]) +
+                        ((1 - a) * b) * (*x[7] - *x[3]) + (a * b) * (*x[6] - *x[2]);
+        c[i][j][k] = det3(xu, xv, xw);
+      }
+  auto to_bernstein = [](double& f0, double& fh, double& f1) { fh = 2 * fh - 0.5 * (f0 + f1); };
+  for (int j = 0; j < 3; ++j)
+    for (int k = 0; k < 3; ++k) to_bernstein(c[0][j][k], c[1][j][k], c[2][j][k]);
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) to_bernstein(c[i][0][k], c[i][1][k], c[i][2][k]);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) to_bernstein(c[i][j][0], c[i][j][1], c[i][j][2]);
+  double least = HUGE_VAL;
+  for (const auto& plane : c)
+    for (const auto& row : plane)
+      for (double x0 : row) least = std::min(least, x0);
+  return least;
+}
+
 }  // namespace hexdom

@@ -95,6 +95,7 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
                                                           : (o.insertion.mode == Insertion::smooth ? 0.61 : 0.70)},
                   {"smooth_iterations", o.frames.iterations},
                   {"min_quality", o.recombine.min_quality},
+                  {"max_warp_degrees", o.recombine.max_warp_degrees},
                   {"conformity", o.recombine.conformity == Conformity::conforming ? "conforming" : "none"}};
   j["stats"] = stats_json(r.stats);
   // Quality histograms: ten bins of the scaled Jacobian over [0, 1] per cell type (inverted cells in bin 0).

@@ -6,12 +6,44 @@
 #include <cmath>
 #include <map>
 
+#include "hexdom/quality.hpp"
+#include "hexdom/recombine.hpp"
 #include "hexdom/stats.hpp"
 #include "hexdom/tet_mesh.hpp"
 
 namespace lattice {
 
 using namespace hexdom;
+
+// The fold of a quad face: the angle between the normals of its two triangles, the larger over its two diagonals.
+inline double quad_fold_degrees(const std::vector<Point>& p, const int* q) {
+  auto fold = [&](int a, int b, int c, int d) {
+    const Vec3 n1 = cross(p[q[b]] - p[q[a]], p[q[c]] - p[q[a]]), n2 = cross(p[q[c]] - p[q[a]], p[q[d]] - p[q[a]]);
+    return std::acos(std::clamp(dot(n1, n2) / (norm(n1) * norm(n2)), -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
+  };
+  return std::max(fold(0, 1, 2, 3), fold(1, 2, 3, 0));
+}
+
+// What the recombination promises of each cell beyond a positive volume: hexes positive everywhere inside (their
+// Jacobian's Bernstein bound), and no quad face folded past the limit (RecombineOptions::max_warp_degrees).
+inline void expect_cells_within_limits(const MixedMesh& m, double max_warp_degrees = RecombineOptions{}.max_warp_degrees) {
+  std::size_t folded = 0, inside_inverted = 0;
+  double worst = 0;
+  for (const Cell& c : m.cells) {
+    if (c.type == CellType::hex && !(hex_jacobian_lower_bound(m.points, c.v.data()) > 0)) ++inside_inverted;
+    if (c.type != CellType::hex && c.type != CellType::prism) continue;
+    const CellTopology& t = topology(c.type);
+    for (int f = 0; f < t.faces; ++f) {
+      if (t.face[f].size != 4) continue;
+      const int q[4] = {c.v[t.face[f].v[0]], c.v[t.face[f].v[1]], c.v[t.face[f].v[2]], c.v[t.face[f].v[3]]};
+      const double w = quad_fold_degrees(m.points, q);
+      worst = std::max(worst, w);
+      folded += w > max_warp_degrees + 1e-9;
+    }
+  }
+  EXPECT_EQ(inside_inverted, 0u) << "hexes with a Jacobian not certainly positive inside";
+  EXPECT_EQ(folded, 0u) << "quad faces folded past " << max_warp_degrees << " degrees (worst " << worst << ")";
+}
 
 // The invariants of every recombination output (docs/algorithms.md): valid, conforming, volumes summing to what
 // the boundary encloses, and the boundary made of the input's boundary triangles (a quad being two of them).
@@ -44,6 +76,7 @@ inline MeshStats expect_valid_recombination(const MixedMesh& out, const TetMesh&
   }
   EXPECT_EQ(covered, in.boundary.size());
   EXPECT_EQ(s.boundary_triangles + s.boundary_quads, out.boundary.size());
+  expect_cells_within_limits(out);
   return s;
 }
 

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "fixtures.hpp"
+#include "invariants.hpp"
 #include "pipeline_runs.hpp"
 #include "hexdom/boundary_resample.hpp"
 #include "hexdom/inside.hpp"
@@ -321,11 +322,29 @@ TEST(Pipeline, ResampledCubeHemisphere) {
     EXPECT_NEAR(m->stats.boundary_volume, m->stats.volume, 1e-9 * m->stats.volume);
     // Within the resampling's discretisation error of the input's volume.
     EXPECT_NEAR(m->stats.volume, m->surface.volume, 5e-3 * m->surface.volume);
+    lattice::expect_cells_within_limits(m->mesh);
   }
-  EXPECT_GE(r.stats.hex_ratio_number, 0.42);
-  EXPECT_GE(r.stats.hex_ratio_volume, 0.83);
+  EXPECT_GE(r.stats.hex_ratio_number, 0.52);
+  EXPECT_GE(r.stats.hex_ratio_volume, 0.88);
   EXPECT_GT(r.stats.hex_ratio_number, frontal.stats.hex_ratio_number);
   EXPECT_GT(r.stats.hex_ratio_volume, frontal.stats.hex_ratio_volume);
+}
+
+// The fold limit of the candidates' quad faces is honoured at any setting, and the default (40 degrees) lets more
+// hexahedra in than the first one (20) on the curved case: most lost hexes were folded by the curvature, not bad.
+TEST(Pipeline, QuadFoldLimitIsHonoured) {
+  MeshOptions o;
+  o.size = 0.08;
+  const std::string file = fixtures::data("paper/cube_hemisphere_h0.05.stl");
+  const MeshResult loose = mesh_file(file, o);
+  o.recombine.max_warp_degrees = 20;
+  const MeshResult tight = mesh_file(file, o);
+  lattice::expect_cells_within_limits(loose.mesh, 40);
+  lattice::expect_cells_within_limits(tight.mesh, 20);
+  EXPECT_TRUE(tight.stats.valid() && tight.stats.conforming());
+  std::printf("fold limit 40: %.1f %% / %.1f %%, 20: %.1f %% / %.1f %%\n", 100 * loose.stats.hex_ratio_number,
+              100 * loose.stats.hex_ratio_volume, 100 * tight.stats.hex_ratio_number, 100 * tight.stats.hex_ratio_volume);
+  EXPECT_GT(loose.stats.hex_ratio_volume, tight.stats.hex_ratio_volume + 0.02);
 }
 
 // The paper's size (h = 0.045, about 16 k vertices, the paper's Table 1 row): labelled `paper` in ctest. The paper's
@@ -340,10 +359,11 @@ TEST(PaperSize, CubeHemisphereSmoothBeatsFrontal) {
     EXPECT_TRUE(m->stats.conforming());
     EXPECT_GT(m->stats.vertices, 14000u);
     EXPECT_LT(m->stats.vertices, 19000u);
+    lattice::expect_cells_within_limits(m->mesh);
   }
-  EXPECT_GE(smooth.stats.hex_ratio_number, 0.60);
-  EXPECT_GE(smooth.stats.hex_ratio_volume, 0.91);
-  EXPECT_GT(smooth.stats.hex_ratio_number, frontal.stats.hex_ratio_number + 0.05);
+  EXPECT_GE(smooth.stats.hex_ratio_number, 0.68);
+  EXPECT_GE(smooth.stats.hex_ratio_volume, 0.94);
+  EXPECT_GT(smooth.stats.hex_ratio_number, frontal.stats.hex_ratio_number + 0.08);
   EXPECT_GT(smooth.stats.hex_ratio_volume, frontal.stats.hex_ratio_volume);
 }
 

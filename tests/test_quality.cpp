@@ -77,6 +77,48 @@ TEST(Quality, InvertedHexIsNegative) {
   EXPECT_FALSE(s.valid());
 }
 
+// det J of the trilinear map at (u, v, w), by its derivatives: the reference the Bernstein bound must stay under.
+double trilinear_det(const std::vector<Point>& p, double u, double v, double w) {
+  const Vec3 xu = ((1 - v) * (1 - w)) * (p[1] - p[0]) + (v * (1 - w)) * (p[2] - p[3]) + ((1 - v) * w) * (p[5] - p[4]) +
+                  (v * w) * (p[6] - p[7]);
+  const Vec3 xv = ((1 - u) * (1 - w)) * (p[3] - p[0]) + (u * (1 - w)) * (p[2] - p[1]) + ((1 - u) * w) * (p[7] - p[4]) +
+                  (u * w) * (p[6] - p[5]);
+  const Vec3 xw = ((1 - u) * (1 - v)) * (p[4] - p[0]) + (u * (1 - v)) * (p[5] - p[1]) + ((1 - u) * v) * (p[7] - p[3]) +
+                  (u * v) * (p[6] - p[2]);
+  return det3(xu, xv, xw);
+}
+
+double sampled_min_det(const std::vector<Point>& p, int n) {
+  double least = HUGE_VAL;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j)
+      for (int k = 0; k <= n; ++k) least = std::min(least, trilinear_det(p, double(i) / n, double(j) / n, double(k) / n));
+  return least;
+}
+
+// The Bernstein bound: exact for the unit cube (det J = 1 everywhere), below det J everywhere on distorted hexes,
+// and negative on a hex that is positive at its eight corners but folds inside (found by a random search).
+TEST(Quality, HexJacobianBoundCatchesWhatTheCornersMiss) {
+  const int v[] = {0, 1, 2, 3, 4, 5, 6, 7};
+  EXPECT_NEAR(hex_jacobian_lower_bound(cube_points(), v), 1.0, 1e-14);
+  std::vector<Point> folded{{0.061, -0.008, -0.446}, {0.825, 0.576, 0.022}, {0.44, 1.301, 0.578},
+                            {-0.165, 0.981, 0.543}, {-0.85, 0.432, 0.77},  {1.146, 0.435, 1.291},
+                            {1.191, 1.458, 0.775},  {0.07, 0.74, 1.125}};
+  EXPECT_GT(scaled_jacobian(folded, CellType::hex, v), 0.0);  // every corner positive
+  EXPECT_LT(sampled_min_det(folded, 16), 0.0);                // yet inverted inside
+  EXPECT_LT(hex_jacobian_lower_bound(folded, v), 0.0);
+  std::uint32_t state = 12345;
+  auto jitter = [&] {
+    state = state * 1664525u + 1013904223u;
+    return (static_cast<double>(state >> 8) / (1 << 24) - 0.5) * 0.5;
+  };
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<Point> p = cube_points();
+    for (Point& q : p) q = q + Vec3{jitter(), jitter(), jitter()};
+    EXPECT_LE(hex_jacobian_lower_bound(p, v), sampled_min_det(p, 8) + 1e-12) << trial;
+  }
+}
+
 TEST(Stats, CubeOneHex) {
   const MeshStats s = compute_stats(cube_hex());
   EXPECT_EQ(s.cells, 1u);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "fixtures.hpp"
+#include "invariants.hpp"
 #include "hexdom/pipeline.hpp"
 
 using namespace hexdom;
@@ -25,6 +26,7 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
   EXPECT_NEAR(s.boundary_volume, s.volume, 1e-9 * s.volume);
   EXPECT_NEAR(s.volume, r.surface.volume, 5e-3 * r.surface.volume);
   EXPECT_GT(s.by_type[static_cast<int>(CellType::hex)].count, 0u);
+  lattice::expect_cells_within_limits(r.mesh);
   std::printf("%s: %zu vertices, %zu cells, hex ratio %.1f %% / %.1f %%, volume %+.3f %%%s\n", GetParam(), s.vertices,
               s.cells, 100 * s.hex_ratio_number, 100 * s.hex_ratio_volume,
               100 * (s.volume - r.surface.volume) / r.surface.volume, r.resample_note.empty() ? ", resampled" : "");

@@ -19,6 +19,11 @@ double cell_volume(const std::vector<Point>& pts, CellType type, const int* v);
 // Negative or zero: the cell is inverted or degenerate at that corner.
 double scaled_jacobian(const std::vector<Point>& pts, CellType type, const int* v);
 
+// A lower bound of a hex's Jacobian determinant over the whole cell: the smallest of its 27 Bernstein coefficients
+// (det J of the trilinear map is of degree 2 in each parameter; Johnen, Remacle & Geuzaine). Positive: the hex is
+// valid everywhere, not only at its corners, which a warped hex can fail to be.
+double hex_jacobian_lower_bound(const std::vector<Point>& pts, const int* v);
+
 inline double cell_volume(const MixedMesh& m, const Cell& c) { return cell_volume(m.points, c.type, c.v.data()); }
 inline double scaled_jacobian(const MixedMesh& m, const Cell& c) {
   return scaled_jacobian(m.points, c.type, c.v.data());

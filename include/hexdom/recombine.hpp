@@ -19,7 +19,10 @@ struct RecombineOptions {
   SelectionWeight weight = SelectionWeight::quality;
   Conformity conformity = Conformity::conforming;
   double min_quality = 0.3;       // minimum scaled Jacobian of a candidate
-  double max_warp_degrees = 20.0; // largest angle between the two triangle normals of a candidate's quad face
+  // Largest angle between the two triangle normals of a candidate's quad face (either diagonal). 40: under the 45
+  // degrees at which finite-element codes start to warn about a warped quad face (Nastran's QUADWARPTOL,
+  // PENTFACEWARPTOL); 20 was this project's first choice and lost a third of the hexahedra of curved CAD parts.
+  double max_warp_degrees = 40.0;
   int local_search_passes = 1;  // sweeps of (1,2)-swap improvement after greedy; 0: none
   StageProgress progress;  // at the end of each phase (candidates, conflicts, selection, conformity)
 };

@@ -142,6 +142,8 @@ bool make_candidate(const Adjacency& adj, CellType type, const std::array<int, 8
     if (lf.size == 4 && warp_degrees(p, v[lf.v[0]], v[lf.v[1]], v[lf.v[2]], v[lf.v[3]]) > o.max_warp_degrees)
       return false;
   }
+  // Positive corners do not make a warped hex positive inside: its Jacobian's Bernstein bound must be too.
+  if (type == CellType::hex && !(hex_jacobian_lower_bound(p, v.data()) > 0)) return false;
   // The tets with all four vertices among the cell's: each counted once, at its smallest vertex.
   out.tets.clear();
   out.slivers.clear();
