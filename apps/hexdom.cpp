@@ -4,6 +4,9 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -374,6 +377,12 @@ int run_compare(const Global& g, const CompareArgs& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+#if defined(__GLIBC__)
+  // Buffers of a megabyte or more (candidate lists, per-block results, face lists) mapped on their own, so that
+  // freeing one gives it back to the system at once; glibc's default threshold climbs with every such free and then
+  // serves them from the heap, whose freed pages stay in the process (a fifth of the peak at a million cells).
+  mallopt(M_MMAP_THRESHOLD, 1 << 20);
+#endif
   CLI::App app{"hexdom: hex-dominant volume meshes from closed surfaces"};
   app.set_version_flag("--version", std::string("hexdom ") + HEXDOM_VERSION);
   app.require_subcommand(1);

@@ -7,8 +7,12 @@
 namespace hexdom {
 
 std::vector<CellFace> collect_faces(const std::vector<Cell>& cells) {
+  // Counted first: a hex-dominant mesh has nearly six faces a cell, and a vector grown past a guess holds both its
+  // old and new buffers at once (the peak of the whole run at 180 k cells).
+  std::size_t count = 0;
+  for (const Cell& c : cells) count += static_cast<std::size_t>(topology(c.type).faces);
   std::vector<CellFace> faces;
-  faces.reserve(cells.size() * 5);
+  faces.reserve(count);
   for (int c = 0; c < static_cast<int>(cells.size()); ++c) {
     const CellTopology& t = topology(cells[c].type);
     for (int f = 0; f < t.faces; ++f) {

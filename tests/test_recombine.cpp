@@ -176,6 +176,7 @@ TEST(Recombine, ConflictsFoundPerVertexAreAllThePairwiseOnes) {
   const TetMesh tets = refined_cube_tets();
   const Adjacency adj(tets);
   std::vector<Candidate> cand = hex_candidates(adj, loose);
+  for (Candidate& c : cand) ASSERT_TRUE(make_candidate(adj, c.type, c.v, loose, c));  // their tets back
   std::vector<Candidate> prisms = prism_candidates(adj, loose);
   prisms.resize(std::min<std::size_t>(prisms.size(), 400));
   cand.insert(cand.end(), prisms.begin(), prisms.end());

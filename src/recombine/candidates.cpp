@@ -9,45 +9,68 @@
 
 namespace hexdom::recombination {
 
+// Per-vertex lists packed in one buffer: `flat` holds each vertex's entries in [off[v], off[v + 1]); each run is
+// sorted and made unique, then moved down. `off` is rewritten to the packed runs.
+template <class T>
+void pack_unique_runs(std::vector<T>& flat, std::vector<int>& off) {
+  std::size_t w = 0;
+  for (std::size_t v = 0; v + 1 < off.size(); ++v) {
+    const auto b = flat.begin() + off[v], e = flat.begin() + off[v + 1];
+    std::sort(b, e);
+    const auto u = std::unique(b, e);
+    off[v] = static_cast<int>(w);
+    w = static_cast<std::size_t>(std::move(b, u, flat.begin() + static_cast<std::ptrdiff_t>(w)) - flat.begin());
+  }
+  off.back() = static_cast<int>(w);
+  flat.resize(w);
+  flat.shrink_to_fit();
+}
+
 Adjacency::Adjacency(const TetMesh& mesh) : mesh_(mesh) {
+  // Flat buffers, not a vector per vertex: at a million points those were 0.8 GB of temporaries, the recombination's
+  // peak (the same lists).
   const std::size_t n = mesh.points.size();
-  std::vector<std::vector<int>> nbr(n);
   tet_off_.assign(n + 1, 0);
   for (const Tet& t : mesh.tets)
     for (int v : t) ++tet_off_[v + 1];
   for (std::size_t v = 0; v < n; ++v) tet_off_[v + 1] += tet_off_[v];
   tet_.resize(tet_off_[n]);
-  std::vector<int> fill(tet_off_.begin(), tet_off_.end() - 1);
-  for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
-    for (int a : mesh.tets[t]) {
-      tet_[fill[a]++] = t;
-      for (int b : mesh.tets[t])
-        if (a != b) nbr[a].push_back(b);
-    }
-  nbr_off_.assign(n + 1, 0);
-  for (std::size_t v = 0; v < n; ++v) {
-    std::sort(nbr[v].begin(), nbr[v].end());
-    nbr[v].erase(std::unique(nbr[v].begin(), nbr[v].end()), nbr[v].end());
-    nbr_off_[v + 1] = nbr_off_[v] + static_cast<int>(nbr[v].size());
+  {
+    std::vector<int> fill(tet_off_.begin(), tet_off_.end() - 1);
+    for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
+      for (int a : mesh.tets[t]) tet_[fill[a]++] = t;
   }
-  nbr_.reserve(nbr_off_[n]);
-  for (auto& l : nbr) nbr_.insert(nbr_.end(), l.begin(), l.end());
-
-  std::vector<std::vector<std::pair<int, int>>> faces(n);
-  for (const Tet& t : mesh.tets)
-    for (int k = 0; k < 4; ++k) {
-      std::array<int, 3> f{t[(k + 1) % 4], t[(k + 2) % 4], t[(k + 3) % 4]};
-      std::sort(f.begin(), f.end());
-      faces[f[0]].emplace_back(f[1], f[2]);
-    }
+  // Neighbours: the three other vertices of each tet at v.
+  nbr_off_.resize(n + 1);
+  for (std::size_t v = 0; v <= n; ++v) nbr_off_[v] = 3 * tet_off_[v];
+  nbr_.resize(static_cast<std::size_t>(nbr_off_[n]));
+  for (std::size_t v = 0; v < n; ++v) {
+    int* out = nbr_.data() + nbr_off_[v];
+    for (int k = tet_off_[v]; k < tet_off_[v + 1]; ++k)
+      for (int b : mesh.tets[tet_[k]])
+        if (b != static_cast<int>(v)) *out++ = b;
+  }
+  pack_unique_runs(nbr_, nbr_off_);
+  // Faces: at their smallest vertex, as the pair of the other two.
   face_off_.assign(n + 1, 0);
-  for (std::size_t v = 0; v < n; ++v) {
-    std::sort(faces[v].begin(), faces[v].end());
-    faces[v].erase(std::unique(faces[v].begin(), faces[v].end()), faces[v].end());
-    face_off_[v + 1] = face_off_[v] + static_cast<int>(faces[v].size());
+  auto sorted_face = [&](const Tet& t, int k) {
+    std::array<int, 3> f{t[(k + 1) % 4], t[(k + 2) % 4], t[(k + 3) % 4]};
+    std::sort(f.begin(), f.end());
+    return f;
+  };
+  for (const Tet& t : mesh.tets)
+    for (int k = 0; k < 4; ++k) ++face_off_[sorted_face(t, k)[0] + 1];
+  for (std::size_t v = 0; v < n; ++v) face_off_[v + 1] += face_off_[v];
+  face_.resize(static_cast<std::size_t>(face_off_[n]));
+  {
+    std::vector<int> fill(face_off_.begin(), face_off_.end() - 1);
+    for (const Tet& t : mesh.tets)
+      for (int k = 0; k < 4; ++k) {
+        const std::array<int, 3> f = sorted_face(t, k);
+        face_[fill[f[0]]++] = {f[1], f[2]};
+      }
   }
-  face_.reserve(face_off_[n]);
-  for (auto& l : faces) face_.insert(face_.end(), l.begin(), l.end());
+  pack_unique_runs(face_, face_off_);
 }
 
 bool Adjacency::edge(int a, int b) const { return std::binary_search(neighbours_begin(a), neighbours_end(a), b); }
@@ -284,7 +307,9 @@ std::vector<Candidate> hex_candidates(const Adjacency& adj, const CandidateOptio
                 for (int v6 : s6) {
                   if (v6 == v1 || v6 == v3 || v6 == v4) continue;
                   const std::array<int, 8> v{v0, v1, v2, v3, v4, v5, v6, v7};
-                  if (make_candidate(adj, CellType::hex, v, o, c)) out.push_back(c);
+                  // Kept without its tets: the selection does not ask for them (recombine() finds the chosen
+                  // ones' again), and a million small lists would stay as freed, fragmented heap.
+                  if (make_candidate(adj, CellType::hex, v, o, c)) out.push_back({c.type, c.v, c.quality, c.volume, {}, {}});
                 }
               }
             }

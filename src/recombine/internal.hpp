@@ -49,6 +49,7 @@ struct CandidateOptions {
 
 // Every hexahedron (and prism) whose volume is exactly tiled by tets of the mesh, each found once:
 // vertex-based enumeration as in Pellerin, Johnen, Verhetsel & Remacle, pruned by corner quality.
+// The hexes come without their tet lists (make_candidate gives them back).
 std::vector<Candidate> hex_candidates(const Adjacency& adj, const CandidateOptions& o);
 // Prisms made of tets none of which is marked in `used` (empty: all): the hexes chosen first take most of the mesh,
 // and a prism on one of their tets could never be chosen — skipping them keeps the candidates few.

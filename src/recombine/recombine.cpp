@@ -103,12 +103,8 @@ MixedMesh recombine(const TetMesh& tets, const RecombineOptions& options, Recomb
   const CandidateOptions co{options.min_quality, options.max_warp_degrees};
   std::vector<Candidate> cand = hex_candidates(adj, co);
   stats.hex_candidates = cand.size();
-  // The selection needs no tet lists (conflicts come from the shared vertices): they go now, and the chosen hexes
-  // find theirs again below (at a million cells, 6.8 M candidates for 0.87 M chosen).
-  for (Candidate& c : cand) {
-    std::vector<int>().swap(c.tets);
-    std::vector<int>().swap(c.slivers);
-  }
+  // The selection needs no tet lists (conflicts come from the shared vertices): the candidates come without them, and
+  // the chosen hexes find theirs again below (at a million cells, 6.8 M candidates for 0.87 M chosen).
   stats.seconds_candidates = seconds_since(clock);
   report(options.progress, 0.3);
 
