@@ -4,9 +4,6 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -19,6 +16,7 @@
 
 #include "hexdom/atomic_file.hpp"
 #include "hexdom/error.hpp"
+#include "hexdom/heap.hpp"
 #include "hexdom/inside.hpp"
 #include "hexdom/io.hpp"
 #include "hexdom/picture.hpp"
@@ -377,12 +375,7 @@ int run_compare(const Global& g, const CompareArgs& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-#if defined(__GLIBC__)
-  // Buffers of a megabyte or more (candidate lists, per-block results, face lists) mapped on their own, so that
-  // freeing one gives it back to the system at once; glibc's default threshold climbs with every such free and then
-  // serves them from the heap, whose freed pages stay in the process (a fifth of the peak at a million cells).
-  mallopt(M_MMAP_THRESHOLD, 1 << 20);
-#endif
+  hexdom::map_large_buffers_separately();  // peak memory: docs/BENCHMARKS.md
   CLI::App app{"hexdom: hex-dominant volume meshes from closed surfaces"};
   app.set_version_flag("--version", std::string("hexdom ") + HEXDOM_VERSION);
   app.require_subcommand(1);

@@ -67,19 +67,7 @@ std::vector<Quaternion> surface_frames(const Surface& s, const FeatureGraph& f, 
 
 void build_adjacency(FrameField& f) {
   const std::size_t n = f.mesh.points.size();
-  std::vector<std::vector<int>> nb(n);
-  for (const Tet& t : f.mesh.tets)
-    for (int a : t)
-      for (int b : t)
-        if (a != b) nb[a].push_back(b);
-  f.offset.assign(n + 1, 0);
-  for (std::size_t v = 0; v < n; ++v) {
-    std::sort(nb[v].begin(), nb[v].end());
-    nb[v].erase(std::unique(nb[v].begin(), nb[v].end()), nb[v].end());
-    f.offset[v + 1] = f.offset[v] + static_cast<int>(nb[v].size());
-  }
-  f.neighbours.clear();
-  for (auto& l : nb) f.neighbours.insert(f.neighbours.end(), l.begin(), l.end());
+  vertex_neighbours(f.mesh, f.offset, f.neighbours);
   f.reverse.resize(f.neighbours.size());
   for (std::size_t v = 0; v < n; ++v)
     for (int k = f.offset[v]; k < f.offset[v + 1]; ++k) {

@@ -3,14 +3,12 @@
 #include <chrono>
 #include <filesystem>
 #include <cmath>
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
 #include <cstdio>
 #include <limits>
 #include <map>
 
 #include "hexdom/error.hpp"
+#include "hexdom/heap.hpp"
 #include "hexdom/inside.hpp"
 #include "hexdom/io.hpp"
 #include "hexdom/point_insertion.hpp"
@@ -22,14 +20,6 @@ namespace hexdom {
 
 namespace {
 
-// glibc keeps freed heap for reuse, and the stages allocate differently: the background field's hundreds of MB of
-// small blocks, once freed, would stay in the process under the recombination's own. Handed back to the system, the
-// peak is the larger stage's instead of their sum (measured: docs/BENCHMARKS.md).
-void give_back_freed_memory() {
-#if defined(__GLIBC__)
-  malloc_trim(0);
-#endif
-}
 
 class Stopwatch {
  public:
@@ -175,6 +165,8 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   RecombineOptions recombine_options = options.recombine;
   recombine_options.progress = fraction_of(progress, recombining);
   r.mesh = recombine(tets.mesh, recombine_options, &r.recombination);
+  tets.mesh = TetMesh{};
+  give_back_freed_memory();  // the recombination's candidates and lists, before the statistics and the writer
   clock.lap("recombine");
   r.stats = compute_stats(r.mesh);
   label_points(r, *boundary, boundary_smoothness, inserted);

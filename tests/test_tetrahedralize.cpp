@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <vector>
 
 #include "fixtures.hpp"
 #include "hexdom/error.hpp"
@@ -38,6 +40,26 @@ TEST(Tetrahedralize, CubeKeepsItsBoundaryAndVolume) {
     const Point& a = t.mesh.points[tet[0]];
     ASSERT_GT(det3(t.mesh.points[tet[1]] - a, t.mesh.points[tet[2]] - a, t.mesh.points[tet[3]] - a), 0.0);
   }
+}
+
+// The vertex adjacency from the flat buffers is what a set per vertex gives, on TetGen's mesh of the cube.
+TEST(TetMesh, VertexNeighboursAreThoseSharingATet) {
+  const Surface s = read_valid_surface(fixtures::data("paper/cube_h0.1.stl"));
+  TetgenOptions o;
+  o.max_volume = 1e-3;
+  const TetMesh m = tetrahedralize(s, o).mesh;
+  std::vector<std::set<int>> expected(m.points.size());
+  for (const Tet& t : m.tets)
+    for (int a : t)
+      for (int b : t)
+        if (a != b) expected[a].insert(b);
+  std::vector<int> offset, neighbours;
+  vertex_neighbours(m, offset, neighbours);
+  ASSERT_EQ(offset.size(), m.points.size() + 1);
+  for (std::size_t v = 0; v < m.points.size(); ++v)
+    EXPECT_EQ(std::vector<int>(neighbours.begin() + offset[v], neighbours.begin() + offset[v + 1]),
+              std::vector<int>(expected[v].begin(), expected[v].end())) << v;
+  EXPECT_EQ(neighbours.size(), neighbours.capacity());  // packed, no slack
 }
 
 TEST(Tetrahedralize, RealPartsFill) {

@@ -1,5 +1,6 @@
 // A tetrahedral mesh with its boundary triangles: what TetGen gives and what recombination takes. Plain data.
 #pragma once
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -25,6 +26,27 @@ namespace hexdom {
 
 // The tet mesh as a mixed mesh (all cells tetrahedra, boundary triangles with their patch), for writing and stats.
 MixedMesh to_mixed_mesh(const TetMesh& tets);
+
+// Per-vertex lists in one buffer: vertex v's entries are flat[off[v]] .. flat[off[v + 1] - 1]. Each run is sorted and
+// made unique, then moved down; `off` is rewritten to the packed runs. One buffer, not a vector per vertex: at two
+// million vertices those were a gigabyte of temporaries.
+template <class T>
+void pack_sorted_unique_runs(std::vector<T>& flat, std::vector<int>& off) {
+  std::size_t w = 0;
+  for (std::size_t v = 0; v + 1 < off.size(); ++v) {
+    const auto b = flat.begin() + off[v], e = flat.begin() + off[v + 1];
+    std::sort(b, e);
+    const auto u = std::unique(b, e);
+    off[v] = static_cast<int>(w);
+    w = static_cast<std::size_t>(std::move(b, u, flat.begin() + static_cast<std::ptrdiff_t>(w)) - flat.begin());
+  }
+  off.back() = static_cast<int>(w);
+  flat.resize(w);
+  flat.shrink_to_fit();
+}
+
+// The vertices sharing a tet with each vertex, sorted: `neighbours[offset[v]] .. [offset[v + 1] - 1]`.
+void vertex_neighbours(const TetMesh& tets, std::vector<int>& offset, std::vector<int>& neighbours);
 
 // Removes the flat tets (volume at most `max_volume`) that lie on the boundary by two faces: TetGen, bound by `Y` to
 // the input's triangles, must put one under every pair of near-coplanar input triangles that fold the wrong way.

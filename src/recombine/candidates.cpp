@@ -4,31 +4,14 @@
 
 #include <tbb/parallel_for.h>
 
+#include "hexdom/heap.hpp"
 #include "hexdom/quality.hpp"
 #include "internal.hpp"
 
 namespace hexdom::recombination {
 
-// Per-vertex lists packed in one buffer: `flat` holds each vertex's entries in [off[v], off[v + 1]); each run is
-// sorted and made unique, then moved down. `off` is rewritten to the packed runs.
-template <class T>
-void pack_unique_runs(std::vector<T>& flat, std::vector<int>& off) {
-  std::size_t w = 0;
-  for (std::size_t v = 0; v + 1 < off.size(); ++v) {
-    const auto b = flat.begin() + off[v], e = flat.begin() + off[v + 1];
-    std::sort(b, e);
-    const auto u = std::unique(b, e);
-    off[v] = static_cast<int>(w);
-    w = static_cast<std::size_t>(std::move(b, u, flat.begin() + static_cast<std::ptrdiff_t>(w)) - flat.begin());
-  }
-  off.back() = static_cast<int>(w);
-  flat.resize(w);
-  flat.shrink_to_fit();
-}
-
 Adjacency::Adjacency(const TetMesh& mesh) : mesh_(mesh) {
-  // Flat buffers, not a vector per vertex: at a million points those were 0.8 GB of temporaries, the recombination's
-  // peak (the same lists).
+  // Flat buffers (tet_mesh.hpp), not a vector per vertex: at a million points those were 0.8 GB of temporaries.
   const std::size_t n = mesh.points.size();
   tet_off_.assign(n + 1, 0);
   for (const Tet& t : mesh.tets)
@@ -40,17 +23,7 @@ Adjacency::Adjacency(const TetMesh& mesh) : mesh_(mesh) {
     for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
       for (int a : mesh.tets[t]) tet_[fill[a]++] = t;
   }
-  // Neighbours: the three other vertices of each tet at v.
-  nbr_off_.resize(n + 1);
-  for (std::size_t v = 0; v <= n; ++v) nbr_off_[v] = 3 * tet_off_[v];
-  nbr_.resize(static_cast<std::size_t>(nbr_off_[n]));
-  for (std::size_t v = 0; v < n; ++v) {
-    int* out = nbr_.data() + nbr_off_[v];
-    for (int k = tet_off_[v]; k < tet_off_[v + 1]; ++k)
-      for (int b : mesh.tets[tet_[k]])
-        if (b != static_cast<int>(v)) *out++ = b;
-  }
-  pack_unique_runs(nbr_, nbr_off_);
+  vertex_neighbours(mesh, nbr_off_, nbr_);
   // Faces: at their smallest vertex, as the pair of the other two.
   face_off_.assign(n + 1, 0);
   auto sorted_face = [&](const Tet& t, int k) {
@@ -70,7 +43,7 @@ Adjacency::Adjacency(const TetMesh& mesh) : mesh_(mesh) {
         face_[fill[f[0]]++] = {f[1], f[2]};
       }
   }
-  pack_unique_runs(face_, face_off_);
+  pack_sorted_unique_runs(face_, face_off_);
 }
 
 bool Adjacency::edge(int a, int b) const { return std::binary_search(neighbours_begin(a), neighbours_end(a), b); }
@@ -144,10 +117,14 @@ std::vector<Candidate> for_each_vertex(int n, const F& per_vertex) {
   for (const auto& f : found) total += f.size();
   std::vector<Candidate> out;
   out.reserve(total);
-  for (auto& f : found) {
-    out.insert(out.end(), std::make_move_iterator(f.begin()), std::make_move_iterator(f.end()));
-    std::vector<Candidate>().swap(f);
+  for (std::size_t b = 0; b < found.size(); ++b) {
+    out.insert(out.end(), std::make_move_iterator(found[b].begin()), std::make_move_iterator(found[b].end()));
+    std::vector<Candidate>().swap(found[b]);
+    // The blocks live in the threads' heaps, whose freed pages stay in the process: given back as they go, the
+    // candidates are held once, not twice, at the end (a quarter of the peak at a million cells).
+    if (b % 256 == 255) give_back_freed_memory();
   }
+  give_back_freed_memory();
   return out;
 }
 
