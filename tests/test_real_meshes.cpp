@@ -1,9 +1,11 @@
 // Every real surface in data/real meshes end to end at the default size (bounding-box diagonal / 25): valid,
 // conforming, the cells filling exactly what their boundary faces enclose, and that within the resampling's
 // discretisation error of the input's volume (0.5 %: measured at most 0.37 %, fandisk, whose blends the resampled
-// boundary cuts; the inputs kept as they are move by the bulge of their boundary quads only, below 0.03 %).
+// boundary cuts; the inputs kept as they are move by the bulge of their boundary quads only, below 0.03 %); no hex
+// folded inside or with a quad face past the fold limit; above a floor by volume on three CAD parts that resample.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <string>
 
 #include "fixtures.hpp"
@@ -27,6 +29,9 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
   EXPECT_NEAR(s.volume, r.surface.volume, 5e-3 * r.surface.volume);
   EXPECT_GT(s.by_type[static_cast<int>(CellType::hex)].count, 0u);
   lattice::expect_cells_within_limits(r.mesh);
+  // Floors by volume on parts whose boundary resamples, wholly or partly (measured 68.0, 72.5, 43.3 %: BENCHMARKS).
+  const std::map<std::string, double> floor{{"fandisk.off", 0.60}, {"t20_data_gmsh.msh", 0.65}, {"joint.off", 0.36}};
+  if (const auto it = floor.find(GetParam()); it != floor.end()) EXPECT_GE(s.hex_ratio_volume, it->second);
   std::printf("%s: %zu vertices, %zu cells, hex ratio %.1f %% / %.1f %%, volume %+.3f %%%s\n", GetParam(), s.vertices,
               s.cells, 100 * s.hex_ratio_number, 100 * s.hex_ratio_volume,
               100 * (s.volume - r.surface.volume) / r.surface.volume, r.resample_note.empty() ? ", resampled" : "");
