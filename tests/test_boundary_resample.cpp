@@ -361,7 +361,7 @@ TEST(PaperSize, CubeHemisphereSmoothBeatsFrontal) {
     EXPECT_LT(m->stats.vertices, 19000u);
     lattice::expect_cells_within_limits(m->mesh);
   }
-  EXPECT_GE(smooth.stats.hex_ratio_number, 0.68);
+  EXPECT_GE(smooth.stats.hex_ratio_number, 0.70);
   EXPECT_GE(smooth.stats.hex_ratio_volume, 0.94);
   EXPECT_GT(smooth.stats.hex_ratio_number, frontal.stats.hex_ratio_number + 0.08);
   EXPECT_GT(smooth.stats.hex_ratio_volume, frontal.stats.hex_ratio_volume);

@@ -43,6 +43,38 @@ TEST(Recombine, PaperFigure2EightHexes) {
   EXPECT_EQ(std::count(exact.begin(), exact.end(), 1), 8);
 }
 
+// A square pyramid cut into two tets along its base's diagonal: the two boundary triangles of the base make a quad of
+// one patch and the tets share their apex, so at the default level they are one pyramid; with the base folded past
+// the limit, or at the hex-prism level, they stay tets. The mesh's invariants hold either way.
+TEST(Recombine, BoundaryTetPairsBecomePyramids) {
+  auto split_pyramid = [](double lift) {
+    TetMesh m;
+    m.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, lift}, {0, 1, 0}, {0.5, 0.5, 0.7}};
+    m.tets = {{0, 1, 2, 4}, {0, 2, 3, 4}};
+    m.boundary = {{0, 2, 1}, {0, 3, 2}, {0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
+    m.boundary_patch = {1, 1, 2, 3, 4, 5};
+    return m;
+  };
+  const TetMesh flat = split_pyramid(0.0);
+  RecombineStats st;
+  const MixedMesh out = recombine(flat, {}, &st);
+  ASSERT_EQ(out.cells.size(), 1u);
+  EXPECT_EQ(out.cells[0].type, CellType::pyramid);
+  EXPECT_EQ(st.boundary_pyramids, 1u);
+  const MeshStats s = lattice::expect_valid_recombination(out, flat);
+  EXPECT_EQ(s.boundary_quads, 1u);
+  EXPECT_NEAR(s.volume, 0.7 / 3, 1e-12);
+  RecombineOptions no_pyramids;
+  no_pyramids.level = RecombineLevel::hex_prism;
+  EXPECT_EQ(recombine(flat, no_pyramids).cells.size(), 2u);
+  // One base corner lifted by 0.6: the base folds by 42.7 degrees across one diagonal, past the 40 allowed.
+  const TetMesh folded = split_pyramid(0.6);
+  const MixedMesh kept = recombine(folded, {}, &st);
+  EXPECT_EQ(kept.cells.size(), 2u);
+  EXPECT_EQ(st.boundary_pyramids, 0u);
+  lattice::expect_valid_recombination(kept, folded);
+}
+
 // Every labelling of 8 vertices whose hex edges are mesh edges, by depth-first search with no pruning and no
 // symmetry breaking, checked by the same tiling test: the enumeration must find exactly the same set of hexes.
 std::set<std::array<int, 8>> brute_force_hexes(const Adjacency& adj, const CandidateOptions& o) {

@@ -21,24 +21,6 @@ namespace hexdom::recombination {
 
 namespace {
 
-using Key3 = std::array<int, 3>;
-Key3 key3(int a, int b, int c) {
-  Key3 k{a, b, c};
-  std::sort(k.begin(), k.end());
-  return k;
-}
-struct Key3Hash {
-  std::size_t operator()(const Key3& k) const {
-    std::uint64_t h = static_cast<std::uint64_t>(k[0]) * 0x9E3779B97F4A7C15ull;
-    h ^= static_cast<std::uint64_t>(k[1]) + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2);
-    h ^= static_cast<std::uint64_t>(k[2]) + 0x94D049BB133111EBull + (h << 6) + (h >> 2);
-    return static_cast<std::size_t>(h);
-  }
-};
-// Lookups only (never iterated), so the order of an unordered map cannot leak into the result.
-template <class V>
-using FaceMap = std::unordered_map<Key3, V, Key3Hash>;
-
 constexpr double star_min_quality = 0.02;  // a closing cell below this (or inverted) is not accepted
 constexpr int star_growth_rounds = 8;
 constexpr std::size_t max_star_quads = 24;
@@ -540,6 +522,8 @@ MixedMesh conform(const Adjacency& adj, const std::vector<Candidate>& cand, std:
   stats.closing_stars = L.stars;
   stats.remeshed_cavities = L.remeshed;
   stats.slivers_absorbed = L.slivers;
+  if (options.level == RecombineLevel::hex_prism_pyramid)
+    stats.boundary_pyramids = boundary_pyramids(L.cells, L.points, boundary, options);
 
   MixedMesh out;
   out.points = std::move(L.points);

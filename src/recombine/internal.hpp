@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -137,6 +138,31 @@ std::size_t improve_by_swaps(const Conflicts& g, const std::vector<double>& weig
                              const std::vector<char>& forbidden, int passes);
 // Exact maximum-weight independent set by branch and bound, for small graphs (tests measure greedy against it).
 std::vector<char> exact_select(const ConflictGraph& g, const std::vector<double>& weight);
+
+using Key3 = std::array<int, 3>;  // a triangle's vertices, sorted
+inline Key3 key3(int a, int b, int c) {
+  Key3 k{a, b, c};
+  std::sort(k.begin(), k.end());
+  return k;
+}
+struct Key3Hash {
+  std::size_t operator()(const Key3& k) const {
+    std::uint64_t h = static_cast<std::uint64_t>(k[0]) * 0x9E3779B97F4A7C15ull;
+    h ^= static_cast<std::uint64_t>(k[1]) + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2);
+    h ^= static_cast<std::uint64_t>(k[2]) + 0x94D049BB133111EBull + (h << 6) + (h >> 2);
+    return static_cast<std::size_t>(h);
+  }
+};
+// Lookups only (never iterated), so the order of an unordered map cannot leak into the result.
+template <class V>
+using FaceMap = std::unordered_map<Key3, V, Key3Hash>;
+
+// Two tets whose boundary triangles share an edge, lie on one patch, fold by at most the candidates' limit and whose
+// fourth vertices are one: a pyramid on that boundary quad, one cell fewer and the same boundary. Made greedily by
+// quality (at least the candidates' floor), each tet once; `boundary` maps input triangles to their patch. Returns
+// how many pyramids replaced two tets.
+std::size_t boundary_pyramids(std::vector<Cell>& cells, const std::vector<Point>& points, const FaceMap<int>& boundary,
+                              const RecombineOptions& options);
 
 // From the chosen cells and the remaining tets, a mesh whose every quad face is shared by two cells, on the
 // boundary, or closed by a pyramid made of two tets; cells that cannot be closed are given back as tets.
