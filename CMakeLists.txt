@@ -67,7 +67,7 @@ add_library(hexdom_core
   src/recombine/candidates.cpp
   src/recombine/conflicts.cpp
   src/recombine/select.cpp
-  src/recombine/boundary_pyramids.cpp
+  src/recombine/leftover_pyramids.cpp
   src/recombine/conform.cpp
   src/recombine/recombine.cpp
   src/report.cpp

@@ -121,7 +121,7 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
                         {"hexes_from_local_search", rs.hexes_from_local_search},
                         {"given_back", rs.dropped_for_conformity}, {"closing_pyramids", rs.closing_pyramids},
                         {"closing_stars", rs.closing_stars},     {"remeshed_cavities", rs.remeshed_cavities},
-                        {"boundary_pyramids", rs.boundary_pyramids}};
+                        {"boundary_pyramids", rs.boundary_pyramids}, {"octahedron_pyramids", rs.octahedron_pyramids}};
   j["timings"] = timings_json(r.timings);
   j["total_seconds"] = total_seconds(r);
   j["peak_memory_bytes"] = peak_memory();

@@ -45,7 +45,7 @@ TEST(Recombine, PaperFigure2EightHexes) {
 
 // A square pyramid cut into two tets along its base's diagonal: the two boundary triangles of the base make a quad of
 // one patch and the tets share their apex, so at the default level they are one pyramid; with the base folded past
-// the limit, or at the hex-prism level, they stay tets. The mesh's invariants hold either way.
+// the limit, or at the hex-prism level, or with --min-quality 1, they stay tets. The invariants hold either way.
 TEST(Recombine, BoundaryTetPairsBecomePyramids) {
   auto split_pyramid = [](double lift) {
     TetMesh m;
@@ -67,11 +67,47 @@ TEST(Recombine, BoundaryTetPairsBecomePyramids) {
   RecombineOptions no_pyramids;
   no_pyramids.level = RecombineLevel::hex_prism;
   EXPECT_EQ(recombine(flat, no_pyramids).cells.size(), 2u);
+  RecombineOptions all_tets;
+  all_tets.min_quality = 1;
+  EXPECT_EQ(recombine(flat, all_tets).cells.size(), 2u);
   // One base corner lifted by 0.6: the base folds by 42.7 degrees across one diagonal, past the 40 allowed.
   const TetMesh folded = split_pyramid(0.6);
   const MixedMesh kept = recombine(folded, {}, &st);
   EXPECT_EQ(kept.cells.size(), 2u);
   EXPECT_EQ(st.boundary_pyramids, 0u);
+  lattice::expect_valid_recombination(kept, folded);
+}
+
+// An octahedron cut into four tets around its vertical diagonal: two pyramids on its square; with the square folded
+// past the limit, four tets.
+TEST(Recombine, OctahedronOfFourTetsBecomesTwoPyramids) {
+  auto octahedron = [](double lift) {
+    TetMesh m;
+    m.points = {{1, 0, 0}, {0, 1, lift}, {-1, 0, 0}, {0, -1, lift}, {0, 0, 1}, {0, 0, -1}};
+    for (int k = 0; k < 4; ++k) {
+      const int a = k, b = (k + 1) % 4;
+      m.tets.push_back({a, b, 4, 5});
+      m.boundary.push_back({a, b, 4});
+      m.boundary.push_back({b, a, 5});
+    }
+    for (Tet& t : m.tets) {  // positive
+      const Point& p0 = m.points[t[0]];
+      if (det3(m.points[t[1]] - p0, m.points[t[2]] - p0, m.points[t[3]] - p0) < 0) std::swap(t[2], t[3]);
+    }
+    m.boundary_patch.assign(m.boundary.size(), 1);
+    return m;
+  };
+  const TetMesh flat = octahedron(0.0);
+  RecombineStats st;
+  const MixedMesh out = recombine(flat, {}, &st);
+  ASSERT_EQ(out.cells.size(), 2u);
+  EXPECT_EQ(count(out, CellType::pyramid), 2u);
+  EXPECT_EQ(st.octahedron_pyramids, 1u);
+  const MeshStats s = lattice::expect_valid_recombination(out, flat);
+  EXPECT_NEAR(s.volume, 4.0 / 3, 1e-12);
+  const TetMesh folded = octahedron(0.5);  // the square folds by 53 degrees along one diagonal
+  const MixedMesh kept = recombine(folded, {}, &st);
+  EXPECT_EQ(kept.cells.size(), 4u);
   lattice::expect_valid_recombination(kept, folded);
 }
 

@@ -39,6 +39,7 @@ struct RecombineStats {
   std::size_t remeshed_cavities = 0;       // cavities closed by pyramids on new apexes and TetGen
   std::size_t slivers_absorbed = 0;        // flat tets on a quad face, removed
   std::size_t boundary_pyramids = 0;       // pairs of tets on a boundary quad made one pyramid
+  std::size_t octahedron_pyramids = 0;     // four tets around an edge made two pyramids
   std::size_t hanging_quads = 0;           // with Conformity::none
   double seconds_candidates = 0, seconds_conflicts = 0, seconds_selection = 0, seconds_conformity = 0;
 };

@@ -522,8 +522,10 @@ MixedMesh conform(const Adjacency& adj, const std::vector<Candidate>& cand, std:
   stats.closing_stars = L.stars;
   stats.remeshed_cavities = L.remeshed;
   stats.slivers_absorbed = L.slivers;
-  if (options.level == RecombineLevel::hex_prism_pyramid)
+  if (options.level == RecombineLevel::hex_prism_pyramid) {
     stats.boundary_pyramids = boundary_pyramids(L.cells, L.points, boundary, options);
+    stats.octahedron_pyramids = octahedron_pyramids(L.cells, L.points, options);
+  }
 
   MixedMesh out;
   out.points = std::move(L.points);

@@ -163,6 +163,9 @@ using FaceMap = std::unordered_map<Key3, V, Key3Hash>;
 // how many pyramids replaced two tets.
 std::size_t boundary_pyramids(std::vector<Cell>& cells, const std::vector<Point>& points, const FaceMap<int>& boundary,
                               const RecombineOptions& options);
+// Four tets around an edge whose other vertices close a ring of four (folded at most the limit): an octahedron, made
+// two pyramids on the ring (both above the candidates' floor), two cells fewer. Greedy by the worse of the two.
+std::size_t octahedron_pyramids(std::vector<Cell>& cells, const std::vector<Point>& points, const RecombineOptions& options);
 
 // From the chosen cells and the remaining tets, a mesh whose every quad face is shared by two cells, on the
 // boundary, or closed by a pyramid made of two tets; cells that cannot be closed are given back as tets.
