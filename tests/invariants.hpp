@@ -15,15 +15,6 @@ namespace lattice {
 
 using namespace hexdom;
 
-// The fold of a quad face: the angle between the normals of its two triangles, the larger over its two diagonals.
-inline double quad_fold_degrees(const std::vector<Point>& p, const int* q) {
-  auto fold = [&](int a, int b, int c, int d) {
-    const Vec3 n1 = cross(p[q[b]] - p[q[a]], p[q[c]] - p[q[a]]), n2 = cross(p[q[c]] - p[q[a]], p[q[d]] - p[q[a]]);
-    return std::acos(std::clamp(dot(n1, n2) / (norm(n1) * norm(n2)), -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
-  };
-  return std::max(fold(0, 1, 2, 3), fold(1, 2, 3, 0));
-}
-
 // What the recombination promises of each cell beyond a positive volume: hexes positive everywhere inside (their
 // Jacobian's Bernstein bound), and no quad face folded past the limit (RecombineOptions::max_warp_degrees).
 inline void expect_cells_within_limits(const MixedMesh& m, double max_warp_degrees = RecombineOptions{}.max_warp_degrees) {
@@ -35,8 +26,8 @@ inline void expect_cells_within_limits(const MixedMesh& m, double max_warp_degre
     const CellTopology& t = topology(c.type);
     for (int f = 0; f < t.faces; ++f) {
       if (t.face[f].size != 4) continue;
-      const int q[4] = {c.v[t.face[f].v[0]], c.v[t.face[f].v[1]], c.v[t.face[f].v[2]], c.v[t.face[f].v[3]]};
-      const double w = quad_fold_degrees(m.points, q);
+      const double w = quad_fold_degrees(m.points, c.v[t.face[f].v[0]], c.v[t.face[f].v[1]], c.v[t.face[f].v[2]],
+                                         c.v[t.face[f].v[3]]);
       worst = std::max(worst, w);
       folded += w > max_warp_degrees + 1e-9;
     }

@@ -61,22 +61,10 @@ bool Adjacency::quad(int a, int b, int c, int d) const {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
-
 double corner(const std::vector<Point>& p, int o, int a, int b, int c) {
   const Vec3 e1 = p[a] - p[o], e2 = p[b] - p[o], e3 = p[c] - p[o];
   const double l = norm(e1) * norm(e2) * norm(e3);
   return l > 0 ? det3(e1, e2, e3) / l : -1.0;
-}
-
-// Largest angle between the triangle normals of either diagonal split: 0 for a planar quad.
-double warp_degrees(const std::vector<Point>& p, int a, int b, int c, int d) {
-  auto angle = [&](int o, int x, int y, int z) {
-    const Vec3 n1 = cross(p[x] - p[o], p[y] - p[o]), n2 = cross(p[y] - p[o], p[z] - p[o]);
-    const double l = norm(n1) * norm(n2);
-    return l > 0 ? std::acos(std::clamp(dot(n1, n2) / l, -1.0, 1.0)) * 180.0 / pi : 180.0;
-  };
-  return std::max(angle(a, b, c, d), angle(b, c, d, a));
 }
 
 bool contains(const std::array<int, 8>& v, int n, int x) {
@@ -139,7 +127,7 @@ bool make_candidate(const Adjacency& adj, CellType type, const std::array<int, 8
   if (q < o.min_quality) return false;
   for (int f = 0; f < topo.faces; ++f) {
     const auto& lf = topo.face[f];
-    if (lf.size == 4 && warp_degrees(p, v[lf.v[0]], v[lf.v[1]], v[lf.v[2]], v[lf.v[3]]) > o.max_warp_degrees)
+    if (lf.size == 4 && quad_fold_degrees(p, v[lf.v[0]], v[lf.v[1]], v[lf.v[2]], v[lf.v[3]]) > o.max_warp_degrees)
       return false;
   }
   // Positive corners do not make a warped hex positive inside: its Jacobian's Bernstein bound must be too.

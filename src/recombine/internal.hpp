@@ -157,14 +157,15 @@ struct Key3Hash {
 template <class V>
 using FaceMap = std::unordered_map<Key3, V, Key3Hash>;
 
-// Two tets whose boundary triangles share an edge, lie on one patch, fold by at most the candidates' limit and whose
-// fourth vertices are one: a pyramid on that boundary quad, one cell fewer and the same boundary. Made greedily by
-// quality (at least the candidates' floor), each tet once; `boundary` maps input triangles to their patch. Returns
-// how many pyramids replaced two tets.
+// Pyramids from leftover tets (leftover_pyramids.cpp), greedily by quality, each tet once, each pyramid above the
+// candidates' floor or, where the tets it replaces are worse, above the worst of them. First: two tets whose
+// boundary triangles share an edge, lie on one patch, fold by at most the candidates' limit and whose fourth vertices
+// are one — a pyramid on that boundary quad, one cell fewer and the same boundary; `boundary` maps input triangles to
+// their patch. Returns how many.
 std::size_t boundary_pyramids(std::vector<Cell>& cells, const std::vector<Point>& points, const FaceMap<int>& boundary,
                               const RecombineOptions& options);
-// Four tets around an edge whose other vertices close a ring of four (folded at most the limit): an octahedron, made
-// two pyramids on the ring (both above the candidates' floor), two cells fewer. Greedy by the worse of the two.
+// Then: four tets around an edge whose other vertices close a ring of four (folded at most the limit), an
+// octahedron, made two pyramids on the ring — two cells fewer. Returns how many octahedra.
 std::size_t octahedron_pyramids(std::vector<Cell>& cells, const std::vector<Point>& points, const RecombineOptions& options);
 
 // From the chosen cells and the remaining tets, a mesh whose every quad face is shared by two cells, on the

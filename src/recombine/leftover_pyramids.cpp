@@ -5,8 +5,8 @@
 // octahedron, two pyramids on that ring — two cells fewer, the same outer faces. Gmsh does neither; both are
 // counted apart in the statistics.
 #include <algorithm>
-#include <map>
 #include <initializer_list>
+#include <map>
 #include <tuple>
 
 #include "hexdom/quality.hpp"
@@ -20,15 +20,6 @@ struct BoundaryTriangle {
   std::array<int, 3> v;  // outward
   int cell, patch;
 };
-
-double fold_degrees(const std::vector<Point>& p, const std::array<int, 4>& q) {
-  auto angle = [&](int a, int b, int c, int d) {
-    const Vec3 n1 = cross(p[q[b]] - p[q[a]], p[q[c]] - p[q[a]]), n2 = cross(p[q[c]] - p[q[a]], p[q[d]] - p[q[a]]);
-    const double l = norm(n1) * norm(n2);
-    return l > 0 ? std::acos(std::clamp(dot(n1, n2) / l, -1.0, 1.0)) * 180.0 / 3.14159265358979323846 : 180.0;
-  };
-  return std::max(angle(0, 1, 2, 3), angle(1, 2, 3, 0));
-}
 
 // A pyramid replacing tets must be above the candidates' floor or, where the tets are worse than that, above the
 // worst of them: the mesh's worst cell never gets worse. --min-quality 1 still makes an all-tet mesh.
@@ -94,7 +85,7 @@ std::size_t boundary_pyramids(std::vector<Cell>& cells, const std::vector<Point>
     int j = 0;
     while (t.v[j] == edge[0] || t.v[j] == edge[1]) ++j;
     const int y = t.v[j];
-    if (fold_degrees(points, {x, e0, y, e1}) > o.max_warp_degrees) continue;
+    if (quad_fold_degrees(points, x, e0, y, e1) > o.max_warp_degrees) continue;
     const std::array<int, 5> pyramid{x, e1, y, e0, apex};
     const double q = scaled_jacobian(points, CellType::pyramid, pyramid.data());
     if (!(q > floor_for(o, points, cells, {s.cell, t.cell}))) continue;
@@ -159,7 +150,9 @@ std::size_t octahedron_pyramids(std::vector<Cell>& cells, const std::vector<Poin
     while (used[last]) ++last;
     if (!((far[last][0] == ring[3] && far[last][1] == ring[0]) || (far[last][1] == ring[3] && far[last][0] == ring[0])))
       continue;
-    if (ring[0] == ring[2] || ring[1] == ring[3] || fold_degrees(points, ring) > o.max_warp_degrees) continue;
+    if (ring[0] == ring[2] || ring[1] == ring[3] ||
+        quad_fold_degrees(points, ring[0], ring[1], ring[2], ring[3]) > o.max_warp_degrees)
+      continue;
     // One apex on each side of the ring: each pyramid's base turns the way that makes it positive.
     std::array<int, 5> p{ring[0], ring[1], ring[2], ring[3], edge[0]}, q{ring[0], ring[3], ring[2], ring[1], edge[1]};
     if (scaled_jacobian(points, CellType::pyramid, p.data()) < 0) {
