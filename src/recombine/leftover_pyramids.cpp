@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <initializer_list>
 #include <map>
-#include <tuple>
 
 #include "hexdom/quality.hpp"
 #include "internal.hpp"
@@ -31,12 +30,39 @@ double floor_for(const RecombineOptions& o, const std::vector<Point>& points, co
   return worst;
 }
 
-// Drops the cells marked in `gone`, keeping the others' order.
-void remove_cells(std::vector<Cell>& cells, const std::vector<char>& gone) {
+// Some tets (sorted; -1 past the last) to be replaced by one or two pyramids, the worse of which has `quality`.
+struct Merge {
+  double quality;
+  std::array<int, 4> tets;
+  int pyramids;
+  std::array<std::array<int, 5>, 2> pyramid;
+};
+
+// The merges best first (ties by their tets), each tet once: the first tets become the pyramids, the others go; the
+// cells keep their order. Returns how many merges were made.
+std::size_t apply_merges(std::vector<Cell>& cells, std::vector<Merge>& found) {
+  std::stable_sort(found.begin(), found.end(), [](const Merge& a, const Merge& b) {
+    return a.quality != b.quality ? a.quality > b.quality : a.tets < b.tets;
+  });
+  std::vector<char> gone(cells.size(), 0), taken(cells.size(), 0);
+  std::size_t made = 0;
+  for (const Merge& m : found) {
+    const auto end = std::find(m.tets.begin(), m.tets.end(), -1);
+    if (std::any_of(m.tets.begin(), end, [&](int t) { return taken[t] != 0; })) continue;
+    for (auto t = m.tets.begin(); t != end; ++t) taken[*t] = 1;
+    for (int k = 0; k < m.pyramids; ++k) {
+      Cell& c = cells[m.tets[k]];
+      c.type = CellType::pyramid;
+      std::copy(m.pyramid[k].begin(), m.pyramid[k].end(), c.v.begin());
+    }
+    for (auto t = m.tets.begin() + m.pyramids; t != end; ++t) gone[*t] = 1;
+    ++made;
+  }
   std::size_t w = 0;
   for (std::size_t c = 0; c < cells.size(); ++c)
     if (!gone[c]) cells[w++] = cells[c];
   cells.resize(w);
+  return made;
 }
 
 }  // namespace
@@ -63,7 +89,7 @@ std::size_t boundary_pyramids(std::vector<Cell>& cells, const std::vector<Point>
     }
 
   // Every pair that makes a good pyramid, then the best first, each tet once.
-  std::vector<std::tuple<double, int, int, std::array<int, 5>>> found;  // quality, the two cells, the pyramid
+  std::vector<Merge> found;
   for (const auto& [edge, ts] : at_edge) {
     if (ts.size() != 2) continue;
     const BoundaryTriangle &s = tri[ts[0]], &t = tri[ts[1]];
@@ -89,25 +115,9 @@ std::size_t boundary_pyramids(std::vector<Cell>& cells, const std::vector<Point>
     const std::array<int, 5> pyramid{x, e1, y, e0, apex};
     const double q = scaled_jacobian(points, CellType::pyramid, pyramid.data());
     if (!(q > floor_for(o, points, cells, {s.cell, t.cell}))) continue;
-    found.emplace_back(q, std::min(s.cell, t.cell), std::max(s.cell, t.cell), pyramid);
+    found.push_back({q, {std::min(s.cell, t.cell), std::max(s.cell, t.cell), -1, -1}, 1, {pyramid, {}}});
   }
-  std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
-    return std::get<0>(a) != std::get<0>(b) ? std::get<0>(a) > std::get<0>(b)
-                                            : std::tie(std::get<1>(a), std::get<2>(a)) < std::tie(std::get<1>(b), std::get<2>(b));
-  });
-  std::vector<char> gone(cells.size(), 0), taken(cells.size(), 0);
-  std::size_t made = 0;
-  for (const auto& [q, a, b, pyramid] : found) {
-    if (taken[a] || taken[b]) continue;
-    taken[a] = taken[b] = 1;
-    Cell& c = cells[a];
-    c.type = CellType::pyramid;
-    std::copy(pyramid.begin(), pyramid.end(), c.v.begin());
-    gone[b] = 1;
-    ++made;
-  }
-  remove_cells(cells, gone);
-  return made;
+  return apply_merges(cells, found);
 }
 
 std::size_t octahedron_pyramids(std::vector<Cell>& cells, const std::vector<Point>& points, const RecombineOptions& o) {
@@ -120,7 +130,7 @@ std::size_t octahedron_pyramids(std::vector<Cell>& cells, const std::vector<Poin
         around[{std::min(a, b), std::max(a, b)}].push_back(c);
       }
   }
-  std::vector<std::tuple<double, std::array<int, 4>, std::array<int, 5>, std::array<int, 5>>> found;
+  std::vector<Merge> found;
   for (const auto& [edge, ts] : around) {
     if (ts.size() != 4) continue;
     // The other two vertices of each tet; walked into a ring, which must close over the four (then no other cell
@@ -162,29 +172,9 @@ std::size_t octahedron_pyramids(std::vector<Cell>& cells, const std::vector<Poin
     const double worst = std::min(scaled_jacobian(points, CellType::pyramid, p.data()),
                                   scaled_jacobian(points, CellType::pyramid, q.data()));
     if (!(worst > floor_for(o, points, cells, {ts[0], ts[1], ts[2], ts[3]}))) continue;
-    std::array<int, 4> tets{ts[0], ts[1], ts[2], ts[3]};
-    std::sort(tets.begin(), tets.end());
-    found.emplace_back(worst, tets, p, q);
+    found.push_back({worst, {ts[0], ts[1], ts[2], ts[3]}, 2, {p, q}});  // ts ascending: cells visited in order
   }
-  std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
-    return std::get<0>(a) != std::get<0>(b) ? std::get<0>(a) > std::get<0>(b) : std::get<1>(a) < std::get<1>(b);
-  });
-  std::vector<char> gone(cells.size(), 0), taken(cells.size(), 0);
-  std::size_t made = 0;
-  for (const auto& [worst, tets, p, q] : found) {
-    if (taken[tets[0]] || taken[tets[1]] || taken[tets[2]] || taken[tets[3]]) continue;
-    for (int t : tets) taken[t] = 1;
-    for (int k = 0; k < 2; ++k) {
-      Cell& c = cells[tets[k]];
-      c.type = CellType::pyramid;
-      const std::array<int, 5>& v = k == 0 ? p : q;
-      std::copy(v.begin(), v.end(), c.v.begin());
-    }
-    gone[tets[2]] = gone[tets[3]] = 1;
-    ++made;
-  }
-  remove_cells(cells, gone);
-  return made;
+  return apply_merges(cells, found);
 }
 
 }  // namespace hexdom::recombination
