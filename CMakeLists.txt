@@ -51,6 +51,7 @@ add_library(hexdom_core
   src/inside.cpp
   src/tet_mesh.cpp
   src/tetrahedralize.cpp
+  src/tetgen_run.cpp
   src/pipeline.cpp
   src/features.cpp
   src/cross_field.cpp
@@ -98,6 +99,8 @@ if(HEXDOM_BUILD_BENCH)
   target_link_libraries(hexdom_bench_recombine PRIVATE hexdom_core)
   add_executable(hexdom_bench_field bench/field_bench.cpp)
   target_link_libraries(hexdom_bench_field PRIVATE hexdom_core)
+  add_executable(hexdom_bench_tetgen bench/tetgen_bench.cpp)
+  target_link_libraries(hexdom_bench_tetgen PRIVATE hexdom_core)
 endif()
 
 if(HEXDOM_BUILD_TESTS)

@@ -152,6 +152,7 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   clock.lap("point insertion");
 
   say("tetrahedralizing " + std::to_string(boundary->points.size() + inserted.points.size()) + " points");
+  if (options.before_tetgen) options.before_tetgen(*boundary, inserted.points);
   TetgenOptions tetgen;
   tetgen.refine = false;  // the points are the method's: no quality refinement that would add more
   tetgen.interior_points = inserted.points;

@@ -15,6 +15,7 @@
 
 #include "hexdom/error.hpp"
 #include "hexdom/inside.hpp"
+#include "tetgen_run.hpp"
 
 namespace hexdom {
 
@@ -113,8 +114,11 @@ bool run_once(int fd, const Surface& surface, const TetgenOptions& options) {
       for (int k = 0; k < 3; ++k) f.polygonlist[0].vertexlist[k] = surface.triangles[t][k];
       in.facetmarkerlist[t] = static_cast<int>(t) + 1;  // 0 means "no marker" to TetGen
     }
-    std::string sw = switches(options, !one_piece(surface));
-    tetrahedralize(sw.data(), &in, &out);
+    const std::string sw = switches(options, !one_piece(surface));
+    if (options.stock_tetgen)
+      tetrahedralize(const_cast<char*>(sw.c_str()), &in, &out);
+    else
+      run_tetgen(sw, in, out);
 
     header.points = out.numberofpoints;
     header.tets = out.numberoftetrahedra;
@@ -145,13 +149,13 @@ bool run_once(int fd, const Surface& surface, const TetgenOptions& options) {
 // The request the parent sends: sizes, options, then the arrays.
 struct Request {
   std::int64_t points, triangles, interior;
-  std::int64_t keep_boundary, refine;
+  std::int64_t keep_boundary, refine, stock;
   double radius_edge, max_volume;
 };
 
 bool send_request(int fd, const Surface& s, const TetgenOptions& o) {
   const Request r{static_cast<std::int64_t>(s.points.size()), static_cast<std::int64_t>(s.triangles.size()),
-                  static_cast<std::int64_t>(o.interior_points.size()), o.keep_boundary, o.refine, o.radius_edge,
+                  static_cast<std::int64_t>(o.interior_points.size()), o.keep_boundary, o.refine, o.stock_tetgen, o.radius_edge,
                   o.max_volume};
   return write_all(fd, &r, sizeof r) && write_all(fd, s.points.data(), sizeof(Point) * s.points.size()) &&
          write_all(fd, s.triangles.data(), sizeof(Triangle) * s.triangles.size()) &&
@@ -170,6 +174,7 @@ bool send_request(int fd, const Surface& s, const TetgenOptions& o) {
     o.interior_points.resize(static_cast<std::size_t>(r.interior));
     o.keep_boundary = r.keep_boundary != 0;
     o.refine = r.refine != 0;
+    o.stock_tetgen = r.stock != 0;
     o.radius_edge = r.radius_edge;
     o.max_volume = r.max_volume;
     if (!read_all(in, s.points.data(), sizeof(Point) * s.points.size()) ||

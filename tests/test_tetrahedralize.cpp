@@ -1,12 +1,19 @@
 // TetGen stage: valid, conforming tet meshes that fill exactly the volume the surface encloses.
 #include <gtest/gtest.h>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <map>
+#include <random>
 #include <set>
 #include <vector>
 
 #include "fixtures.hpp"
 #include "hexdom/error.hpp"
+#include "hexdom/inside.hpp"
 #include "hexdom/io.hpp"
 #include "hexdom/stats.hpp"
 #include "hexdom/tet_mesh.hpp"
@@ -91,6 +98,55 @@ TEST(Tetrahedralize, InteriorPointsAreUsed) {
   EXPECT_EQ(t.mesh.points.size(), s.points.size() + 27);
   EXPECT_EQ(t.steiner_points, 0u);
   EXPECT_EQ(t.dropped_points, 1u);
+}
+
+// Interior faces whose far vertex lies strictly inside the circumsphere of the tet across: not locally Delaunay.
+std::size_t non_delaunay_faces(const TetMesh& m) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  auto p = [&](int v) { return K::Point_3(m.points[v][0], m.points[v][1], m.points[v][2]); };
+  std::map<std::array<int, 3>, std::pair<int, int>> across;  // sorted face -> (tet, its vertex opposite)
+  std::size_t bad = 0;
+  for (std::size_t t = 0; t < m.tets.size(); ++t)
+    for (int k = 0; k < 4; ++k) {
+      std::array<int, 3> f{m.tets[t][(k + 1) % 4], m.tets[t][(k + 2) % 4], m.tets[t][(k + 3) % 4]};
+      std::sort(f.begin(), f.end());
+      const auto [it, fresh] = across.emplace(f, std::make_pair(static_cast<int>(t), m.tets[t][k]));
+      if (fresh) continue;
+      const Tet& u = m.tets[it->second.first];  // positively oriented (tetrahedralize's convention)
+      bad += CGAL::side_of_oriented_sphere(p(u[0]), p(u[1]), p(u[2]), p(u[3]), p(m.tets[t][k])) ==
+             CGAL::ON_POSITIVE_SIDE;
+    }
+  return bad;
+}
+
+// hexdom's driver of TetGen's steps (its Delaunay recovery in slices, src/tetgen_run.cpp) against TetGen's own call
+// on a CAD surface whose slivers make the boundary recovery flip: the same points, the boundary kept, the volume
+// filled, and no more non-Delaunay faces than TetGen leaves.
+TEST(Tetrahedralize, DriverRecoversDelaunayLikeTetGen) {
+  SurfaceReport r;
+  const Surface s = read_valid_surface(fixtures::data("real/joint.off"), &r);
+  InsideTest inside(s);
+  BoundingBox box;
+  for (const Point& q : s.points) box.add(q);
+  TetgenOptions o;
+  o.refine = false;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  while (o.interior_points.size() < 4000) {
+    const Point q{box.min[0] + u(rng) * (box.max[0] - box.min[0]), box.min[1] + u(rng) * (box.max[1] - box.min[1]),
+                  box.min[2] + u(rng) * (box.max[2] - box.min[2])};
+    if (inside.inside(q)) o.interior_points.push_back(q);
+  }
+  const TetgenResult ours = tetrahedralize(s, o);
+  o.stock_tetgen = true;
+  const TetgenResult stock = tetrahedralize(s, o);
+  expect_fills(s, ours.mesh, r.volume);
+  expect_fills(s, stock.mesh, r.volume);
+  EXPECT_EQ(ours.mesh.points.size(), stock.mesh.points.size());
+  const std::size_t bad_ours = non_delaunay_faces(ours.mesh), bad_stock = non_delaunay_faces(stock.mesh);
+  std::printf("non-Delaunay faces: %zu (hexdom's driver), %zu (TetGen's call), of %zu tets\n", bad_ours, bad_stock,
+              ours.mesh.tets.size());
+  EXPECT_LE(bad_ours, bad_stock);
 }
 
 // A surface that was not validated reaches TetGen: it must fail with an error, never take the process down.

@@ -23,6 +23,8 @@ struct MeshOptions {
   FrameFieldOptions frames;     // its size is set from `size`
   InsertionOptions insertion;
   RecombineOptions recombine;
+  // Called with the boundary and the inserted points just before TetGen (benchmarks time TetGen alone on them).
+  std::function<void(const Surface& boundary, const std::vector<Point>& interior)> before_tetgen;
 };
 constexpr double default_size_divisor = 25.0;
 

@@ -13,6 +13,9 @@ struct TetgenOptions {
   bool refine = true;         // TetGen's q: add interior points until radius-edge ratio <= radius_edge
   double radius_edge = 1.414;
   double max_volume = 0.0;    // TetGen's a: upper bound on tet volume (0: none)
+  // TetGen's own tetrahedralize() instead of hexdom's driver of its steps (src/tetgen_run.cpp: the same steps, with
+  // the Delaunay recovery after -Y in slices, a third of the memory); for benchmarks that time "TetGen alone".
+  bool stock_tetgen = false;
   std::vector<Point> interior_points;  // inserted as they are (isolated vertices of the PLC), e.g. the point insertion's output
 };
 
