@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "hexdom/heap.hpp"
 #include "hexdom/pipeline.hpp"
 #include "hexdom/tetrahedralize.hpp"
 
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: hexdom_bench_tetgen SURFACE SIZE [SIZE ...]\n");
     return 2;
   }
+  map_large_buffers_separately();  // as the CLI does
   tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
   std::printf("| h | points | tets | pipeline s | its TetGen stage s | TetGen alone s | hexdom's driver s | "
               "pipeline / TetGen alone |\n|---|---|---|---|---|---|---|---|\n");

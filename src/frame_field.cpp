@@ -179,7 +179,8 @@ FrameField build_frame_field(const Surface& surface, const FeatureGraph& feature
   for (const Point& p : surface.points) box.add(p);
   const double h = o.size > 0 ? o.size : box.diagonal() / 25.0;
   TetgenOptions tg;
-  tg.max_volume = h * h * h / (6.0 * std::sqrt(2.0));
+  const double edge = o.background_edge * h;
+  tg.max_volume = edge * edge * edge / (6.0 * std::sqrt(2.0));
   f.mesh = tetrahedralize(surface, tg).mesh;
   sort_along_morton_curve(f.mesh, box);
   const std::size_t n = f.mesh.points.size();
