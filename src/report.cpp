@@ -109,6 +109,8 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
   j["quality_histograms"] = hist;
   j["points"] = {{"inserted", r.inserted_points}, {"steiner", r.steiner_points}};
   j["boundary"] = {{"resampling", r.boundary}, {"note", r.resample_note},
+                   {"input_volume", r.surface.volume},
+                   {"volume_change", r.surface.volume != 0 ? r.stats.volume / r.surface.volume - 1 : 0.0},
                    {"thinnest_wall_h", std::isfinite(r.thinnest_wall) ? nlohmann::json(r.thinnest_wall) : nlohmann::json()}};
   j["frame_field"] = {{"nodes", r.frames.nodes},
                       {"sweeps", r.frames.sweeps},

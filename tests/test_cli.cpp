@@ -1,5 +1,7 @@
 // The hexdom executable as a user runs it: exit codes, one-line errors, JSON output.
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -271,6 +273,11 @@ TEST(Cli, PartlyResampledBoundaryIsReported) {
   const auto doc = nlohmann::json::parse(slurp(dir / "m.json"));
   EXPECT_EQ(doc["boundary"]["resampling"], "partly resampled");
   EXPECT_NE(doc["boundary"]["note"].get<std::string>().find("keep their input"), std::string::npos);
+  // The input's volume and the mesh's change from it (joint: within the resampling's 0.5 % bound, and not zero).
+  const double change = doc["boundary"]["volume_change"].get<double>();
+  EXPECT_LT(std::fabs(change), 0.005);
+  EXPECT_NE(change, 0.0);
+  EXPECT_NEAR(doc["stats"]["volume"].get<double>(), doc["boundary"]["input_volume"].get<double>() * (1 + change), 1e-12);
   EXPECT_EQ(doc["stats"]["conformity"]["conforming"], true);
   EXPECT_EQ(doc["stats"]["validity"]["valid"], true);
   const CommandResult s = run_hexdom("surface " + fixtures::data("real/joint.off") + " -o " +
