@@ -367,4 +367,22 @@ TEST(PaperSize, CubeHemisphereSmoothBeatsFrontal) {
   EXPECT_GT(smooth.stats.hex_ratio_volume, frontal.stats.hex_ratio_volume);
 }
 
+// Counted as the paper's Gmsh counts (its recombination leaves quad faces hanging against triangles unless asked):
+// `--conformity none` at the paper's size. Labelled `paper`; floors below the 80.2 % / 95.5 % measured.
+TEST(PaperSize, CubeHemisphereCountedAsGmshCounts) {
+  MeshOptions o;
+  o.size = 0.045;
+  o.recombine.conformity = Conformity::none;
+  const MeshResult r = mesh_file(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o);
+  std::printf("cube + half-sphere, h = 0.045, --conformity none: %zu vertices, %zu cells, %.1f %% / %.1f %%, %zu hanging quads\n",
+              r.stats.vertices, r.stats.cells, 100 * r.stats.hex_ratio_number, 100 * r.stats.hex_ratio_volume,
+              r.stats.hanging_quads);
+  EXPECT_TRUE(r.stats.valid());
+  EXPECT_EQ(r.stats.non_manifold_faces, 0u);
+  EXPECT_GT(r.stats.hanging_quads, 0u);  // what the count allows, and says
+  EXPECT_NEAR(r.stats.volume, r.surface.volume, 5e-3 * r.surface.volume);
+  EXPECT_GE(r.stats.hex_ratio_number, 0.78);
+  EXPECT_GE(r.stats.hex_ratio_volume, 0.95);
+}
+
 }  // namespace
