@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 
 #include <tbb/global_control.h>
@@ -76,6 +77,59 @@ TEST(Recombine, BoundaryTetPairsBecomePyramids) {
   EXPECT_EQ(kept.cells.size(), 2u);
   EXPECT_EQ(st.boundary_pyramids, 0u);
   lattice::expect_valid_recombination(kept, folded);
+}
+
+// A unit cube as six tets around its diagonal 0-6 (a hex), on three tets that fan around its bottom face's diagonal
+// 0-2 down to two points below: the hex's bottom quad faces two tets with different apexes and one tet between
+// them; the three become a pyramid and two tets (no new point), and the mesh conforms.
+TEST(Recombine, FanOfThreeTetsClosesAQuad) {
+  TetMesh m;
+  m.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1},
+              {0.7, 0.3, -0.6}, {0.3, 0.7, -0.6}};
+  m.tets = {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6},
+            {0, 2, 1, 8}, {0, 2, 8, 9}, {0, 2, 9, 3}};
+  for (Tet& t : m.tets) {
+    const Point& a = m.points[t[0]];
+    if (det3(m.points[t[1]] - a, m.points[t[2]] - a, m.points[t[3]] - a) < 0) std::swap(t[0], t[1]);
+  }
+  // The faces of one tet only, outward (the tet's fourth vertex behind), each its own patch except the cube's.
+  std::map<Key3, std::pair<int, int>> seen;  // sorted face -> (count, tet)
+  for (int t = 0; t < static_cast<int>(m.tets.size()); ++t)
+    for (int k = 0; k < 4; ++k) {
+      Key3 f{m.tets[t][(k + 1) % 4], m.tets[t][(k + 2) % 4], m.tets[t][(k + 3) % 4]};
+      std::sort(f.begin(), f.end());
+      auto& e = seen[f];
+      e.first++, e.second = t;
+    }
+  int patch = 10;
+  for (const auto& [f, e] : seen) {
+    if (e.first != 1) continue;
+    Triangle tri{f[0], f[1], f[2]};
+    int far = 0;
+    for (int v : m.tets[e.second])
+      if (v != f[0] && v != f[1] && v != f[2]) far = v;
+    const Point& a = m.points[tri[0]];
+    if (det3(m.points[tri[1]] - a, m.points[tri[2]] - a, m.points[far] - a) > 0) std::swap(tri[1], tri[2]);
+    m.boundary.push_back(tri);
+    const bool cube = f[2] < 8 && !(m.points[f[0]][2] == 0 && m.points[f[1]][2] == 0 && m.points[f[2]][2] == 0);
+    int side = patch++;
+    for (int axis = 0; axis < 3 && cube; ++axis)
+      for (double at : {0.0, 1.0})
+        if (m.points[f[0]][axis] == at && m.points[f[1]][axis] == at && m.points[f[2]][axis] == at) side = 2 * axis + (at > 0);
+    m.boundary_patch.push_back(side);
+  }
+  RecombineStats st;
+  const MixedMesh out = recombine(m, {}, &st);
+  EXPECT_EQ(st.closing_fans, 1u);
+  EXPECT_EQ(st.closing_stars, 0u);
+  ASSERT_EQ(out.cells.size(), 4u);
+  std::map<CellType, int> types;
+  for (const Cell& c : out.cells) types[c.type]++;
+  EXPECT_EQ(types[CellType::hex], 1);
+  EXPECT_EQ(types[CellType::pyramid], 1);
+  EXPECT_EQ(types[CellType::tet], 2);
+  EXPECT_EQ(out.points.size(), m.points.size());  // no new point
+  lattice::expect_valid_recombination(out, m);
 }
 
 // An octahedron cut into four tets around its vertical diagonal: two pyramids on its square; with the square folded

@@ -37,7 +37,7 @@ struct Layout {
   std::vector<Point> points;  // the input's, plus star centres
   std::vector<Cell> cells;
   std::vector<int> drop;
-  std::size_t hanging = 0, pyramids = 0, stars = 0, remeshed = 0, slivers = 0;
+  std::size_t hanging = 0, pyramids = 0, fans = 0, stars = 0, remeshed = 0, slivers = 0;
 };
 
 class Closer {
@@ -80,10 +80,69 @@ class Closer {
     return true;
   }
 
+  // The two tets behind a quad, (p, r, s0, x) and (p, r, s1, y) on its diagonal pr, with one tet (p, r, x, y)
+  // between them around that diagonal: the three become a pyramid with apex x and the tets (p, s1, x, y),
+  // (r, s1, x, y) — the flip of the last two around the new edge s1-x — or the same with apex y, whichever has the
+  // better worst cell. The same region, its outer faces unchanged: no new point and no more cells, where a star
+  // would add both.
+  bool fan_of_three(const OpenQuad& q, std::vector<Cell>& out) {
+    const std::array<int, 2> t{q.tet[0], q.tet[1]};
+    if (t[0] < 0 || t[1] < 0 || t[0] == t[1] || !free_[t[0]] || !free_[t[1]]) return false;
+    int diagonal[2], n = 0, side[2] = {-1, -1};
+    for (int v : q.tri[0])
+      if (std::find(q.tri[1].begin(), q.tri[1].end(), v) != q.tri[1].end()) {
+        if (n < 2) diagonal[n] = v;
+        ++n;
+      } else {
+        side[0] = v;
+      }
+    for (int v : q.tri[1])
+      if (v != diagonal[0] && v != diagonal[1]) side[1] = v;
+    if (n != 2 || side[0] < 0 || side[1] < 0) return false;
+    const int p = diagonal[0], r = diagonal[1];
+    const int apex_of[2] = {apex(t[0], q.tri[0]), apex(t[1], q.tri[1])};
+    const int x = apex_of[0], y = apex_of[1];
+    if (x < 0 || y < 0 || x == y) return false;
+    const int middle = tet_at(key3(p, r, x), t[0]);
+    if (middle < 0 || middle == t[1] || apex(middle, key3(p, r, x)) != y) return false;
+    if (behind_open_quad_.count(middle)) return false;  // another quad's closing needs it
+    std::array<Cell, 3> best{};
+    double best_quality = star_min_quality;
+    for (int k = 0; k < 2; ++k) {  // apex x (k = 0) or y (k = 1); the other side's tet is flipped with the middle
+      const int top = apex_of[k], bottom = apex_of[1 - k], far = side[1 - k];
+      // The flip of (p, r, far, bottom) and (p, r, top, bottom) around the edge far-top: valid where that segment
+      // crosses the triangle (p, r, bottom) they share.
+      if (!segment_crosses(far, top, p, r, bottom)) continue;
+      std::array<Cell, 3> cells{};
+      cells[0].type = CellType::pyramid;
+      std::copy(q.v.begin(), q.v.end(), cells[0].v.begin());
+      cells[0].v[4] = top;
+      cells[1].v = {p, far, top, bottom, -1, -1, -1, -1};
+      cells[2].v = {r, far, top, bottom, -1, -1, -1, -1};
+      double worst = scaled_jacobian(points_, CellType::pyramid, cells[0].v.data());
+      for (int c = 1; c < 3; ++c) {
+        cells[c].type = CellType::tet;
+        const Point& a = points_[cells[c].v[0]];
+        if (det3(points_[cells[c].v[1]] - a, points_[cells[c].v[2]] - a, points_[cells[c].v[3]] - a) < 0)
+          std::swap(cells[c].v[0], cells[c].v[1]);
+        worst = std::min(worst, scaled_jacobian(points_, CellType::tet, cells[c].v.data()));
+      }
+      if (worst > best_quality) best_quality = worst, best = cells;
+    }
+    if (best_quality <= star_min_quality) return false;
+    free_[t[0]] = free_[t[1]] = free_[middle] = 0;
+    closed_.insert(&q);
+    out.insert(out.end(), best.begin(), best.end());
+    return true;
+  }
+
   // A star from a new centre over the cavity made of the tets behind `quads` (grown where needed).
   void set_open_quads(const std::vector<OpenQuad>& open) {
     for (const OpenQuad& q : open)
-      if (q.tet[0] >= 0) any_quad_[q.tri[0]] = any_quad_[q.tri[1]] = &q;
+      if (q.tet[0] >= 0) {
+        any_quad_[q.tri[0]] = any_quad_[q.tri[1]] = &q;
+        behind_open_quad_.insert(q.tet.begin(), q.tet.end());
+      }
   }
 
   // The last resort, as the cavity is: a pyramid on each quad with a new apex a little inside, and TetGen for
@@ -361,6 +420,18 @@ class Closer {
   }
 
  private:
+  // The segment a-b crosses the triangle uvw inside: a and b strictly on either side of its plane, and the line
+  // through them strictly inside its three edges.
+  bool segment_crosses(int a, int b, int u, int v, int w) const {
+    const auto orient = [&](int i, int j, int k, int l) {
+      const Point& o = points_[i];
+      return det3(points_[j] - o, points_[k] - o, points_[l] - o);
+    };
+    const double sa = orient(u, v, w, a), sb = orient(u, v, w, b);
+    if (!(sa * sb < 0)) return false;
+    const double e0 = orient(a, b, u, v), e1 = orient(a, b, v, w), e2 = orient(a, b, w, u);
+    return (e0 > 0 && e1 > 0 && e2 > 0) || (e0 < 0 && e1 < 0 && e2 < 0);
+  }
   int apex(int t, const Key3& f) const {
     for (int x : m_.tets[t])
       if (x != f[0] && x != f[1] && x != f[2]) return x;
@@ -372,6 +443,7 @@ class Closer {
   FaceMap<std::array<int, 2>> by_face_ = {};
   std::map<Key3, const OpenQuad*> any_quad_ = {};
   std::set<const OpenQuad*> closed_ = {};
+  std::set<int> behind_open_quad_ = {};
 
  public:
   bool is_closed(const OpenQuad* q) const { return closed_.count(q) > 0; }
@@ -469,6 +541,7 @@ Layout lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const s
       bool closed = false;
       const bool found = std::all_of(quads.begin(), quads.end(), [](const OpenQuad* q) { return q->tet[0] >= 0; });
       if (found && quads.size() == 1) closed = closer.pyramid(*quads[0], L.cells), L.pyramids += closed;
+      if (found && quads.size() == 1 && !closed) closed = closer.fan_of_three(*quads[0], L.cells), L.fans += closed;
       if (found && !closed) {
         std::vector<const OpenQuad*> grown = quads;
         closed = closer.star(grown, L.cells);
@@ -519,6 +592,7 @@ MixedMesh conform(const Adjacency& adj, const std::vector<Candidate>& cand, std:
   }
   stats.hanging_quads = L.hanging;
   stats.closing_pyramids = L.pyramids;
+  stats.closing_fans = L.fans;
   stats.closing_stars = L.stars;
   stats.remeshed_cavities = L.remeshed;
   stats.slivers_absorbed = L.slivers;
