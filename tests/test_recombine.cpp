@@ -253,6 +253,21 @@ TetMesh refined_cube_tets() {
 }
 const CandidateOptions loose{0.1, 40.0};
 
+// Closing the open quads of TetGen's unstructured tets of the cube: the stars centred on a vertex of their cavity
+// add no point (each other star adds its centre), and the result is valid and conforming.
+TEST(Recombine, StarsOnAVertexAddNoPoint) {
+  const TetMesh tets = refined_cube_tets();
+  RecombineStats st;
+  const MixedMesh out = recombine(tets, {}, &st);
+  lattice::expect_valid_recombination(out, tets);
+  std::printf("refined cube: %zu pyramids, %zu fans, %zu stars (%zu on a vertex), %zu remeshed, %zu given back\n",
+              st.closing_pyramids, st.closing_fans, st.closing_stars, st.closing_vertex_stars, st.remeshed_cavities,
+              st.dropped_for_conformity);
+  EXPECT_GT(st.closing_vertex_stars, 0u);
+  EXPECT_LE(st.closing_vertex_stars, st.closing_stars);
+  EXPECT_EQ(out.points.size(), tets.points.size() + st.closing_stars - st.closing_vertex_stars + st.remesh_points);
+}
+
 // Greedy against the exact maximum on conflict graphs of unstructured tets: how far from optimal the paper's
 // heuristic is. The exact search runs on subgraphs of 60 candidates.
 TEST(Recombine, GreedyIsCloseToTheExactMaximum) {

@@ -37,7 +37,7 @@ struct Layout {
   std::vector<Point> points;  // the input's, plus star centres
   std::vector<Cell> cells;
   std::vector<int> drop;
-  std::size_t hanging = 0, pyramids = 0, fans = 0, stars = 0, remeshed = 0, slivers = 0;
+  std::size_t hanging = 0, pyramids = 0, fans = 0, stars = 0, vertex_stars = 0, remeshed = 0, remesh_points = 0, slivers = 0;
 };
 
 class Closer {
@@ -343,15 +343,17 @@ class Closer {
         continue;
       }
       // The star's cells for a centre: a pyramid on each quad, a tet on each other face; the worst quality tells.
+      // The centre is a new point, or one of the cavity's own vertices: then the faces around it need no cell (a
+      // quad around it cannot be closed by it).
       const int c = static_cast<int>(points_.size());
       points_.push_back({0, 0, 0});
-      auto build = [&](const Point& centre, std::vector<Cell>* cells, std::vector<int>* grow) {
-        points_[c] = centre;
+      auto cone = [&](int apex, std::vector<Cell>* cells, std::vector<int>* grow) {
         double worst = 1.0;
         std::vector<char> quad_done(quads.size(), 0);
         for (const auto& [k, e] : faces) {
           if (e.count != 1) continue;
           const auto qi = quad_of.find(k);
+          if (qi == quad_of.end() && std::find(k.begin(), k.end(), apex) != k.end()) continue;
           Cell cell;
           if (qi != quad_of.end()) {
             const auto idx = static_cast<std::size_t>(std::find(quads.begin(), quads.end(), qi->second) - quads.begin());
@@ -359,10 +361,10 @@ class Closer {
             quad_done[idx] = 1;
             cell.type = CellType::pyramid;
             std::copy(qi->second->v.begin(), qi->second->v.end(), cell.v.begin());
-            cell.v[4] = c;
+            cell.v[4] = apex;
           } else {
             cell.type = CellType::tet;
-            cell.v = {e.v[0], e.v[1], e.v[2], c, -1, -1, -1, -1};
+            cell.v = {e.v[0], e.v[1], e.v[2], apex, -1, -1, -1, -1};
           }
           const double q = scaled_jacobian(points_, cell.type, cell.v.data());
           worst = std::min(worst, q);
@@ -378,6 +380,10 @@ class Closer {
           if (!done) worst = -1.0;
         return worst;
       };
+      auto build = [&](const Point& centre, std::vector<Cell>* cells, std::vector<int>* grow) {
+        points_[c] = centre;
+        return cone(c, cells, grow);
+      };
       // Centres tried: the mean of the cavity's boundary vertices, then a pattern search that moves it toward the
       // best worst quality (a few dozen evaluations: cavities are small).
       std::vector<int> verts;
@@ -385,6 +391,23 @@ class Closer {
         if (e.count == 1) verts.insert(verts.end(), k.begin(), k.end());
       std::sort(verts.begin(), verts.end());
       verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+      // First a vertex of the cavity it is star-shaped from, the best if several: fewer cells, and no new point.
+      int best_vertex = -1;
+      double best_at_vertex = star_min_quality;
+      for (int v : verts) {
+        const double q = cone(v, nullptr, nullptr);
+        if (q > best_at_vertex) best_at_vertex = q, best_vertex = v;
+      }
+      if (best_vertex >= 0) {
+        points_.pop_back();
+        std::vector<Cell> cells;
+        cone(best_vertex, &cells, nullptr);
+        for (int t : cavity) free_[t] = 0;
+        closed_.insert(quads.begin(), quads.end());
+        out.insert(out.end(), cells.begin(), cells.end());
+        ++vertex_stars_;
+        return true;
+      }
       Point centre{0, 0, 0};
       for (int v : verts) centre = centre + (1.0 / static_cast<double>(verts.size())) * m_.points[v];
       double radius = 0;
@@ -444,6 +467,9 @@ class Closer {
   std::map<Key3, const OpenQuad*> any_quad_ = {};
   std::set<const OpenQuad*> closed_ = {};
   std::set<int> behind_open_quad_ = {};
+
+ public:
+  std::size_t vertex_stars_ = 0;  // stars centred on a vertex of their cavity
 
  public:
   bool is_closed(const OpenQuad* q) const { return closed_.count(q) > 0; }
@@ -549,8 +575,10 @@ Layout lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const s
       }
       if (found && !closed) {
         std::vector<const OpenQuad*> grown = quads;
+        const std::size_t before = L.points.size();
         closed = closer.remesh(grown, L.cells);
         L.remeshed += closed;
+        L.remesh_points += L.points.size() - before;
       }
       // Not closed: give back the worst cell of the group only (often a skewed hex grown into a hole), and try
       // again; the good cells around a hole usually survive.
@@ -569,6 +597,7 @@ Layout lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const s
       std::copy(m.tets[t].begin(), m.tets[t].end(), c.v.begin());
       L.cells.push_back(c);
     }
+  L.vertex_stars = closer.vertex_stars_;
   return L;
 }
 
@@ -594,7 +623,9 @@ MixedMesh conform(const Adjacency& adj, const std::vector<Candidate>& cand, std:
   stats.closing_pyramids = L.pyramids;
   stats.closing_fans = L.fans;
   stats.closing_stars = L.stars;
+  stats.closing_vertex_stars = L.vertex_stars;
   stats.remeshed_cavities = L.remeshed;
+  stats.remesh_points = L.remesh_points;
   stats.slivers_absorbed = L.slivers;
   if (options.level == RecombineLevel::hex_prism_pyramid) {
     stats.boundary_pyramids = boundary_pyramids(L.cells, L.points, boundary, options);
