@@ -69,6 +69,7 @@ add_library(hexdom_core
   src/recombine/conflicts.cpp
   src/recombine/select.cpp
   src/recombine/leftover_pyramids.cpp
+  src/recombine/closer.cpp
   src/recombine/conform.cpp
   src/recombine/recombine.cpp
   src/report.cpp

@@ -193,7 +193,6 @@ void print_result(const Global& g, const std::string& output, const hexdom::Mesh
   std::cout << "recombination: " << s.hex_candidates << " hex and " << s.prism_candidates << " prism candidates, "
             << s.conflicting_candidates << " left out for conflicts; " << s.greedy_hexes << " hexes by greedy, +" << s.hexes_from_local_search
             << " by swaps; " << s.dropped_for_conformity << " given back, " << s.closing_pyramids << " pyramids, "
-            << s.closing_fans << " fans of three, "
             << s.closing_stars << " stars (" << s.closing_vertex_stars << " on a vertex), " << s.remeshed_cavities << " cavities remeshed to conform; "
             << s.boundary_pyramids << " pyramids on boundary quads, " << s.octahedron_pyramids << " octahedra made two\n"
             << "recombination time: candidates " << s.seconds_candidates << " s, conflicts " << s.seconds_conflicts

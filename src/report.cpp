@@ -122,7 +122,7 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
                         {"conflicting_candidates", rs.conflicting_candidates},             {"greedy_hexes", rs.greedy_hexes},
                         {"hexes_from_local_search", rs.hexes_from_local_search},
                         {"given_back", rs.dropped_for_conformity}, {"closing_pyramids", rs.closing_pyramids},
-                        {"closing_fans", rs.closing_fans}, {"closing_vertex_stars", rs.closing_vertex_stars},
+                        {"closing_vertex_stars", rs.closing_vertex_stars},
                         {"closing_stars", rs.closing_stars},     {"remeshed_cavities", rs.remeshed_cavities},
                         {"boundary_pyramids", rs.boundary_pyramids}, {"octahedron_pyramids", rs.octahedron_pyramids}};
   j["timings"] = timings_json(r.timings);

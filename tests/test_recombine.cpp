@@ -120,8 +120,8 @@ TEST(Recombine, FanOfThreeTetsClosesAQuad) {
   }
   RecombineStats st;
   const MixedMesh out = recombine(m, {}, &st);
-  EXPECT_EQ(st.closing_fans, 1u);
-  EXPECT_EQ(st.closing_stars, 0u);
+  EXPECT_EQ(st.closing_stars, 1u);
+  EXPECT_EQ(st.closing_vertex_stars, 1u);  // on the fan: one of the two points below
   ASSERT_EQ(out.cells.size(), 4u);
   std::map<CellType, int> types;
   for (const Cell& c : out.cells) types[c.type]++;
@@ -260,8 +260,8 @@ TEST(Recombine, StarsOnAVertexAddNoPoint) {
   RecombineStats st;
   const MixedMesh out = recombine(tets, {}, &st);
   lattice::expect_valid_recombination(out, tets);
-  std::printf("refined cube: %zu pyramids, %zu fans, %zu stars (%zu on a vertex), %zu remeshed, %zu given back\n",
-              st.closing_pyramids, st.closing_fans, st.closing_stars, st.closing_vertex_stars, st.remeshed_cavities,
+  std::printf("refined cube: %zu pyramids, %zu stars (%zu on a vertex), %zu remeshed, %zu given back\n",
+              st.closing_pyramids, st.closing_stars, st.closing_vertex_stars, st.remeshed_cavities,
               st.dropped_for_conformity);
   EXPECT_GT(st.closing_vertex_stars, 0u);
   EXPECT_LE(st.closing_vertex_stars, st.closing_stars);

@@ -36,7 +36,6 @@ struct RecombineStats {
   std::size_t dropped_for_conformity = 0;  // selected cells given back to tets because a quad face could not be closed
   std::size_t closing_pyramids = 0;        // pyramids made from two tets to close a quad face
   std::size_t closing_vertex_stars = 0;     // of the stars, those centred on a vertex of their cavity (no new point)
-  std::size_t closing_fans = 0;            // three tets around a quad's diagonal made a pyramid and two tets
   std::size_t closing_stars = 0;           // cavities closed by a new centre point (pyramids on quads, tets)
   std::size_t remeshed_cavities = 0;       // cavities closed by pyramids on new apexes and TetGen
   std::size_t remesh_points = 0;           // points those remeshings added (each other star adds its centre)

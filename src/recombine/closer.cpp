@@ -1,0 +1,390 @@
+#include "closer.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <numeric>
+
+#include "hexdom/error.hpp"
+#include "hexdom/quality.hpp"
+#include "hexdom/tetrahedralize.hpp"
+#include "hexdom/validate.hpp"
+
+namespace hexdom::recombination {
+
+Closer::Closer(const TetMesh& m, std::vector<char>& free_tet, std::vector<Point>& points)
+    : m_(m), free_(free_tet), points_(points) {
+  by_face_.reserve(2 * m.tets.size());
+  for (int t = 0; t < static_cast<int>(m.tets.size()); ++t)
+    if (free_[t])
+      for (int k = 0; k < 4; ++k) {
+        const Tet& x = m.tets[t];
+        auto slot = by_face_.try_emplace(key3(x[(k + 1) % 4], x[(k + 2) % 4], x[(k + 3) % 4]), std::array<int, 2>{-1, -1});
+        auto& s = slot.first->second;
+        (s[0] < 0 ? s[0] : s[1]) = t;
+      }
+}
+
+void Closer::set_open_quads(const std::vector<OpenQuad>& open) {
+  for (const OpenQuad& q : open)
+    if (q.tet[0] >= 0) {
+      any_quad_[q.tri[0]] = any_quad_[q.tri[1]] = &q;
+      behind_open_quad_.insert(q.tet.begin(), q.tet.end());
+    }
+}
+
+bool Closer::pyramid(const OpenQuad& q, std::vector<Cell>& out) {
+  if (q.tet[0] < 0 || q.tet[1] < 0 || q.tet[0] == q.tet[1] || !free_[q.tet[0]] || !free_[q.tet[1]]) return false;
+  const int a0 = apex(q.tet[0], q.tri[0]), a1 = apex(q.tet[1], q.tri[1]);
+  if (a0 < 0 || a0 != a1) return false;
+  Cell c;
+  c.type = CellType::pyramid;
+  std::copy(q.v.begin(), q.v.end(), c.v.begin());
+  c.v[4] = a0;
+  if (scaled_jacobian(points_, CellType::pyramid, c.v.data()) <= star_min_quality) return false;
+  free_[q.tet[0]] = free_[q.tet[1]] = 0;
+  closed_.insert(&q);
+  out.push_back(c);
+  return true;
+}
+
+bool Closer::remesh(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out) {
+  Cavity cav(quads);
+  std::vector<int>& cavity = cav.tets;
+  std::map<Key3, const OpenQuad*>& quad_of = cav.quad_of;
+  const auto take = [&](const OpenQuad* q) { cav.take(q); };
+  for (int ring = 0; ring <= remesh_rings; ++ring) {
+    if (ring > 0) {  // one more layer of free tets around the cavity
+      const std::vector<int> before = cavity;
+      for (int t : before) {
+        const Tet& x = m_.tets[t];
+        for (int k = 0; k < 4; ++k) {
+          const Key3 f = key3(x[(k + 1) % 4], x[(k + 2) % 4], x[(k + 3) % 4]);
+          if (quad_of.count(f)) continue;
+          const int n = tet_at(f, t);
+          if (n >= 0) cavity.push_back(n);
+        }
+      }
+    }
+    if (try_remesh(quads, quad_of, cavity, take, out)) return true;
+  }
+  return false;
+}
+
+template <class Take>
+bool Closer::try_remesh(std::vector<const OpenQuad*>& quads, std::map<Key3, const OpenQuad*>& quad_of,
+                  std::vector<int>& cavity, const Take& take, std::vector<Cell>& out) {
+  std::map<Key3, std::array<int, 3>> faces;  // one-cavity-tet faces, outward from the cavity
+  std::map<Key3, int> count;
+  for (bool joined = true; joined;) {
+    std::sort(cavity.begin(), cavity.end());
+    cavity.erase(std::unique(cavity.begin(), cavity.end()), cavity.end());
+    for (int t : cavity)
+      if (t < 0 || !free_[t]) return false;
+    faces.clear();
+    count.clear();
+    for (int t : cavity) {
+      const Tet& x = m_.tets[t];
+      const int f[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+      for (const auto& l : f) {
+        const Key3 k = key3(x[l[0]], x[l[1]], x[l[2]]);
+        ++count[k];
+        faces[k] = {x[l[0]], x[l[1]], x[l[2]]};
+      }
+    }
+    // Another open quad reached by the cavity joins it.
+    joined = false;
+    for (const auto& [k, n] : count) {
+      if (n != 1 || quad_of.count(k)) continue;
+      const auto other = any_quad_.find(k);
+      if (other == any_quad_.end() || closed_.count(other->second)) continue;
+      quads.push_back(other->second);
+      take(other->second);
+      joined = true;
+    }
+    if (quads.size() > max_star_quads) return false;
+  }
+  for (double height : {0.3, 0.15}) {
+    Surface cavity_surface;
+    std::map<int, int> local;
+    std::vector<int> global;
+    auto id = [&](int v) {
+      const auto [it, fresh] = local.emplace(v, static_cast<int>(global.size()));
+      if (fresh) {
+        global.push_back(v);
+        cavity_surface.points.push_back(points_[v]);
+      }
+      return it->second;
+    };
+    std::vector<Cell> pyramids;
+    std::vector<char> quad_done(quads.size(), 0);
+    bool ok = true;
+    for (const auto& [k, f] : faces) {
+      if (count[k] != 1) continue;
+      const auto qi = quad_of.find(k);
+      if (qi == quad_of.end()) {
+        cavity_surface.triangles.push_back({id(f[0]), id(f[1]), id(f[2])});
+        continue;
+      }
+      const auto idx = static_cast<std::size_t>(std::find(quads.begin(), quads.end(), qi->second) - quads.begin());
+      if (quad_done[idx]) continue;
+      quad_done[idx] = 1;
+      const auto& v = qi->second->v;
+      Point centre{0, 0, 0};
+      double edge = 0;
+      for (int j = 0; j < 4; ++j) {
+        centre = centre + 0.25 * points_[v[j]];
+        edge += 0.25 * norm(points_[v[(j + 1) % 4]] - points_[v[j]]);
+      }
+      Vec3 n = cross(points_[v[2]] - points_[v[0]], points_[v[3]] - points_[v[1]]);
+      n = (1.0 / norm(n)) * n;
+      const int apex = static_cast<int>(points_.size());
+      points_.push_back(centre + (height * edge) * n);
+      Cell p;
+      p.type = CellType::pyramid;
+      std::copy(v.begin(), v.end(), p.v.begin());
+      p.v[4] = apex;
+      if (scaled_jacobian(points_, CellType::pyramid, p.v.data()) <= star_min_quality) ok = false;
+      pyramids.push_back(p);
+      // The pyramid's side triangles, outward from the rest of the cavity (= toward the pyramid).
+      for (int j = 0; j < 4; ++j) cavity_surface.triangles.push_back({id(v[j]), id(apex), id(v[(j + 1) % 4])});
+    }
+    for (char done : quad_done) ok = ok && done;
+    SurfaceReport report;
+    if (ok) report = check_surface(cavity_surface);
+    if (ok && report.valid() && report.flipped_triangles == 0) {
+      try {
+        TetgenOptions o;  // quality refinement on: TetGen may add points inside the cavity, never on its faces
+        const TetgenResult r = tetrahedralize(cavity_surface, o);
+        bool good = true;
+        for (const Tet& t : r.mesh.tets) {
+          const int tv[4] = {t[0], t[1], t[2], t[3]};
+          good = good && scaled_jacobian(r.mesh.points, CellType::tet, tv) > star_min_quality;
+        }
+        if (!good) throw Error(ExitCode::meshing_failed, "poor cavity tets");
+        // TetGen's points: the cavity's (same coordinates, maybe renumbered), then its own.
+        std::map<Point, int> by_position;
+        for (std::size_t i = 0; i < global.size(); ++i) by_position[cavity_surface.points[i]] = global[i];
+        std::vector<int> to_global(r.mesh.points.size());
+        for (std::size_t i = 0; i < r.mesh.points.size(); ++i) {
+          const auto it = by_position.find(r.mesh.points[i]);
+          if (it != by_position.end()) {
+            to_global[i] = it->second;
+          } else {
+            to_global[i] = static_cast<int>(points_.size());
+            points_.push_back(r.mesh.points[i]);
+          }
+        }
+        for (int t : cavity) free_[t] = 0;
+        closed_.insert(quads.begin(), quads.end());
+        out.insert(out.end(), pyramids.begin(), pyramids.end());
+        for (const Tet& t : r.mesh.tets) {
+          Cell c;
+          for (int j = 0; j < 4; ++j) c.v[j] = to_global[t[j]];
+          out.push_back(c);
+        }
+        return true;
+      } catch (const Error&) {
+        // TetGen could not mesh this cavity: try a lower apex, a larger cavity, or give the cell back.
+      }
+    }
+    points_.resize(points_.size() - pyramids.size());
+  }
+  return false;
+}
+
+bool Closer::star(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out) {
+  Cavity cav(quads);
+  std::vector<int>& cavity = cav.tets;
+  const std::map<Key3, const OpenQuad*>& quad_of = cav.quad_of;
+  for (int round = 0; round <= star_growth_rounds; ++round) {
+    std::sort(cavity.begin(), cavity.end());
+    cavity.erase(std::unique(cavity.begin(), cavity.end()), cavity.end());
+    for (int t : cavity)
+      if (!free_[t]) return false;
+    std::map<Key3, Face> faces = faces_of(cavity);
+    // Another open quad reached by the cavity joins it, and the round starts again.
+    bool joined = false;
+    for (const auto& [k, e] : faces) {
+      if (e.count != 1 || quad_of.count(k)) continue;
+      const auto other = any_quad_.find(k);
+      if (other == any_quad_.end()) continue;
+      quads.push_back(other->second);
+      cav.take(other->second);
+      joined = true;
+    }
+    if (joined) {
+      --round;
+      if (quads.size() > max_star_quads) return false;
+      continue;
+    }
+    // The star's cells for a centre: a pyramid on each quad, a tet on each other face; the worst quality tells.
+    // The centre is a new point, or one of the cavity's own vertices: then the faces around it need no cell (a
+    // quad around it cannot be closed by it).
+    const int c = static_cast<int>(points_.size());
+    points_.push_back({0, 0, 0});
+    auto cone = [&](const std::map<Key3, Face>& fs, int apex, std::vector<Cell>* cells, std::vector<int>* grow) {
+      double worst = 1.0;
+      std::vector<char> quad_done(quads.size(), 0);
+      for (const auto& [k, e] : fs) {
+        if (e.count != 1) continue;
+        const auto qi = quad_of.find(k);
+        if (qi == quad_of.end() && std::find(k.begin(), k.end(), apex) != k.end()) continue;
+        Cell cell;
+        if (qi != quad_of.end()) {
+          const auto idx = static_cast<std::size_t>(std::find(quads.begin(), quads.end(), qi->second) - quads.begin());
+          if (quad_done[idx]) continue;  // its other triangle made the pyramid already
+          quad_done[idx] = 1;
+          cell.type = CellType::pyramid;
+          std::copy(qi->second->v.begin(), qi->second->v.end(), cell.v.begin());
+          cell.v[4] = apex;
+        } else {
+          cell.type = CellType::tet;
+          cell.v = {e.v[0], e.v[1], e.v[2], apex, -1, -1, -1, -1};
+        }
+        const double q = scaled_jacobian(points_, cell.type, cell.v.data());
+        worst = std::min(worst, q);
+        if (cells) cells->push_back(cell);
+        // Where the centre does not see a face, the cavity may grow across it (a free tet, not a quad).
+        if (grow && q <= star_min_quality && qi == quad_of.end()) {
+          const int behind = tet_at(k, e.tet);
+          if (behind >= 0 && !std::binary_search(cavity.begin(), cavity.end(), behind)) grow->push_back(behind);
+        }
+      }
+      // Every quad must have both its triangles on the cavity's boundary.
+      for (char done : quad_done)
+        if (!done) worst = -1.0;
+      return worst;
+    };
+    auto build = [&](const Point& centre, std::vector<Cell>* cells, std::vector<int>* grow) {
+      points_[c] = centre;
+      return cone(faces, c, cells, grow);
+    };
+    // Centres tried: the mean of the cavity's boundary vertices, then a pattern search that moves it toward the
+    // best worst quality (a few dozen evaluations: cavities are small).
+    std::vector<int> verts;
+    for (const auto& [k, e] : faces)
+      if (e.count == 1) verts.insert(verts.end(), k.begin(), k.end());
+    std::sort(verts.begin(), verts.end());
+    verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+    // First a vertex of the cavity it is star-shaped from, the best if several: fewer cells, and no new point.
+    // Then the same with the tets around each quad's diagonal added (three tets around it make a pyramid and
+    // two tets), then with every tet across the cavity's faces, where those tets are behind no other open quad
+    // and the cavity meets no other open quad.
+    auto on_a_vertex = [&](const std::vector<int>& tets, const std::map<Key3, Face>& tet_faces) {
+      int best_vertex = -1;
+      double best_at_vertex = star_min_quality;
+      for (const auto& [k, e] : tet_faces)
+        if (e.count == 1)
+          for (int v : k) {
+            const double q = cone(tet_faces, v, nullptr, nullptr);
+            if (q > best_at_vertex || (q == best_at_vertex && best_vertex >= 0 && v < best_vertex))
+              best_at_vertex = q, best_vertex = v;
+          }
+      if (best_vertex < 0) return false;
+      points_.pop_back();
+      std::vector<Cell> cells;
+      cone(tet_faces, best_vertex, &cells, nullptr);
+      for (int t : tets) free_[t] = 0;
+      closed_.insert(quads.begin(), quads.end());
+      out.insert(out.end(), cells.begin(), cells.end());
+      ++vertex_stars_;
+      return true;
+    };
+    if (on_a_vertex(cavity, faces)) return true;
+    if (round == 0) {
+      std::vector<int> fanned = cavity;
+      bool usable = true;
+      for (const OpenQuad* q : quads) usable = usable && add_diagonal_fan(*q, fanned);
+      std::sort(fanned.begin(), fanned.end());
+      fanned.erase(std::unique(fanned.begin(), fanned.end()), fanned.end());
+      if (usable && fanned.size() > cavity.size()) {
+        const std::map<Key3, Face> fanned_faces = faces_of(fanned);
+        for (const auto& [k, e] : fanned_faces)
+          if (e.count == 1 && !quad_of.count(k) && any_quad_.count(k)) usable = false;
+        if (usable && on_a_vertex(fanned, fanned_faces)) return true;
+      }
+      // Last, the cavity with every free tet across its faces (none behind another open quad).
+      {
+        std::vector<int> ring = cavity;
+        for (const auto& [k, e] : faces) {
+          if (e.count != 1 || quad_of.count(k)) continue;
+          const int behind = tet_at(k, e.tet);
+          if (behind >= 0 && !behind_open_quad_.count(behind)) ring.push_back(behind);
+        }
+        std::sort(ring.begin(), ring.end());
+        ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+        const std::map<Key3, Face> ring_faces = faces_of(ring);
+        bool ok = ring.size() > cavity.size();
+        for (const auto& [k, e] : ring_faces)
+          if (e.count == 1 && !quad_of.count(k) && any_quad_.count(k)) ok = false;
+        if (ok && on_a_vertex(ring, ring_faces)) return true;
+      }
+    }
+    Point centre{0, 0, 0};
+    for (int v : verts) centre = centre + (1.0 / static_cast<double>(verts.size())) * m_.points[v];
+    double radius = 0;
+    for (int v : verts) radius = std::max(radius, norm(m_.points[v] - centre));
+    double best = build(centre, nullptr, nullptr);
+    for (double step = 0.25 * radius; step > 0.01 * radius && best <= star_min_quality; step *= 0.5) {
+      bool moved = true;
+      while (moved && best <= star_min_quality) {
+        moved = false;
+        for (int axis = 0; axis < 3; ++axis)
+          for (double sign : {-1.0, 1.0}) {
+            Point trial = centre;
+            trial[axis] += sign * step;
+            const double q = build(trial, nullptr, nullptr);
+            if (q > best) best = q, centre = trial, moved = true;
+          }
+      }
+    }
+    std::vector<Cell> cells;
+    std::vector<int> grow;
+    build(centre, &cells, &grow);
+    if (best > star_min_quality) {
+      for (int t : cavity) free_[t] = 0;
+      closed_.insert(quads.begin(), quads.end());
+      out.insert(out.end(), cells.begin(), cells.end());
+      return true;
+    }
+    points_.pop_back();
+    if (grow.empty()) return false;
+    cavity.insert(cavity.end(), grow.begin(), grow.end());
+  }
+  return false;
+}
+
+std::map<Key3, Closer::Face> Closer::faces_of(const std::vector<int>& tets) const {
+  std::map<Key3, Face> faces;
+  for (int t : tets) {
+    const Tet& x = m_.tets[t];
+    const int f[4][3] = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};  // each face reversed: inward
+    for (const auto& l : f) {
+      auto& e = faces.try_emplace(key3(x[l[0]], x[l[1]], x[l[2]]), Face{0, {}, t}).first->second;
+      ++e.count;
+      e.v = {x[l[0]], x[l[1]], x[l[2]]};
+    }
+  }
+  return faces;
+}
+
+bool Closer::add_diagonal_fan(const OpenQuad& q, std::vector<int>& tets) const {
+  int diagonal[2], n = 0;
+  for (int v : q.tri[0])
+    if (std::find(q.tri[1].begin(), q.tri[1].end(), v) != q.tri[1].end() && n < 2) diagonal[n++] = v;
+  if (n != 2 || q.tet[0] < 0 || q.tet[1] < 0) return false;
+  int t = q.tet[0];
+  Key3 f = q.tri[0];
+  for (int steps = 0; steps < 6; ++steps) {
+    f = key3(diagonal[0], diagonal[1], apex(t, f));
+    const int next = tet_at(f, t);
+    if (next < 0) return false;
+    if (next == q.tet[1]) return true;
+    if (behind_open_quad_.count(next)) return false;
+    tets.push_back(next);
+    t = next;
+  }
+  return false;
+}
+
+}  // namespace hexdom::recombination

@@ -1,0 +1,106 @@
+// The closing of open quad faces (src/recombine/conform.cpp): a quad of a chosen cell that faces two tets is
+// closed by a pyramid on them, by a star over the cavity behind it (centred on one of its vertices, else on a new
+// point), or by TetGen on the cavity as the last resort.
+#pragma once
+#include <array>
+#include <map>
+#include <set>
+#include <vector>
+
+#include "internal.hpp"
+
+namespace hexdom::recombination {
+
+constexpr double star_min_quality = 0.02;  // a closing cell below this (or inverted) is not accepted
+constexpr int star_growth_rounds = 8;
+constexpr std::size_t max_star_quads = 24;
+constexpr int remesh_rings = 2;  // a cavity larger than this is not star-shaped in practice
+
+struct OpenQuad {
+  std::array<int, 4> v;  // outward from its cell: into the region to close
+  int owner;             // candidate index
+  std::array<Key3, 2> tri;  // the two tet faces behind it (one diagonal), when found
+  std::array<int, 2> tet{-1, -1};
+};
+
+// The tets of a cavity and the open quads it closes, by their two triangles.
+struct Cavity {
+  explicit Cavity(const std::vector<const OpenQuad*>& quads) {
+    for (const OpenQuad* q : quads) take(q);
+  }
+  void take(const OpenQuad* q) {
+    quad_of[q->tri[0]] = quad_of[q->tri[1]] = q;
+    for (int t : q->tet)
+      if (t >= 0) tets.push_back(t);
+  }
+  std::vector<int> tets;
+  std::map<Key3, const OpenQuad*> quad_of;
+};
+
+class Closer {
+ public:
+  // Over the tets of `m` still free (`free_tet`, updated as tets are used); new points go to `points`.
+  Closer(const TetMesh& m, std::vector<char>& free_tet, std::vector<Point>& points);
+
+  // The open quads of the layout: a cavity that reaches one of them must close it too.
+  void set_open_quads(const std::vector<OpenQuad>& open);
+
+  // The two tets behind a quad share their fourth vertex: one pyramid.
+  bool pyramid(const OpenQuad& q, std::vector<Cell>& out);
+
+  // A star over the cavity made of the tets behind `quads` (grown where needed): centred on one of the cavity's
+  // vertices if it is star-shaped from one (no new point), else on a new point. `quads` may grow: an open quad
+  // whose triangle the cavity reaches must be closed by the same star.
+  bool star(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out);
+
+  // The last resort, as the cavity is: a pyramid on each quad with a new apex a little inside, and TetGen for
+  // the rest of the cavity (its faces kept, interior points allowed). The cavity's surface is validated first, so
+  // a pyramid that pokes through a face makes this fail cleanly.
+  bool remesh(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out);
+
+  bool is_closed(const OpenQuad* q) const { return closed_.count(q) > 0; }
+  // The free tet behind a triangle, other than `not_this`.
+  int tet_at(const Key3& k, int not_this = -1) const {
+    const auto it = by_face_.find(k);
+    if (it == by_face_.end()) return -1;
+    for (int t : it->second)
+      if (t >= 0 && t != not_this && free_[t]) return t;
+    return -1;
+  }
+  std::size_t vertex_stars() const { return vertex_stars_; }
+
+ private:
+  // Faces of a set of tets, oriented into it, with how many of the tets have each.
+  struct Face {
+    int count;
+    std::array<int, 3> v;
+    int tet;
+  };
+  std::map<Key3, Face> faces_of(const std::vector<int>& tets) const;
+
+  // Adds the free tets around the quad's diagonal between its two tets (the fan from one to the other); false if
+  // one is missing, taken, behind another open quad, or the fan is long.
+  bool add_diagonal_fan(const OpenQuad& q, std::vector<int>& tets) const;
+
+  template <class Take>
+  bool try_remesh(std::vector<const OpenQuad*>& quads, std::map<Key3, const OpenQuad*>& quad_of,
+                  std::vector<int>& cavity, const Take& take, std::vector<Cell>& out);
+
+  // The vertex of tet t not on its face f.
+  int apex(int t, const Key3& f) const {
+    for (int x : m_.tets[t])
+      if (x != f[0] && x != f[1] && x != f[2]) return x;
+    return -1;
+  }
+
+  const TetMesh& m_;
+  std::vector<char>& free_;
+  std::vector<Point>& points_;
+  FaceMap<std::array<int, 2>> by_face_ = {};
+  std::map<Key3, const OpenQuad*> any_quad_ = {};
+  std::set<const OpenQuad*> closed_ = {};
+  std::set<int> behind_open_quad_ = {};
+  std::size_t vertex_stars_ = 0;  // stars centred on a vertex of their cavity
+};
+
+}  // namespace hexdom::recombination
