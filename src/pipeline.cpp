@@ -72,6 +72,7 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   auto say = [&](const std::string& s) {
     if (progress) progress(s, -1.0);
   };
+  start_tetgen_worker();  // before the program grows (tetrahedralize.hpp)
   MeshResult r;
   Stopwatch clock(r.timings);
 

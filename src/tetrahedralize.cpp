@@ -210,6 +210,9 @@ class Worker {
     return status;
   }
   std::mutex mutex;
+  void start_if_needed() {
+    if (pid_ < 0) start();
+  }
 
  private:
   bool start() {
@@ -256,6 +259,12 @@ const char* tetgen_reason(std::int64_t code) {
 }
 
 }  // namespace
+
+void start_tetgen_worker() {
+  Worker& w = worker();
+  std::lock_guard<std::mutex> lock(w.mutex);
+  w.start_if_needed();
+}
 
 TetgenResult tetrahedralize(const Surface& surface, const TetgenOptions& options) {
   Worker& w = worker();

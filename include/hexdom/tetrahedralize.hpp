@@ -32,4 +32,8 @@ struct TetgenResult {
 // from outside) are removed, so nested shells are holes.
 TetgenResult tetrahedralize(const Surface& surface, const TetgenOptions& options);
 
+// Forks TetGen's worker now, while the program is small: the worker's resident size counts the parent's pages it
+// was forked with (tens of MB once the input is read and resampled). The first tetrahedralize() does it otherwise.
+void start_tetgen_worker();
+
 }  // namespace hexdom
