@@ -324,8 +324,8 @@ TEST(Pipeline, ResampledCubeHemisphere) {
     EXPECT_NEAR(m->stats.volume, m->surface.volume, 5e-3 * m->surface.volume);
     lattice::expect_cells_within_limits(m->mesh);
   }
-  EXPECT_GE(r.stats.hex_ratio_number, 0.52);
-  EXPECT_GE(r.stats.hex_ratio_volume, 0.88);
+  EXPECT_GE(r.stats.hex_ratio_number, 0.60);
+  EXPECT_GE(r.stats.hex_ratio_volume, 0.90);
   EXPECT_GT(r.stats.hex_ratio_number, frontal.stats.hex_ratio_number);
   EXPECT_GT(r.stats.hex_ratio_volume, frontal.stats.hex_ratio_volume);
 }
@@ -361,7 +361,7 @@ TEST(PaperSize, CubeHemisphereSmoothBeatsFrontal) {
     EXPECT_LT(m->stats.vertices, 19000u);
     lattice::expect_cells_within_limits(m->mesh);
   }
-  EXPECT_GE(smooth.stats.hex_ratio_number, 0.70);
+  EXPECT_GE(smooth.stats.hex_ratio_number, 0.73);
   EXPECT_GE(smooth.stats.hex_ratio_volume, 0.94);
   EXPECT_GT(smooth.stats.hex_ratio_number, frontal.stats.hex_ratio_number + 0.08);
   EXPECT_GT(smooth.stats.hex_ratio_volume, frontal.stats.hex_ratio_volume);
