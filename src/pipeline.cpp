@@ -180,6 +180,7 @@ FieldResult field_file(const std::string& input, const FieldOptions& options, co
   auto say = [&](const std::string& s) {
     if (progress) progress(s, -1.0);
   };
+  start_tetgen_worker();  // before the program grows (tetrahedralize.hpp)
   FieldResult r;
   Stopwatch clock(r.timings);
   say("reading " + input);
