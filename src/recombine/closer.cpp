@@ -271,15 +271,17 @@ bool Closer::star(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out) {
     // two tets), then with every tet across the cavity's faces, where those tets are behind no other open quad
     // and the cavity meets no other open quad.
     auto on_a_vertex = [&](const std::vector<int>& tets, const std::map<Key3, Face>& tet_faces) {
+      std::vector<int> corners;  // of the faces on its boundary, each once, in order (the smallest wins a tie)
+      for (const auto& [k, e] : tet_faces)
+        if (e.count == 1) corners.insert(corners.end(), k.begin(), k.end());
+      std::sort(corners.begin(), corners.end());
+      corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
       int best_vertex = -1;
       double best_at_vertex = star_min_quality;
-      for (const auto& [k, e] : tet_faces)
-        if (e.count == 1)
-          for (int v : k) {
-            const double q = cone(tet_faces, v, nullptr, nullptr);
-            if (q > best_at_vertex || (q == best_at_vertex && best_vertex >= 0 && v < best_vertex))
-              best_at_vertex = q, best_vertex = v;
-          }
+      for (int v : corners) {
+        const double q = cone(tet_faces, v, nullptr, nullptr);
+        if (q > best_at_vertex) best_at_vertex = q, best_vertex = v;
+      }
       if (best_vertex < 0) return false;
       points_.pop_back();
       std::vector<Cell> cells;
@@ -290,35 +292,30 @@ bool Closer::star(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out) {
       ++vertex_stars_;
       return true;
     };
+    // The cavity grown by some tets, if that adds any and reaches no other open quad.
+    auto on_a_vertex_of_grown = [&](std::vector<int> grown) {
+      std::sort(grown.begin(), grown.end());
+      grown.erase(std::unique(grown.begin(), grown.end()), grown.end());
+      if (grown.size() <= cavity.size()) return false;
+      const std::map<Key3, Face> grown_faces = faces_of(grown);
+      for (const auto& [k, e] : grown_faces)
+        if (e.count == 1 && !quad_of.count(k) && any_quad_.count(k)) return false;
+      return on_a_vertex(grown, grown_faces);
+    };
     if (on_a_vertex(cavity, faces)) return true;
     if (round == 0) {
       std::vector<int> fanned = cavity;
       bool usable = true;
       for (const OpenQuad* q : quads) usable = usable && add_diagonal_fan(*q, fanned);
-      std::sort(fanned.begin(), fanned.end());
-      fanned.erase(std::unique(fanned.begin(), fanned.end()), fanned.end());
-      if (usable && fanned.size() > cavity.size()) {
-        const std::map<Key3, Face> fanned_faces = faces_of(fanned);
-        for (const auto& [k, e] : fanned_faces)
-          if (e.count == 1 && !quad_of.count(k) && any_quad_.count(k)) usable = false;
-        if (usable && on_a_vertex(fanned, fanned_faces)) return true;
-      }
+      if (usable && on_a_vertex_of_grown(fanned)) return true;
       // Last, the cavity with every free tet across its faces (none behind another open quad).
-      {
-        std::vector<int> ring = cavity;
-        for (const auto& [k, e] : faces) {
-          if (e.count != 1 || quad_of.count(k)) continue;
-          const int behind = tet_at(k, e.tet);
-          if (behind >= 0 && !behind_open_quad_.count(behind)) ring.push_back(behind);
-        }
-        std::sort(ring.begin(), ring.end());
-        ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
-        const std::map<Key3, Face> ring_faces = faces_of(ring);
-        bool ok = ring.size() > cavity.size();
-        for (const auto& [k, e] : ring_faces)
-          if (e.count == 1 && !quad_of.count(k) && any_quad_.count(k)) ok = false;
-        if (ok && on_a_vertex(ring, ring_faces)) return true;
+      std::vector<int> ring = cavity;
+      for (const auto& [k, e] : faces) {
+        if (e.count != 1 || quad_of.count(k)) continue;
+        const int behind = tet_at(k, e.tet);
+        if (behind >= 0 && !behind_open_quad_.count(behind)) ring.push_back(behind);
       }
+      if (on_a_vertex_of_grown(ring)) return true;
     }
     Point centre{0, 0, 0};
     for (int v : verts) centre = centre + (1.0 / static_cast<double>(verts.size())) * m_.points[v];
