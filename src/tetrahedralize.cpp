@@ -114,9 +114,9 @@ bool run_once(int fd, const Surface& surface, const TetgenOptions& options) {
       for (int k = 0; k < 3; ++k) f.polygonlist[0].vertexlist[k] = surface.triangles[t][k];
       in.facetmarkerlist[t] = static_cast<int>(t) + 1;  // 0 means "no marker" to TetGen
     }
-    const std::string sw = switches(options, !one_piece(surface));
+    std::string sw = switches(options, !one_piece(surface));  // TetGen takes a char*
     if (options.stock_tetgen)
-      tetrahedralize(const_cast<char*>(sw.c_str()), &in, &out);
+      tetrahedralize(sw.data(), &in, &out);
     else
       run_tetgen(sw, in, out);
 
