@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "hexdom/heap.hpp"
+
 namespace hexdom {
 
 namespace {
@@ -143,6 +145,9 @@ void run_tetgen(const std::string& switches, tetgenio& in, tetgenio& out) {
   if (b.quality) m.delaunayrefinement();
   if (b.plc && b.optlevel > 0) m.optimizemesh();
   if (!b.nojettison && (m.dupverts > 0 || m.unuverts > 0)) m.jettisonnodes();
+  // The refinement's queue of bad tets (a sixth of its peak) and the recovery's slices are freed by now but still
+  // resident: given back before the output arrays are mapped, they do not add to the peak.
+  give_back_freed_memory();
   out.firstnumber = in.firstnumber;
   out.mesh_dim = in.mesh_dim;
   m.outnodes(&out);
