@@ -220,8 +220,6 @@ bool Closer::star(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out) {
     // The star's cells for a centre: a pyramid on each quad, a tet on each other face; the worst quality tells.
     // The centre is a new point, or one of the cavity's own vertices: then the faces around it need no cell (a
     // quad around it cannot be closed by it).
-    const int c = static_cast<int>(points_.size());
-    points_.push_back({0, 0, 0});
     auto cone = [&](const std::map<Key3, Face>& fs, int apex, std::vector<Cell>* cells, std::vector<int>* grow) {
       double worst = 1.0;
       std::vector<char> quad_done(quads.size(), 0);
@@ -255,10 +253,6 @@ bool Closer::star(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out) {
         if (!done) worst = -1.0;
       return worst;
     };
-    auto build = [&](const Point& centre, std::vector<Cell>* cells, std::vector<int>* grow) {
-      points_[c] = centre;
-      return cone(faces, c, cells, grow);
-    };
     // Centres tried: the mean of the cavity's boundary vertices, then a pattern search that moves it toward the
     // best worst quality (a few dozen evaluations: cavities are small).
     std::vector<int> verts;
@@ -283,7 +277,6 @@ bool Closer::star(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out) {
         if (q > best_at_vertex) best_at_vertex = q, best_vertex = v;
       }
       if (best_vertex < 0) return false;
-      points_.pop_back();
       std::vector<Cell> cells;
       cone(tet_faces, best_vertex, &cells, nullptr);
       for (int t : tets) free_[t] = 0;
@@ -317,6 +310,13 @@ bool Closer::star(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out) {
       }
       if (on_a_vertex_of_grown(ring)) return true;
     }
+    // Else a new point.
+    const int c = static_cast<int>(points_.size());
+    points_.push_back({0, 0, 0});
+    auto build = [&](const Point& centre, std::vector<Cell>* cells, std::vector<int>* grow) {
+      points_[c] = centre;
+      return cone(faces, c, cells, grow);
+    };
     Point centre{0, 0, 0};
     for (int v : verts) centre = centre + (1.0 / static_cast<double>(verts.size())) * m_.points[v];
     double radius = 0;
