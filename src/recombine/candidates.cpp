@@ -271,6 +271,11 @@ std::vector<Candidate> hex_candidates(const Adjacency& adj, const CandidateOptio
                 common(adj, {v2, v5, v7}, v0, s6, scratch);
                 for (int v6 : s6) {
                   if (v6 == v1 || v6 == v3 || v6 == v4) continue;
+                  // The four corners the loops above could not test yet, as scaled_jacobian tests them (the same
+                  // vertex order, so the same values): most tuples fail here, before make_candidate's work.
+                  if (corner(p, v6, v5, v7, v2) < o.min_quality || corner(p, v2, v3, v1, v6) < o.min_quality ||
+                      corner(p, v5, v4, v6, v1) < o.min_quality || corner(p, v7, v6, v4, v3) < o.min_quality)
+                    continue;
                   const std::array<int, 8> v{v0, v1, v2, v3, v4, v5, v6, v7};
                   // Kept without its tets: the selection does not ask for them (recombine() finds the chosen
                   // ones' again), and a million small lists would stay as freed, fragmented heap.
