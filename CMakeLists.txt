@@ -73,6 +73,7 @@ add_library(hexdom_core
   src/recombine/closer.cpp
   src/recombine/conform.cpp
   src/recombine/recombine.cpp
+  src/optimize.cpp
   src/report.cpp
   src/picture/picture.cpp
   src/picture/display.cpp

@@ -183,6 +183,13 @@ void add_recombine_options(CLI::App* sub, hexdom::RecombineOptions& o) {
       ->check(CLI::NonNegativeNumber);
 }
 
+// The optimization after the recombination, shared by `mesh` and `recombine`.
+void add_optimize_option(CLI::App* sub, hexdom::OptimizeOptions& o) {
+  sub->add_option("--optimize", o.sweeps,
+                  "Sweeps moving the inside vertices near poor cells to raise their scaled Jacobian (default 3; 0: none)")
+      ->check(CLI::NonNegativeNumber);
+}
+
 void print_result(const Global& g, const std::string& output, const hexdom::MeshResult& r) {
   if (g.quiet) return;
   std::cout << "wrote " << output;
@@ -197,6 +204,10 @@ void print_result(const Global& g, const std::string& output, const hexdom::Mesh
             << s.boundary_pyramids << " pyramids on boundary quads, " << s.octahedron_pyramids << " octahedra made two\n"
             << "recombination time: candidates " << s.seconds_candidates << " s, conflicts " << s.seconds_conflicts
             << " s, selection " << s.seconds_selection << " s, conformity " << s.seconds_conformity << " s\n";
+  const hexdom::OptimizeStats& o = r.optimization;
+  if (o.vertices > 0)
+    std::cout << "optimization: " << o.moved << " of " << o.vertices << " vertices near poor cells moved; worst scaled Jacobian "
+              << o.worst_before << " -> " << o.worst_after << "\n";
   std::cout << "time:";
   double total = 0;
   for (const auto& t : r.timings) {
@@ -209,7 +220,7 @@ void print_result(const Global& g, const std::string& output, const hexdom::Mesh
 int run_recombine(const Global& g, const std::string& input, const MeshArgs& a) {
   ProgressPrinter printer(g);
   const hexdom::Progress progress = printer.callback();
-  const hexdom::MeshResult r = hexdom::recombine_file(input, a.options.recombine, progress);
+  const hexdom::MeshResult r = hexdom::recombine_file(input, a.options.recombine, a.options.optimize, progress);
   printer.finish();
   hexdom::WriteOptions w;
   w.binary = a.binary;
@@ -411,6 +422,7 @@ int main(int argc, char** argv) {
   mesh->add_flag("--binary", mesh_args.binary, "Binary .msh instead of ASCII");
   mesh->add_option("--report", mesh_args.report, "Write a JSON report (docs/report-schema.md)");
   add_recombine_options(mesh, mesh_args.options.recombine);
+  add_optimize_option(mesh, mesh_args.options.optimize);
   add_picture_options(mesh, mesh_args.picture, "cells coloured by type, as the paper's Figs. 6, 8, 9");
   mesh->add_option("--picture-order", mesh_args.picture.order_png,
                    "Write a PNG cut view coloured by insertion order (the paper's Fig. 5(d))");
@@ -463,6 +475,7 @@ int main(int argc, char** argv) {
   add_frame_init_option(compare, compare_args.options.frames);
   compare->add_option("--seed", compare_args.options.insertion.seed, "Tie-break seed of the insertion queue (0: by age)");
   add_recombine_options(compare, compare_args.options.recombine);
+  add_optimize_option(compare, compare_args.options.optimize);
   add_picture_options(compare, compare_args.picture, "frontal and smooth side by side");
 
   FieldArgs field_args;
@@ -489,6 +502,7 @@ int main(int argc, char** argv) {
   recombine->add_option("-o,--output", mesh_args.output, "Output mesh (.vtu or .msh)")->required();
   recombine->add_flag("--binary", mesh_args.binary, "Binary .msh instead of ASCII");
   add_recombine_options(recombine, mesh_args.options.recombine);
+  add_optimize_option(recombine, mesh_args.options.optimize);
 
   try {
     app.parse(argc, argv);

@@ -170,6 +170,11 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   tets.mesh = TetMesh{};
   give_back_freed_memory();  // the recombination's candidates and lists, before the statistics and the writer
   clock.lap("recombine");
+  OptimizeOptions optimize = options.optimize;
+  optimize.max_warp_degrees = options.recombine.max_warp_degrees;
+  optimize.min_quality = options.recombine.min_quality;
+  r.optimization = optimize_vertices(r.mesh, optimize);
+  clock.lap("optimization");
   r.stats = compute_stats(r.mesh);
   label_points(r, *boundary, boundary_smoothness, inserted);
   clock.lap("statistics");
@@ -255,7 +260,8 @@ SurfaceRun surface_file(const std::string& input, const ResampleOptions& options
   return run;
 }
 
-MeshResult recombine_file(const std::string& input, const RecombineOptions& options, const Progress& progress) {
+MeshResult recombine_file(const std::string& input, const RecombineOptions& options, const OptimizeOptions& optimize,
+                          const Progress& progress) {
   MeshResult r;
   Stopwatch clock(r.timings);
   if (progress) progress("reading " + input, -1.0);
@@ -267,6 +273,11 @@ MeshResult recombine_file(const std::string& input, const RecombineOptions& opti
   with_progress.progress = fraction_of(progress, message);
   r.mesh = recombine(tets, with_progress, &r.recombination);
   clock.lap("recombine");
+  OptimizeOptions with_warp = optimize;
+  with_warp.max_warp_degrees = options.max_warp_degrees;
+  with_warp.min_quality = options.min_quality;
+  r.optimization = optimize_vertices(r.mesh, with_warp);
+  clock.lap("optimization");
   r.stats = compute_stats(r.mesh);
   clock.lap("statistics");
   return r;

@@ -125,6 +125,9 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
                         {"closing_vertex_stars", rs.closing_vertex_stars},
                         {"closing_stars", rs.closing_stars},     {"remeshed_cavities", rs.remeshed_cavities},
                         {"boundary_pyramids", rs.boundary_pyramids}, {"octahedron_pyramids", rs.octahedron_pyramids}};
+  const OptimizeStats& os = r.optimization;
+  j["optimization"] = {{"vertices", os.vertices}, {"moved", os.moved},
+                       {"worst_before", os.worst_before}, {"worst_after", os.worst_after}};
   j["timings"] = timings_json(r.timings);
   j["total_seconds"] = total_seconds(r);
   j["peak_memory_bytes"] = peak_memory();

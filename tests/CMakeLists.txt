@@ -12,6 +12,7 @@ add_executable(hexdom_tests
   test_boundary_resample.cpp
   test_picture.cpp
   test_real_meshes.cpp
+  test_optimize.cpp
 )
 target_link_libraries(hexdom_tests PRIVATE hexdom_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
 target_compile_definitions(hexdom_tests PRIVATE

@@ -1,9 +1,20 @@
-// The paper's comparison as the tests run it: one input meshed twice, everything equal but the insertion order.
+// Comparisons as the tests run them: one input meshed twice, everything equal but one option (the paper's: the
+// insertion order).
 #pragma once
 #include <cstdio>
 #include <string>
+#include <utility>
 
 #include "hexdom/pipeline.hpp"
+
+// `file` meshed with `o`, then with `change(o)` applied: {as given, changed}.
+template <class Change>
+std::pair<hexdom::MeshResult, hexdom::MeshResult> mesh_as_given_and_changed(const std::string& file,
+                                                                            hexdom::MeshOptions o, Change change) {
+  hexdom::MeshResult given = hexdom::mesh_file(file, o);
+  change(o);
+  return {std::move(given), hexdom::mesh_file(file, o)};
+}
 
 struct SmoothAndFrontal {
   hexdom::MeshResult smooth, frontal;
@@ -11,11 +22,10 @@ struct SmoothAndFrontal {
 
 // Meshes `file` with `o` in both insertion orders and prints the pair of hex ratios under `label`.
 inline SmoothAndFrontal smooth_and_frontal(const std::string& file, hexdom::MeshOptions o, const char* label) {
-  SmoothAndFrontal r;
   o.insertion.mode = hexdom::Insertion::smooth;
-  r.smooth = hexdom::mesh_file(file, o);
-  o.insertion.mode = hexdom::Insertion::frontal;
-  r.frontal = hexdom::mesh_file(file, o);
+  auto [smooth, frontal] =
+      mesh_as_given_and_changed(file, o, [](hexdom::MeshOptions& x) { x.insertion.mode = hexdom::Insertion::frontal; });
+  SmoothAndFrontal r{std::move(smooth), std::move(frontal)};
   std::printf("%s: smooth %.1f %% / %.1f %% (%zu vertices), frontal %.1f %% / %.1f %% (%zu)\n", label,
               100 * r.smooth.stats.hex_ratio_number, 100 * r.smooth.stats.hex_ratio_volume, r.smooth.stats.vertices,
               100 * r.frontal.stats.hex_ratio_number, 100 * r.frontal.stats.hex_ratio_volume, r.frontal.stats.vertices);

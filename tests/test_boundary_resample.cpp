@@ -482,10 +482,8 @@ TEST(Pipeline, ResampledCubeHemisphere) {
 TEST(Pipeline, QuadFoldLimitIsHonoured) {
   MeshOptions o;
   o.size = 0.08;
-  const std::string file = fixtures::data("paper/cube_hemisphere_h0.05.stl");
-  const MeshResult loose = mesh_file(file, o);
-  o.recombine.max_warp_degrees = 20;
-  const MeshResult tight = mesh_file(file, o);
+  const auto [loose, tight] = mesh_as_given_and_changed(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o,
+                                                        [](MeshOptions& x) { x.recombine.max_warp_degrees = 20; });
   lattice::expect_cells_within_limits(loose.mesh, RecombineOptions{}.max_warp_degrees);
   lattice::expect_cells_within_limits(tight.mesh, 20);
   EXPECT_TRUE(tight.stats.valid() && tight.stats.conforming());

@@ -9,6 +9,7 @@
 #include "hexdom/features.hpp"
 #include "hexdom/frame_field.hpp"
 #include "hexdom/mixed_mesh.hpp"
+#include "hexdom/optimize.hpp"
 #include "hexdom/point_insertion.hpp"
 #include "hexdom/recombine.hpp"
 #include "hexdom/stats.hpp"
@@ -23,6 +24,7 @@ struct MeshOptions {
   FrameFieldOptions frames;     // its size is set from `size`
   InsertionOptions insertion;
   RecombineOptions recombine;
+  OptimizeOptions optimize;
   // Called with the boundary and the inserted points just before TetGen (benchmarks time TetGen alone on them).
   std::function<void(const Surface& boundary, const std::vector<Point>& interior)> before_tetgen;
 };
@@ -46,6 +48,7 @@ struct MeshResult {
   Point thinnest_wall_at{0, 0, 0};
   FrameFieldStats frames;
   RecombineStats recombination;
+  OptimizeStats optimization;
   std::vector<StageTime> timings;
   // Per point of `mesh` (the paper's Fig. 5(d)): when it joined (0 for the boundary seeds, k for the k-th inserted
   // point) and the frame-field smoothness there; NaN for points TetGen or the recombination added.
@@ -87,6 +90,7 @@ struct SurfaceRun {
 SurfaceRun surface_file(const std::string& input, const ResampleOptions& options);
 
 // `hexdom recombine`: a tet mesh file (anyone's) in, the recombined mesh out.
-MeshResult recombine_file(const std::string& input, const RecombineOptions& options, const Progress& progress = {});
+MeshResult recombine_file(const std::string& input, const RecombineOptions& options,
+                          const OptimizeOptions& optimize = {}, const Progress& progress = {});
 
 }  // namespace hexdom
