@@ -103,10 +103,14 @@ OptimizeStats optimize_vertices(MixedMesh& mesh, const OptimizeOptions& options)
   };
 
   std::vector<char> moved(p.size(), 0), seen(p.size(), 0);
+  // Searched again only when a vertex of its cells (or itself) moved since its last search: the search depends on
+  // nothing else, so one that found no move would find none again — the same mesh, fewer searches.
+  std::vector<char> stale(p.size(), 1);
   for (int sweep = 0; sweep < options.sweeps; ++sweep) {
     std::size_t moved_now = 0;
     for (std::size_t v = 0; v < p.size(); ++v) {
-      if (!movable[v] || around.size(v) == 0) continue;
+      if (!movable[v] || around.size(v) == 0 || !stale[v]) continue;
+      stale[v] = 0;
       Score best = judge(v, -HUGE_VAL);
       if (!best.valid || !(best.worst < options.below)) continue;
       seen[v] = 1;
@@ -142,7 +146,12 @@ OptimizeStats optimize_vertices(MixedMesh& mesh, const OptimizeOptions& options)
             }
         }
       }
-      if (any) moved[v] = 1, ++moved_now;
+      if (!any) continue;
+      moved[v] = 1, ++moved_now;
+      for (std::size_t k = around.off[v]; k < around.off[v + 1]; ++k) {
+        const Cell& c = mesh.cells[around.at[k]];
+        for (int j = 0; j < node_count(c.type); ++j) stale[c.v[j]] = 1;
+      }
     }
     if (moved_now == 0) break;
   }
