@@ -183,7 +183,7 @@ void add_recombine_options(CLI::App* sub, hexdom::RecombineOptions& o) {
       ->check(CLI::NonNegativeNumber);
 }
 
-// The optimization after the recombination, shared by `mesh` and `recombine`.
+// The optimization after the recombination, on `mesh`, `recombine` and `compare`.
 void add_optimize_option(CLI::App* sub, hexdom::OptimizeOptions& o) {
   sub->add_option("--optimize", o.sweeps,
                   "Sweeps moving the inside vertices near poor cells to raise their scaled Jacobian (default 3; 0: none)")

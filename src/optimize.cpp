@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "hexdom/faces.hpp"
 #include "hexdom/quality.hpp"
 
 namespace hexdom {
@@ -26,11 +27,14 @@ struct CellsAround {
   std::vector<int> at;
 };
 
-// Movable: inside (on no boundary face).
+// Movable: inside — on no face that only one cell has (found from the cells, not taken from `m.boundary`, so that
+// a mesh whose boundary list is missing cannot have its boundary moved; a hanging quad's vertices stay too).
 std::vector<char> movable_vertices(const MixedMesh& m) {
   std::vector<char> movable(m.points.size(), 1);
-  for (const BoundaryFace& f : m.boundary)
-    for (int k = 0; k < f.size; ++k) movable[f.v[k]] = 0;
+  const FaceMatching faces = match_faces(m.cells);
+  for (const auto* list : {&faces.boundary, &faces.hanging_quads})
+    for (const CellFace& f : *list)
+      for (int k = 0; k < f.size; ++k) movable[f.nodes[k]] = 0;
   return movable;
 }
 

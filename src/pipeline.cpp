@@ -37,6 +37,13 @@ class Stopwatch {
   std::chrono::steady_clock::time_point start_;
 };
 
+// The optimization after a recombination, held to the limits that recombination used.
+OptimizeStats optimize_recombined(MixedMesh& mesh, OptimizeOptions optimize, const RecombineOptions& recombined) {
+  optimize.max_warp_degrees = recombined.max_warp_degrees;
+  optimize.min_quality = recombined.min_quality;
+  return optimize_vertices(mesh, optimize);
+}
+
 // A stage's fractions, passed on with the stage's message.
 StageProgress fraction_of(const Progress& progress, const std::string& message) {
   if (!progress) return {};
@@ -170,10 +177,7 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   tets.mesh = TetMesh{};
   give_back_freed_memory();  // the recombination's candidates and lists, before the statistics and the writer
   clock.lap("recombine");
-  OptimizeOptions optimize = options.optimize;
-  optimize.max_warp_degrees = options.recombine.max_warp_degrees;
-  optimize.min_quality = options.recombine.min_quality;
-  r.optimization = optimize_vertices(r.mesh, optimize);
+  r.optimization = optimize_recombined(r.mesh, options.optimize, options.recombine);
   clock.lap("optimization");
   r.stats = compute_stats(r.mesh);
   label_points(r, *boundary, boundary_smoothness, inserted);
@@ -273,10 +277,7 @@ MeshResult recombine_file(const std::string& input, const RecombineOptions& opti
   with_progress.progress = fraction_of(progress, message);
   r.mesh = recombine(tets, with_progress, &r.recombination);
   clock.lap("recombine");
-  OptimizeOptions with_warp = optimize;
-  with_warp.max_warp_degrees = options.max_warp_degrees;
-  with_warp.min_quality = options.min_quality;
-  r.optimization = optimize_vertices(r.mesh, with_warp);
+  r.optimization = optimize_recombined(r.mesh, optimize, options);
   clock.lap("optimization");
   r.stats = compute_stats(r.mesh);
   clock.lap("statistics");

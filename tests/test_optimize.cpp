@@ -63,6 +63,11 @@ TEST(Optimize, RaisesPoorCellsAndKeepsWhatTheRecombinationGuaranteed) {
     solids_changed += v1 != v0;
   }
   EXPECT_GT(solids_changed, 0u);
+  // The boundary is found from the cells: without its list, the same vertices move, the same way.
+  MixedMesh unlisted = before;
+  unlisted.boundary.clear();
+  optimize_vertices(unlisted);
+  EXPECT_EQ(unlisted.points, m.points);
 }
 
 TEST(Optimize, NoSweepsLeavesTheMeshAsItIs) {

@@ -1,7 +1,7 @@
 // Mesh improvement after the recombination, as Gmsh and TetGen users expect of a mesher: the vertices inside the
 // domain are moved to raise the scaled Jacobian of the worst cells around them.
 //
-// The boundary stays where it is (its vertices do not move), so the cells still tile the same volume. Only a vertex
+// The boundary stays where it is (its vertices, found from the cells, do not move), so the cells still tile the same volume. Only a vertex
 // with a cell below `below` moves: in practice those of the tetrahedral regions, the apexes of pyramids and the
 // corners of the cells that meet them — TetGen's slivers, and the closing cells of the conformity step, which are
 // accepted from a scaled Jacobian of 0.02. A move never lowers the worst cell around the vertex, never folds a quad
