@@ -260,6 +260,9 @@ TEST(Cli, MeshReportFollowsTheSchema) {
   EXPECT_EQ(doc["boundary"]["resampling"], "resampled");  // a cube: every face is a planar patch
   EXPECT_EQ(doc["boundary"]["note"], "");
   EXPECT_GT(doc["recombination"]["conflicting_candidates"].get<std::size_t>(), 0u);
+  EXPECT_TRUE(doc["timings"].contains("optimization"));
+  EXPECT_LE(doc["optimization"]["moved"].get<std::size_t>(), doc["optimization"]["vertices"].get<std::size_t>());
+  EXPECT_GE(doc["optimization"]["worst_after"].get<double>(), doc["optimization"]["worst_before"].get<double>());
 }
 
 // A part of which only some patches resample says so on stderr and in the report, and still meshes.
