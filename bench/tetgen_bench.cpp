@@ -2,12 +2,14 @@
 // own tetrahedralize() and hexdom's driver of it (src/tetgen_run.cpp) on the boundary and the inserted points the
 // run gave TetGen. Prints one Markdown row per size: points, tets, the pipeline's time and its TetGen stage, both
 // TetGen runs, and the pipeline's time over TetGen alone (the "cost against the floor").
-// Usage: hexdom_bench_tetgen SURFACE SIZE [SIZE ...]   (one thread; the worker process is TetGen's in both)
+// Usage: hexdom_bench_tetgen SURFACE SIZE [SIZE ...]   (the pipeline on one thread and on all, TetGen on one; the
+// worker process is TetGen's in both)
 #include <tbb/global_control.h>
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <thread>
 
 #include "hexdom/heap.hpp"
 #include "hexdom/pipeline.hpp"
@@ -35,18 +37,26 @@ int main(int argc, char** argv) {
     return 2;
   }
   map_large_buffers_separately();  // as the CLI does
-  tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
   std::printf("| h | points | tets | pipeline s | its TetGen stage s | TetGen alone s | hexdom's driver s | "
-              "pipeline / TetGen alone |\n|---|---|---|---|---|---|---|---|\n");
+              "pipeline / TetGen alone | pipeline, %d threads s | its ratio |\n|---|---|---|---|---|---|---|---|---|---|\n",
+              cores);
   for (int a = 2; a < argc; ++a) {
     Surface boundary;
     std::vector<Point> interior;
     MeshOptions options;
     options.size = std::atof(argv[a]);
     options.before_tetgen = [&](const Surface& b, const std::vector<Point>& p) { boundary = b, interior = p; };
-    const auto t0 = std::chrono::steady_clock::now();
-    const MeshResult run = mesh_file(argv[1], options);
-    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // The pipeline on one thread, then on all (the CLI's default): the same mesh, the same points for TetGen.
+    auto timed_run = [&](int threads, MeshResult& run) {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+      const auto t0 = std::chrono::steady_clock::now();
+      run = mesh_file(argv[1], options);
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    MeshResult run, run_all;
+    const double total = timed_run(1, run);
+    const double total_all = timed_run(cores, run_all);
     double stage = 0;
     for (const StageTime& s : run.timings)
       if (s.stage == "tetrahedralize") stage = s.seconds;
@@ -54,8 +64,9 @@ int main(int argc, char** argv) {
     const double stock = seconds_of(boundary, interior, true, &tets_stock);
     const double ours = seconds_of(boundary, interior, false, &tets_ours);
     if (tets_stock != tets_ours) std::fprintf(stderr, "note: %zu tets by TetGen alone, %zu by the driver\n", tets_stock, tets_ours);
-    std::printf("| %g | %zu | %zu | %.2f | %.2f | %.2f | %.2f | %.1f |\n", options.size,
-                boundary.points.size() + interior.size(), tets_ours, total, stage, stock, ours, total / stock);
+    std::printf("| %g | %zu | %zu | %.2f | %.2f | %.2f | %.2f | %.1f | %.2f | %.1f |\n", options.size,
+                boundary.points.size() + interior.size(), tets_ours, total, stage, stock, ours, total / stock,
+                total_all, total_all / stock);
     std::fflush(stdout);
   }
 }
