@@ -177,10 +177,11 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   tets.mesh = TetMesh{};
   give_back_freed_memory();  // the recombination's candidates and lists, before the statistics and the writer
   clock.lap("recombine");
+  // Labelled before the optimization moves points: labels are found by coordinates, and kept by index after.
+  label_points(r, *boundary, boundary_smoothness, inserted);
   r.optimization = optimize_recombined(r.mesh, options.optimize, options.recombine);
   clock.lap("optimization");
   r.stats = compute_stats(r.mesh);
-  label_points(r, *boundary, boundary_smoothness, inserted);
   clock.lap("statistics");
   return r;
 }

@@ -98,6 +98,16 @@ TEST(Optimize, ThePipelineRaisesThePaperCasesPoorCells) {
   EXPECT_TRUE(with.stats.conforming());
   EXPECT_NEAR(with.stats.volume, without.stats.volume, 1e-9 * without.stats.volume);
   lattice::expect_cells_within_limits(with.mesh);
+  // Each point keeps its insertion order and smoothness (the paper's Fig. 5(d)) though it moved.
+  ASSERT_EQ(with.point_order.size(), without.point_order.size());
+  std::size_t labelled = 0, same = 0;
+  for (std::size_t v = 0; v < with.point_order.size(); ++v) {
+    labelled += !std::isnan(without.point_order[v]);
+    same += !std::isnan(without.point_order[v]) && with.point_order[v] == without.point_order[v] &&
+            with.point_smoothness[v] == without.point_smoothness[v];
+  }
+  EXPECT_GT(labelled, with.point_order.size() / 2);
+  EXPECT_EQ(same, labelled);
 }
 
 }  // namespace
