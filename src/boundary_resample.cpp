@@ -25,8 +25,6 @@ namespace hexdom {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
-
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using P3 = K::Point_3;
 using P2 = K::Point_2;
@@ -441,11 +439,7 @@ ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& featur
     const int nt = static_cast<int>(s.triangles.size());
     std::vector<double> tri_area(nt);
     double total_area = 0;
-    for (int t = 0; t < nt; ++t) {
-      const Triangle& x = s.triangles[t];
-      tri_area[t] = 0.5 * norm(cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]]));
-      total_area += tri_area[t];
-    }
+    for (int t = 0; t < nt; ++t) total_area += tri_area[t] = triangle_area(s, t);
     std::vector<char> keep(f.patch_count, 0);
     auto kept_share = [&] {
       double kept = 0;
@@ -467,7 +461,7 @@ ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& featur
       std::vector<double> area(f.patch_count, 0.0);
       std::vector<char> charted(f.patch_count, 0), split(f.patch_count, 0);
       for (int t = 0; t < nt; ++t) area[f.patch[t]] += tri_area[t], charted[f.patch[t]] |= charted_tri[t];
-      const double chart_area = 64 * o.size * o.size;
+      const double chart_area = (default_chart_size * o.size) * (default_chart_size * o.size);
       bool splitting = false;
       for (int p : failed) {
         const bool map_failed = std::binary_search(unmapped.begin(), unmapped.end(), p);

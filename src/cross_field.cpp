@@ -14,7 +14,6 @@ namespace hexdom {
 namespace {
 
 using Complex = std::complex<double>;
-constexpr double pi = 3.14159265358979323846;
 
 // A tangent direction at a vertex from a reference axis the normal is far from.
 Vec3 tangent_reference(const Vec3& n) {

@@ -8,7 +8,6 @@
 namespace hexdom {
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
 
 struct Dsu {
   std::vector<int> p;

@@ -12,8 +12,6 @@ namespace hexdom {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
-
 bool symmetric(SmoothnessEstimator e) { return e == SmoothnessEstimator::minimal_rotation; }
 
 // The distance on CSR entry k (v -> w). The minimal rotation is symmetric and kept on the entry from the smaller

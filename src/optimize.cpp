@@ -6,6 +6,7 @@
 
 #include "hexdom/faces.hpp"
 #include "hexdom/quality.hpp"
+#include "hexdom/tet_mesh.hpp"
 
 namespace hexdom {
 
@@ -13,14 +14,11 @@ namespace {
 
 // The cells around each vertex, flat (CSR).
 struct CellsAround {
-  explicit CellsAround(const MixedMesh& m) : off(m.points.size() + 1, 0) {
-    for (const Cell& c : m.cells)
-      for (int k = 0; k < node_count(c.type); ++k) ++off[c.v[k] + 1];
-    for (std::size_t v = 0; v < m.points.size(); ++v) off[v + 1] += off[v];
-    at.resize(off.back());
-    std::vector<std::size_t> fill(off.begin(), off.end() - 1);
-    for (std::size_t i = 0; i < m.cells.size(); ++i)
-      for (int k = 0; k < node_count(m.cells[i].type); ++k) at[fill[m.cells[i].v[k]]++] = static_cast<int>(i);
+  explicit CellsAround(const MixedMesh& m) {
+    group_by_vertex(m.points.size(), [&](auto&& emit) {
+      for (std::size_t i = 0; i < m.cells.size(); ++i)
+        for (int k = 0; k < node_count(m.cells[i].type); ++k) emit(m.cells[i].v[k], static_cast<int>(i));
+    }, off, at);
   }
   std::size_t size(std::size_t v) const { return off[v + 1] - off[v]; }
   std::vector<std::size_t> off;

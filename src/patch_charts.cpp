@@ -28,41 +28,6 @@ struct PatchAdjacency {
   }
 };
 
-// A disk: Euler characteristic 1 and one border loop through which every border vertex passes once.
-bool is_disk(const Surface& s, const std::vector<int>& tris, const PatchAdjacency& adj) {
-  std::vector<Edge> edges, border;
-  std::vector<int> vertices;
-  for (int t : tris)
-    for (int k = 0; k < 3; ++k) {
-      const Edge e = edge_of(s.triangles[t][k], s.triangles[t][(k + 1) % 3]);
-      edges.push_back(e);
-      vertices.push_back(s.triangles[t][k]);
-      if (adj.across[t][k] < 0) border.push_back(e);
-    }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  std::sort(vertices.begin(), vertices.end());
-  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-  const long chi = static_cast<long>(vertices.size()) - static_cast<long>(edges.size()) + static_cast<long>(tris.size());
-  if (chi != 1 || border.empty()) return false;
-  // One loop: every border vertex on two border edges, and a walk from one covers them all.
-  std::vector<std::pair<int, int>> ends;
-  for (const Edge& e : border) ends.push_back({e[0], e[1]}), ends.push_back({e[1], e[0]});
-  std::sort(ends.begin(), ends.end());
-  for (std::size_t i = 0; i < ends.size(); i += 2)
-    if (i + 1 >= ends.size() || ends[i + 1].first != ends[i].first || (i + 2 < ends.size() && ends[i + 2].first == ends[i].first))
-      return false;
-  const int start = ends[0].first;
-  int prev = start, at = ends[0].second;
-  std::size_t steps = 1;
-  while (at != start && steps <= border.size()) {
-    const auto it = std::lower_bound(ends.begin(), ends.end(), std::make_pair(at, -1));
-    const int next = it->second == prev ? (it + 1)->second : it->second;
-    prev = at, at = next, ++steps;
-  }
-  return at == start && steps == border.size();
-}
-
 Point centre(const Surface& s, int t) {
   const Triangle& x = s.triangles[t];
   return (1.0 / 3.0) * (s.points[x[0]] + s.points[x[1]] + s.points[x[2]]);
@@ -209,12 +174,9 @@ std::size_t add_charts(const Surface& s, FeatureGraph& f, double h, const std::v
     for (int p = 0; p < f.patch_count; ++p) {
       const auto& tris = patch_tris[p];
       const bool asked = pass == 0 && p < static_cast<int>(split.size()) && split[p];
-      if (tris.size() < 2 || (!asked && (patch_is_planar(s, tris) || is_disk(s, tris, adj)))) continue;
+      if (tris.size() < 2 || (!asked && (patch_is_planar(s, tris) || patch_topology(s, tris).is_disk()))) continue;
       double area = 0;
-      for (int t : tris) {
-        const Triangle& x = s.triangles[t];
-        area += 0.5 * norm(cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]]));
-      }
+      for (int t : tris) area += triangle_area(s, t);
       const int k = std::max(2, static_cast<int>(std::lround(area / chart_area)));
       const std::vector<int> label = voronoi_charts(s, tris, adj, std::min<int>(k, static_cast<int>(tris.size())));
       for (std::size_t i = 0; i < tris.size(); ++i)

@@ -107,6 +107,29 @@ void split_patches(const Surface& s, FeatureGraph& f, const std::vector<std::vec
 
 }  // namespace
 
+PatchTopology patch_topology(const Surface& s, const std::vector<int>& tris) {
+  PatchTopology topo;
+  std::set<int> vertices;
+  for (int t : tris)
+    for (int k = 0; k < 3; ++k) {
+      const int a = s.triangles[t][k], b = s.triangles[t][(k + 1) % 3];
+      ++topo.edge_count[{std::min(a, b), std::max(a, b)}];
+      vertices.insert(a);
+    }
+  topo.loops = border_loops(topo.edge_count);
+  topo.euler = static_cast<long>(vertices.size()) - static_cast<long>(topo.edge_count.size()) +
+               static_cast<long>(tris.size());
+  return topo;
+}
+
+bool PatchTopology::is_disk() const {
+  if (euler != 1 || loops.size() != 1) return false;
+  std::map<int, int> border_edges;  // per border vertex
+  for (const auto& [e, n] : edge_count)
+    if (n == 1) ++border_edges[e[0]], ++border_edges[e[1]];
+  return std::all_of(border_edges.begin(), border_edges.end(), [](const auto& b) { return b.second == 2; });
+}
+
 std::vector<std::array<int, 3>> side_neighbours(const Surface& s) {
   const int nt = static_cast<int>(s.triangles.size());
   std::vector<std::pair<std::array<int, 2>, int>> sides;  // (edge, 3 * triangle + side), sorted
@@ -152,18 +175,10 @@ std::size_t seam_pass(const Surface& s, FeatureGraph& f) {
   std::set<int> on_seam;
   for (int p = 0; p < f.patch_count; ++p) {
     const auto& tris = patch_tris[p];
-    std::map<std::array<int, 2>, int> edge_count;
-    std::set<int> vertices;
-    for (int t : tris)
-      for (int k = 0; k < 3; ++k) {
-        const int a = s.triangles[t][k], b = s.triangles[t][(k + 1) % 3];
-        ++edge_count[{std::min(a, b), std::max(a, b)}];
-        vertices.insert(a);
-      }
-    const std::vector<std::vector<int>> loops = border_loops(edge_count);
-    const long chi = static_cast<long>(vertices.size()) - static_cast<long>(edge_count.size()) +
-                     static_cast<long>(tris.size());
-    if (loops.size() < 2 || chi != 2 - static_cast<long>(loops.size()) || patch_is_planar(s, tris)) continue;
+    const PatchTopology topo = patch_topology(s, tris);
+    const std::map<std::array<int, 2>, int>& edge_count = topo.edge_count;
+    const std::vector<std::vector<int>>& loops = topo.loops;
+    if (loops.size() < 2 || topo.euler != 2 - static_cast<long>(loops.size()) || patch_is_planar(s, tris)) continue;
 
     // Which loop each border vertex is on; the patch's interior edges as a graph.
     std::map<int, int> loop_of;

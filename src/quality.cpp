@@ -57,7 +57,7 @@ double quad_fold_degrees(const std::vector<Point>& p, int a, int b, int c, int d
   auto angle = [&](int o, int x, int y, int z) {
     const Vec3 n1 = cross(p[x] - p[o], p[y] - p[o]), n2 = cross(p[y] - p[o], p[z] - p[o]);
     const double l = norm(n1) * norm(n2);
-    return l > 0 ? std::acos(std::clamp(dot(n1, n2) / l, -1.0, 1.0)) * 180.0 / 3.14159265358979323846 : 180.0;
+    return l > 0 ? std::acos(std::clamp(dot(n1, n2) / l, -1.0, 1.0)) * 180.0 / pi : 180.0;
   };
   return std::max(angle(a, b, c, d), angle(b, c, d, a));
 }

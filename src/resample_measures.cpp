@@ -34,7 +34,7 @@ double quad_pairing_ratio(const Surface& s) {
       const Vec3 u = s.points[quad[(k + 3) % 4]] - s.points[quad[k]], w = s.points[quad[(k + 1) % 4]] - s.points[quad[k]];
       const double l = norm(u) * norm(w);
       if (l <= 0) return -1.0;
-      const double angle = std::acos(std::clamp(dot(u, w) / l, -1.0, 1.0)) * 180 / 3.14159265358979323846;
+      const double angle = std::acos(std::clamp(dot(u, w) / l, -1.0, 1.0)) * 180 / pi;
       if (angle < 45 || angle > 135) return -1.0;
       worst = std::max(worst, std::fabs(angle - 90));
     }

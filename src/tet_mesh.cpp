@@ -7,17 +7,12 @@
 namespace hexdom {
 
 void vertex_neighbours(const TetMesh& m, std::vector<int>& offset, std::vector<int>& neighbours) {
-  const std::size_t n = m.points.size();
-  offset.assign(n + 1, 0);
-  for (const Tet& t : m.tets)
-    for (int v : t) offset[v + 1] += 3;
-  for (std::size_t v = 0; v < n; ++v) offset[v + 1] += offset[v];
-  neighbours.resize(static_cast<std::size_t>(offset[n]));
-  std::vector<int> fill(offset.begin(), offset.end() - 1);
-  for (const Tet& t : m.tets)
-    for (int a : t)
-      for (int b : t)
-        if (a != b) neighbours[fill[a]++] = b;
+  group_by_vertex(m.points.size(), [&](auto&& emit) {
+    for (const Tet& t : m.tets)
+      for (int a : t)
+        for (int b : t)
+          if (a != b) emit(a, b);
+  }, offset, neighbours);
   pack_sorted_unique_runs(neighbours, offset);
 }
 

@@ -23,7 +23,6 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using KPoint = Kernel::Point_3;
 using Mesh = CGAL::Surface_mesh<KPoint>;
-constexpr double pi = 3.14159265358979323846;
 
 struct UnionFind {
   std::vector<int> parent;

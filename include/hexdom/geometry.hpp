@@ -10,6 +10,8 @@ namespace hexdom {
 using Point = std::array<double, 3>;
 using Vec3 = std::array<double, 3>;
 
+inline constexpr double pi = 3.14159265358979323846;
+
 inline Vec3 operator-(const Point& a, const Point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 inline Vec3 operator*(double s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }

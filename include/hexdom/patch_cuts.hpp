@@ -6,6 +6,7 @@
 #pragma once
 #include <array>
 #include <cstddef>
+#include <map>
 #include <vector>
 
 #include "hexdom/features.hpp"
@@ -18,6 +19,17 @@ namespace hexdom {
 // become corners, the cut patches are renumbered into their pieces. `edges` is left as it is (seams are not sharp).
 // Returns the number of seams.
 std::size_t add_seams(const Surface& surface, FeatureGraph& features);
+
+// A patch's topology, from its triangles: its edges by how many of them have each, its border loops (connected
+// components of the edges only one has) and its Euler characteristic.
+struct PatchTopology {
+  std::map<std::array<int, 2>, int> edge_count;
+  std::vector<std::vector<int>> loops;
+  long euler = 0;
+  // A disk: Euler characteristic 1 and one border loop through which every border vertex passes once.
+  bool is_disk() const;
+};
+PatchTopology patch_topology(const Surface& surface, const std::vector<int>& triangles);
 
 // Per triangle side k (from its vertex k to vertex k + 1), the other triangle on that edge; -1 on a border edge or
 // one shared by more than two triangles. The seams and the charts walk the patches over it.
@@ -34,8 +46,9 @@ void apply_seams(const Surface& surface, FeatureGraph& features, const std::vect
 // geodesic Voronoi regions over its triangles (Dijkstra between triangle centres, ties by index), their borders
 // smoothed; a chart still not a disk is split again, up to six passes. The charts' borders become seams
 // (apply_seams). Returns the number of seams added.
+constexpr double default_chart_size = 8.0;  // charts about 8 h across
 std::size_t add_charts(const Surface& surface, FeatureGraph& features, double h, const std::vector<char>& split = {},
-                       double chart_size = 8.0);
+                       double chart_size = default_chart_size);
 
 // Is the patch flat: every triangle's normal within 1.8 degrees of the patch's mean normal.
 bool patch_is_planar(const Surface& surface, const std::vector<int>& triangles);

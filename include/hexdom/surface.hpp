@@ -17,4 +17,9 @@ struct Surface {
   std::vector<int> patch;
 };
 
+inline double triangle_area(const Surface& s, int t) {
+  const Triangle& x = s.triangles[t];
+  return 0.5 * norm(cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]]));
+}
+
 }  // namespace hexdom

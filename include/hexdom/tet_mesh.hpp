@@ -27,6 +27,19 @@ namespace hexdom {
 // The tet mesh as a mixed mesh (all cells tetrahedra, boundary triangles with their patch), for writing and stats.
 MixedMesh to_mixed_mesh(const TetMesh& tets);
 
+// Entries grouped by vertex in one buffer (CSR): `each(emit)` calls emit(v, x) for every entry, the same ones in the
+// same order each time (it runs twice: to count, then to fill); vertex v's entries end up in flat[off[v]] ..
+// flat[off[v + 1] - 1], in the order emitted.
+template <class Off, class T, class Each>
+void group_by_vertex(std::size_t vertices, const Each& each, std::vector<Off>& off, std::vector<T>& flat) {
+  off.assign(vertices + 1, 0);
+  each([&](int v, const T&) { ++off[v + 1]; });
+  for (std::size_t v = 0; v < vertices; ++v) off[v + 1] += off[v];
+  flat.resize(static_cast<std::size_t>(off[vertices]));
+  std::vector<Off> fill(off.begin(), off.end() - 1);
+  each([&](int v, const T& x) { flat[fill[v]++] = x; });
+}
+
 // Per-vertex lists in one buffer: vertex v's entries are flat[off[v]] .. flat[off[v + 1] - 1]. Each run is sorted and
 // made unique, then moved down; `off` is rewritten to the packed runs. One buffer, not a vector per vertex: at two
 // million vertices those were a gigabyte of temporaries.

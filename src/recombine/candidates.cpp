@@ -13,36 +13,20 @@ namespace hexdom::recombination {
 Adjacency::Adjacency(const TetMesh& mesh) : mesh_(mesh) {
   // Flat buffers (tet_mesh.hpp), not a vector per vertex: at a million points those were 0.8 GB of temporaries.
   const std::size_t n = mesh.points.size();
-  tet_off_.assign(n + 1, 0);
-  for (const Tet& t : mesh.tets)
-    for (int v : t) ++tet_off_[v + 1];
-  for (std::size_t v = 0; v < n; ++v) tet_off_[v + 1] += tet_off_[v];
-  tet_.resize(tet_off_[n]);
-  {
-    std::vector<int> fill(tet_off_.begin(), tet_off_.end() - 1);
+  group_by_vertex(n, [&](auto&& emit) {
     for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
-      for (int a : mesh.tets[t]) tet_[fill[a]++] = t;
-  }
+      for (int a : mesh.tets[t]) emit(a, t);
+  }, tet_off_, tet_);
   vertex_neighbours(mesh, nbr_off_, nbr_);
   // Faces: at their smallest vertex, as the pair of the other two.
-  face_off_.assign(n + 1, 0);
-  auto sorted_face = [&](const Tet& t, int k) {
-    std::array<int, 3> f{t[(k + 1) % 4], t[(k + 2) % 4], t[(k + 3) % 4]};
-    std::sort(f.begin(), f.end());
-    return f;
-  };
-  for (const Tet& t : mesh.tets)
-    for (int k = 0; k < 4; ++k) ++face_off_[sorted_face(t, k)[0] + 1];
-  for (std::size_t v = 0; v < n; ++v) face_off_[v + 1] += face_off_[v];
-  face_.resize(static_cast<std::size_t>(face_off_[n]));
-  {
-    std::vector<int> fill(face_off_.begin(), face_off_.end() - 1);
+  group_by_vertex(n, [&](auto&& emit) {
     for (const Tet& t : mesh.tets)
       for (int k = 0; k < 4; ++k) {
-        const std::array<int, 3> f = sorted_face(t, k);
-        face_[fill[f[0]]++] = {f[1], f[2]};
+        std::array<int, 3> f{t[(k + 1) % 4], t[(k + 2) % 4], t[(k + 3) % 4]};
+        std::sort(f.begin(), f.end());
+        emit(f[0], std::make_pair(f[1], f[2]));
       }
-  }
+  }, face_off_, face_);
   pack_sorted_unique_runs(face_, face_off_);
 }
 

@@ -69,14 +69,10 @@ Conflicts::Conflicts(const std::vector<Candidate>& c) : c_(c) {
   std::size_t vertex_count = 0;
   for (const Candidate& x : c)
     for (int k = 0; k < node_count(x.type); ++k) vertex_count = std::max<std::size_t>(vertex_count, x.v[k] + 1);
-  off_.assign(vertex_count + 1, 0);
-  for (const Candidate& x : c)
-    for (int k = 0; k < node_count(x.type); ++k) ++off_[x.v[k] + 1];
-  for (std::size_t v = 0; v < vertex_count; ++v) off_[v + 1] += off_[v];
-  at_.resize(off_.back());
-  std::vector<std::size_t> fill(off_.begin(), off_.end() - 1);
-  for (std::size_t i = 0; i < c.size(); ++i)  // ascending within each vertex
-    for (int k = 0; k < node_count(c[i].type); ++k) at_[fill[c[i].v[k]]++] = static_cast<int>(i);
+  group_by_vertex(vertex_count, [&](auto&& emit) {  // ascending within each vertex
+    for (std::size_t i = 0; i < c.size(); ++i)
+      for (int k = 0; k < node_count(c[i].type); ++k) emit(c[i].v[k], static_cast<int>(i));
+  }, off_, at_);
 }
 
 bool Conflicts::conflict(int i, int j) const {
