@@ -20,8 +20,14 @@ include(CGAL_TBB_support)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 QUIET CONFIG)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOImage FiltersVerdict FiltersExtraction
-  FiltersGeometry RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType InteractionStyle)
+# VTK: the .vtu reader and writer (hexdom_io) need only its data model and XML I/O; the pictures (hexdom_picture)
+# its rendering.
+set(HEXDOM_VTK_IO_MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+set(HEXDOM_VTK_PICTURE_MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::FiltersExtraction
+  VTK::FiltersGeometry VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingAnnotation VTK::RenderingFreeType
+  VTK::InteractionStyle)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOImage FiltersExtraction FiltersGeometry FiltersVerdict
+  RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType InteractionStyle)
 find_package(X11 REQUIRED)  # the pictures check the display before VTK's X window would abort on a bad one
 
 # TetGen ships neither a CMake nor a pkg-config file.
@@ -41,69 +47,90 @@ endif()
 
 set(HEXDOM_WARNINGS -Wall -Wextra -Wpedantic -Wno-unused-parameter)
 
-# ---- the library: every stage ----
+# ---- the libraries ----
+# What every library shares: the public headers, the stage folders for the internal ones, the warnings.
+function(hexdom_library_settings target)
+  target_include_directories(${target} PUBLIC include PRIVATE src)
+  target_compile_options(${target} PRIVATE ${HEXDOM_WARNINGS})
+endfunction()
+
+# hexdom_core: every stage and the in-memory API (hexdom/pipeline.hpp); no file formats, no VTK, no X11.
 add_library(hexdom_core
-  src/mixed_mesh.cpp
-  src/quality.cpp
-  src/faces.cpp
-  src/stats.cpp
-  src/validate.cpp
-  src/inside.cpp
-  src/tet_mesh.cpp
-  src/tetrahedralize.cpp
-  src/tetgen_run.cpp
-  src/pipeline.cpp
-  src/features.cpp
-  src/cross_field.cpp
-  src/frame.cpp
-  src/frame_field.cpp
-  src/frame_smoothing.cpp
-  src/nearest.cpp
-  src/point_insertion.cpp
-  src/boundary_resample.cpp
-  src/patch_map.cpp
-  src/patch_triangulation.cpp
-  src/patch_cuts.cpp
-  src/patch_charts.cpp
-  src/resample_measures.cpp
+  src/core/faces.cpp
+  src/core/inside.cpp
+  src/core/mixed_mesh.cpp
+  src/core/nearest.cpp
+  src/core/quality.cpp
+  src/core/stats.cpp
+  src/core/tet_mesh.cpp
+  src/surface/cross_field.cpp
+  src/surface/features.cpp
+  src/surface/validate.cpp
+  src/resample/boundary_resample.cpp
+  src/resample/patch_charts.cpp
+  src/resample/patch_cuts.cpp
+  src/resample/patch_map.cpp
+  src/resample/patch_triangulation.cpp
+  src/resample/resample_measures.cpp
+  src/field/frame.cpp
+  src/field/frame_field.cpp
+  src/field/frame_smoothing.cpp
+  src/insertion/point_insertion.cpp
+  src/tetgen/tetgen_run.cpp
+  src/tetgen/tetrahedralize.cpp
   src/recombine/candidates.cpp
-  src/recombine/conflicts.cpp
-  src/recombine/select.cpp
-  src/recombine/leftover_pyramids.cpp
   src/recombine/closer.cpp
+  src/recombine/conflicts.cpp
   src/recombine/conform.cpp
+  src/recombine/leftover_pyramids.cpp
   src/recombine/recombine.cpp
-  src/optimize.cpp
-  src/report.cpp
-  src/picture/picture.cpp
-  src/picture/display.cpp
-  src/io/atomic_file.cpp
-  src/io/read_surface.cpp
-  src/io/read_msh.cpp
-  src/io/write_msh.cpp
-  src/io/mesh_io.cpp
-  src/io/vtk_io.cpp
+  src/recombine/select.cpp
+  src/optimize/optimize.cpp
+  src/report/json.cpp
+  src/report/summary.cpp
+  src/pipeline.cpp
 )
-target_include_directories(hexdom_core PUBLIC include)
-target_compile_options(hexdom_core PRIVATE ${HEXDOM_WARNINGS})
+hexdom_library_settings(hexdom_core)
 target_compile_definitions(hexdom_core PUBLIC HEXDOM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(hexdom_core
   PUBLIC TBB::tbb
-  PRIVATE CGAL::CGAL CGAL::TBB_support Eigen3::Eigen nlohmann_json::nlohmann_json hexdom::tetgen ${VTK_LIBRARIES} X11::X11)
-vtk_module_autoinit(TARGETS hexdom_core MODULES ${VTK_LIBRARIES})
+  PRIVATE CGAL::CGAL CGAL::TBB_support Eigen3::Eigen nlohmann_json::nlohmann_json hexdom::tetgen)
+
+# hexdom_io: the readers and writers, and the commands on files (hexdom/pipeline_files.hpp).
+add_library(hexdom_io
+  src/io/atomic_file.cpp
+  src/io/mesh_io.cpp
+  src/io/read_msh.cpp
+  src/io/read_surface.cpp
+  src/io/vtk_io.cpp
+  src/io/write_msh.cpp
+  src/pipeline_files.cpp
+)
+hexdom_library_settings(hexdom_io)
+target_link_libraries(hexdom_io PUBLIC hexdom_core PRIVATE CGAL::CGAL ${HEXDOM_VTK_IO_MODULES})
+vtk_module_autoinit(TARGETS hexdom_io MODULES ${HEXDOM_VTK_IO_MODULES})
+
+# hexdom_picture: cut views rendered by VTK, headless through Xvfb.
+add_library(hexdom_picture
+  src/picture/display.cpp
+  src/picture/picture.cpp
+)
+hexdom_library_settings(hexdom_picture)
+target_link_libraries(hexdom_picture PUBLIC hexdom_io PRIVATE ${HEXDOM_VTK_PICTURE_MODULES} X11::X11)
+vtk_module_autoinit(TARGETS hexdom_picture MODULES ${HEXDOM_VTK_PICTURE_MODULES})
 
 # ---- the command-line tool ----
 add_executable(hexdom apps/hexdom.cpp)
 target_compile_options(hexdom PRIVATE ${HEXDOM_WARNINGS})
-target_link_libraries(hexdom PRIVATE hexdom_core CLI11::CLI11)
+target_link_libraries(hexdom PRIVATE hexdom_io hexdom_picture CLI11::CLI11)
 
 if(HEXDOM_BUILD_BENCH)
   add_executable(hexdom_bench_recombine bench/recombine_bench.cpp)
-  target_link_libraries(hexdom_bench_recombine PRIVATE hexdom_core)
+  target_link_libraries(hexdom_bench_recombine PRIVATE hexdom_io)
   add_executable(hexdom_bench_field bench/field_bench.cpp)
-  target_link_libraries(hexdom_bench_field PRIVATE hexdom_core)
+  target_link_libraries(hexdom_bench_field PRIVATE hexdom_io)
   add_executable(hexdom_bench_tetgen bench/tetgen_bench.cpp)
-  target_link_libraries(hexdom_bench_tetgen PRIVATE hexdom_core)
+  target_link_libraries(hexdom_bench_tetgen PRIVATE hexdom_io)
 endif()
 
 if(HEXDOM_BUILD_TESTS)

@@ -15,16 +15,13 @@
 #include <string>
 
 #include "hexdom/atomic_file.hpp"
+#include "hexdom/defaults.hpp"
 #include "hexdom/error.hpp"
 #include "hexdom/heap.hpp"
-#include "hexdom/inside.hpp"
 #include "hexdom/io.hpp"
 #include "hexdom/picture.hpp"
-#include "hexdom/pipeline.hpp"
-#include "hexdom/tet_mesh.hpp"
+#include "hexdom/pipeline_files.hpp"
 #include "hexdom/report.hpp"
-#include "hexdom/stats.hpp"
-#include "hexdom/validate.hpp"
 
 namespace {
 
@@ -108,7 +105,8 @@ class ProgressPrinter {
 struct PictureArgs {
   std::string png, order_png;
   std::string cut = "x";
-  std::string size = "1200x900";
+  std::string size = std::to_string(hexdom::defaults::picture_width) + "x" +
+                     std::to_string(hexdom::defaults::picture_height);
 
   // Parsed before the pipeline runs, so that a typo fails in a second, not after the mesh.
   hexdom::PictureOptions options() const {
@@ -125,6 +123,18 @@ struct PictureArgs {
   }
 };
 
+// The notes of a result on stderr, each naming the input.
+void print_notes(const std::string& input, const std::vector<std::string>& notes) {
+  for (const std::string& n : notes) std::cerr << "hexdom: " << input << ": " << n << "\n";
+}
+
+// A number as the help text quotes a default.
+std::string shown(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
 void add_frame_init_option(CLI::App* sub, hexdom::FrameFieldOptions& o) {
   const std::map<std::string, hexdom::FrameInit> inits{{"smoothest", hexdom::FrameInit::smoothest},
                                                        {"nearest", hexdom::FrameInit::nearest}};
@@ -139,7 +149,7 @@ std::string file_name(const std::string& path) { return std::filesystem::path(pa
 void add_picture_options(CLI::App* sub, PictureArgs& p, const std::string& what) {
   sub->add_option("--picture", p.png, "Write a PNG cut view: " + what);
   sub->add_option("--cut", p.cut, "Normal of the cut plane through the centre: x (default) | y | z | nx,ny,nz");
-  sub->add_option("--picture-size", p.size, "Picture size in pixels, WIDTHxHEIGHT (default 1200x900)");
+  sub->add_option("--picture-size", p.size, "Picture size in pixels, WIDTHxHEIGHT (default " + p.size + ")");
 }
 
 struct MeshArgs {
@@ -174,58 +184,31 @@ void add_recombine_options(CLI::App* sub, hexdom::RecombineOptions& o) {
       ->transform(CLI::CheckedTransformer(conformity));
   sub->add_option("--weight", o.weight, "Selection weight: quality (default) | count | volume")
       ->transform(CLI::CheckedTransformer(weights));
-  sub->add_option("--min-quality", o.min_quality, "Smallest scaled Jacobian of a candidate cell (default 0.3)")
+  sub->add_option("--min-quality", o.min_quality, "Smallest scaled Jacobian of a candidate cell (default " + shown(hexdom::defaults::min_quality) + ")")
       ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--max-warp", o.max_warp_degrees,
-                  "Largest fold of a candidate's quad face in degrees, between the normals of its two triangles (default 45)")
+                  "Largest fold of a candidate's quad face in degrees, between the normals of its two triangles (default " +
+                      shown(hexdom::defaults::max_warp_degrees) + ")")
       ->check(CLI::Range(0.0, 90.0));
-  sub->add_option("--local-search", o.local_search_passes, "Passes of swap search after greedy (default 1)")
+  sub->add_option("--local-search", o.local_search_passes, "Passes of swap search after greedy (default " + shown(hexdom::defaults::local_search_passes) + ")")
       ->check(CLI::NonNegativeNumber);
 }
 
 // The optimization after the recombination, on `mesh`, `recombine` and `compare`.
 void add_optimize_option(CLI::App* sub, hexdom::OptimizeOptions& o) {
   sub->add_option("--optimize", o.sweeps,
-                  "Sweeps moving the inside vertices near poor cells to raise their scaled Jacobian (default 3; 0: none)")
+                  "Sweeps moving the inside vertices near poor cells to raise their scaled Jacobian (default " +
+                      shown(hexdom::defaults::optimize_sweeps) + "; 0: none)")
       ->check(CLI::NonNegativeNumber);
-}
-
-void print_result(const Global& g, const std::string& output, const hexdom::MeshResult& r) {
-  if (g.quiet) return;
-  std::cout << "wrote " << output;
-  if (r.size > 0) std::cout << " (size h = " << r.size << ")";
-  std::cout << "\n" << hexdom::summary(r.stats);
-  const hexdom::RecombineStats& s = r.recombination;
-  if (r.inserted_points > 0) std::cout << "points: " << r.inserted_points << " inserted along the frame field\n";
-  std::cout << "recombination: " << s.hex_candidates << " hex and " << s.prism_candidates << " prism candidates, "
-            << s.conflicting_candidates << " left out for conflicts; " << s.greedy_hexes << " hexes by greedy, +" << s.hexes_from_local_search
-            << " by swaps; " << s.dropped_for_conformity << " given back, " << s.closing_pyramids << " pyramids, "
-            << s.closing_stars << " stars (" << s.closing_vertex_stars << " on a vertex), " << s.remeshed_cavities << " cavities remeshed to conform; "
-            << s.boundary_pyramids << " pyramids on boundary quads, " << s.octahedron_pyramids << " octahedra made two\n"
-            << "recombination time: candidates " << s.seconds_candidates << " s, conflicts " << s.seconds_conflicts
-            << " s, selection " << s.seconds_selection << " s, conformity " << s.seconds_conformity << " s\n";
-  const hexdom::OptimizeStats& o = r.optimization;
-  if (o.vertices > 0)
-    std::cout << "optimization: " << o.moved << " of " << o.vertices << " vertices near poor cells moved; worst scaled Jacobian "
-              << o.worst_before << " -> " << o.worst_after << "\n";
-  std::cout << "time:";
-  double total = 0;
-  for (const auto& t : r.timings) {
-    std::cout << " " << t.stage << " " << t.seconds << " s,";
-    total += t.seconds;
-  }
-  std::cout << " total " << total << " s\n";
 }
 
 int run_recombine(const Global& g, const std::string& input, const MeshArgs& a) {
   ProgressPrinter printer(g);
-  const hexdom::Progress progress = printer.callback();
-  const hexdom::MeshResult r = hexdom::recombine_file(input, a.options.recombine, a.options.optimize, progress);
+  hexdom::RecombineRunOptions options{a.options.recombine, a.options.optimize};
+  const hexdom::RecombineResult r = hexdom::recombine_file(input, a.output, options, a.binary, printer.callback());
   printer.finish();
-  hexdom::WriteOptions w;
-  w.binary = a.binary;
-  hexdom::write_mesh(r.mesh, a.output, w);
-  print_result(g, a.output, r);
+  if (!a.report.empty()) write_report(a.report, hexdom::to_json(r, input, options));
+  if (!g.quiet) std::cout << hexdom::summary(r, a.output, g.verbose);
   return 0;
 }
 
@@ -255,82 +238,42 @@ int run_field(const Global& g, const std::string& input, const FieldArgs& a) {
                             r.field.smoothness}},
                           a.picture.options(), a.picture.png);
   }
-  if (g.quiet) return 0;
-  const hexdom::FrameFieldStats& s = r.field.stats;
-  std::cout << "wrote " << a.output << " (background mesh and frames) and " << surface_file << " (cross field)\n"
-            << "surface: " << r.surface.points.size() << " vertices, " << r.features.edges.size() << " sharp edges in "
-            << r.features.curves.size() << " curves, " << r.features.corners.size() << " corners, "
-            << r.features.patch_count << " patches" << (r.cross.unconstrained_components ? ", no feature on some component: smallest eigenvector" : "") << "\n"
-            << "frame field: " << s.nodes << " nodes (" << s.boundary_nodes << " on the boundary), size h = "
-            << (r.field.size.empty() ? 0 : r.field.size[0]) << "\n"
-            << "smoothing: " << s.sweeps << " sweeps over " << s.colours << " colours, "
-            << (s.sweeps && s.nodes ? 100.0 * static_cast<double>(s.visits) / (s.sweeps * s.nodes) : 0.0)
-            << " % of the node visits made, largest rotation of the last "
-            << s.last_max_rotation << " rad, energy " << s.energy_before << " -> " << s.energy_after << "\n"
-            << "smoothness: min " << s.smoothness_min << ", mean " << s.smoothness_mean << "\n"
-            << "time:";
-  for (const auto& t : r.timings) std::cout << " " << t.stage << " " << t.seconds << " s,";
-  std::cout << " per sweep " << (s.sweeps ? s.seconds_smoothing / s.sweeps : 0) << " s\n";
+  if (!g.quiet) std::cout << hexdom::summary(r, a.output, surface_file);
   return 0;
 }
 
 struct SurfaceArgs {
   std::string output;
   std::string report;
-  double size = 0;
-  hexdom::Insertion mode = hexdom::Insertion::smooth;
+  hexdom::SurfaceOptions options;
 };
 
 int run_surface(const Global& g, const std::string& input, const SurfaceArgs& a) {
-  hexdom::ResampleOptions options;
-  options.size = a.size;
-  options.mode = a.mode;
-  const hexdom::SurfaceRun run = hexdom::surface_file(input, options);
-  const hexdom::ResampledBoundary& r = run.result;
+  const hexdom::SurfaceResult run = hexdom::surface_file(input, a.output, a.options);
   // The report is written either way: a batch job wants to know why a boundary was not resampled.
   if (!a.report.empty()) write_report(a.report, hexdom::to_json(run, input));
-  if (!r.resampled) throw Error(ExitCode::meshing_failed, input + ": cannot resample the boundary: " + r.why_not);
-  std::vector<hexdom::PointArray> pd{{"smoothness", 1, r.smoothness}, {"order", 1, {}}};
-  for (int k : r.order) pd[1].values.push_back(k);
-  std::vector<hexdom::CellArray> cd{{"patch", {}}};
-  for (int p : r.surface.patch) cd[0].values.push_back(p);
-  hexdom::write_surface(r.surface, a.output, pd, cd);
-  if (!r.why_not.empty()) std::cerr << "hexdom: " << input << ": boundary partly kept: " << r.why_not << "\n";
-  if (r.min_step < 0.99) std::cerr << "hexdom: " << input << ": " << hexdom::spacing_note(r) << "\n";
-  if (g.quiet) return 0;
-  const hexdom::ResampleMeasures& m = run.measures;
-  std::cout << "wrote " << a.output << " (size h = " << run.options.size << ")\n"
-            << r.curve_points << " points on feature curves (" << r.seams << " seams), " << r.patch_points
-            << " on patches (" << r.added_input_vertices << " of them input vertices, where the new faces strayed over "
-            << run.options.max_deviation << " h), " << r.surface.triangles.size() << " triangles, genus " << m.genus << ", smallest angle "
-            << m.min_angle << " deg\n"
-            << "distance input -> new " << m.input_to_new << " h, new -> input " << m.new_to_input << " h (vertices)\n"
-            << "quad-pairing ratio " << 100 * m.pairing << " % (input: " << 100 * m.input_pairing << " %)\n";
+  if (!run.result.resampled)
+    throw Error(ExitCode::meshing_failed, input + ": cannot resample the boundary: " + run.result.why_not);
+  print_notes(input, hexdom::notes(run));
+  if (!g.quiet) std::cout << hexdom::summary(run, a.output);
   return 0;
 }
 
 int run_mesh(const Global& g, const std::string& input, const MeshArgs& a) {
   a.picture.options();
   ProgressPrinter printer(g);
-  const hexdom::Progress progress = printer.callback();
-  const hexdom::MeshResult r = hexdom::mesh_file(input, a.options, progress);
+  const hexdom::MeshResult r = hexdom::mesh_file(input, a.output, a.options, a.binary, printer.callback());
   printer.finish();
-  for (const std::string& repair : r.surface.repairs) std::cerr << "hexdom: " << input << ": repaired: " << repair << "\n";
-  hexdom::WriteOptions w;
-  w.binary = a.binary;
-  w.point_data = {{"order", 1, r.point_order}, {"smoothness", 1, r.point_smoothness}};
-  hexdom::write_mesh(r.mesh, a.output, w);
   if (!a.picture.png.empty())
     hexdom::write_picture({{&r.mesh, file_name(input), hexdom::cut_caption(r.stats), {}, {}}}, a.picture.options(),
                           a.picture.png);
   if (!a.picture.order_png.empty())
-    hexdom::write_picture({{&r.mesh, file_name(input) + ": insertion order", hexdom::cut_caption(r.stats), "order", r.point_order}},
+    hexdom::write_picture({{&r.mesh, file_name(input) + ": insertion order", hexdom::cut_caption(r.stats), "order",
+                            r.point_order}},
                           a.picture.options(), a.picture.order_png);
-  if (!r.resample_note.empty())
-    std::cerr << "hexdom: " << input << ": boundary " << (r.boundary == "kept" ? "kept" : "partly kept") << ": "
-              << r.resample_note << "\n";
+  print_notes(input, hexdom::notes(r));
   if (!a.report.empty()) write_report(a.report, hexdom::to_json(r, input, a.options));
-  print_result(g, a.output, r);
+  if (!g.quiet) std::cout << hexdom::summary(r, a.output, g.verbose);
   return 0;
 }
 
@@ -356,7 +299,7 @@ int run_compare(const Global& g, const CompareArgs& a) {
         if (!g.quiet)
           std::cerr << "hexdom: " << input << ", " << (mode == hexdom::Insertion::smooth ? "smooth" : "frontal")
                     << " insertion\n";
-        row.result = hexdom::mesh_file(input, row.options);
+        row.result = hexdom::mesh(hexdom::read_surface(input), row.options, {}, input);
         if (a.picture.png.empty()) row.result.mesh = {};  // only the figures are kept
         rows.push_back(std::move(row));
       }
@@ -375,12 +318,7 @@ int run_compare(const Global& g, const CompareArgs& a) {
   }
   std::cout << hexdom::comparison_table(rows, a.format);
   if (!a.report.empty()) write_report(a.report, hexdom::comparison_table(rows, hexdom::TableFormat::json));
-  if (!g.quiet && a.format == hexdom::TableFormat::text)
-    for (std::size_t i = 0; i + 1 < rows.size(); i += 2) {
-      const double f = rows[i].result.stats.hex_ratio_volume, s = rows[i + 1].result.stats.hex_ratio_volume;
-      std::cout << rows[i].input << " (h = " << rows[i].result.size << "): smooth "
-                << (s > f ? "beats" : s == f ? "ties" : "loses to") << " frontal by volume\n";
-    }
+  if (!g.quiet && a.format == hexdom::TableFormat::text) std::cout << hexdom::comparison_verdicts(rows);
   return 0;
 }
 
@@ -394,17 +332,20 @@ int main(int argc, char** argv) {
   app.fallthrough();
   Global g;
   app.add_flag("-q,--quiet", g.quiet, "Print nothing but errors");
-  app.add_flag("-v,--verbose", g.verbose, "Print more detail");
+  app.add_flag("-v,--verbose", g.verbose, "Print each stage's figures too (mesh, recombine)");
   app.add_option("--threads", g.threads, "Worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
 
   std::string input;
   bool json = false;
-  double feature_angle = 35.0;
+  double feature_angle = hexdom::defaults::feature_angle;
+  const std::string size_help = "(default: the bounding-box diagonal / " + shown(hexdom::defaults::size_divisor) + ")";
+  const std::string angle_help =
+      "Dihedral angle (degrees) above which an edge is sharp (default " + shown(hexdom::defaults::feature_angle) + ")";
 
   auto* check = app.add_subcommand("check", "Read and validate a closed surface; print what was found");
   check->add_option("input", input, "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh)")->required();
   check->add_flag("--json", json, "Print a JSON report instead of the summary");
-  check->add_option("--feature-angle", feature_angle, "Dihedral angle (degrees) above which an edge is sharp")
+  check->add_option("--feature-angle", feature_angle, angle_help)
       ->check(CLI::Range(0.0, 180.0));
 
   auto* stats = app.add_subcommand("stats", "Hex ratio, validity, quality and conformity of a mixed mesh");
@@ -415,9 +356,9 @@ int main(int argc, char** argv) {
   auto* mesh = app.add_subcommand("mesh", "Surface in, volume mesh out (the whole pipeline)");
   mesh->add_option("input", input, "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh)")->required();
   mesh->add_option("-o,--output", mesh_args.output, "Output mesh (.vtu or .msh)")->required();
-  mesh->add_option("--size", mesh_args.options.size, "Target edge length h (default: bounding-box diagonal / 25)")
+  mesh->add_option("--size", mesh_args.options.size, "Target edge length h " + size_help)
       ->check(CLI::PositiveNumber);
-  mesh->add_option("--feature-angle", mesh_args.options.feature_angle, "Sharp-edge angle in degrees")
+  mesh->add_option("--feature-angle", mesh_args.options.feature_angle, angle_help)
       ->check(CLI::Range(0.0, 180.0));
   mesh->add_flag("--binary", mesh_args.binary, "Binary .msh instead of ASCII");
   mesh->add_option("--report", mesh_args.report, "Write a JSON report (docs/report-schema.md)");
@@ -435,31 +376,37 @@ int main(int argc, char** argv) {
                    "Ties in the insertion queue broken by a hash of this seed instead of by age (0, the default); "
                    "each seed gives its own mesh, the same one every time");
   mesh->add_option("--exclusion", mesh_args.options.insertion.exclusion,
-                   "Kept points at least this * h apart (default 0.61 smooth, 0.70 frontal)")
+                   "Kept points at least this * h apart (default " + shown(hexdom::defaults::exclusion_smooth) +
+                       " smooth, " + shown(hexdom::defaults::exclusion_frontal) + " frontal)")
       ->check(CLI::Range(0.1, 1.5));
-  mesh->add_option("--smooth-iterations", mesh_args.options.frames.iterations, "Frame smoothing sweeps (default 20)")
+  mesh->add_option("--smooth-iterations", mesh_args.options.frames.iterations, "Frame smoothing sweeps (default " + shown(hexdom::defaults::smooth_iterations) + ")")
       ->check(CLI::NonNegativeNumber);
   add_frame_init_option(mesh, mesh_args.options.frames);
-  std::string surface_mode = "resample";
-  mesh->add_option("--surface", surface_mode,
-                   "resample (default): new boundary points along the cross field (planar and disk-like patches; "
-                   "else the input is kept, saying why); keep: the input triangles are the boundary")
-      ->check(CLI::IsMember({"keep", "resample"}));
+  const std::map<std::string, hexdom::BoundaryMode> boundary_modes{{"resample", hexdom::BoundaryMode::resample},
+                                                                    {"keep", hexdom::BoundaryMode::keep}};
+  mesh->add_option("--surface", mesh_args.options.boundary,
+                   "resample (default): new boundary points along the cross field, patch by patch; a patch that "
+                   "cannot be resampled keeps its input triangles, and past half the area the whole input is kept, "
+                   "saying why; keep: the input triangles are the boundary")
+      ->transform(CLI::CheckedTransformer(boundary_modes));
 
   SurfaceArgs surface_args;
   auto* surface_cmd = app.add_subcommand("surface", "Resample the boundary along the cross field");
   surface_cmd->add_option("input", input, "Surface file")->required();
   surface_cmd->add_option("-o,--output", surface_args.output, "Output surface (.vtu or .msh)")->required();
-  surface_cmd->add_option("--size", surface_args.size, "Spacing h (default: diagonal / 25)")->check(CLI::PositiveNumber);
+  surface_cmd->add_option("--size", surface_args.options.resample.size, "Spacing h " + size_help)
+      ->check(CLI::PositiveNumber);
+  surface_cmd->add_option("--feature-angle", surface_args.options.feature_angle, angle_help)
+      ->check(CLI::Range(0.0, 180.0));
   surface_cmd->add_option("--report", surface_args.report, "Write a JSON report (docs/report-schema.md)");
-  surface_cmd->add_option("--insertion", surface_args.mode, "smooth (default) | frontal")
+  surface_cmd->add_option("--insertion", surface_args.options.resample.mode, "smooth (default) | frontal")
       ->transform(CLI::CheckedTransformer(std::map<std::string, hexdom::Insertion>{
           {"smooth", hexdom::Insertion::smooth}, {"frontal", hexdom::Insertion::frontal}}));
 
   CompareArgs compare_args;
   auto* compare = app.add_subcommand("compare", "Frontal against smoothness-ordered insertion: the paper's Table 1");
   compare->add_option("inputs", compare_args.inputs, "Surface files")->required();
-  compare->add_option("--size", compare_args.sizes, "Target edge length (default: diagonal / 25)")
+  compare->add_option("--size", compare_args.sizes, "Target edge length " + size_help)
       ->check(CLI::PositiveNumber)->expected(1);
   compare->add_option("--sizes", compare_args.sizes, "Several sizes, comma separated")->delimiter(',')
       ->check(CLI::PositiveNumber);
@@ -482,12 +429,12 @@ int main(int argc, char** argv) {
   auto* field = app.add_subcommand("field", "Cross field, 3D frame field and smoothness, for inspection");
   field->add_option("input", input, "Surface file")->required();
   field->add_option("-o,--output", field_args.output, "Output .vtu (the surface goes to <stem>_surface.vtu)")->required();
-  field->add_option("--size", field_args.options.frames.size, "Background edge length h (default: diagonal / 25)")
+  field->add_option("--size", field_args.options.frames.size, "Background edge length h " + size_help)
       ->check(CLI::PositiveNumber);
-  field->add_option("--smooth-iterations", field_args.options.frames.iterations, "Smoothing sweeps at most (default 20)")
+  field->add_option("--smooth-iterations", field_args.options.frames.iterations, "Smoothing sweeps at most (default " + shown(hexdom::defaults::smooth_iterations) + ")")
       ->check(CLI::NonNegativeNumber);
   add_frame_init_option(field, field_args.options.frames);
-  field->add_option("--feature-angle", field_args.options.feature_angle, "Sharp-edge angle in degrees")
+  field->add_option("--feature-angle", field_args.options.feature_angle, angle_help)
       ->check(CLI::Range(0.0, 180.0));
   const std::map<std::string, hexdom::SmoothnessEstimator> estimators{
       {"minimal-rotation", hexdom::SmoothnessEstimator::minimal_rotation}, {"paper", hexdom::SmoothnessEstimator::paper}};
@@ -501,6 +448,7 @@ int main(int argc, char** argv) {
   recombine->add_option("input", input, "Tetrahedral mesh (.msh 2.2/4.1, .vtu), made by anyone")->required();
   recombine->add_option("-o,--output", mesh_args.output, "Output mesh (.vtu or .msh)")->required();
   recombine->add_flag("--binary", mesh_args.binary, "Binary .msh instead of ASCII");
+  recombine->add_option("--report", mesh_args.report, "Write a JSON report (docs/report-schema.md)");
   add_recombine_options(recombine, mesh_args.options.recombine);
   add_optimize_option(recombine, mesh_args.options.optimize);
 
@@ -519,10 +467,7 @@ int main(int argc, char** argv) {
   try {
     if (check->parsed()) return run_check(g, input, json, feature_angle);
     if (stats->parsed()) return run_stats(g, input, json);
-    if (mesh->parsed()) {
-      mesh_args.options.resample_surface = surface_mode == "resample";
-      return run_mesh(g, input, mesh_args);
-    }
+    if (mesh->parsed()) return run_mesh(g, input, mesh_args);
     if (recombine->parsed()) return run_recombine(g, input, mesh_args);
     if (field->parsed()) return run_field(g, input, field_args);
     if (compare->parsed()) return run_compare(g, compare_args);

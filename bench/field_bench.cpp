@@ -11,6 +11,7 @@
 #include "hexdom/cross_field.hpp"
 #include "hexdom/features.hpp"
 #include "hexdom/frame_field.hpp"
+#include "hexdom/io.hpp"
 #include "hexdom/validate.hpp"
 
 int main(int argc, char** argv) {

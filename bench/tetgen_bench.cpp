@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "hexdom/heap.hpp"
+#include "hexdom/io.hpp"
 #include "hexdom/pipeline.hpp"
 #include "hexdom/tetrahedralize.hpp"
 
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   map_large_buffers_separately();  // as the CLI does
+  const Surface input = read_surface(argv[1]);
   const int cores = static_cast<int>(std::thread::hardware_concurrency());
   std::printf("| h | points | tets | pipeline s | its TetGen stage s | TetGen alone s | hexdom's driver s | "
               "pipeline / TetGen alone | pipeline, %d threads s | its ratio |\n|---|---|---|---|---|---|---|---|---|---|\n",
@@ -51,15 +53,13 @@ int main(int argc, char** argv) {
     auto timed_run = [&](int threads, MeshResult& run) {
       tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
       const auto t0 = std::chrono::steady_clock::now();
-      run = mesh_file(argv[1], options);
+      run = mesh(input, options);
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };
     MeshResult run, run_all;
     const double total = timed_run(1, run);
     const double total_all = timed_run(cores, run_all);
-    double stage = 0;
-    for (const StageTime& s : run.timings)
-      if (s.stage == "tetrahedralize") stage = s.seconds;
+    const double stage = hexdom::seconds_of(run.timings, Stage::tetrahedralize);
     std::size_t tets_stock = 0, tets_ours = 0;
     const double stock = seconds_of(boundary, interior, true, &tets_stock);
     const double ours = seconds_of(boundary, interior, false, &tets_ours);

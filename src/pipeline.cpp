@@ -1,7 +1,6 @@
 #include "hexdom/pipeline.hpp"
 
 #include <chrono>
-#include <filesystem>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -10,7 +9,6 @@
 #include "hexdom/error.hpp"
 #include "hexdom/heap.hpp"
 #include "hexdom/inside.hpp"
-#include "hexdom/io.hpp"
 #include "hexdom/point_insertion.hpp"
 #include "hexdom/recombine.hpp"
 #include "hexdom/tet_mesh.hpp"
@@ -20,11 +18,10 @@ namespace hexdom {
 
 namespace {
 
-
 class Stopwatch {
  public:
-  explicit Stopwatch(std::vector<StageTime>& log) : log_(log), start_(std::chrono::steady_clock::now()) {}
-  void lap(const std::string& stage) {
+  explicit Stopwatch(Timings& log) : log_(log), start_(std::chrono::steady_clock::now()) {}
+  void lap(Stage stage) {
     const auto now = std::chrono::steady_clock::now();
     log_.push_back({stage, std::chrono::duration<double>(now - start_).count()});
     start_ = now;
@@ -33,9 +30,19 @@ class Stopwatch {
   void restart() { start_ = std::chrono::steady_clock::now(); }
 
  private:
-  std::vector<StageTime>& log_;
+  Timings& log_;
   std::chrono::steady_clock::time_point start_;
 };
+
+// The surface checked and repaired; a refused one throws with its name.
+Surface validated(const Surface& surface, SurfaceReport& report, double feature_angle, const std::string& name) {
+  Surface s = surface;
+  CheckOptions check;
+  check.feature_angle = feature_angle;
+  report = check_surface(s, check);
+  if (!report.valid()) throw Error(ExitCode::invalid_geometry, name + ": " + report.refusal);
+  return s;
+}
 
 // The optimization after a recombination, held to the limits that recombination used.
 OptimizeStats optimize_recombined(MixedMesh& mesh, OptimizeOptions optimize, const RecombineOptions& recombined) {
@@ -75,7 +82,55 @@ void label_points(MeshResult& r, const Surface& boundary, const std::map<Point, 
 
 }  // namespace
 
-MeshResult mesh_file(const std::string& input, const MeshOptions& options, const Progress& progress) {
+const char* stage_name(Stage s) {
+  switch (s) {
+    case Stage::read: return "read";
+    case Stage::validate: return "validate";
+    case Stage::features_and_cross_field: return "features and cross field";
+    case Stage::features: return "features";
+    case Stage::cross_field: return "cross field";
+    case Stage::boundary_resampling: return "boundary resampling";
+    case Stage::background_mesh: return "background mesh";
+    case Stage::smoothing: return "smoothing";
+    case Stage::point_insertion: return "point insertion";
+    case Stage::tetrahedralize: return "tetrahedralize";
+    case Stage::recombine: return "recombine";
+    case Stage::optimization: return "optimization";
+    case Stage::statistics: return "statistics";
+    case Stage::measures: return "measures";
+  }
+  return "?";
+}
+
+double seconds_of(const Timings& timings, Stage stage) {
+  double t = 0;
+  for (const StageTime& s : timings)
+    if (s.stage == stage) t += s.seconds;
+  return t;
+}
+
+double total_seconds(const Timings& timings) {
+  double t = 0;
+  for (const StageTime& s : timings) t += s.seconds;
+  return t;
+}
+
+const char* boundary_outcome_name(BoundaryOutcome b) {
+  switch (b) {
+    case BoundaryOutcome::resampled: return "resampled";
+    case BoundaryOutcome::partly_resampled: return "partly resampled";
+    case BoundaryOutcome::kept: return "kept";
+  }
+  return "?";
+}
+
+double target_size(double size, const BoundingBox& box) {
+  const double h = size > 0 ? size : box.diagonal() / defaults::size_divisor;
+  if (!(h > 0) || !std::isfinite(h)) throw Error(ExitCode::usage, "mesh size must be positive");
+  return h;
+}
+
+MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress& progress, const std::string& name) {
   auto say = [&](const std::string& s) {
     if (progress) progress(s, -1.0);
   };
@@ -83,14 +138,10 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   MeshResult r;
   Stopwatch clock(r.timings);
 
-  say("reading " + input);
-  CheckOptions check;
-  check.feature_angle = options.feature_angle;
-  const Surface surface = read_valid_surface(input, &r.surface, check);
-  clock.lap("read and validate");
-
-  r.size = options.size > 0 ? options.size : r.surface.box.diagonal() / default_size_divisor;
-  if (!(r.size > 0) || !std::isfinite(r.size)) throw Error(ExitCode::usage, "mesh size must be positive");
+  say("validating " + name);
+  const Surface surface = validated(input, r.surface, options.feature_angle, name);
+  clock.lap(Stage::validate);
+  r.size = target_size(options.size, r.surface.box);
 
   // A wall thinner than h has no room for a hexahedron: say where, and what size would let them in.
   {
@@ -110,16 +161,18 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   // resampled first.
   FeatureGraph features = detect_features(surface, options.feature_angle);
   SurfaceCrossField cross = solve_cross_field(surface, features);
-  clock.lap("features and cross field");
+  clock.lap(Stage::features_and_cross_field);
   Surface resampled;
   const Surface* boundary = &surface;
-  if (options.resample_surface) {
+  if (options.boundary == BoundaryMode::resample) {
     say("resampling the boundary");
     ResampleOptions ro;
     ro.size = r.size;
     ro.mode = options.insertion.mode;
     ResampledBoundary b = resample_boundary(surface, features, cross, ro);
-    r.boundary = b.resampled ? (b.kept_patches ? "partly resampled" : "resampled") : "kept";
+    r.boundary = !b.resampled     ? BoundaryOutcome::kept
+                 : b.kept_patches ? BoundaryOutcome::partly_resampled
+                                  : BoundaryOutcome::resampled;
     r.resample_note = b.why_not;
     if (b.resampled) {
       if (b.kept_patches) say("boundary partly resampled: " + b.why_not);
@@ -131,7 +184,7 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
     } else {
       say("boundary kept as it is: " + b.why_not);
     }
-    clock.lap("boundary resampling");
+    clock.lap(Stage::boundary_resampling);
   }
   say("frame field");
   FrameFieldOptions frames = options.frames;
@@ -143,8 +196,8 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   {
     const FrameField field = build_frame_field(*boundary, features, cross, frames);
     r.frames = field.stats;
-    r.timings.push_back({"background mesh", field.stats.seconds_background});
-    r.timings.push_back({"smoothing", field.stats.seconds_smoothing});
+    r.timings.push_back({Stage::background_mesh, field.stats.seconds_background});
+    r.timings.push_back({Stage::smoothing, field.stats.seconds_smoothing});
     clock.restart();
     const std::string inserting =
         std::string(options.insertion.mode == Insertion::smooth ? "smoothness-ordered" : "frontal") + " point insertion";
@@ -157,7 +210,7 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   }  // the background mesh and its frames are not needed past here: freed before TetGen and the recombination
   give_back_freed_memory();
   r.inserted_points = inserted.points.size();
-  clock.lap("point insertion");
+  clock.lap(Stage::point_insertion);
 
   say("tetrahedralizing " + std::to_string(boundary->points.size() + inserted.points.size()) + " points");
   if (options.before_tetgen) options.before_tetgen(*boundary, inserted.points);
@@ -167,7 +220,7 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   TetgenResult tets = tetrahedralize(*boundary, tetgen);
   r.steiner_points = tets.steiner_points;
   give_back_freed_memory();
-  clock.lap("tetrahedralize");
+  clock.lap(Stage::tetrahedralize);
 
   const std::string recombining = "recombining " + std::to_string(tets.mesh.tets.size()) + " tetrahedra";
   say(recombining);
@@ -176,112 +229,74 @@ MeshResult mesh_file(const std::string& input, const MeshOptions& options, const
   r.mesh = recombine(tets.mesh, recombine_options, &r.recombination);
   tets.mesh = TetMesh{};
   give_back_freed_memory();  // the recombination's candidates and lists, before the statistics and the writer
-  clock.lap("recombine");
+  clock.lap(Stage::recombine);
   // Labelled before the optimization moves points: labels are found by coordinates, and kept by index after.
   label_points(r, *boundary, boundary_smoothness, inserted);
   r.optimization = optimize_recombined(r.mesh, options.optimize, options.recombine);
-  clock.lap("optimization");
+  clock.lap(Stage::optimization);
   r.stats = compute_stats(r.mesh);
-  clock.lap("statistics");
+  clock.lap(Stage::statistics);
   return r;
 }
 
-FieldResult field_file(const std::string& input, const FieldOptions& options, const Progress& progress) {
+FieldResult field(const Surface& input, const FieldOptions& options, const Progress& progress, const std::string& name) {
   auto say = [&](const std::string& s) {
     if (progress) progress(s, -1.0);
   };
   start_tetgen_worker();  // before the program grows (tetrahedralize.hpp)
   FieldResult r;
   Stopwatch clock(r.timings);
-  say("reading " + input);
-  CheckOptions check;
-  check.feature_angle = options.feature_angle;
-  r.surface = read_valid_surface(input, &r.report, check);
-  clock.lap("read and validate");
+  say("validating " + name);
+  r.surface = validated(input, r.report, options.feature_angle, name);
+  clock.lap(Stage::validate);
   r.features = detect_features(r.surface, options.feature_angle);
-  clock.lap("features");
+  clock.lap(Stage::features);
   say("cross field on " + std::to_string(r.surface.points.size()) + " surface vertices");
   r.cross = solve_cross_field(r.surface, r.features);
-  clock.lap("cross field");
+  clock.lap(Stage::cross_field);
   say("frame field");
   FrameFieldOptions frames = options.frames;
   frames.progress = fraction_of(progress, "frame field");
-  if (!(frames.size > 0)) frames.size = r.report.box.diagonal() / default_size_divisor;
+  frames.size = target_size(frames.size, r.report.box);
   r.field = build_frame_field(r.surface, r.features, r.cross, frames);
-  r.timings.push_back({"background mesh", r.field.stats.seconds_background});
-  r.timings.push_back({"smoothing", r.field.stats.seconds_smoothing});
+  r.timings.push_back({Stage::background_mesh, r.field.stats.seconds_background});
+  r.timings.push_back({Stage::smoothing, r.field.stats.seconds_smoothing});
   clock.restart();
   return r;
 }
 
-std::string write_field(const FieldResult& r, const std::string& path) {
-  const FrameField& f = r.field;
-  const std::size_t n = f.frame.size();
-  std::vector<PointArray> arrays{{"u", 3, {}}, {"v", 3, {}}, {"w", 3, {}}, {"smoothness", 1, f.smoothness},
-                                 {"size", 1, f.size}, {"boundary", 1, {}}};
-  for (std::size_t v = 0; v < n; ++v) {
-    const auto a = axes(f.frame[v]);
-    for (int k = 0; k < 3; ++k)
-      for (int c = 0; c < 3; ++c) arrays[k].values.push_back(a[k][c]);
-    arrays[5].values.push_back(f.boundary[v]);
-  }
-  WriteOptions w;
-  w.point_data = std::move(arrays);
-  write_mesh(to_mixed_mesh(f.mesh), path, w);
-
-  const std::size_t m = r.surface.points.size();
-  std::vector<PointArray> sp{{"cross_d1", 3, {}}, {"cross_d2", 3, {}}, {"normal", 3, {}},
-                             {"smoothness", 1, r.cross.smoothness}, {"feature", 1, {}}};
-  for (std::size_t v = 0; v < m; ++v) {
-    for (int c = 0; c < 3; ++c) sp[0].values.push_back(r.cross.d1[v][c]);
-    for (int c = 0; c < 3; ++c) sp[1].values.push_back(r.cross.d2[v][c]);
-    for (int c = 0; c < 3; ++c) sp[2].values.push_back(r.cross.normal[v][c]);
-    sp[4].values.push_back(r.features.is_corner[v] ? 2 : r.features.on_feature[v] ? 1 : 0);
-  }
-  std::vector<CellArray> cells{{"patch", {}}};
-  for (int p : r.features.patch) cells[0].values.push_back(p);
-  std::filesystem::path sfile(path);
-  sfile.replace_filename(sfile.stem().string() + "_surface.vtu");
-  write_surface(r.surface, sfile.string(), sp, cells);
-  return sfile.string();
-}
-
-SurfaceRun surface_file(const std::string& input, const ResampleOptions& options) {
-  SurfaceRun run;
+SurfaceResult resample(const Surface& input, const SurfaceOptions& options, const std::string& name) {
+  SurfaceResult run;
   Stopwatch clock(run.timings);
   SurfaceReport report;
-  const Surface in = read_valid_surface(input, &report);
-  clock.lap("read and validate");
-  const FeatureGraph f = detect_features(in);
+  const Surface in = validated(input, report, options.feature_angle, name);
+  clock.lap(Stage::validate);
+  const FeatureGraph f = detect_features(in, options.feature_angle);
   const SurfaceCrossField c = solve_cross_field(in, f);
-  clock.lap("features and cross field");
-  run.options = options;
-  if (!(run.options.size > 0)) run.options.size = report.box.diagonal() / default_size_divisor;
+  clock.lap(Stage::features_and_cross_field);
+  run.options = options.resample;
+  run.options.size = target_size(run.options.size, report.box);
   run.result = resample_boundary(in, f, c, run.options);
-  clock.lap("boundary resampling");
+  clock.lap(Stage::boundary_resampling);
   // Measured either way: when the input is kept, these are the input's (what `hexdom mesh` would use), distances 0.
   run.measures = measure_resampling(in, run.result, run.options.size);
-  clock.lap("measures");
+  clock.lap(Stage::measures);
   return run;
 }
 
-MeshResult recombine_file(const std::string& input, const RecombineOptions& options, const OptimizeOptions& optimize,
-                          const Progress& progress) {
-  MeshResult r;
+RecombineResult recombine_tets(const TetMesh& tets, const RecombineRunOptions& options, const Progress& progress) {
+  RecombineResult r;
   Stopwatch clock(r.timings);
-  if (progress) progress("reading " + input, -1.0);
-  const TetMesh tets = tet_mesh_of(read_mesh(input), input);
-  clock.lap("read");
   const std::string message = "recombining " + std::to_string(tets.tets.size()) + " tetrahedra";
   if (progress) progress(message, -1.0);
-  RecombineOptions with_progress = options;
+  RecombineOptions with_progress = options.recombine;
   with_progress.progress = fraction_of(progress, message);
   r.mesh = recombine(tets, with_progress, &r.recombination);
-  clock.lap("recombine");
-  r.optimization = optimize_recombined(r.mesh, optimize, options);
-  clock.lap("optimization");
+  clock.lap(Stage::recombine);
+  r.optimization = optimize_recombined(r.mesh, options.optimize, options.recombine);
+  clock.lap(Stage::optimization);
   r.stats = compute_stats(r.mesh);
-  clock.lap("statistics");
+  clock.lap(Stage::statistics);
   return r;
 }
 

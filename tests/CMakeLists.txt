@@ -14,7 +14,9 @@ add_executable(hexdom_tests
   test_real_meshes.cpp
   test_optimize.cpp
 )
-target_link_libraries(hexdom_tests PRIVATE hexdom_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
+target_include_directories(hexdom_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(hexdom_tests PRIVATE hexdom_io hexdom_picture GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
+  ${HEXDOM_VTK_IO_MODULES} VTK::FiltersVerdict)  # VTK checks our cells on its own
 target_compile_definitions(hexdom_tests PRIVATE
   HEXDOM_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   HEXDOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -5,15 +5,17 @@
 #include <string>
 #include <utility>
 
+#include "hexdom/io.hpp"
 #include "hexdom/pipeline.hpp"
 
 // `file` meshed with `o`, then with `change(o)` applied: {as given, changed}.
 template <class Change>
 std::pair<hexdom::MeshResult, hexdom::MeshResult> mesh_as_given_and_changed(const std::string& file,
                                                                             hexdom::MeshOptions o, Change change) {
-  hexdom::MeshResult given = hexdom::mesh_file(file, o);
+  const hexdom::Surface surface = hexdom::read_surface(file);
+  hexdom::MeshResult given = hexdom::mesh(surface, o);
   change(o);
-  return {std::move(given), hexdom::mesh_file(file, o)};
+  return {std::move(given), hexdom::mesh(surface, o)};
 }
 
 struct SmoothAndFrontal {

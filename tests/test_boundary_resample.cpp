@@ -11,11 +11,11 @@
 #include "hexdom/boundary_resample.hpp"
 #include "hexdom/inside.hpp"
 #include "hexdom/io.hpp"
-#include "hexdom/patch_cuts.hpp"
+#include "resample/patch_cuts.hpp"
 #include "hexdom/pipeline.hpp"
 #include "hexdom/validate.hpp"
-#include "../src/patch_map.hpp"
-#include "../src/patch_triangulation.hpp"
+#include "resample/patch_map.hpp"
+#include "resample/patch_triangulation.hpp"
 
 using namespace hexdom;
 
@@ -217,9 +217,10 @@ TEST(BoundaryResample, ClosedSphereResamplesInCharts) {
   write_surface(sphere, file);
   MeshOptions o;
   o.size = h;
-  const MeshResult resampled = mesh_file(file, o);
-  o.resample_surface = false;
-  const MeshResult kept = mesh_file(file, o);
+  const Surface input = read_surface(file);
+  const MeshResult resampled = mesh(input, o);
+  o.boundary = BoundaryMode::keep;
+  const MeshResult kept = mesh(input, o);
   EXPECT_TRUE(resampled.resample_note.empty()) << resampled.resample_note;
   EXPECT_TRUE(resampled.stats.valid() && resampled.stats.conforming());
   EXPECT_NEAR(resampled.stats.volume, volume, 5e-3 * volume);
@@ -441,8 +442,8 @@ TEST(Pipeline, ResampledCubeIsAlmostAllHexes) {
   for (double h : {0.1, 0.08}) {
     MeshOptions o;
     o.size = h;
-    o.resample_surface = true;
-    const MeshResult r = mesh_file(fixtures::data("paper/cube_h0.1.stl"), o);
+    o.boundary = BoundaryMode::resample;
+    const MeshResult r = mesh(read_surface(fixtures::data("paper/cube_h0.1.stl")), o);
     EXPECT_TRUE(r.resample_note.empty()) << r.resample_note;
     EXPECT_TRUE(r.stats.valid());
     EXPECT_TRUE(r.stats.conforming());
@@ -459,7 +460,7 @@ TEST(Pipeline, ResampledCubeIsAlmostAllHexes) {
 TEST(Pipeline, ResampledCubeHemisphere) {
   MeshOptions o;
   o.size = 0.08;
-  o.resample_surface = true;
+  o.boundary = BoundaryMode::resample;
   const auto [r, frontal] = smooth_and_frontal(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o,
                                                "cube + half-sphere resampled, h = 0.08");
   for (const MeshResult* m : {&r, &frontal}) {
@@ -520,7 +521,7 @@ TEST(PaperSize, CubeHemisphereCountedAsGmshCounts) {
   MeshOptions o;
   o.size = 0.045;
   o.recombine.conformity = Conformity::none;
-  const MeshResult r = mesh_file(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o);
+  const MeshResult r = mesh(read_surface(fixtures::data("paper/cube_hemisphere_h0.05.stl")), o);
   std::printf("cube + half-sphere, h = 0.045, --conformity none: %zu vertices, %zu cells, %.1f %% / %.1f %%, %zu hanging quads\n",
               r.stats.vertices, r.stats.cells, 100 * r.stats.hex_ratio_number, 100 * r.stats.hex_ratio_volume,
               r.stats.hanging_quads);

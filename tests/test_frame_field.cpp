@@ -6,6 +6,7 @@
 #include <random>
 
 #include "fixtures.hpp"
+#include "hexdom/io.hpp"
 #include "hexdom/cross_field.hpp"
 #include "hexdom/features.hpp"
 #include "hexdom/frame.hpp"

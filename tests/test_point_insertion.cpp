@@ -19,18 +19,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The unit cube's surface as an n x n grid of squares per face: a quad-friendly boundary, as `--surface keep` expects.
-std::string grid_cube_file(int n) {
-  const fs::path p = fs::temp_directory_path() / ("hexdom_grid_cube_" + std::to_string(n) + "_" + std::to_string(::getpid()) + ".msh");
-  write_surface(lattice::grid_box_surface(n, 1.0 / n), p.string());
-  return p.string();
-}
-
 TEST(Pipeline, GridCubeIsAlmostAllHexes) {
   MeshOptions o;
   o.size = 0.1;
-  o.resample_surface = false;  // --surface keep: the grid is the boundary
-  const MeshResult r = mesh_file(grid_cube_file(10), o);
+  o.boundary = BoundaryMode::keep;  // the grid (n x n squares per face, quad-friendly) is the boundary
+  const MeshResult r = mesh(lattice::grid_box_surface(10, 0.1), o);
   EXPECT_EQ(r.inserted_points, 729u);  // the 9^3 interior lattice, exactly
   EXPECT_TRUE(r.stats.valid());
   EXPECT_TRUE(r.stats.conforming());
@@ -78,7 +71,7 @@ TEST(PointInsertion, KeptPointsRespectTheRules) {
 TEST(Pipeline, SmoothBeatsFrontalOnTheCubeHemisphere) {
   MeshOptions o;
   o.size = 0.08;
-  o.resample_surface = false;  // --surface keep
+  o.boundary = BoundaryMode::keep;
   const auto [smooth, frontal] = smooth_and_frontal(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o,
                                                     "cube + half-sphere, --surface keep, h = 0.08");
   for (const MeshResult* r : {&smooth, &frontal}) {
@@ -104,15 +97,12 @@ TEST(InsideTest, ThinnestWallOfACylinderAndASlab) {
   EXPECT_NEAR(wall.thickness, 0.2, 1e-9);
   EXPECT_NEAR(wall.at[0], 0.0, 1e-12);  // from a cap's centre
   EXPECT_NEAR(wall.at[1], 0.0, 1e-12);
-  const fs::path file = fs::temp_directory_path() / ("hexdom_slab_" + std::to_string(::getpid()) + ".msh");
-  write_surface(slab, file.string());
   std::vector<std::string> said;
   MeshOptions o;
   o.size = 0.5;
-  const MeshResult r = mesh_file(file.string(), o, [&](const std::string& s, double f) {
+  const MeshResult r = mesh(slab, o, [&](const std::string& s, double f) {
     if (f < 0) said.push_back(s);
   });
-  fs::remove(file);
   EXPECT_NEAR(r.thinnest_wall, 0.4, 1e-9);
   EXPECT_TRUE(std::any_of(said.begin(), said.end(), [](const std::string& s) {
     return s.find("the part is 0.40 h thick near (") != std::string::npos;

@@ -11,6 +11,7 @@
 
 #include "fixtures.hpp"
 #include "invariants.hpp"
+#include "hexdom/io.hpp"
 #include "hexdom/inside.hpp"
 #include "hexdom/pipeline.hpp"
 #include "hexdom/validate.hpp"
@@ -46,7 +47,7 @@ class RealMesh : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
   const std::string file = fixtures::data(std::string("real/") + GetParam());
-  const MeshResult r = mesh_file(file, MeshOptions{});
+  const MeshResult r = mesh(read_surface(file), MeshOptions{}, {}, file);
   const MeshStats& s = r.stats;
   // The boundary, resampled or kept: closed, manifold, oriented, the input's genus, within 0.2 h of the input both
   // ways (vertices; the new vertices lie on the input, the input's within the resampling's max_deviation).

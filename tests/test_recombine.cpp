@@ -5,7 +5,7 @@
 
 #include <tbb/global_control.h>
 
-#include "../src/recombine/internal.hpp"
+#include "recombine/internal.hpp"
 #include "fixtures.hpp"
 #include "hexdom/error.hpp"
 #include "hexdom/io.hpp"

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hexdom/cross_field.hpp"
+#include "hexdom/defaults.hpp"
 #include "hexdom/features.hpp"
 #include "hexdom/point_insertion.hpp"
 #include "hexdom/surface.hpp"
@@ -17,7 +18,7 @@ namespace hexdom {
 struct ResampleOptions {
   double size = 0.0;   // h (required)
   Insertion mode = Insertion::smooth;
-  double exclusion = 0.7;  // kept points at least this * h apart (L-infinity in the cross's frame)
+  double exclusion = defaults::surface_exclusion; // kept points at least this * h apart (L-infinity in the cross's frame)
   double max_volume_change = 0.005;  // relative: a resampled boundary enclosing more or less than this is refused
   double max_deviation = 0.2;  // input vertices farther than this * h from the new faces become points too
   double max_kept_area = 0.5;  // patches that cannot be resampled keep their input; past this share of the area, all do

@@ -4,6 +4,7 @@
 #include <array>
 #include <vector>
 
+#include "hexdom/defaults.hpp"
 #include "hexdom/surface.hpp"
 
 namespace hexdom {
@@ -20,6 +21,7 @@ struct FeatureGraph {
 
 // `angle` in degrees (between adjacent normals); `corner_angle`: a curve turning by more than this at a vertex makes
 // it a corner.
-FeatureGraph detect_features(const Surface& surface, double angle = 35.0, double corner_angle = 45.0);
+FeatureGraph detect_features(const Surface& surface, double angle = defaults::feature_angle,
+                             double corner_angle = defaults::corner_angle);
 
 }  // namespace hexdom

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "hexdom/cross_field.hpp"
+#include "hexdom/defaults.hpp"
 #include "hexdom/features.hpp"
 #include "hexdom/frame.hpp"
 #include "hexdom/progress.hpp"
@@ -24,12 +25,12 @@ enum class FrameInit {
 };
 
 struct FrameFieldOptions {
-  double size = 0.0;             // target edge length h; 0: bounding-box diagonal / 25
+  double size = 0.0;             // target edge length h; 0: bounding-box diagonal / defaults::size_divisor
   // The background mesh's tets are bounded by the volume of a regular tet of this edge, in units of h: 1.1 gives a
-  // quarter fewer nodes than 1.0 and on 24 cases half a point more hexes on average (docs/BENCHMARKS.md, sixth
-  // session); coarser loses the paper's case.
+  // quarter fewer nodes than 1.0 and half a point more hexes on average over 24 cases (docs/benchmarks.md); coarser
+  // loses the paper's case.
   double background_edge = 1.1;
-  int iterations = 20;           // smoothing sweeps at most (the paper: 20)
+  int iterations = defaults::smooth_iterations;          // smoothing sweeps at most (the paper: 20)
   double tolerance = 1e-4;       // stop when the largest rotation of a sweep is below this (radians)
   // A node turns only by more than this (radians). Smaller turns move no point (1e-6 h at distance h) but spread
   // through the whole field, costing visits and making an aligned region's smoothness 1 - 1e-9 instead of 1.

@@ -7,6 +7,7 @@
 
 #include "hexdom/mixed_mesh.hpp"
 #include "hexdom/surface.hpp"
+#include "hexdom/validate.hpp"
 
 namespace hexdom {
 
@@ -17,6 +18,9 @@ const char* format_name(FileFormat f);
 // Triangles of a surface file (STL, OBJ, OFF, PLY through CGAL; Gmsh .msh 2.2/4.1 ASCII or binary with ours).
 // STL vertices are welded on exact coordinates. Quads are split along their shorter diagonal.
 Surface read_surface(const std::string& path);
+
+// read_surface + check_surface; throws Error(invalid_geometry) with "path: refusal" when the surface is refused.
+Surface read_valid_surface(const std::string& path, SurfaceReport* report = nullptr, const CheckOptions& options = {});
 
 struct MeshReadInfo {
   std::size_t trihedra = 0;         // Gmsh's zero-volume 4-node "trihedra" glued on hanging quads (not kept)

@@ -12,15 +12,16 @@
 #pragma once
 #include <cstddef>
 
+#include "hexdom/defaults.hpp"
 #include "hexdom/mixed_mesh.hpp"
 
 namespace hexdom {
 
 struct OptimizeOptions {
-  int sweeps = 3;                  // passes over the vertices, in index order; 0: none
+  int sweeps = defaults::optimize_sweeps;                 // passes over the vertices, in index order; 0: none
   double below = 0.3;              // a vertex moves only when a cell around it is worse than this
-  double max_warp_degrees = 45.0;  // as RecombineOptions::max_warp_degrees
-  double min_quality = 0.3;        // as RecombineOptions::min_quality: hexahedra and prisms stay above it
+  double max_warp_degrees = defaults::max_warp_degrees;  // as RecombineOptions::max_warp_degrees
+  double min_quality = defaults::min_quality;       // as RecombineOptions::min_quality: hexahedra and prisms stay above it
   double volume_tolerance = 0.05;  // no hexahedron or prism changes its volume by more than this share of it
 };
 

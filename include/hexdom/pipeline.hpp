@@ -1,11 +1,14 @@
-// The only module that knows the order of the stages: surface file in, volume mesh out.
+// The in-memory API: one function per command, plain data in and out, no file touched. The only module that knows
+// the order of the stages. `hexdom/pipeline_files.hpp` wraps each function as read, call, write.
 #pragma once
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "hexdom/boundary_resample.hpp"
 #include "hexdom/cross_field.hpp"
+#include "hexdom/defaults.hpp"
 #include "hexdom/features.hpp"
 #include "hexdom/frame_field.hpp"
 #include "hexdom/mixed_mesh.hpp"
@@ -13,84 +16,132 @@
 #include "hexdom/point_insertion.hpp"
 #include "hexdom/recombine.hpp"
 #include "hexdom/stats.hpp"
+#include "hexdom/tet_mesh.hpp"
 #include "hexdom/validate.hpp"
 
 namespace hexdom {
 
+// The timed stages, in pipeline order. Their names are the keys of the reports' "timings".
+enum class Stage {
+  read,
+  validate,
+  features_and_cross_field,
+  features,
+  cross_field,
+  boundary_resampling,
+  background_mesh,
+  smoothing,
+  point_insertion,
+  tetrahedralize,
+  recombine,
+  optimization,
+  statistics,
+  measures,
+};
+const char* stage_name(Stage s);
+
+struct StageTime {
+  Stage stage;
+  double seconds;
+};
+using Timings = std::vector<StageTime>;
+double seconds_of(const Timings& timings, Stage stage);  // 0 when the stage did not run
+double total_seconds(const Timings& timings);
+
+// Progress, for the CLI to show or not: (message, -1) when a stage begins, (message, fraction in [0, 1]) as a long
+// stage (smoothing, point insertion, recombination) goes on.
+using Progress = std::function<void(const std::string& message, double fraction)>;
+
+// The target edge length for a surface whose bounding box is `box`: `size` when positive, else the box's diagonal
+// divided by defaults::size_divisor. Throws Error(usage) when the result is not a positive finite number.
+double target_size(double size, const BoundingBox& box);
+
+// ---- hexdom mesh: a closed surface in, a hex-dominant volume mesh out ----
+enum class BoundaryMode { resample, keep };
+enum class BoundaryOutcome { resampled, partly_resampled, kept };
+const char* boundary_outcome_name(BoundaryOutcome b);  // "resampled", "partly resampled", "kept"
+
 struct MeshOptions {
-  double size = 0.0;            // target edge length h; 0: the bounding-box diagonal / default_size_divisor
-  bool resample_surface = true;  // boundary resampled along the cross field (false, or when that fails: the input's)
-  double feature_angle = 35.0;  // degrees
-  FrameFieldOptions frames;     // its size is set from `size`
+  double size = 0.0;  // target edge length h; 0: the bounding-box diagonal / defaults::size_divisor
+  // resample: the boundary resampled along the cross field (where that fails, the input's triangles); keep: the
+  // input's triangles are the boundary.
+  BoundaryMode boundary = BoundaryMode::resample;
+  double feature_angle = defaults::feature_angle;  // degrees
+  FrameFieldOptions frames;  // its size is set from `size`
   InsertionOptions insertion;
   RecombineOptions recombine;
   OptimizeOptions optimize;
   // Called with the boundary and the inserted points just before TetGen (benchmarks time TetGen alone on them).
   std::function<void(const Surface& boundary, const std::vector<Point>& interior)> before_tetgen;
 };
-constexpr double default_size_divisor = 25.0;
-
-struct StageTime {
-  std::string stage;
-  double seconds;
-};
 
 struct MeshResult {
   MixedMesh mesh;
   MeshStats stats;
-  SurfaceReport surface;
-  double size = 0.0;  // the h actually used
+  SurfaceReport surface;  // the input's validation
+  double size = 0.0;      // the h actually used
   std::size_t steiner_points = 0;
   std::size_t inserted_points = 0;
-  std::string boundary = "kept";  // "resampled", "partly resampled" (some patches kept their input) or "kept"
+  BoundaryOutcome boundary = BoundaryOutcome::kept;
   std::string resample_note;  // why the boundary, or some of its patches, kept the input triangles
   double thinnest_wall = HUGE_VAL;  // of the input, in units of h (InsideTest::thinnest_wall)
   Point thinnest_wall_at{0, 0, 0};
   FrameFieldStats frames;
   RecombineStats recombination;
   OptimizeStats optimization;
-  std::vector<StageTime> timings;
+  Timings timings;
   // Per point of `mesh` (the paper's Fig. 5(d)): when it joined (0 for the boundary seeds, k for the k-th inserted
   // point) and the frame-field smoothness there; NaN for points TetGen or the recombination added.
   std::vector<double> point_order, point_smoothness;
 };
 
-// Progress, for the CLI to show or not: (message, -1) when a stage begins, (message, fraction in [0, 1]) as a long
-// stage (smoothing, point insertion, recombination) goes on.
-using Progress = std::function<void(const std::string& message, double fraction)>;
+// Validates `surface` (a refused one throws Error(invalid_geometry) with "`name`: why"), then runs every stage.
+MeshResult mesh(const Surface& surface, const MeshOptions& options, const Progress& progress = {},
+                const std::string& name = "surface");
 
-MeshResult mesh_file(const std::string& input, const MeshOptions& options, const Progress& progress = {});
-
-// `hexdom field`: the surface cross field and the smoothed 3D frame field of a surface file.
+// ---- hexdom field: the surface cross field and the smoothed 3D frame field ----
 struct FieldOptions {
-  double feature_angle = 35.0;
-  FrameFieldOptions frames;
+  double feature_angle = defaults::feature_angle;
+  FrameFieldOptions frames;  // frames.size 0: the bounding-box diagonal / defaults::size_divisor
 };
 struct FieldResult {
-  Surface surface;
+  Surface surface;  // as validated (orientation repaired)
   SurfaceReport report;
   FeatureGraph features;
   SurfaceCrossField cross;
   FrameField field;
-  std::vector<StageTime> timings;
+  Timings timings;
 };
-FieldResult field_file(const std::string& input, const FieldOptions& options, const Progress& progress = {});
-// Writes the background mesh with the frames (u, v, w), smoothness, size and boundary flag to `path` (.vtu), and
-// the surface with its cross field next to it (`<stem>_surface.vtu`). Returns the second path.
-std::string write_field(const FieldResult& field, const std::string& path);
+FieldResult field(const Surface& surface, const FieldOptions& options, const Progress& progress = {},
+                  const std::string& name = "surface");
 
-// `hexdom surface`: the boundary resampled along the cross field, and how close and quad-friendly it is. A boundary
-// that cannot be resampled is not an error here (`result.resampled` is false, `result.why_not` says why).
-struct SurfaceRun {
-  ResampleOptions options;  // the size actually used (0 in: the bounding-box diagonal / default_size_divisor)
+// ---- hexdom surface: the boundary resampled along the cross field ----
+// A boundary that cannot be resampled is not an error here (`result.resampled` is false, `result.why_not` says why).
+struct SurfaceOptions {
+  double feature_angle = defaults::feature_angle;
+  ResampleOptions resample;  // resample.size 0: the bounding-box diagonal / defaults::size_divisor
+};
+struct SurfaceResult {
+  ResampleOptions options;  // as used (the size filled in)
   ResampledBoundary result;
-  ResampleMeasures measures;  // when resampled
-  std::vector<StageTime> timings;
+  ResampleMeasures measures;  // of the new surface, or of the input when it is kept (distances 0)
+  Timings timings;
 };
-SurfaceRun surface_file(const std::string& input, const ResampleOptions& options);
+SurfaceResult resample(const Surface& surface, const SurfaceOptions& options, const std::string& name = "surface");
 
-// `hexdom recombine`: a tet mesh file (anyone's) in, the recombined mesh out.
-MeshResult recombine_file(const std::string& input, const RecombineOptions& options,
-                          const OptimizeOptions& optimize = {}, const Progress& progress = {});
+// ---- hexdom recombine: anyone's tet mesh in, the recombined mesh out ----
+struct RecombineRunOptions {
+  RecombineOptions recombine;
+  OptimizeOptions optimize;  // held to recombine's min_quality and max_warp_degrees
+};
+struct RecombineResult {
+  MixedMesh mesh;
+  MeshStats stats;
+  RecombineStats recombination;
+  OptimizeStats optimization;
+  Timings timings;
+};
+RecombineResult recombine_tets(const TetMesh& tets, const RecombineRunOptions& options,
+                               const Progress& progress = {});
 
 }  // namespace hexdom

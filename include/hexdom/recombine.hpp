@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <string>
 
+#include "hexdom/defaults.hpp"
 #include "hexdom/mixed_mesh.hpp"
 #include "hexdom/progress.hpp"
 #include "hexdom/tet_mesh.hpp"
@@ -18,13 +19,12 @@ struct RecombineOptions {
   RecombineLevel level = RecombineLevel::hex_prism_pyramid;
   SelectionWeight weight = SelectionWeight::quality;
   Conformity conformity = Conformity::conforming;
-  double min_quality = 0.3;       // minimum scaled Jacobian of a candidate
-  // Largest angle between the two triangle normals of a candidate's quad face (either diagonal). 45: up to, not
-  // past, the 45 degrees at which finite-element codes start to warn about a warped quad face (Nastran's
-  // QUADWARPTOL, PENTFACEWARPTOL); 20 was this project's first choice and lost a third of the hexahedra of curved CAD
-  // parts, 40 the second (seventh session: 45 gains 0.8 points by number and 1.0 by volume on 24 cases).
-  double max_warp_degrees = 45.0;
-  int local_search_passes = 1;  // sweeps of (1,2)-swap improvement after greedy; 0: none
+  double min_quality = defaults::min_quality;      // minimum scaled Jacobian of a candidate
+  // Largest angle between the two triangle normals of a candidate's quad face (either diagonal): up to, not past,
+  // the 45 degrees at which finite-element codes start to warn about a warped quad face (Nastran's QUADWARPTOL,
+  // PENTFACEWARPTOL). Smaller limits lose hexahedra on curved CAD parts (docs/benchmarks.md).
+  double max_warp_degrees = defaults::max_warp_degrees;
+  int local_search_passes = defaults::local_search_passes; // sweeps of (1,2)-swap improvement after greedy; 0: none
   StageProgress progress;  // at the end of each phase (candidates, conflicts, selection, conformity)
 };
 

@@ -1,7 +1,7 @@
-// Machine-readable reports (JSON, schema in docs/report-schema.md) and the short human summaries the CLI prints.
+// Every result turned into text: the machine-readable reports (JSON, schema in docs/report-schema.md) and the short
+// human summaries the CLI prints. The one place that formats a result.
 #pragma once
 #include <string>
-
 #include <vector>
 
 #include "hexdom/pipeline.hpp"
@@ -18,11 +18,14 @@ std::string to_json(const MeshStats& stats, const std::string& input);
 // `hexdom mesh --report`: input, options, counts, ratios, quality histograms, conformity, timings, peak memory.
 std::string to_json(const MeshResult& result, const std::string& input, const MeshOptions& options);
 
+// `hexdom recombine --report`: options, counts, ratios, conformity, the recombination's figures, timings.
+std::string to_json(const RecombineResult& result, const std::string& input, const RecombineRunOptions& options);
+
 // `hexdom field --report`: options, the features found, the frame field's figures, timings, peak memory.
 std::string to_json(const FieldResult& result, const std::string& input, const FieldOptions& options);
 
 // `hexdom surface --report`: options, whether and why not resampled, counts, distances, quad pairing, timings.
-std::string to_json(const SurfaceRun& run, const std::string& input);
+std::string to_json(const SurfaceResult& run, const std::string& input);
 
 // `hexdom compare`: the paper's Table 1, one row per run.
 struct ComparisonRow {
@@ -32,11 +35,22 @@ struct ComparisonRow {
 };
 enum class TableFormat { text, markdown, csv, json };
 std::string comparison_table(const std::vector<ComparisonRow>& rows, TableFormat format);
+// One line per (frontal, smooth) pair of rows: which wins by volume.
+std::string comparison_verdicts(const std::vector<ComparisonRow>& rows);
 
 // Peak resident memory of this process so far, in bytes.
 std::size_t peak_memory();
 
+// Summaries, several lines each. `verbose` adds each stage's figures (boundary, frame field, TetGen, memory).
 std::string summary(const SurfaceReport& report);
 std::string summary(const MeshStats& stats);
+std::string summary(const MeshResult& result, const std::string& output, bool verbose = false);
+std::string summary(const RecombineResult& result, const std::string& output, bool verbose = false);
+std::string summary(const FieldResult& result, const std::string& output, const std::string& surface_output);
+std::string summary(const SurfaceResult& run, const std::string& output);
+
+// What the user should know beyond the summary (repairs made, input kept and why), one line each, for stderr.
+std::vector<std::string> notes(const MeshResult& result);
+std::vector<std::string> notes(const SurfaceResult& run);
 
 }  // namespace hexdom

@@ -6,13 +6,14 @@
 #include <utility>
 #include <vector>
 
+#include "hexdom/defaults.hpp"
 #include "hexdom/geometry.hpp"
 #include "hexdom/surface.hpp"
 
 namespace hexdom {
 
 struct CheckOptions {
-  double feature_angle = 35.0;    // degrees between adjacent normals above which an edge counts as sharp
+  double feature_angle = defaults::feature_angle;   // degrees between adjacent normals above which an edge counts as sharp
   bool self_intersections = true; // the costliest test; off only where the caller knows the surface is clean
 };
 
@@ -43,8 +44,5 @@ struct SurfaceReport {
 // Checks `surface` and repairs it in place (unused vertices dropped, orientation made consistent and outward,
 // cavities inward). The report says what was found and done.
 SurfaceReport check_surface(Surface& surface, const CheckOptions& options = {});
-
-// read_surface + check_surface; throws Error(invalid_geometry) with "path: refusal" when the surface is refused.
-Surface read_valid_surface(const std::string& path, SurfaceReport* report = nullptr, const CheckOptions& options = {});
 
 }  // namespace hexdom

@@ -25,7 +25,7 @@
 #include <limits>
 #include <sstream>
 
-#include "../io/vtk_grid.hpp"
+#include "io/vtk_grid.hpp"
 #include "display.hpp"
 #include "hexdom/atomic_file.hpp"
 #include "hexdom/error.hpp"

@@ -12,7 +12,7 @@
 #include <unordered_map>
 
 #include "hexdom/error.hpp"
-#include "hexdom/faces.hpp"
+#include "core/faces.hpp"
 #include "hexdom/quality.hpp"
 #include "hexdom/tetrahedralize.hpp"
 #include "hexdom/validate.hpp"

@@ -11,7 +11,7 @@
 #include <map>
 
 #include "hexdom/error.hpp"
-#include "hexdom/faces.hpp"
+#include "core/faces.hpp"
 #include "hexdom/quality.hpp"
 #include "internal.hpp"
 

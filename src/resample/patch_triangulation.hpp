@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "hexdom/geometry.hpp"
-#include "patch_map.hpp"
+#include "resample/patch_map.hpp"
 
 namespace hexdom::resampling {
 

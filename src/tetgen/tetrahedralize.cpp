@@ -15,7 +15,7 @@
 
 #include "hexdom/error.hpp"
 #include "hexdom/inside.hpp"
-#include "tetgen_run.hpp"
+#include "tetgen/tetgen_run.hpp"
 
 namespace hexdom {
 

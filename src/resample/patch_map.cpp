@@ -1,6 +1,6 @@
 // A patch's map to the plane, for the boundary resampling: its own plane when flat, else Floater's mean-value map
 // of the disk (CGAL) onto a circle or a square.
-#include "patch_map.hpp"
+#include "resample/patch_map.hpp"
 
 #include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
@@ -13,7 +13,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "hexdom/patch_cuts.hpp"
+#include "resample/patch_cuts.hpp"
 
 namespace hexdom::resampling {
 

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "hexdom/faces.hpp"
+#include "core/faces.hpp"
 #include "hexdom/quality.hpp"
 #include "hexdom/tet_mesh.hpp"
 

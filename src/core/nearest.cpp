@@ -1,4 +1,4 @@
-#include "hexdom/nearest.hpp"
+#include "core/nearest.hpp"
 
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>

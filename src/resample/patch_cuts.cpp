@@ -1,4 +1,4 @@
-#include "hexdom/patch_cuts.hpp"
+#include "resample/patch_cuts.hpp"
 
 #include <algorithm>
 #include <map>

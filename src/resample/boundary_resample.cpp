@@ -14,12 +14,12 @@
 #include <queue>
 
 #include "hexdom/error.hpp"
-#include "hexdom/nearest.hpp"
-#include "hexdom/patch_cuts.hpp"
-#include "hexdom/point_grid.hpp"
+#include "core/nearest.hpp"
+#include "resample/patch_cuts.hpp"
+#include "insertion/point_grid.hpp"
 #include "hexdom/validate.hpp"
-#include "patch_map.hpp"
-#include "patch_triangulation.hpp"
+#include "resample/patch_map.hpp"
+#include "resample/patch_triangulation.hpp"
 
 namespace hexdom {
 

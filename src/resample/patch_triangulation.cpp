@@ -1,4 +1,4 @@
-#include "patch_triangulation.hpp"
+#include "resample/patch_triangulation.hpp"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>

@@ -9,7 +9,7 @@
 #include <tuple>
 
 #include "hexdom/error.hpp"
-#include "hexdom/nearest.hpp"
+#include "core/nearest.hpp"
 #include "hexdom/tetrahedralize.hpp"
 
 namespace hexdom {

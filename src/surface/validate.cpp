@@ -14,7 +14,6 @@
 #include <numeric>
 
 #include "hexdom/error.hpp"
-#include "hexdom/io.hpp"
 
 namespace hexdom {
 
@@ -300,12 +299,5 @@ SurfaceReport check_surface(Surface& s, const CheckOptions& options) {
   return r;
 }
 
-Surface read_valid_surface(const std::string& path, SurfaceReport* report, const CheckOptions& options) {
-  Surface s = read_surface(path);
-  SurfaceReport r = check_surface(s, options);
-  if (report) *report = r;
-  if (!r.valid()) throw Error(ExitCode::invalid_geometry, path + ": " + r.refusal);
-  return s;
-}
 
 }  // namespace hexdom

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <queue>
 
-#include "hexdom/patch_cuts.hpp"
+#include "resample/patch_cuts.hpp"
 
 namespace hexdom {
 

@@ -1,30 +1,28 @@
-#include "hexdom/report.hpp"
-
+// The JSON reports (schemas in docs/report-schema.md) and the comparison table.
 #include <sys/resource.h>
 
-#include <cstdio>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "hexdom/quality.hpp"
+#include "hexdom/report.hpp"
+#include "report/internal.hpp"
 
 namespace hexdom {
 
 namespace {
 
+using report_detail::format;
+using report_detail::insertion_name;
+
 using nlohmann::ordered_json;
 
 ordered_json box_json(const BoundingBox& b) {
   return {{"min", {b.min[0], b.min[1], b.min[2]}}, {"max", {b.max[0], b.max[1], b.max[2]}}};
-}
-
-std::string format(const char* fmt, double v) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, fmt, v);
-  return buffer;
 }
 
 ordered_json stats_json(const MeshStats& s) {
@@ -54,26 +52,37 @@ ordered_json stats_json(const MeshStats& s) {
   return j;
 }
 
-const char* insertion_name(Insertion i) { return i == Insertion::smooth ? "smooth" : "frontal"; }
-
-ordered_json timings_json(const std::vector<StageTime>& timings) {
+ordered_json timings_json(const Timings& timings) {
   ordered_json j = ordered_json::object();
-  for (const auto& t : timings) j[t.stage] = t.seconds;
+  for (const auto& t : timings) j[stage_name(t.stage)] = t.seconds;
   return j;
 }
 
-double sum_seconds(const std::vector<StageTime>& timings) {
-  double t = 0;
-  for (const auto& s : timings) t += s.seconds;
-  return t;
+// The closing fields of every report with timings: per stage, their total and the peak memory; then the text.
+std::string with_timings(ordered_json& j, const Timings& timings) {
+  j["timings"] = timings_json(timings);
+  j["total_seconds"] = total_seconds(timings);
+  j["peak_memory_bytes"] = peak_memory();
+  return j.dump(2);
 }
 
-double total_seconds(const MeshResult& r) { return sum_seconds(r.timings); }
-
 double seconds_per_sweep(const MeshResult& r) {
-  for (const auto& s : r.timings)
-    if (s.stage == "smoothing") return r.frames.sweeps ? s.seconds / r.frames.sweeps : 0.0;
-  return 0.0;
+  return r.frames.sweeps ? seconds_of(r.timings, Stage::smoothing) / r.frames.sweeps : 0.0;
+}
+
+ordered_json recombination_json(const RecombineStats& rs) {
+  return ordered_json{{"hex_candidates", rs.hex_candidates},   {"prism_candidates", rs.prism_candidates},
+                      {"conflicting_candidates", rs.conflicting_candidates},             {"greedy_hexes", rs.greedy_hexes},
+                      {"hexes_from_local_search", rs.hexes_from_local_search},
+                      {"given_back", rs.dropped_for_conformity}, {"closing_pyramids", rs.closing_pyramids},
+                      {"closing_vertex_stars", rs.closing_vertex_stars},
+                      {"closing_stars", rs.closing_stars},     {"remeshed_cavities", rs.remeshed_cavities},
+                      {"boundary_pyramids", rs.boundary_pyramids}, {"octahedron_pyramids", rs.octahedron_pyramids}};
+}
+
+ordered_json optimization_json(const OptimizeStats& os) {
+  return ordered_json{{"vertices", os.vertices}, {"moved", os.moved},
+                      {"worst_before", os.worst_before}, {"worst_after", os.worst_after}};
 }
 
 }  // namespace
@@ -84,6 +93,7 @@ std::size_t peak_memory() {
   return static_cast<std::size_t>(ru.ru_maxrss) * 1024;
 }
 
+
 std::string to_json(const MeshResult& r, const std::string& input, const MeshOptions& o) {
   ordered_json j;
   j["schema"] = "hexdom.mesh";
@@ -91,8 +101,7 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
   j["input"] = input;
   j["options"] = {{"size", r.size},
                   {"insertion", insertion_name(o.insertion.mode)},
-                  {"exclusion", o.insertion.exclusion > 0 ? o.insertion.exclusion
-                                                          : (o.insertion.mode == Insertion::smooth ? 0.61 : 0.70)},
+                  {"exclusion", exclusion_of(o.insertion)},
                   {"smooth_iterations", o.frames.iterations},
                   {"min_quality", o.recombine.min_quality},
                   {"max_warp_degrees", o.recombine.max_warp_degrees},
@@ -108,7 +117,7 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
   for (int t = 0; t < cell_type_count; ++t) hist[std::string(cell_type_name(static_cast<CellType>(t)))] = bins[t];
   j["quality_histograms"] = hist;
   j["points"] = {{"inserted", r.inserted_points}, {"steiner", r.steiner_points}};
-  j["boundary"] = {{"resampling", r.boundary}, {"note", r.resample_note},
+  j["boundary"] = {{"resampling", boundary_outcome_name(r.boundary)}, {"note", r.resample_note},
                    {"input_volume", r.surface.volume},
                    {"volume_change", r.surface.volume != 0 ? r.stats.volume / r.surface.volume - 1 : 0.0},
                    {"thinnest_wall_h", std::isfinite(r.thinnest_wall) ? nlohmann::json(r.thinnest_wall) : nlohmann::json()}};
@@ -117,21 +126,9 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
                       {"energy_before", r.frames.energy_before},
                       {"energy_after", r.frames.energy_after},
                       {"smoothness_mean", r.frames.smoothness_mean}};
-  const RecombineStats& rs = r.recombination;
-  j["recombination"] = {{"hex_candidates", rs.hex_candidates},   {"prism_candidates", rs.prism_candidates},
-                        {"conflicting_candidates", rs.conflicting_candidates},             {"greedy_hexes", rs.greedy_hexes},
-                        {"hexes_from_local_search", rs.hexes_from_local_search},
-                        {"given_back", rs.dropped_for_conformity}, {"closing_pyramids", rs.closing_pyramids},
-                        {"closing_vertex_stars", rs.closing_vertex_stars},
-                        {"closing_stars", rs.closing_stars},     {"remeshed_cavities", rs.remeshed_cavities},
-                        {"boundary_pyramids", rs.boundary_pyramids}, {"octahedron_pyramids", rs.octahedron_pyramids}};
-  const OptimizeStats& os = r.optimization;
-  j["optimization"] = {{"vertices", os.vertices}, {"moved", os.moved},
-                       {"worst_before", os.worst_before}, {"worst_after", os.worst_after}};
-  j["timings"] = timings_json(r.timings);
-  j["total_seconds"] = total_seconds(r);
-  j["peak_memory_bytes"] = peak_memory();
-  return j.dump(2);
+  j["recombination"] = recombination_json(r.recombination);
+  j["optimization"] = optimization_json(r.optimization);
+  return with_timings(j, r.timings);
 }
 
 std::string to_json(const FieldResult& r, const std::string& input, const FieldOptions& o) {
@@ -164,13 +161,10 @@ std::string to_json(const FieldResult& r, const std::string& input, const FieldO
                       {"smoothness_mean", s.smoothness_mean},
                       {"smoothness_histogram", bins},
                       {"seconds_per_sweep", s.sweeps ? s.seconds_smoothing / s.sweeps : 0.0}};
-  j["timings"] = timings_json(r.timings);
-  j["total_seconds"] = sum_seconds(r.timings);
-  j["peak_memory_bytes"] = peak_memory();
-  return j.dump(2);
+  return with_timings(j, r.timings);
 }
 
-std::string to_json(const SurfaceRun& run, const std::string& input) {
+std::string to_json(const SurfaceResult& run, const std::string& input) {
   const ResampledBoundary& r = run.result;
   ordered_json j;
   j["schema"] = "hexdom.surface";
@@ -191,10 +185,7 @@ std::string to_json(const SurfaceRun& run, const std::string& input) {
   j["min_angle_degrees"] = run.measures.min_angle;
   j["distance"] = {{"input_to_new_h", run.measures.input_to_new}, {"new_to_input_h", run.measures.new_to_input}};
   j["quad_pairing"] = {{"resampled", run.measures.pairing}, {"input", run.measures.input_pairing}};
-  j["timings"] = timings_json(run.timings);
-  j["total_seconds"] = sum_seconds(run.timings);
-  j["peak_memory_bytes"] = peak_memory();
-  return j.dump(2);
+  return with_timings(j, run.timings);
 }
 
 std::string comparison_table(const std::vector<ComparisonRow>& rows, TableFormat f) {
@@ -224,7 +215,7 @@ std::string comparison_table(const std::vector<ComparisonRow>& rows, TableFormat
                                     std::to_string(s.by_type[1].count),
                                     std::to_string(s.by_type[0].count),
                                     format("%.3f", q),
-                                    format("%.2f", total_seconds(row.result))};
+                                    format("%.2f", total_seconds(row.result.timings))};
   };
   if (f == TableFormat::csv) {
     for (std::size_t k = 0; k < std::size(head); ++k) o << (k ? "," : "") << head[k];
@@ -303,43 +294,19 @@ std::string to_json(const MeshStats& s, const std::string& input) {
   return j.dump(2);
 }
 
-std::string summary(const SurfaceReport& r) {
-  std::ostringstream o;
-  o << r.vertices << " vertices, " << r.triangles << " triangles, " << r.components << " component"
-    << (r.components == 1 ? "" : "s") << ", genus " << r.genus << "\n";
-  o << "volume " << format("%.6g", r.volume) << ", area " << format("%.6g", r.area) << ", bounding box ["
-    << format("%.4g", r.box.min[0]) << ", " << format("%.4g", r.box.min[1]) << ", " << format("%.4g", r.box.min[2])
-    << "] - [" << format("%.4g", r.box.max[0]) << ", " << format("%.4g", r.box.max[1]) << ", "
-    << format("%.4g", r.box.max[2]) << "]\n";
-  o << r.sharp_edges << " sharp edges, smallest angle " << format("%.3g", r.min_angle) << " deg\n";
-  o << "defects: boundary edges " << r.boundary_edges << ", non-manifold edges " << r.non_manifold_edges
-    << ", non-manifold vertices " << r.non_manifold_vertices << ", degenerate " << r.degenerate_triangles
-    << ", duplicate " << r.duplicate_triangles << ", self-intersecting pairs " << r.self_intersections
-    << ", mis-oriented edges " << r.misoriented_edges << "\n";
-  for (const std::string& repair : r.repairs) o << "repaired: " << repair << "\n";
-  o << (r.valid() ? "valid closed solid" : "invalid: " + r.refusal) << "\n";
-  return o.str();
-}
-
-std::string summary(const MeshStats& s) {
-  std::ostringstream o;
-  o << s.vertices << " vertices, " << s.cells << " cells\n";
-  for (int t = cell_type_count - 1; t >= 0; --t) {
-    const CellTypeStats& c = s.by_type[t];
-    if (c.count == 0) continue;
-    o << "  " << cell_type_name(static_cast<CellType>(t)) << ": " << c.count << "  (quality min "
-      << format("%.3f", c.min_quality) << ", mean " << format("%.3f", c.mean_quality) << ", inverted " << c.inverted
-      << ")\n";
-  }
-  o << "hex ratio: " << format("%.1f", 100 * s.hex_ratio_number) << " % by number, "
-    << format("%.1f", 100 * s.hex_ratio_volume) << " % by volume\n";
-  o << "volume " << format("%.9g", s.volume) << " (boundary encloses " << format("%.9g", s.boundary_volume)
-    << "), boundary " << s.boundary_triangles << " triangles + " << s.boundary_quads << " quads\n";
-  o << "conformity: " << (s.conforming() ? "conforming" : "NOT conforming") << " (" << s.non_manifold_faces
-    << " faces shared by more than two cells, " << s.hanging_quads << " hanging quads)\n";
-  o << "validity: " << (s.valid() ? "valid" : "NOT valid") << " (" << s.inverted_cells << " inverted, "
-    << s.zero_volume_cells << " zero-volume cells)\n";
-  return o.str();
+std::string to_json(const RecombineResult& r, const std::string& input, const RecombineRunOptions& o) {
+  ordered_json j;
+  j["schema"] = "hexdom.recombine";
+  j["schema_version"] = report_schema_version;
+  j["input"] = input;
+  j["options"] = {{"min_quality", o.recombine.min_quality},
+                  {"max_warp_degrees", o.recombine.max_warp_degrees},
+                  {"conformity", o.recombine.conformity == Conformity::conforming ? "conforming" : "none"},
+                  {"optimize_sweeps", o.optimize.sweeps}};
+  j["stats"] = stats_json(r.stats);
+  j["recombination"] = recombination_json(r.recombination);
+  j["optimization"] = optimization_json(r.optimization);
+  return with_timings(j, r.timings);
 }
 
 }  // namespace hexdom

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "hexdom/faces.hpp"
+#include "core/faces.hpp"
 #include "hexdom/quality.hpp"
 
 namespace hexdom {

@@ -1,4 +1,4 @@
-#include "hexdom/faces.hpp"
+#include "core/faces.hpp"
 
 #include <algorithm>
 

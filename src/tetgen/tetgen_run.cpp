@@ -1,4 +1,4 @@
-#include "tetgen_run.hpp"
+#include "tetgen/tetgen_run.hpp"
 
 #include <tetgen.h>
 

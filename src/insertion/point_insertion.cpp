@@ -7,15 +7,15 @@
 #include <unordered_map>
 
 #include "hexdom/inside.hpp"
-#include "hexdom/nearest.hpp"
-#include "hexdom/point_grid.hpp"
+#include "core/nearest.hpp"
+#include "insertion/point_grid.hpp"
 
 namespace hexdom {
 
 
 InsertedPoints insert_points(const FrameField& field, const Surface& surface, const InsertionOptions& o) {
   InsertedPoints out;
-  const double k = o.exclusion > 0 ? o.exclusion : (o.mode == Insertion::smooth ? 0.61 : 0.70);
+  const double k = exclusion_of(o);
   const InsideTest inside(surface);
   const NearestPoints nearest(field.mesh.points);
   double h_min = HUGE_VAL;

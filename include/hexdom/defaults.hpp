@@ -1,0 +1,36 @@
+// Every default of the pipeline, defined once: the option structs initialise from these, and the command line's
+// help and the docs quote them. Why each value was chosen is in docs/algorithms.md.
+#pragma once
+
+namespace hexdom::defaults {
+
+// Size: the target edge length h is the bounding-box diagonal divided by this when no size is given.
+inline constexpr double size_divisor = 25.0;
+
+// Features: an edge is sharp when its two normals differ by more than this (degrees); a feature curve turning by
+// more than `corner_angle` at a vertex makes a corner there.
+inline constexpr double feature_angle = 35.0;
+inline constexpr double corner_angle = 45.0;
+
+// Point insertion: kept points at least exclusion * h apart (L-infinity in the point's frame). Gmsh's values for
+// the smoothness-ordered queue and the frontal one; the boundary's 2D insertion uses its own.
+inline constexpr double exclusion_smooth = 0.61;
+inline constexpr double exclusion_frontal = 0.70;
+inline constexpr double surface_exclusion = 0.7;
+
+// Frame field: the paper's 20 smoothing sweeps at most.
+inline constexpr int smooth_iterations = 20;
+
+// Recombination: the smallest scaled Jacobian of a candidate cell, the largest fold of its quad faces (degrees) and
+// the swap passes after the greedy selection.
+inline constexpr double min_quality = 0.3;
+inline constexpr double max_warp_degrees = 45.0;
+inline constexpr int local_search_passes = 1;
+
+// Optimization after the recombination: sweeps over the vertices near poor cells.
+inline constexpr int optimize_sweeps = 3;
+
+// Pictures.
+inline constexpr int picture_width = 1200, picture_height = 900;
+
+}  // namespace hexdom::defaults
