@@ -39,8 +39,10 @@ int run_check(const Global& g, const std::string& input, bool json, double featu
   hexdom::CheckOptions options;
   options.feature_angle = feature_angle;
   const hexdom::SurfaceReport report = hexdom::check_surface(surface, options);
-  if (json) std::cout << hexdom::to_json(report, input) << "\n";
-  else if (!g.quiet) std::cout << hexdom::summary(report);
+  if (json)
+    std::cout << hexdom::to_json(report, input) << "\n";
+  else if (!g.quiet)
+    std::cout << hexdom::summary(report);
   if (!report.valid()) throw Error(ExitCode::invalid_geometry, input + ": " + report.refusal);
   for (const std::string& repair : report.repairs) std::cerr << "hexdom: " << input << ": repaired: " << repair << "\n";
   return 0;
@@ -51,8 +53,10 @@ int run_stats(const Global& g, const std::string& input, bool json) {
   const hexdom::MixedMesh mesh = hexdom::read_mesh(input, &info);
   if (mesh.cells.empty()) throw Error(ExitCode::invalid_geometry, input + ": holds no 3D cells");
   const hexdom::MeshStats stats = hexdom::compute_stats(mesh);
-  if (json) std::cout << hexdom::to_json(stats, input) << "\n";
-  else if (!g.quiet) std::cout << hexdom::summary(stats);
+  if (json)
+    std::cout << hexdom::to_json(stats, input) << "\n";
+  else if (!g.quiet)
+    std::cout << hexdom::summary(stats);
   if (info.trihedra > 0 && !g.quiet)
     std::cerr << "hexdom: " << input << ": ignored " << info.trihedra
               << " zero-volume trihedra (Gmsh's patches over hanging quads)\n";
@@ -78,8 +82,10 @@ class ProgressPrinter {
   void show(const std::string& message, double fraction) {
     if (fraction < 0) {
       close_line();
-      if (tty_) std::cerr << "hexdom: " << message << std::flush, open_ = true, message_ = message;
-      else std::cerr << "hexdom: " << message << "\n";
+      if (tty_)
+        std::cerr << "hexdom: " << message << std::flush, open_ = true, message_ = message;
+      else
+        std::cerr << "hexdom: " << message << "\n";
       return;
     }
     if (!tty_ || message != message_) return;
@@ -105,8 +111,8 @@ class ProgressPrinter {
 struct PictureArgs {
   std::string png, order_png;
   std::string cut = "x";
-  std::string size = std::to_string(hexdom::defaults::picture_width) + "x" +
-                     std::to_string(hexdom::defaults::picture_height);
+  std::string size =
+      std::to_string(hexdom::defaults::picture_width) + "x" + std::to_string(hexdom::defaults::picture_height);
 
   // Parsed before the pipeline runs, so that a typo fails in a second, not after the mesh.
   hexdom::PictureOptions options() const {
@@ -170,9 +176,10 @@ void write_report(const std::string& path, const std::string& text) {
 
 // The recombination options, shared by `mesh` and `recombine`.
 void add_recombine_options(CLI::App* sub, hexdom::RecombineOptions& o) {
-  const std::map<std::string, hexdom::RecombineLevel> levels{{"hex", hexdom::RecombineLevel::hex},
-                                                             {"hex-prism", hexdom::RecombineLevel::hex_prism},
-                                                             {"hex-prism-pyramid", hexdom::RecombineLevel::hex_prism_pyramid}};
+  const std::map<std::string, hexdom::RecombineLevel> levels{
+      {"hex", hexdom::RecombineLevel::hex},
+      {"hex-prism", hexdom::RecombineLevel::hex_prism},
+      {"hex-prism-pyramid", hexdom::RecombineLevel::hex_prism_pyramid}};
   const std::map<std::string, hexdom::Conformity> conformity{{"conforming", hexdom::Conformity::conforming},
                                                              {"none", hexdom::Conformity::none}};
   const std::map<std::string, hexdom::SelectionWeight> weights{{"quality", hexdom::SelectionWeight::quality},
@@ -184,13 +191,16 @@ void add_recombine_options(CLI::App* sub, hexdom::RecombineOptions& o) {
       ->transform(CLI::CheckedTransformer(conformity));
   sub->add_option("--weight", o.weight, "Selection weight: quality (default) | count | volume")
       ->transform(CLI::CheckedTransformer(weights));
-  sub->add_option("--min-quality", o.min_quality, "Smallest scaled Jacobian of a candidate cell (default " + shown(hexdom::defaults::min_quality) + ")")
+  sub->add_option("--min-quality", o.min_quality,
+                  "Smallest scaled Jacobian of a candidate cell (default " + shown(hexdom::defaults::min_quality) + ")")
       ->check(CLI::Range(0.0, 1.0));
-  sub->add_option("--max-warp", o.max_warp_degrees,
-                  "Largest fold of a candidate's quad face in degrees, between the normals of its two triangles (default " +
-                      shown(hexdom::defaults::max_warp_degrees) + ")")
+  sub->add_option(
+         "--max-warp", o.max_warp_degrees,
+         "Largest fold of a candidate's quad face in degrees, between the normals of its two triangles (default " +
+             shown(hexdom::defaults::max_warp_degrees) + ")")
       ->check(CLI::Range(0.0, 90.0));
-  sub->add_option("--local-search", o.local_search_passes, "Passes of swap search after greedy (default " + shown(hexdom::defaults::local_search_passes) + ")")
+  sub->add_option("--local-search", o.local_search_passes,
+                  "Passes of swap search after greedy (default " + shown(hexdom::defaults::local_search_passes) + ")")
       ->check(CLI::NonNegativeNumber);
 }
 
@@ -234,9 +244,9 @@ int run_field(const Global& g, const std::string& input, const FieldArgs& a) {
     std::ostringstream caption;
     caption << r.field.stats.nodes << " nodes   smoothness min " << r.field.stats.smoothness_min << ", mean "
             << r.field.stats.smoothness_mean;
-    hexdom::write_picture({{&background, file_name(input) + ": frame-field smoothness", caption.str(), "smoothness",
-                            r.field.smoothness}},
-                          a.picture.options(), a.picture.png);
+    hexdom::write_picture(
+        {{&background, file_name(input) + ": frame-field smoothness", caption.str(), "smoothness", r.field.smoothness}},
+        a.picture.options(), a.picture.png);
   }
   if (!g.quiet) std::cout << hexdom::summary(r, a.output, surface_file);
   return 0;
@@ -268,9 +278,9 @@ int run_mesh(const Global& g, const std::string& input, const MeshArgs& a) {
     hexdom::write_picture({{&r.mesh, file_name(input), hexdom::cut_caption(r.stats), {}, {}}}, a.picture.options(),
                           a.picture.png);
   if (!a.picture.order_png.empty())
-    hexdom::write_picture({{&r.mesh, file_name(input) + ": insertion order", hexdom::cut_caption(r.stats), "order",
-                            r.point_order}},
-                          a.picture.options(), a.picture.order_png);
+    hexdom::write_picture(
+        {{&r.mesh, file_name(input) + ": insertion order", hexdom::cut_caption(r.stats), "order", r.point_order}},
+        a.picture.options(), a.picture.order_png);
   print_notes(input, hexdom::notes(r));
   if (!a.report.empty()) write_report(a.report, hexdom::to_json(r, input, a.options));
   if (!g.quiet) std::cout << hexdom::summary(r, a.output, g.verbose);
@@ -308,8 +318,8 @@ int run_compare(const Global& g, const CompareArgs& a) {
     for (const hexdom::ComparisonRow& row : rows) {
       std::ostringstream title;
       title << file_name(row.input) << ", "
-            << (row.options.insertion.mode == hexdom::Insertion::smooth ? "smooth" : "frontal") << ", h = "
-            << row.result.size;
+            << (row.options.insertion.mode == hexdom::Insertion::smooth ? "smooth" : "frontal")
+            << ", h = " << row.result.size;
       panels.push_back({&row.result.mesh, title.str(), hexdom::cut_caption(row.result.stats), {}, {}});
     }
     hexdom::PictureOptions o = a.picture.options();
@@ -345,8 +355,7 @@ int main(int argc, char** argv) {
   auto* check = app.add_subcommand("check", "Read and validate a closed surface; print what was found");
   check->add_option("input", input, "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh)")->required();
   check->add_flag("--json", json, "Print a JSON report instead of the summary");
-  check->add_option("--feature-angle", feature_angle, angle_help)
-      ->check(CLI::Range(0.0, 180.0));
+  check->add_option("--feature-angle", feature_angle, angle_help)->check(CLI::Range(0.0, 180.0));
 
   auto* stats = app.add_subcommand("stats", "Hex ratio, validity, quality and conformity of a mixed mesh");
   stats->add_option("mesh", input, "Mesh file (.msh 2.2/4.1, .vtu)")->required();
@@ -356,10 +365,8 @@ int main(int argc, char** argv) {
   auto* mesh = app.add_subcommand("mesh", "Surface in, volume mesh out (the whole pipeline)");
   mesh->add_option("input", input, "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh)")->required();
   mesh->add_option("-o,--output", mesh_args.output, "Output mesh (.vtu or .msh)")->required();
-  mesh->add_option("--size", mesh_args.options.size, "Target edge length h " + size_help)
-      ->check(CLI::PositiveNumber);
-  mesh->add_option("--feature-angle", mesh_args.options.feature_angle, angle_help)
-      ->check(CLI::Range(0.0, 180.0));
+  mesh->add_option("--size", mesh_args.options.size, "Target edge length h " + size_help)->check(CLI::PositiveNumber);
+  mesh->add_option("--feature-angle", mesh_args.options.feature_angle, angle_help)->check(CLI::Range(0.0, 180.0));
   mesh->add_flag("--binary", mesh_args.binary, "Binary .msh instead of ASCII");
   mesh->add_option("--report", mesh_args.report, "Write a JSON report (docs/report-schema.md)");
   add_recombine_options(mesh, mesh_args.options.recombine);
@@ -379,11 +386,12 @@ int main(int argc, char** argv) {
                    "Kept points at least this * h apart (default " + shown(hexdom::defaults::exclusion_smooth) +
                        " smooth, " + shown(hexdom::defaults::exclusion_frontal) + " frontal)")
       ->check(CLI::Range(0.1, 1.5));
-  mesh->add_option("--smooth-iterations", mesh_args.options.frames.iterations, "Frame smoothing sweeps (default " + shown(hexdom::defaults::smooth_iterations) + ")")
+  mesh->add_option("--smooth-iterations", mesh_args.options.frames.iterations,
+                   "Frame smoothing sweeps (default " + shown(hexdom::defaults::smooth_iterations) + ")")
       ->check(CLI::NonNegativeNumber);
   add_frame_init_option(mesh, mesh_args.options.frames);
   const std::map<std::string, hexdom::BoundaryMode> boundary_modes{{"resample", hexdom::BoundaryMode::resample},
-                                                                    {"keep", hexdom::BoundaryMode::keep}};
+                                                                   {"keep", hexdom::BoundaryMode::keep}};
   mesh->add_option("--surface", mesh_args.options.boundary,
                    "resample (default): new boundary points along the cross field, patch by patch; a patch that "
                    "cannot be resampled keeps its input triangles, and past half the area the whole input is kept, "
@@ -407,8 +415,10 @@ int main(int argc, char** argv) {
   auto* compare = app.add_subcommand("compare", "Frontal against smoothness-ordered insertion: the paper's Table 1");
   compare->add_option("inputs", compare_args.inputs, "Surface files")->required();
   compare->add_option("--size", compare_args.sizes, "Target edge length " + size_help)
-      ->check(CLI::PositiveNumber)->expected(1);
-  compare->add_option("--sizes", compare_args.sizes, "Several sizes, comma separated")->delimiter(',')
+      ->check(CLI::PositiveNumber)
+      ->expected(1);
+  compare->add_option("--sizes", compare_args.sizes, "Several sizes, comma separated")
+      ->delimiter(',')
       ->check(CLI::PositiveNumber);
   const std::map<std::string, hexdom::TableFormat> formats{{"text", hexdom::TableFormat::text},
                                                            {"markdown", hexdom::TableFormat::markdown},
@@ -420,7 +430,8 @@ int main(int argc, char** argv) {
   compare->add_option("--smooth-iterations", compare_args.options.frames.iterations, "Frame smoothing sweeps")
       ->check(CLI::NonNegativeNumber);
   add_frame_init_option(compare, compare_args.options.frames);
-  compare->add_option("--seed", compare_args.options.insertion.seed, "Tie-break seed of the insertion queue (0: by age)");
+  compare->add_option("--seed", compare_args.options.insertion.seed,
+                      "Tie-break seed of the insertion queue (0: by age)");
   add_recombine_options(compare, compare_args.options.recombine);
   add_optimize_option(compare, compare_args.options.optimize);
   add_picture_options(compare, compare_args.picture, "frontal and smooth side by side");
@@ -428,18 +439,22 @@ int main(int argc, char** argv) {
   FieldArgs field_args;
   auto* field = app.add_subcommand("field", "Cross field, 3D frame field and smoothness, for inspection");
   field->add_option("input", input, "Surface file")->required();
-  field->add_option("-o,--output", field_args.output, "Output .vtu (the surface goes to <stem>_surface.vtu)")->required();
+  field->add_option("-o,--output", field_args.output, "Output .vtu (the surface goes to <stem>_surface.vtu)")
+      ->required();
   field->add_option("--size", field_args.options.frames.size, "Background edge length h " + size_help)
       ->check(CLI::PositiveNumber);
-  field->add_option("--smooth-iterations", field_args.options.frames.iterations, "Smoothing sweeps at most (default " + shown(hexdom::defaults::smooth_iterations) + ")")
+  field
+      ->add_option("--smooth-iterations", field_args.options.frames.iterations,
+                   "Smoothing sweeps at most (default " + shown(hexdom::defaults::smooth_iterations) + ")")
       ->check(CLI::NonNegativeNumber);
   add_frame_init_option(field, field_args.options.frames);
-  field->add_option("--feature-angle", field_args.options.feature_angle, angle_help)
-      ->check(CLI::Range(0.0, 180.0));
+  field->add_option("--feature-angle", field_args.options.feature_angle, angle_help)->check(CLI::Range(0.0, 180.0));
   const std::map<std::string, hexdom::SmoothnessEstimator> estimators{
-      {"minimal-rotation", hexdom::SmoothnessEstimator::minimal_rotation}, {"paper", hexdom::SmoothnessEstimator::paper}};
-  field->add_option("--estimator", field_args.options.frames.estimator,
-                    "Smoothness estimator: minimal-rotation (default) | paper")
+      {"minimal-rotation", hexdom::SmoothnessEstimator::minimal_rotation},
+      {"paper", hexdom::SmoothnessEstimator::paper}};
+  field
+      ->add_option("--estimator", field_args.options.frames.estimator,
+                   "Smoothness estimator: minimal-rotation (default) | paper")
       ->transform(CLI::CheckedTransformer(estimators));
   add_picture_options(field, field_args.picture, "the smoothness on the background mesh (the paper's Fig. 7)");
   field->add_option("--report", field_args.report, "Write a JSON report (docs/report-schema.md)");

@@ -23,8 +23,9 @@ int main(int argc, char** argv) {
   const Surface s = read_valid_surface(argv[1]);
   const FeatureGraph f = detect_features(s);
   const SurfaceCrossField c = solve_cross_field(s, f);
-  std::printf("| h | nodes | threads | first sweep ms | ns per node | mean of 20 ms | ns per node | visited |\n"
-              "|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| h | nodes | threads | first sweep ms | ns per node | mean of 20 ms | ns per node | visited |\n"
+      "|---|---|---|---|---|---|---|---|\n");
   const int cores = static_cast<int>(std::thread::hardware_concurrency());
   for (int a = 2; a < argc; ++a) {
     FrameFieldOptions o;

@@ -15,8 +15,10 @@
 
 int main(int argc, char** argv) {
   using namespace hexdom;
-  std::printf("| cells | threads | tets | hex cand. | prism cand. | cand./s/core | candidates s | conflicts s | selection s | "
-              "conformity s | total s | hex # %% | hex vol %% | peak MB |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| cells | threads | tets | hex cand. | prism cand. | cand./s/core | candidates s | conflicts s | selection s | "
+      "conformity s | total s | hex # %% | hex vol %% | peak MB "
+      "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   const int cores = static_cast<int>(std::thread::hardware_concurrency());
   for (int a = 1; a < argc; ++a) {
     const int n = std::atoi(argv[a]);

@@ -40,9 +40,10 @@ int main(int argc, char** argv) {
   map_large_buffers_separately();  // as the CLI does
   const Surface input = read_surface(argv[1]);
   const int cores = static_cast<int>(std::thread::hardware_concurrency());
-  std::printf("| h | points | tets | pipeline s | its TetGen stage s | TetGen alone s | hexdom's driver s | "
-              "pipeline / TetGen alone | pipeline, %d threads s | its ratio |\n|---|---|---|---|---|---|---|---|---|---|\n",
-              cores);
+  std::printf(
+      "| h | points | tets | pipeline s | its TetGen stage s | TetGen alone s | hexdom's driver s | "
+      "pipeline / TetGen alone | pipeline, %d threads s | its ratio |\n|---|---|---|---|---|---|---|---|---|---|\n",
+      cores);
   for (int a = 2; a < argc; ++a) {
     Surface boundary;
     std::vector<Point> interior;
@@ -63,7 +64,8 @@ int main(int argc, char** argv) {
     std::size_t tets_stock = 0, tets_ours = 0;
     const double stock = seconds_of(boundary, interior, true, &tets_stock);
     const double ours = seconds_of(boundary, interior, false, &tets_ours);
-    if (tets_stock != tets_ours) std::fprintf(stderr, "note: %zu tets by TetGen alone, %zu by the driver\n", tets_stock, tets_ours);
+    if (tets_stock != tets_ours)
+      std::fprintf(stderr, "note: %zu tets by TetGen alone, %zu by the driver\n", tets_stock, tets_ours);
     std::printf("| %g | %zu | %zu | %.2f | %.2f | %.2f | %.2f | %.1f | %.2f | %.1f |\n", options.size,
                 boundary.points.size() + interior.size(), tets_ours, total, stage, stock, ours, total / stock,
                 total_all, total_all / stock);

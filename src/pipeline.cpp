@@ -84,20 +84,34 @@ void label_points(MeshResult& r, const Surface& boundary, const std::map<Point, 
 
 const char* stage_name(Stage s) {
   switch (s) {
-    case Stage::read: return "read";
-    case Stage::validate: return "validate";
-    case Stage::features_and_cross_field: return "features and cross field";
-    case Stage::features: return "features";
-    case Stage::cross_field: return "cross field";
-    case Stage::boundary_resampling: return "boundary resampling";
-    case Stage::background_mesh: return "background mesh";
-    case Stage::smoothing: return "smoothing";
-    case Stage::point_insertion: return "point insertion";
-    case Stage::tetrahedralize: return "tetrahedralize";
-    case Stage::recombine: return "recombine";
-    case Stage::optimization: return "optimization";
-    case Stage::statistics: return "statistics";
-    case Stage::measures: return "measures";
+    case Stage::read:
+      return "read";
+    case Stage::validate:
+      return "validate";
+    case Stage::features_and_cross_field:
+      return "features and cross field";
+    case Stage::features:
+      return "features";
+    case Stage::cross_field:
+      return "cross field";
+    case Stage::boundary_resampling:
+      return "boundary resampling";
+    case Stage::background_mesh:
+      return "background mesh";
+    case Stage::smoothing:
+      return "smoothing";
+    case Stage::point_insertion:
+      return "point insertion";
+    case Stage::tetrahedralize:
+      return "tetrahedralize";
+    case Stage::recombine:
+      return "recombine";
+    case Stage::optimization:
+      return "optimization";
+    case Stage::statistics:
+      return "statistics";
+    case Stage::measures:
+      return "measures";
   }
   return "?";
 }
@@ -117,9 +131,12 @@ double total_seconds(const Timings& timings) {
 
 const char* boundary_outcome_name(BoundaryOutcome b) {
   switch (b) {
-    case BoundaryOutcome::resampled: return "resampled";
-    case BoundaryOutcome::partly_resampled: return "partly resampled";
-    case BoundaryOutcome::kept: return "kept";
+    case BoundaryOutcome::resampled:
+      return "resampled";
+    case BoundaryOutcome::partly_resampled:
+      return "partly resampled";
+    case BoundaryOutcome::kept:
+      return "kept";
   }
   return "?";
 }
@@ -150,9 +167,10 @@ MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress
     r.thinnest_wall_at = wall.at;
     if (r.thinnest_wall < 1) {
       char text[240];
-      std::snprintf(text, sizeof text, "the part is %.2f h thick near (%.6g, %.6g, %.6g): only tetrahedra, pyramids "
-                    "and prisms fit there (--size %.3g or less would let hexahedra in)", r.thinnest_wall, wall.at[0],
-                    wall.at[1], wall.at[2], wall.thickness / 2);
+      std::snprintf(text, sizeof text,
+                    "the part is %.2f h thick near (%.6g, %.6g, %.6g): only tetrahedra, pyramids "
+                    "and prisms fit there (--size %.3g or less would let hexahedra in)",
+                    r.thinnest_wall, wall.at[0], wall.at[1], wall.at[2], wall.thickness / 2);
       say(text);
     }
   }
@@ -200,7 +218,8 @@ MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress
     r.timings.push_back({Stage::smoothing, field.stats.seconds_smoothing});
     clock.restart();
     const std::string inserting =
-        std::string(options.insertion.mode == Insertion::smooth ? "smoothness-ordered" : "frontal") + " point insertion";
+        std::string(options.insertion.mode == Insertion::smooth ? "smoothness-ordered" : "frontal") +
+        " point insertion";
     say(inserting);
     InsertionOptions insertion = options.insertion;
     insertion.progress = fraction_of(progress, inserting);
@@ -239,7 +258,8 @@ MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress
   return r;
 }
 
-FieldResult field(const Surface& input, const FieldOptions& options, const Progress& progress, const std::string& name) {
+FieldResult field(const Surface& input, const FieldOptions& options, const Progress& progress,
+                  const std::string& name) {
   auto say = [&](const std::string& s) {
     if (progress) progress(s, -1.0);
   };

@@ -42,8 +42,8 @@ FieldResult field_file(const std::string& input, const FieldOptions& options, co
 }
 
 SurfaceResult surface_file(const std::string& input, const std::string& output, const SurfaceOptions& options) {
-  SurfaceResult run = read_then([&] { return read_surface(input); },
-                                [&](const Surface& s) { return resample(s, options, input); });
+  SurfaceResult run =
+      read_then([&] { return read_surface(input); }, [&](const Surface& s) { return resample(s, options, input); });
   const ResampledBoundary& r = run.result;
   if (!r.resampled) return run;
   std::vector<PointArray> pd{{"smoothness", 1, r.smoothness}, {"order", 1, {}}};
@@ -54,8 +54,8 @@ SurfaceResult surface_file(const std::string& input, const std::string& output, 
   return run;
 }
 
-RecombineResult recombine_file(const std::string& input, const std::string& output,
-                               const RecombineRunOptions& options, bool binary, const Progress& progress) {
+RecombineResult recombine_file(const std::string& input, const std::string& output, const RecombineRunOptions& options,
+                               bool binary, const Progress& progress) {
   if (progress) progress("reading " + input, -1.0);
   RecombineResult r = read_then([&] { return tet_mesh_of(read_mesh(input), input); },
                                 [&](const TetMesh& t) { return recombine_tets(t, options, progress); });
@@ -68,7 +68,7 @@ RecombineResult recombine_file(const std::string& input, const std::string& outp
 std::string write_field(const FieldResult& r, const std::string& path) {
   const FrameField& f = r.field;
   const std::size_t n = f.frame.size();
-  std::vector<PointArray> arrays{{"u", 3, {}}, {"v", 3, {}}, {"w", 3, {}}, {"smoothness", 1, f.smoothness},
+  std::vector<PointArray> arrays{{"u", 3, {}},        {"v", 3, {}},       {"w", 3, {}}, {"smoothness", 1, f.smoothness},
                                  {"size", 1, f.size}, {"boundary", 1, {}}};
   for (std::size_t v = 0; v < n; ++v) {
     const auto a = axes(f.frame[v]);
@@ -81,8 +81,11 @@ std::string write_field(const FieldResult& r, const std::string& path) {
   write_mesh(to_mixed_mesh(f.mesh), path, w);
 
   const std::size_t m = r.surface.points.size();
-  std::vector<PointArray> sp{{"cross_d1", 3, {}}, {"cross_d2", 3, {}}, {"normal", 3, {}},
-                             {"smoothness", 1, r.cross.smoothness}, {"feature", 1, {}}};
+  std::vector<PointArray> sp{{"cross_d1", 3, {}},
+                             {"cross_d2", 3, {}},
+                             {"normal", 3, {}},
+                             {"smoothness", 1, r.cross.smoothness},
+                             {"feature", 1, {}}};
   for (std::size_t v = 0; v < m; ++v) {
     for (int c = 0; c < 3; ++c) sp[0].values.push_back(r.cross.d1[v][c]);
     for (int c = 0; c < 3; ++c) sp[1].values.push_back(r.cross.d2[v][c]);

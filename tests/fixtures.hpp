@@ -118,16 +118,27 @@ inline hexdom::Surface cylinder(int around, int rings) {
 inline hexdom::Surface icosphere(int levels) {
   hexdom::Surface s;
   const double t = (1 + std::sqrt(5.0)) / 2;
-  for (const auto& p : std::vector<hexdom::Point>{{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                                                  {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}})
+  for (const auto& p : std::vector<hexdom::Point>{{-1, t, 0},
+                                                  {1, t, 0},
+                                                  {-1, -t, 0},
+                                                  {1, -t, 0},
+                                                  {0, -1, t},
+                                                  {0, 1, t},
+                                                  {0, -1, -t},
+                                                  {0, 1, -t},
+                                                  {t, 0, -1},
+                                                  {t, 0, 1},
+                                                  {-t, 0, -1},
+                                                  {-t, 0, 1}})
     s.points.push_back(hexdom::unit(p));
-  s.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+  s.triangles = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
                  {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-                 {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+                 {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
   for (int level = 0; level < levels; ++level) {
     std::map<std::pair<int, int>, int> middle;
     auto mid = [&](int a, int b) {
-      const auto [it, fresh] = middle.emplace(std::make_pair(std::min(a, b), std::max(a, b)), static_cast<int>(s.points.size()));
+      const auto [it, fresh] =
+          middle.emplace(std::make_pair(std::min(a, b), std::max(a, b)), static_cast<int>(s.points.size()));
       const hexdom::Point pa = s.points[a], pb = s.points[b];
       if (fresh) s.points.push_back(hexdom::unit({pa[0] + pb[0], pa[1] + pb[1], pa[2] + pb[2]}));
       return it->second;

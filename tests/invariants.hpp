@@ -17,7 +17,8 @@ using namespace hexdom;
 
 // What the recombination promises of each cell beyond a positive volume: hexes positive everywhere inside (their
 // Jacobian's Bernstein bound), and no quad face folded past the limit (RecombineOptions::max_warp_degrees).
-inline void expect_cells_within_limits(const MixedMesh& m, double max_warp_degrees = RecombineOptions{}.max_warp_degrees) {
+inline void expect_cells_within_limits(const MixedMesh& m,
+                                       double max_warp_degrees = RecombineOptions{}.max_warp_degrees) {
   std::size_t folded = 0, inside_inverted = 0;
   double worst = 0;
   for (const Cell& c : m.cells) {

@@ -69,8 +69,10 @@ inline TetMesh jittered(int n, double amount, unsigned seed = 1) {
           const double d = amount * jitter(rng);
           if (on == 0 || (on == 1 && ijk[c] != 0 && ijk[c] != n)) p[c] += d;
         }
-        if (on == 0) interior.push_back(p);
-        else s.points[next_boundary++] = p;  // the surface lists its points in this same order
+        if (on == 0)
+          interior.push_back(p);
+        else
+          s.points[next_boundary++] = p;  // the surface lists its points in this same order
       }
   TetgenOptions o;
   o.refine = false;
@@ -89,8 +91,8 @@ inline TetMesh six_tet_cubes(int n) {
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
       for (int k = 0; k < n; ++k) {
-        const int c[8] = {id(i, j, k),         id(i + 1, j, k),         id(i + 1, j + 1, k),     id(i, j + 1, k),
-                          id(i, j, k + 1),     id(i + 1, j, k + 1),     id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
+        const int c[8] = {id(i, j, k),     id(i + 1, j, k),     id(i + 1, j + 1, k),     id(i, j + 1, k),
+                          id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
         const int ring[] = {1, 2, 3, 7, 4, 5};
         for (int r = 0; r < 6; ++r) {
           Tet t{c[0], c[ring[r]], c[ring[(r + 1) % 6]], c[6]};

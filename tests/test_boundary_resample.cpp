@@ -6,14 +6,14 @@
 #include <set>
 
 #include "fixtures.hpp"
-#include "invariants.hpp"
-#include "pipeline_runs.hpp"
 #include "hexdom/boundary_resample.hpp"
 #include "hexdom/inside.hpp"
 #include "hexdom/io.hpp"
-#include "resample/patch_cuts.hpp"
 #include "hexdom/pipeline.hpp"
 #include "hexdom/validate.hpp"
+#include "invariants.hpp"
+#include "pipeline_runs.hpp"
+#include "resample/patch_cuts.hpp"
 #include "resample/patch_map.hpp"
 #include "resample/patch_triangulation.hpp"
 
@@ -282,7 +282,7 @@ TEST(BoundaryResample, PatchCurvatureOfACylinder) {
       if (flat) {
         EXPECT_NEAR(kappa[i], 0.0, 1e-6);  // acos near 1: rounding of order 1e-8
       } else {
-        EXPECT_GT(kappa[i], 0.8);  // the chord angle over the chord: 2 sin(pi/32) / (2 pi / 32) of 1/R, and more
+        EXPECT_GT(kappa[i], 0.8);   // the chord angle over the chord: 2 sin(pi/32) / (2 pi / 32) of 1/R, and more
         EXPECT_LT(kappa[i], 1.25);  // along the axis the normals agree
       }
     }
@@ -309,7 +309,7 @@ TEST(BoundaryResample, BendingCurvesAreCutFiner) {
     const double sagitta = R * (1 - std::cos(pi / cut.count));
     if (length / cut.count > 0.5 * h + 1e-9) EXPECT_LE(sagitta, 0.15 * h) << "R = " << R;
     EXPECT_GE(length / cut.count, 0.5 * h * (1 - 1.0 / cut.count)) << "R = " << R;  // the ceiling of length / (h/2)
-    const int plain = std::max(3, static_cast<int>(std::lround(length / h)));  // segments of about h
+    const int plain = std::max(3, static_cast<int>(std::lround(length / h)));       // segments of about h
     EXPECT_EQ(cut.bent, cut.count > plain) << "R = " << R;
     if (R >= 1.0) EXPECT_FALSE(cut.bent) << "R = " << R;
     if (R == 0.4 || R == 0.6) EXPECT_TRUE(cut.bent) << "R = " << R;  // about h each would stray 0.2 h, 0.18 h
@@ -348,7 +348,8 @@ TEST(BoundaryResample, PatchTriangulationAddsTheInputVerticesThatStray) {
 // it). A bow-tie border 0-1-2-3 crosses itself at (0.5, 0.5); points 4 and 5 coincide.
 TEST(BoundaryResample, PatchTriangulationRefusesACrossingHiddenByADuplicate) {
   resampling::PatchPoints bow;
-  for (const auto& [u, v] : std::vector<std::pair<double, double>>{{0, 0}, {1, 1}, {1, 0}, {0, 1}, {0.5, 2}, {0.5, 2}}) {
+  for (const auto& [u, v] :
+       std::vector<std::pair<double, double>>{{0, 0}, {1, 1}, {1, 0}, {0, 1}, {0.5, 2}, {0.5, 2}}) {
     bow.uv.emplace_back(u, v);
     bow.xyz.push_back({u, v, 0});
   }
@@ -386,8 +387,8 @@ TEST(BoundaryResample, FandiskStaysWithinAFifthOfH) { expect_resampled_whole("re
 TEST(BoundaryResample, StripsOfACadPartUnrollFlat) { expect_resampled_whole("real/t20_data_gmsh.msh", 1, 0.9); }
 
 // A CAD part (joint.off) with patches the resampling cannot take (a volume change, too coarse an h for their
-// curvature): those patches keep their input triangles, and so do the curves around them; the rest is resampled. The result is a valid solid of the same
-// genus and volume, and every kept triangle is there as it was.
+// curvature): those patches keep their input triangles, and so do the curves around them; the rest is resampled. The
+// result is a valid solid of the same genus and volume, and every kept triangle is there as it was.
 TEST(BoundaryResample, PatchesThatCannotBeResampledKeepTheirInput) {
   const Surface input = read_valid_surface(fixtures::data("real/joint.off"));
   SurfaceReport before;
@@ -489,7 +490,8 @@ TEST(Pipeline, QuadFoldLimitIsHonoured) {
   lattice::expect_cells_within_limits(tight.mesh, 20);
   EXPECT_TRUE(tight.stats.valid() && tight.stats.conforming());
   std::printf("fold limit 45: %.1f %% / %.1f %%, 20: %.1f %% / %.1f %%\n", 100 * loose.stats.hex_ratio_number,
-              100 * loose.stats.hex_ratio_volume, 100 * tight.stats.hex_ratio_number, 100 * tight.stats.hex_ratio_volume);
+              100 * loose.stats.hex_ratio_volume, 100 * tight.stats.hex_ratio_number,
+              100 * tight.stats.hex_ratio_volume);
   EXPECT_GT(loose.stats.hex_ratio_volume, tight.stats.hex_ratio_volume + 0.02);
 }
 
@@ -499,8 +501,8 @@ TEST(Pipeline, QuadFoldLimitIsHonoured) {
 TEST(PaperSize, CubeHemisphereSmoothBeatsFrontal) {
   MeshOptions o;
   o.size = 0.045;
-  const auto [smooth, frontal] = smooth_and_frontal(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o,
-                                                    "cube + half-sphere, h = 0.045");
+  const auto [smooth, frontal] =
+      smooth_and_frontal(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o, "cube + half-sphere, h = 0.045");
   for (const MeshResult* m : {&smooth, &frontal}) {
     EXPECT_TRUE(m->stats.valid());
     EXPECT_TRUE(m->stats.conforming());
@@ -522,9 +524,11 @@ TEST(PaperSize, CubeHemisphereCountedAsGmshCounts) {
   o.size = 0.045;
   o.recombine.conformity = Conformity::none;
   const MeshResult r = mesh(read_surface(fixtures::data("paper/cube_hemisphere_h0.05.stl")), o);
-  std::printf("cube + half-sphere, h = 0.045, --conformity none: %zu vertices, %zu cells, %.1f %% / %.1f %%, %zu hanging quads\n",
-              r.stats.vertices, r.stats.cells, 100 * r.stats.hex_ratio_number, 100 * r.stats.hex_ratio_volume,
-              r.stats.hanging_quads);
+  std::printf(
+      "cube + half-sphere, h = 0.045, --conformity none: %zu vertices, %zu cells, %.1f %% / %.1f %%, %zu hanging "
+      "quads\n",
+      r.stats.vertices, r.stats.cells, 100 * r.stats.hex_ratio_number, 100 * r.stats.hex_ratio_volume,
+      r.stats.hanging_quads);
   EXPECT_TRUE(r.stats.valid());
   EXPECT_EQ(r.stats.non_manifold_faces, 0u);
   EXPECT_GT(r.stats.hanging_quads, 0u);  // what the count allows, and says

@@ -1,8 +1,8 @@
 // The hexdom executable as a user runs it: exit codes, one-line errors, JSON output.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <sys/wait.h>
+#include <cmath>
 
 #include <cstdio>
 #include <filesystem>
@@ -50,9 +50,14 @@ TEST(Cli, CheckValidAndJson) {
 
 // Every broken file in data/bad gets the answer its SOURCES.md expects, with a one-line message naming it.
 TEST(Cli, BadFilesGetTheirAnswer) {
-  const std::pair<const char*, int> cases[] = {{"man.off", 4},        {"elk.off", 4},   {"bad-stl-wing.stl", 4},
-                                               {"bad-stl-tardis.stl", 4}, {"mech-holes-shark.off", 4},
-                                               {"cow.off", 4},        {"boeing.off", 0}, {"cube-shuffled.off", 0}};
+  const std::pair<const char*, int> cases[] = {{"man.off", 4},
+                                               {"elk.off", 4},
+                                               {"bad-stl-wing.stl", 4},
+                                               {"bad-stl-tardis.stl", 4},
+                                               {"mech-holes-shark.off", 4},
+                                               {"cow.off", 4},
+                                               {"boeing.off", 0},
+                                               {"cube-shuffled.off", 0}};
   for (const auto& [file, code] : cases) {
     const std::string path = fixtures::data(std::string("bad/") + file);
     const CommandResult r = run_hexdom("check -q " + path);
@@ -75,7 +80,8 @@ TEST(Cli, UnreadableInputExitsThree) {
 
 TEST(Cli, SurfaceResamplesTheBoundary) {
   const fs::path out = fs::temp_directory_path() / ("hexdom_cli_surface_" + std::to_string(::getpid()) + ".vtu");
-  const CommandResult r = run_hexdom("surface " + fixtures::data("paper/cube_h0.1.stl") + " -o " + out.string() + " --size 0.1");
+  const CommandResult r =
+      run_hexdom("surface " + fixtures::data("paper/cube_h0.1.stl") + " -o " + out.string() + " --size 0.1");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("116 points on feature curves"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("genus 0"), std::string::npos) << r.out;
@@ -107,7 +113,8 @@ TEST(Cli, MeshWritesAValidMesh) {
   fs::create_directories(dir);
   for (const char* name : {"cube.vtu", "cube.msh"}) {
     const fs::path out = dir / name;
-    const CommandResult r = run_hexdom("mesh -q " + fixtures::data("paper/cube_h0.1.stl") + " -o " + out.string() + " --size 0.2");
+    const CommandResult r =
+        run_hexdom("mesh -q " + fixtures::data("paper/cube_h0.1.stl") + " -o " + out.string() + " --size 0.2");
     ASSERT_EQ(r.code, 0) << r.err;
     ASSERT_TRUE(fs::exists(out));
     const CommandResult s = run_hexdom("stats --json " + out.string());
@@ -143,12 +150,13 @@ TEST(Cli, RecombineATetMeshFile) {
   // A tet mesh made by TetGen through `mesh --level hex` is not what we want here: write an all-tet one by
   // recombining with no candidates allowed (min quality 1 keeps every tet), then recombine that file for real.
   const fs::path tets = dir / "tets.msh", out = dir / "out.vtu";
-  CommandResult r = run_hexdom("mesh -q " + fixtures::data("real/t20_data_gmsh.msh") + " -o " + tets.string() +
-                           " --min-quality 1");
+  CommandResult r =
+      run_hexdom("mesh -q " + fixtures::data("real/t20_data_gmsh.msh") + " -o " + tets.string() + " --min-quality 1");
   ASSERT_EQ(r.code, 0) << r.err;
   r = run_hexdom("stats --json " + tets.string());
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(nlohmann::json::parse(r.out)["cells"], nlohmann::json::parse(r.out)["cells_by_type"]["tetrahedron"]["count"]);
+  EXPECT_EQ(nlohmann::json::parse(r.out)["cells"],
+            nlohmann::json::parse(r.out)["cells_by_type"]["tetrahedron"]["count"]);
   r = run_hexdom("recombine -q " + tets.string() + " -o " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   r = run_hexdom("stats --json " + out.string());
@@ -174,7 +182,8 @@ TEST(Cli, FieldWritesTheFrameFieldAndTheCrossField) {
   const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_field_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path out = dir / "field.vtu";
-  const CommandResult r = run_hexdom("field " + fixtures::data("paper/cube_h0.1.stl") + " -o " + out.string() + " --size 0.25");
+  const CommandResult r =
+      run_hexdom("field " + fixtures::data("paper/cube_h0.1.stl") + " -o " + out.string() + " --size 0.25");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("smoothness: min 1"), std::string::npos) << r.out;  // the cube's field is smooth everywhere
   EXPECT_NE(r.out.find("energy"), std::string::npos);
@@ -204,9 +213,9 @@ TEST(Cli, MeshIsTheSameWhateverTheThreads) {
   const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_det_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   for (int t : {1, 2}) {
-    const CommandResult r = run_hexdom("mesh -q --threads " + std::to_string(t) + " " +
-                                   fixtures::data("paper/cube_hemisphere_h0.05.stl") + " -o " +
-                                   (dir / ("t" + std::to_string(t) + ".msh")).string() + " --size 0.12");
+    const CommandResult r =
+        run_hexdom("mesh -q --threads " + std::to_string(t) + " " + fixtures::data("paper/cube_hemisphere_h0.05.stl") +
+                   " -o " + (dir / ("t" + std::to_string(t) + ".msh")).string() + " --size 0.12");
     ASSERT_EQ(r.code, 0) << r.err;
   }
   EXPECT_EQ(slurp(dir / "t1.msh"), slurp(dir / "t2.msh"));
@@ -242,8 +251,8 @@ TEST(Cli, CompareGivesTheTableInEveryFormat) {
 TEST(Cli, MeshReportFollowsTheSchema) {
   const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_report_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const CommandResult r = run_hexdom("mesh -q " + fixtures::data("paper/cube_h0.1.stl") + " -o " + (dir / "m.vtu").string() +
-                                 " --size 0.2 --report " + (dir / "m.json").string());
+  const CommandResult r = run_hexdom("mesh -q " + fixtures::data("paper/cube_h0.1.stl") + " -o " +
+                                     (dir / "m.vtu").string() + " --size 0.2 --report " + (dir / "m.json").string());
   ASSERT_EQ(r.code, 0) << r.err;
   const auto doc = nlohmann::json::parse(slurp(dir / "m.json"));
   EXPECT_EQ(doc["schema"], "hexdom.mesh");
@@ -269,8 +278,8 @@ TEST(Cli, MeshReportFollowsTheSchema) {
 TEST(Cli, PartlyResampledBoundaryIsReported) {
   const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_partly_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const CommandResult r = run_hexdom("mesh -q " + fixtures::data("real/joint.off") + " -o " +
-                                     (dir / "m.vtu").string() + " --report " + (dir / "m.json").string());
+  const CommandResult r = run_hexdom("mesh -q " + fixtures::data("real/joint.off") + " -o " + (dir / "m.vtu").string() +
+                                     " --report " + (dir / "m.json").string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("boundary partly kept: "), std::string::npos) << r.err;
   const auto doc = nlohmann::json::parse(slurp(dir / "m.json"));
@@ -280,11 +289,12 @@ TEST(Cli, PartlyResampledBoundaryIsReported) {
   const double change = doc["boundary"]["volume_change"].get<double>();
   EXPECT_LT(std::fabs(change), 0.005);
   EXPECT_NE(change, 0.0);
-  EXPECT_NEAR(doc["stats"]["volume"].get<double>(), doc["boundary"]["input_volume"].get<double>() * (1 + change), 1e-12);
+  EXPECT_NEAR(doc["stats"]["volume"].get<double>(), doc["boundary"]["input_volume"].get<double>() * (1 + change),
+              1e-12);
   EXPECT_EQ(doc["stats"]["conformity"]["conforming"], true);
   EXPECT_EQ(doc["stats"]["validity"]["valid"], true);
-  const CommandResult s = run_hexdom("surface " + fixtures::data("real/joint.off") + " -o " +
-                                     (dir / "s.vtu").string() + " --report " + (dir / "s.json").string());
+  const CommandResult s = run_hexdom("surface " + fixtures::data("real/joint.off") + " -o " + (dir / "s.vtu").string() +
+                                     " --report " + (dir / "s.json").string());
   ASSERT_EQ(s.code, 0) << s.err;
   const auto surface = nlohmann::json::parse(slurp(dir / "s.json"));
   EXPECT_EQ(surface["resampled"], true);
@@ -311,8 +321,9 @@ TEST(Cli, SeedGivesItsOwnMeshEveryTime) {
 
 // On a terminal the long stages draw a bar and a percentage; elsewhere, one plain line per stage.
 TEST(Cli, ProgressBarOnATerminalOnly) {
-  const std::string cmd = "-v mesh " + fixtures::data("paper/cube_hemisphere_h0.05.stl") + " --size 0.08 -o " +
-                          (fs::temp_directory_path() / ("hexdom_progress_" + std::to_string(::getpid()) + ".vtu")).string();
+  const std::string cmd =
+      "-v mesh " + fixtures::data("paper/cube_hemisphere_h0.05.stl") + " --size 0.08 -o " +
+      (fs::temp_directory_path() / ("hexdom_progress_" + std::to_string(::getpid()) + ".vtu")).string();
   const CommandResult plain = run_hexdom(cmd);
   ASSERT_EQ(plain.code, 0) << plain.err;
   EXPECT_EQ(plain.err.find('%'), std::string::npos) << plain.err;
@@ -320,8 +331,9 @@ TEST(Cli, ProgressBarOnATerminalOnly) {
   // util-linux's script (Debian's essential bsdutils) runs the command on a pseudo-terminal.
   ASSERT_EQ(std::system("command -v script > /dev/null 2>&1"), 0) << "no `script` (bsdutils) to fake a terminal";
   const fs::path log = fs::temp_directory_path() / ("hexdom_progress_" + std::to_string(::getpid()) + ".log");
-  const int status = std::system(("script -qec '" + std::string(HEXDOM_EXE) + " " + cmd + "' /dev/null > " +
-                                  log.string() + " 2>&1 < /dev/null").c_str());
+  const int status = std::system(
+      ("script -qec '" + std::string(HEXDOM_EXE) + " " + cmd + "' /dev/null > " + log.string() + " 2>&1 < /dev/null")
+          .c_str());
   EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 0);
   const std::string seen = slurp(log);
   EXPECT_NE(seen.find("] "), std::string::npos) << seen;

@@ -6,11 +6,11 @@
 #include <random>
 
 #include "fixtures.hpp"
-#include "hexdom/io.hpp"
 #include "hexdom/cross_field.hpp"
 #include "hexdom/features.hpp"
 #include "hexdom/frame.hpp"
 #include "hexdom/frame_field.hpp"
+#include "hexdom/io.hpp"
 #include "hexdom/validate.hpp"
 
 using namespace hexdom;
@@ -250,8 +250,9 @@ TEST(FrameField, HalfSphereCentreFollowsTheCube) {
     aligned[init == FrameInit::nearest] = static_cast<double>(good) / n;
     count = n;
   }
-  std::printf("half-sphere inside (%d nodes) cube-aligned: %.0f %% grown from the smoothest, %.0f %% from the nearest\n",
-              count, 100 * aligned[0], 100 * aligned[1]);
+  std::printf(
+      "half-sphere inside (%d nodes) cube-aligned: %.0f %% grown from the smoothest, %.0f %% from the nearest\n", count,
+      100 * aligned[0], 100 * aligned[1]);
   EXPECT_GE(aligned[0], 0.8);
   EXPECT_LT(aligned[1], aligned[0] - 0.3);
 }

@@ -137,10 +137,12 @@ void expect_cube(const Surface& s) {
 TEST(SurfaceIO, EveryFormatReadsTheCube) {
   const fs::path d = temp_dir();
   const Surface cube = cube_surface();
-  const std::map<std::string, std::string> files = {
-      {"cube.obj", as_obj(cube)},          {"cube.ply", as_ply(cube)},
-      {"cube_ascii.stl", as_stl_ascii(cube)}, {"cube_binary.stl", as_stl_binary(cube)},
-      {"cube22.msh", as_msh22(cube, false)}, {"cube22b.msh", as_msh22(cube, true)}};
+  const std::map<std::string, std::string> files = {{"cube.obj", as_obj(cube)},
+                                                    {"cube.ply", as_ply(cube)},
+                                                    {"cube_ascii.stl", as_stl_ascii(cube)},
+                                                    {"cube_binary.stl", as_stl_binary(cube)},
+                                                    {"cube22.msh", as_msh22(cube, false)},
+                                                    {"cube22b.msh", as_msh22(cube, true)}};
   for (const auto& [name, text] : files) {
     write_text(d / name, text);
     SCOPED_TRACE(name);

@@ -87,8 +87,9 @@ TEST(Optimize, ThePipelineRaisesThePaperCasesPoorCells) {
   const auto [with, without] = mesh_as_given_and_changed(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o,
                                                          [](MeshOptions& x) { x.optimize.sweeps = 0; });
   const std::size_t poor0 = cells_below(without.mesh, 0.1), poor1 = cells_below(with.mesh, 0.1);
-  std::printf("cube + half-sphere, h = 0.08: %zu cells below 0.1 without, %zu with; below 0.2 %zu, %zu (%zu vertices moved)\n",
-              poor0, poor1, cells_below(without.mesh, 0.2), cells_below(with.mesh, 0.2), with.optimization.moved);
+  std::printf(
+      "cube + half-sphere, h = 0.08: %zu cells below 0.1 without, %zu with; below 0.2 %zu, %zu (%zu vertices moved)\n",
+      poor0, poor1, cells_below(without.mesh, 0.2), cells_below(with.mesh, 0.2), with.optimization.moved);
   EXPECT_EQ(with.stats.cells, without.stats.cells);
   EXPECT_EQ(with.stats.hex_ratio_number, without.stats.hex_ratio_number);
   EXPECT_NEAR(with.stats.hex_ratio_volume, without.stats.hex_ratio_volume,

@@ -40,12 +40,18 @@ Image read_png(const fs::path& path) {
     const int R = px[i * channels], G = px[i * channels + 1], B = px[i * channels + 2];
     const int hi = std::max({R, G, B}), lo = std::min({R, G, B});
     using hexdom::CellType;
-    if (R == 255 && G == 255 && B == 255) ++r.background;
-    else if (hi - lo < 16 && lo > 50) ++r.by_type[static_cast<int>(CellType::hex)];
-    else if (R > 100 && G > 0.6 * R && B < 0.35 * R) ++r.by_type[static_cast<int>(CellType::tet)];
-    else if (R > 80 && G < 0.35 * R && B < 0.35 * R) ++r.by_type[static_cast<int>(CellType::prism)];
-    else if (G > 60 && R < 0.5 * G && B < 0.5 * G) ++r.by_type[static_cast<int>(CellType::pyramid)];
-    else ++r.other;
+    if (R == 255 && G == 255 && B == 255)
+      ++r.background;
+    else if (hi - lo < 16 && lo > 50)
+      ++r.by_type[static_cast<int>(CellType::hex)];
+    else if (R > 100 && G > 0.6 * R && B < 0.35 * R)
+      ++r.by_type[static_cast<int>(CellType::tet)];
+    else if (R > 80 && G < 0.35 * R && B < 0.35 * R)
+      ++r.by_type[static_cast<int>(CellType::prism)];
+    else if (G > 60 && R < 0.5 * G && B < 0.5 * G)
+      ++r.by_type[static_cast<int>(CellType::pyramid)];
+    else
+      ++r.other;
   }
   return r;
 }
@@ -75,8 +81,9 @@ TEST(Picture, ParseCut) {
 // The paper's Fig. 6 at a coarse size: every cell type shows, hexahedra the most, at the asked size.
 TEST(Picture, MeshCutShowsTheFourColours) {
   const fs::path png = scratch("cut.png"), mesh = scratch("cut.vtu");
-  const CommandResult r = run_hexdom("-q mesh " + fixtures::data("paper/cube_hemisphere_h0.05.stl") + " --size 0.12 -o " +
-                                 mesh.string() + " --picture " + png.string() + " --picture-size 640x480 --cut y");
+  const CommandResult r =
+      run_hexdom("-q mesh " + fixtures::data("paper/cube_hemisphere_h0.05.stl") + " --size 0.12 -o " + mesh.string() +
+                 " --picture " + png.string() + " --picture-size 640x480 --cut y");
   ASSERT_EQ(r.code, 0) << r.err;
   const Image img = read_png(png);
   EXPECT_EQ(img.width, 640);
@@ -95,7 +102,7 @@ TEST(Picture, MeshCutShowsTheFourColours) {
 TEST(Picture, CompareSideBySide) {
   const fs::path png = scratch("compare.png");
   const CommandResult r = run_hexdom("-q compare " + fixtures::data("paper/cube_h0.1.stl") + " --size 0.25 --picture " +
-                                 png.string() + " --picture-size 400x300");
+                                     png.string() + " --picture-size 400x300");
   ASSERT_EQ(r.code, 0) << r.err;
   const Image img = read_png(png);
   EXPECT_EQ(img.width, 400);
@@ -105,8 +112,9 @@ TEST(Picture, CompareSideBySide) {
 
 TEST(Picture, FieldSmoothness) {
   const fs::path png = scratch("field.png");
-  const CommandResult r = run_hexdom("-q field " + fixtures::data("paper/cube_hemisphere_h0.05.stl") + " --size 0.15 -o " +
-                                 scratch("field.vtu").string() + " --picture " + png.string() + " --picture-size 320x240");
+  const CommandResult r =
+      run_hexdom("-q field " + fixtures::data("paper/cube_hemisphere_h0.05.stl") + " --size 0.15 -o " +
+                 scratch("field.vtu").string() + " --picture " + png.string() + " --picture-size 320x240");
   ASSERT_EQ(r.code, 0) << r.err;
   const Image img = read_png(png);
   EXPECT_EQ(img.width, 320);
@@ -119,8 +127,8 @@ TEST(Picture, NoWayToRenderIsAClearError) {
   const fs::path png = scratch("none.png");
   fs::remove(png);
   const CommandResult r = run_hexdom("-q mesh " + fixtures::data("paper/cube_h0.1.stl") + " --size 0.25 -o " +
-                                     scratch("none.vtu").string() + " --picture " + png.string(),
-                                 "env -u DISPLAY PATH=/nonexistent");
+                                         scratch("none.vtu").string() + " --picture " + png.string(),
+                                     "env -u DISPLAY PATH=/nonexistent");
   EXPECT_EQ(r.code, static_cast<int>(hexdom::ExitCode::write_failed)) << r.err;
   EXPECT_NE(r.err.find("cannot render"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(png.string()), std::string::npos) << r.err;

@@ -6,13 +6,13 @@
 #include <map>
 
 #include "fixtures.hpp"
-#include "pipeline_runs.hpp"
 #include "hexdom/inside.hpp"
 #include "hexdom/io.hpp"
 #include "hexdom/pipeline.hpp"
 #include "hexdom/point_insertion.hpp"
 #include "hexdom/validate.hpp"
 #include "lattice.hpp"
+#include "pipeline_runs.hpp"
 
 using namespace hexdom;
 namespace fs = std::filesystem;
@@ -30,8 +30,8 @@ TEST(Pipeline, GridCubeIsAlmostAllHexes) {
   EXPECT_NEAR(r.stats.volume, 1.0, 1e-9);
   EXPECT_NEAR(r.stats.boundary_volume, r.stats.volume, 1e-9);
   EXPECT_GE(r.stats.hex_ratio_volume, 0.95);
-  std::printf("grid cube, h = 0.1: %zu cells, hex ratio %.1f %% / %.1f %%\n", r.stats.cells, 100 * r.stats.hex_ratio_number,
-              100 * r.stats.hex_ratio_volume);
+  std::printf("grid cube, h = 0.1: %zu cells, hex ratio %.1f %% / %.1f %%\n", r.stats.cells,
+              100 * r.stats.hex_ratio_number, 100 * r.stats.hex_ratio_volume);
 }
 
 // Every kept point is inside, at least half a size from the surface, and at least k*h (L-infinity, in the frame of

@@ -42,7 +42,8 @@ static double trilinear_volume(const std::vector<Point>& p) {
   for (double u : g)
     for (double w : g)
       for (double s : g) {
-        const double xi[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+        const double xi[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                                 {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
         Vec3 du{0, 0, 0}, dw{0, 0, 0}, ds{0, 0, 0};
         for (int i = 0; i < 8; ++i) {
           auto f = [](double x, double a) { return a > 0.5 ? x : 1 - x; };
@@ -92,7 +93,8 @@ double sampled_min_det(const std::vector<Point>& p, int n) {
   double least = HUGE_VAL;
   for (int i = 0; i <= n; ++i)
     for (int j = 0; j <= n; ++j)
-      for (int k = 0; k <= n; ++k) least = std::min(least, trilinear_det(p, double(i) / n, double(j) / n, double(k) / n));
+      for (int k = 0; k <= n; ++k)
+        least = std::min(least, trilinear_det(p, double(i) / n, double(j) / n, double(k) / n));
   return least;
 }
 
@@ -102,8 +104,8 @@ TEST(Quality, HexJacobianBoundCatchesWhatTheCornersMiss) {
   const int v[] = {0, 1, 2, 3, 4, 5, 6, 7};
   EXPECT_NEAR(hex_jacobian_lower_bound(cube_points(), v), 1.0, 1e-14);
   std::vector<Point> folded{{0.061, -0.008, -0.446}, {0.825, 0.576, 0.022}, {0.44, 1.301, 0.578},
-                            {-0.165, 0.981, 0.543}, {-0.85, 0.432, 0.77},  {1.146, 0.435, 1.291},
-                            {1.191, 1.458, 0.775},  {0.07, 0.74, 1.125}};
+                            {-0.165, 0.981, 0.543},  {-0.85, 0.432, 0.77},  {1.146, 0.435, 1.291},
+                            {1.191, 1.458, 0.775},   {0.07, 0.74, 1.125}};
   EXPECT_GT(scaled_jacobian(folded, CellType::hex, v), 0.0);  // every corner positive
   EXPECT_LT(sampled_min_det(folded, 16), 0.0);                // yet inverted inside
   EXPECT_LT(hex_jacobian_lower_bound(folded, v), 0.0);

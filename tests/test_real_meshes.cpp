@@ -10,11 +10,11 @@
 #include <string>
 
 #include "fixtures.hpp"
-#include "invariants.hpp"
-#include "hexdom/io.hpp"
 #include "hexdom/inside.hpp"
+#include "hexdom/io.hpp"
 #include "hexdom/pipeline.hpp"
 #include "hexdom/validate.hpp"
+#include "invariants.hpp"
 
 using namespace hexdom;
 

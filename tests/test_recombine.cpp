@@ -5,7 +5,6 @@
 
 #include <tbb/global_control.h>
 
-#include "recombine/internal.hpp"
 #include "fixtures.hpp"
 #include "hexdom/error.hpp"
 #include "hexdom/io.hpp"
@@ -13,6 +12,7 @@
 #include "hexdom/validate.hpp"
 #include "invariants.hpp"
 #include "lattice.hpp"
+#include "recombine/internal.hpp"
 
 using namespace hexdom;
 using namespace hexdom::recombination;
@@ -20,7 +20,8 @@ using namespace hexdom::recombination;
 namespace {
 
 std::size_t count(const MixedMesh& m, CellType t) {
-  return static_cast<std::size_t>(std::count_if(m.cells.begin(), m.cells.end(), [&](const Cell& c) { return c.type == t; }));
+  return static_cast<std::size_t>(
+      std::count_if(m.cells.begin(), m.cells.end(), [&](const Cell& c) { return c.type == t; }));
 }
 
 // The paper's Fig. 2: a cube made of 2x2x2 cubes, each split into tets. Greedy and exact both find all 8.
@@ -89,10 +90,10 @@ TEST(Recombine, BoundaryTetPairsBecomePyramids) {
 // them; the three become a pyramid and two tets (no new point), and the mesh conforms.
 TEST(Recombine, FanOfThreeTetsClosesAQuad) {
   TetMesh m;
-  m.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1},
-              {0.7, 0.3, -0.6}, {0.3, 0.7, -0.6}};
-  m.tets = {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6},
-            {0, 2, 1, 8}, {0, 2, 8, 9}, {0, 2, 9, 3}};
+  m.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},        {0, 0, 1},
+              {1, 0, 1}, {1, 1, 1}, {0, 1, 1}, {0.7, 0.3, -0.6}, {0.3, 0.7, -0.6}};
+  m.tets = {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6},
+            {0, 5, 1, 6}, {0, 2, 1, 8}, {0, 2, 8, 9}, {0, 2, 9, 3}};
   for (Tet& t : m.tets) {
     const Point& a = m.points[t[0]];
     if (det3(m.points[t[1]] - a, m.points[t[2]] - a, m.points[t[3]] - a) < 0) std::swap(t[0], t[1]);
@@ -120,7 +121,8 @@ TEST(Recombine, FanOfThreeTetsClosesAQuad) {
     int side = patch++;
     for (int axis = 0; axis < 3 && cube; ++axis)
       for (double at : {0.0, 1.0})
-        if (m.points[f[0]][axis] == at && m.points[f[1]][axis] == at && m.points[f[2]][axis] == at) side = 2 * axis + (at > 0);
+        if (m.points[f[0]][axis] == at && m.points[f[1]][axis] == at && m.points[f[2]][axis] == at)
+          side = 2 * axis + (at > 0);
     m.boundary_patch.push_back(side);
   }
   RecombineStats st;
@@ -175,7 +177,7 @@ TEST(Recombine, OctahedronOfFourTetsBecomesTwoPyramids) {
 std::set<std::array<int, 8>> brute_force_hexes(const Adjacency& adj, const CandidateOptions& o) {
   std::set<std::array<int, 8>> found;
   const int earlier[8][3] = {{-1, -1, -1}, {0, -1, -1}, {1, -1, -1}, {0, 2, -1},
-                             {0, -1, -1},  {1, 4, -1},  {2, 5, -1}, {3, 4, 6}};
+                             {0, -1, -1},  {1, 4, -1},  {2, 5, -1},  {3, 4, 6}};
   std::array<int, 8> v{};
   Candidate c;
   const int n = static_cast<int>(adj.mesh().points.size());
@@ -239,12 +241,13 @@ TEST(Recombine, JitteredLatticeIsAlmostAllHexes) {
     EXPECT_GE(s.hex_ratio_volume, 0.97) << "seed " << seed;
     EXPECT_NEAR(s.volume, 11.0 * 11 * 11, 1e-6);
     sum += s.hex_ratio_volume;
-    std::printf("jittered lattice 12^3, seed %u: %zu tets -> %zu hex candidates, %zu hexes (greedy %zu, +%zu by "
-                "swaps), hex ratio %.1f %% by number, %.2f %% by volume; %zu given back, %zu pyramids, %zu stars, "
-                "%zu remeshed\n",
-                seed, st.tets_in, st.hex_candidates, st.selected_hexes, st.greedy_hexes, st.hexes_from_local_search,
-                100 * s.hex_ratio_number, 100 * s.hex_ratio_volume, st.dropped_for_conformity, st.closing_pyramids,
-                st.closing_stars, st.remeshed_cavities);
+    std::printf(
+        "jittered lattice 12^3, seed %u: %zu tets -> %zu hex candidates, %zu hexes (greedy %zu, +%zu by "
+        "swaps), hex ratio %.1f %% by number, %.2f %% by volume; %zu given back, %zu pyramids, %zu stars, "
+        "%zu remeshed\n",
+        seed, st.tets_in, st.hex_candidates, st.selected_hexes, st.greedy_hexes, st.hexes_from_local_search,
+        100 * s.hex_ratio_number, 100 * s.hex_ratio_volume, st.dropped_for_conformity, st.closing_pyramids,
+        st.closing_stars, st.remeshed_cavities);
   }
   EXPECT_GE(sum / 4, 0.98);
 }
@@ -402,10 +405,11 @@ TEST(Recombine, GmshTetMeshRecombines) {
   RecombineStats st;
   const MixedMesh out = recombine(tets, {}, &st);
   const MeshStats ms = lattice::expect_valid_recombination(out, tets);
-  std::printf("Gmsh tets of the cube + half-sphere: %zu tets -> %zu hexes, %zu prisms, %zu pyramids, %zu tets; "
-              "hex ratio %.1f %% / %.1f %%\n",
-              st.tets_in, ms.by_type[3].count, ms.by_type[2].count, ms.by_type[1].count, ms.by_type[0].count,
-              100 * ms.hex_ratio_number, 100 * ms.hex_ratio_volume);
+  std::printf(
+      "Gmsh tets of the cube + half-sphere: %zu tets -> %zu hexes, %zu prisms, %zu pyramids, %zu tets; "
+      "hex ratio %.1f %% / %.1f %%\n",
+      st.tets_in, ms.by_type[3].count, ms.by_type[2].count, ms.by_type[1].count, ms.by_type[0].count,
+      100 * ms.hex_ratio_number, 100 * ms.hex_ratio_volume);
 }
 
 TEST(Recombine, BadInputIsRefused) {

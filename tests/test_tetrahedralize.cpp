@@ -65,7 +65,8 @@ TEST(TetMesh, VertexNeighboursAreThoseSharingATet) {
   ASSERT_EQ(offset.size(), m.points.size() + 1);
   for (std::size_t v = 0; v < m.points.size(); ++v)
     EXPECT_EQ(std::vector<int>(neighbours.begin() + offset[v], neighbours.begin() + offset[v + 1]),
-              std::vector<int>(expected[v].begin(), expected[v].end())) << v;
+              std::vector<int>(expected[v].begin(), expected[v].end()))
+        << v;
   EXPECT_EQ(neighbours.size(), neighbours.capacity());  // packed, no slack
 }
 
@@ -113,8 +114,8 @@ std::size_t non_delaunay_faces(const TetMesh& m) {
       const auto [it, fresh] = across.emplace(f, std::make_pair(static_cast<int>(t), m.tets[t][k]));
       if (fresh) continue;
       const Tet& u = m.tets[it->second.first];  // positively oriented (tetrahedralize's convention)
-      bad += CGAL::side_of_oriented_sphere(p(u[0]), p(u[1]), p(u[2]), p(u[3]), p(m.tets[t][k])) ==
-             CGAL::ON_POSITIVE_SIDE;
+      bad +=
+          CGAL::side_of_oriented_sphere(p(u[0]), p(u[1]), p(u[2]), p(u[3]), p(m.tets[t][k])) == CGAL::ON_POSITIVE_SIDE;
     }
   return bad;
 }

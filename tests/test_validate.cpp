@@ -39,16 +39,17 @@ TEST_P(RealSurface, ReadsAndValidates) {
 
 INSTANTIATE_TEST_SUITE_P(
     Real, RealSurface,
-    ::testing::Values(RealCase{"real/fandisk.off", 12946, 0, 0.14036}, RealCase{"real/joint.off", 446, 2, 0.359494},
-                      RealCase{"real/anchor.off", 1050, 4, 0.143428}, RealCase{"real/couplingdown.off", 3714, 9, 0.19066},
-                      RealCase{"real/turbine.off", 18460, 11, 0.0363093}, RealCase{"real/cheese.off", 17786, 133, 0.000441185},
-                      RealCase{"real/pinion.off", 1300, 1, 0.821014}, RealCase{"real/TR12J_OCC.stl", 26966, 22, 8.71453e6},
-                      RealCase{"real/hinge.stl", 1212, 5, 6336.38}, RealCase{"real/lever.stl", 774, 6, 102310},
-                      RealCase{"real/M3x10_screw.stl", 15532, 0, 125.774}, RealCase{"real/frame_gmsh.msh", 5094, 25, 1.03334e7},
-                      RealCase{"real/t20_data_gmsh.msh", 854, 1, 18502.6}, RealCase{"real/linkrods_gmsh.msh", 6380, 2, 3.94896},
-                      RealCase{"real/armadillo.off", 52000, 0, 237850}, RealCase{"real/refined_elephant.off", 88928, 3, 0.0455922},
-                      RealCase{"real/knot1.off", 6400, 1, 0.0951747}, RealCase{"real/femur.off", 7798, 2, 0.020274},
-                      RealCase{"paper/cube_h0.1.stl", 1456, 0, 1.0}, RealCase{"paper/cube_hemisphere_h0.05.stl", 6596, 0, 1.2618}),
+    ::testing::Values(
+        RealCase{"real/fandisk.off", 12946, 0, 0.14036}, RealCase{"real/joint.off", 446, 2, 0.359494},
+        RealCase{"real/anchor.off", 1050, 4, 0.143428}, RealCase{"real/couplingdown.off", 3714, 9, 0.19066},
+        RealCase{"real/turbine.off", 18460, 11, 0.0363093}, RealCase{"real/cheese.off", 17786, 133, 0.000441185},
+        RealCase{"real/pinion.off", 1300, 1, 0.821014}, RealCase{"real/TR12J_OCC.stl", 26966, 22, 8.71453e6},
+        RealCase{"real/hinge.stl", 1212, 5, 6336.38}, RealCase{"real/lever.stl", 774, 6, 102310},
+        RealCase{"real/M3x10_screw.stl", 15532, 0, 125.774}, RealCase{"real/frame_gmsh.msh", 5094, 25, 1.03334e7},
+        RealCase{"real/t20_data_gmsh.msh", 854, 1, 18502.6}, RealCase{"real/linkrods_gmsh.msh", 6380, 2, 3.94896},
+        RealCase{"real/armadillo.off", 52000, 0, 237850}, RealCase{"real/refined_elephant.off", 88928, 3, 0.0455922},
+        RealCase{"real/knot1.off", 6400, 1, 0.0951747}, RealCase{"real/femur.off", 7798, 2, 0.020274},
+        RealCase{"paper/cube_h0.1.stl", 1456, 0, 1.0}, RealCase{"paper/cube_hemisphere_h0.05.stl", 6596, 0, 1.2618}),
     [](const auto& info) {
       std::string n = info.param.file;
       for (char& ch : n)
@@ -79,21 +80,21 @@ TEST_P(BadSurface, GetsTheExpectedAnswer) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Bad, BadSurface,
-    ::testing::Values(BadCase{"bad/man.off", false, "self-intersecting: 848 pairs"},
-                      BadCase{"bad/elk.off", false, "self-intersecting: 7 pairs"},
-                      BadCase{"bad/bad-stl-wing.stl", false, "self-intersecting: 53 pairs"},
-                      BadCase{"bad/bad-stl-tardis.stl", false, "self-intersecting: 6 pairs"},
-                      BadCase{"bad/mech-holes-shark.off", false, "not closed: 304 boundary edges"},
-                      BadCase{"bad/cow.off", false, "not manifold: 1 vertex"},
-                      BadCase{"bad/boeing.off", true, ""}, BadCase{"bad/cube-shuffled.off", true, ""}),
-    [](const auto& info) {
-      std::string n = info.param.file;
-      for (char& ch : n)
-        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-      return n;
-    });
+INSTANTIATE_TEST_SUITE_P(Bad, BadSurface,
+                         ::testing::Values(BadCase{"bad/man.off", false, "self-intersecting: 848 pairs"},
+                                           BadCase{"bad/elk.off", false, "self-intersecting: 7 pairs"},
+                                           BadCase{"bad/bad-stl-wing.stl", false, "self-intersecting: 53 pairs"},
+                                           BadCase{"bad/bad-stl-tardis.stl", false, "self-intersecting: 6 pairs"},
+                                           BadCase{"bad/mech-holes-shark.off", false, "not closed: 304 boundary edges"},
+                                           BadCase{"bad/cow.off", false, "not manifold: 1 vertex"},
+                                           BadCase{"bad/boeing.off", true, ""},
+                                           BadCase{"bad/cube-shuffled.off", true, ""}),
+                         [](const auto& info) {
+                           std::string n = info.param.file;
+                           for (char& ch : n)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
 
 TEST(Validate, RepairedCubeIsTheCube) {
   Surface s = read_surface(fixtures::data("bad/cube-shuffled.off"));
@@ -135,7 +136,7 @@ TEST(Validate, DegenerateTriangleIsRefused) {
 TEST(Validate, ListsTheTrianglesOfEachDefect) {
   Surface open = read_surface(fixtures::data("paper/cube_h0.1.stl"));
   const std::array<Point, 3> removed{open.points[open.triangles[5][0]], open.points[open.triangles[5][1]],
-                                      open.points[open.triangles[5][2]]};
+                                     open.points[open.triangles[5][2]]};
   open.triangles.erase(open.triangles.begin() + 5);
   SurfaceReport r = check_surface(open);  // welds the STL's vertices: compare corners by coordinates
   EXPECT_FALSE(r.valid());

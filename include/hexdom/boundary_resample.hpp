@@ -16,23 +16,24 @@
 namespace hexdom {
 
 struct ResampleOptions {
-  double size = 0.0;   // h (required)
+  double size = 0.0;  // h (required)
   Insertion mode = Insertion::smooth;
-  double exclusion = defaults::surface_exclusion; // kept points at least this * h apart (L-infinity in the cross's frame)
+  double exclusion =
+      defaults::surface_exclusion;   // kept points at least this * h apart (L-infinity in the cross's frame)
   double max_volume_change = 0.005;  // relative: a resampled boundary enclosing more or less than this is refused
-  double max_deviation = 0.2;  // input vertices farther than this * h from the new faces become points too
+  double max_deviation = 0.2;        // input vertices farther than this * h from the new faces become points too
   double max_kept_area = 0.5;  // patches that cannot be resampled keep their input; past this share of the area, all do
 };
 
 struct ResampledBoundary {
-  bool resampled = false;     // false: nothing could be resampled; `surface` is then the input
-  std::string why_not;        // why not, naming the patch; when resampled, which patches kept their input and why
+  bool resampled = false;        // false: nothing could be resampled; `surface` is then the input
+  std::string why_not;           // why not, naming the patch; when resampled, which patches kept their input and why
   std::size_t kept_patches = 0;  // patches that kept their input triangles (not a disk, an invalid triangulation...)
   double kept_area = 0;          // their share of the surface's area
   std::size_t added_input_vertices = 0;  // input vertices made points (max_deviation)
-  double min_step = 1;           // the smallest step taken on a bending curve or a curved patch, in units of h (1: none)
-  Point min_step_at{0, 0, 0};    // where it was taken
-  Surface surface;            // with `patch` per triangle
+  double min_step = 1;         // the smallest step taken on a bending curve or a curved patch, in units of h (1: none)
+  Point min_step_at{0, 0, 0};  // where it was taken
+  Surface surface;             // with `patch` per triangle
   std::vector<double> smoothness;  // per vertex (2D cross-field smoothness there)
   std::vector<int> order;          // per vertex: insertion order (curve points first, -1 for them)
   std::size_t curve_points = 0, patch_points = 0;
@@ -55,7 +56,7 @@ struct ResampleMeasures {
   double input_to_new = 0, new_to_input = 0;  // largest vertex-to-surface distances, in units of h
   double min_angle = 0;                       // degrees
   int genus = 0;
-  double pairing = 0, input_pairing = 0;      // quad_pairing_ratio of the new surface and of the input
+  double pairing = 0, input_pairing = 0;  // quad_pairing_ratio of the new surface and of the input
 };
 ResampleMeasures measure_resampling(const Surface& input, const ResampledBoundary& resampled, double h);
 

@@ -10,13 +10,13 @@
 namespace hexdom {
 
 struct FeatureGraph {
-  std::vector<std::array<int, 2>> edges;   // sharp edges, vertex pairs (smaller first), sorted
-  std::vector<std::vector<int>> curves;    // vertex chains between corners (a closed loop repeats its first vertex)
-  std::vector<int> corners;                // vertices where != 2 sharp edges meet, or where a curve turns sharply
-  std::vector<int> patch;                  // per triangle: its smooth patch (triangles joined across non-sharp edges)
+  std::vector<std::array<int, 2>> edges;  // sharp edges, vertex pairs (smaller first), sorted
+  std::vector<std::vector<int>> curves;   // vertex chains between corners (a closed loop repeats its first vertex)
+  std::vector<int> corners;               // vertices where != 2 sharp edges meet, or where a curve turns sharply
+  std::vector<int> patch;                 // per triangle: its smooth patch (triangles joined across non-sharp edges)
   int patch_count = 0;
-  std::vector<char> on_feature;            // per vertex: on a sharp edge
-  std::vector<char> is_corner;             // per vertex
+  std::vector<char> on_feature;  // per vertex: on a sharp edge
+  std::vector<char> is_corner;   // per vertex
 };
 
 // `angle` in degrees (between adjacent normals); `corner_angle`: a curve turning by more than this at a vertex makes

@@ -25,13 +25,13 @@ enum class FrameInit {
 };
 
 struct FrameFieldOptions {
-  double size = 0.0;             // target edge length h; 0: bounding-box diagonal / defaults::size_divisor
+  double size = 0.0;  // target edge length h; 0: bounding-box diagonal / defaults::size_divisor
   // The background mesh's tets are bounded by the volume of a regular tet of this edge, in units of h: 1.1 gives a
   // quarter fewer nodes than 1.0 and half a point more hexes on average over 24 cases (docs/benchmarks.md); coarser
   // loses the paper's case.
   double background_edge = 1.1;
-  int iterations = defaults::smooth_iterations;          // smoothing sweeps at most (the paper: 20)
-  double tolerance = 1e-4;       // stop when the largest rotation of a sweep is below this (radians)
+  int iterations = defaults::smooth_iterations;  // smoothing sweeps at most (the paper: 20)
+  double tolerance = 1e-4;                       // stop when the largest rotation of a sweep is below this (radians)
   // A node turns only by more than this (radians). Smaller turns move no point (1e-6 h at distance h) but spread
   // through the whole field, costing visits and making an aligned region's smoothness 1 - 1e-9 instead of 1.
   double min_rotation = 1e-6;
@@ -49,22 +49,22 @@ struct FrameFieldOptions {
 struct FrameFieldStats {
   std::size_t nodes = 0, boundary_nodes = 0, colours = 0;
   int sweeps = 0;
-  std::size_t visits = 0;        // node visits over all sweeps (FrameSmoother skips the nodes whose inputs are unchanged)
-  double last_max_rotation = 0;  // radians
+  std::size_t visits = 0;  // node visits over all sweeps (FrameSmoother skips the nodes whose inputs are unchanged)
+  double last_max_rotation = 0;                // radians
   double energy_before = 0, energy_after = 0;  // sum over edges of d^2
   double smoothness_min = 0, smoothness_mean = 0;
   double seconds_background = 0, seconds_smoothing = 0;
 };
 
 struct FrameField {
-  TetMesh mesh;                    // the background mesh
-  std::vector<Quaternion> frame;   // per node
-  std::vector<double> smoothness;  // per node, in [0, 1]
-  std::vector<double> size;        // per node: the target edge length there
-  std::vector<char> boundary;      // per node: on the surface (frame fixed)
+  TetMesh mesh;                         // the background mesh
+  std::vector<Quaternion> frame;        // per node
+  std::vector<double> smoothness;       // per node, in [0, 1]
+  std::vector<double> size;             // per node: the target edge length there
+  std::vector<char> boundary;           // per node: on the surface (frame fixed)
   std::vector<int> offset, neighbours;  // node adjacency (CSR)
   std::vector<int> reverse;             // per CSR entry v -> w: the index of the entry w -> v
-  std::vector<int> colour;         // interior nodes: independent sets swept in parallel; -1 on the boundary
+  std::vector<int> colour;              // interior nodes: independent sets swept in parallel; -1 on the boundary
   FrameFieldStats stats;
 };
 
@@ -88,9 +88,9 @@ class FrameSmoother {
   FrameField& f_;
   const FrameFieldOptions& o_;
   std::vector<std::vector<int>> by_colour_;
-  std::vector<double> distance_;                     // per CSR entry, as frame_smoothness
+  std::vector<double> distance_;                         // per CSR entry, as frame_smoothness
   std::vector<int> visited_at_, moved_at_, changed_at_;  // phases (one per colour pass); -1: never
-  std::vector<char> heavy_;                          // weight class: smoothness >= threshold
+  std::vector<char> heavy_;                              // weight class: smoothness >= threshold
   int phase_ = 0, smoothness_phase_ = -1;
   std::size_t visited_ = 0;
 };

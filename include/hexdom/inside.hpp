@@ -15,8 +15,8 @@ class InsideTest {
   InsideTest(const InsideTest&) = delete;
   InsideTest& operator=(const InsideTest&) = delete;
 
-  bool inside(const Point& p) const;     // strictly inside the solid (on the boundary counts as outside)
-  double distance(const Point& p) const; // to the nearest point of the surface
+  bool inside(const Point& p) const;      // strictly inside the solid (on the boundary counts as outside)
+  double distance(const Point& p) const;  // to the nearest point of the surface
 
   // The thinnest wall: from every vertex, the distance along the inward vertex normal to the first face hit (the
   // faces around it and around its neighbours skipped: a sliver's far corner is no wall); the smallest, and the

@@ -23,8 +23,8 @@ Surface read_surface(const std::string& path);
 Surface read_valid_surface(const std::string& path, SurfaceReport* report = nullptr, const CheckOptions& options = {});
 
 struct MeshReadInfo {
-  std::size_t trihedra = 0;         // Gmsh's zero-volume 4-node "trihedra" glued on hanging quads (not kept)
-  std::size_t ignored_elements = 0; // points, lines and other elements that are not cells or boundary faces
+  std::size_t trihedra = 0;          // Gmsh's zero-volume 4-node "trihedra" glued on hanging quads (not kept)
+  std::size_t ignored_elements = 0;  // points, lines and other elements that are not cells or boundary faces
 };
 // 3D cells and boundary faces of a .msh (2.2/4.1) or .vtu file. Higher-order cells keep their corner nodes.
 MixedMesh read_mesh(const std::string& path, MeshReadInfo* info = nullptr);
@@ -37,7 +37,7 @@ struct PointArray {
 };
 
 struct WriteOptions {
-  bool binary = false;  // .msh only: binary 4.1 instead of ASCII (.vtu is always binary, compressed)
+  bool binary = false;                 // .msh only: binary 4.1 instead of ASCII (.vtu is always binary, compressed)
   std::vector<PointArray> point_data;  // .vtu only
 };
 

@@ -47,9 +47,9 @@ struct LocalFace {
 struct CellTopology {
   int faces;
   std::array<LocalFace, 6> face;
-  int corners;  // corners at which the Jacobian is sampled (a pyramid's apex is not)
+  int corners;                               // corners at which the Jacobian is sampled (a pyramid's apex is not)
   std::array<std::array<int, 4>, 8> corner;  // corner[i] = {vertex, n1, n2, n3}
-  double jacobian_scale;  // makes the ideal element's scaled Jacobian 1
+  double jacobian_scale;                     // makes the ideal element's scaled Jacobian 1
 };
 const CellTopology& topology(CellType t);
 

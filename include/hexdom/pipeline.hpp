@@ -67,7 +67,7 @@ struct MeshOptions {
   // input's triangles are the boundary.
   BoundaryMode boundary = BoundaryMode::resample;
   double feature_angle = defaults::feature_angle;  // degrees
-  FrameFieldOptions frames;  // its size is set from `size`
+  FrameFieldOptions frames;                        // its size is set from `size`
   InsertionOptions insertion;
   RecombineOptions recombine;
   OptimizeOptions optimize;
@@ -83,7 +83,7 @@ struct MeshResult {
   std::size_t steiner_points = 0;
   std::size_t inserted_points = 0;
   BoundaryOutcome boundary = BoundaryOutcome::kept;
-  std::string resample_note;  // why the boundary, or some of its patches, kept the input triangles
+  std::string resample_note;        // why the boundary, or some of its patches, kept the input triangles
   double thinnest_wall = HUGE_VAL;  // of the input, in units of h (InsideTest::thinnest_wall)
   Point thinnest_wall_at{0, 0, 0};
   FrameFieldStats frames;
@@ -141,7 +141,6 @@ struct RecombineResult {
   OptimizeStats optimization;
   Timings timings;
 };
-RecombineResult recombine_tets(const TetMesh& tets, const RecombineRunOptions& options,
-                               const Progress& progress = {});
+RecombineResult recombine_tets(const TetMesh& tets, const RecombineRunOptions& options, const Progress& progress = {});
 
 }  // namespace hexdom

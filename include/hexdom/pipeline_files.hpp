@@ -22,8 +22,7 @@ std::string write_field(const FieldResult& field, const std::string& path);
 SurfaceResult surface_file(const std::string& input, const std::string& output, const SurfaceOptions& options);
 
 // Reads a tet mesh file (.msh, .vtu), recombines it and writes the result.
-RecombineResult recombine_file(const std::string& input, const std::string& output,
-                               const RecombineRunOptions& options, bool binary = false,
-                               const Progress& progress = {});
+RecombineResult recombine_file(const std::string& input, const std::string& output, const RecombineRunOptions& options,
+                               bool binary = false, const Progress& progress = {});
 
 }  // namespace hexdom

@@ -25,8 +25,8 @@ struct InsertionOptions {
 };
 
 struct InsertedPoints {
-  std::vector<Point> points;        // interior points, in insertion order
-  std::vector<double> smoothness;   // at each point (the paper's Fig. 5(d) shows the order)
+  std::vector<Point> points;       // interior points, in insertion order
+  std::vector<double> smoothness;  // at each point (the paper's Fig. 5(d) shows the order)
   std::size_t popped = 0, outside = 0, near_boundary = 0, too_close = 0;
 };
 

@@ -19,12 +19,12 @@ struct RecombineOptions {
   RecombineLevel level = RecombineLevel::hex_prism_pyramid;
   SelectionWeight weight = SelectionWeight::quality;
   Conformity conformity = Conformity::conforming;
-  double min_quality = defaults::min_quality;      // minimum scaled Jacobian of a candidate
+  double min_quality = defaults::min_quality;  // minimum scaled Jacobian of a candidate
   // Largest angle between the two triangle normals of a candidate's quad face (either diagonal): up to, not past,
   // the 45 degrees at which finite-element codes start to warn about a warped quad face (Nastran's QUADWARPTOL,
   // PENTFACEWARPTOL). Smaller limits lose hexahedra on curved CAD parts (docs/benchmarks.md).
   double max_warp_degrees = defaults::max_warp_degrees;
-  int local_search_passes = defaults::local_search_passes; // sweeps of (1,2)-swap improvement after greedy; 0: none
+  int local_search_passes = defaults::local_search_passes;  // sweeps of (1,2)-swap improvement after greedy; 0: none
   StageProgress progress;  // at the end of each phase (candidates, conflicts, selection, conformity)
 };
 
@@ -36,7 +36,7 @@ struct RecombineStats {
   std::size_t selected_hexes = 0, selected_prisms = 0;
   std::size_t dropped_for_conformity = 0;  // selected cells given back to tets because a quad face could not be closed
   std::size_t closing_pyramids = 0;        // pyramids made from two tets to close a quad face
-  std::size_t closing_vertex_stars = 0;     // of the stars, those centred on a vertex of their cavity (no new point)
+  std::size_t closing_vertex_stars = 0;    // of the stars, those centred on a vertex of their cavity (no new point)
   std::size_t closing_stars = 0;           // cavities closed by a new centre point (pyramids on quads, tets)
   std::size_t remeshed_cavities = 0;       // cavities closed by pyramids on new apexes and TetGen
   std::size_t remesh_points = 0;           // points those remeshings added (each other star adds its centre)

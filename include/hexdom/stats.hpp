@@ -10,9 +10,9 @@ namespace hexdom {
 struct CellTypeStats {
   std::size_t count = 0;
   double volume = 0.0;
-  double min_quality = 0.0;   // minimum scaled Jacobian (0 when count == 0)
+  double min_quality = 0.0;  // minimum scaled Jacobian (0 when count == 0)
   double mean_quality = 0.0;
-  std::size_t inverted = 0;   // scaled Jacobian <= 0 at some corner
+  std::size_t inverted = 0;  // scaled Jacobian <= 0 at some corner
 };
 
 struct MeshStats {
@@ -24,7 +24,7 @@ struct MeshStats {
   double hex_ratio_volume = 0.0;  // hexahedra volume / total volume
   std::size_t boundary_triangles = 0;
   std::size_t boundary_quads = 0;
-  double boundary_volume = 0.0;   // volume enclosed by the boundary faces (divergence theorem)
+  double boundary_volume = 0.0;  // volume enclosed by the boundary faces (divergence theorem)
   std::size_t interior_faces = 0;
   std::size_t non_manifold_faces = 0;  // faces shared by more than two cells
   std::size_t hanging_quads = 0;       // quad faces against two triangles

@@ -14,8 +14,8 @@ using Tet = std::array<int, 4>;  // positive orientation: det(p1-p0, p2-p0, p3-p
 struct TetMesh {
   std::vector<Point> points;
   std::vector<Tet> tets;
-  std::vector<Triangle> boundary;     // outward
-  std::vector<int> boundary_patch;    // one per boundary triangle
+  std::vector<Triangle> boundary;   // outward
+  std::vector<int> boundary_patch;  // one per boundary triangle
 };
 
 }  // namespace hexdom

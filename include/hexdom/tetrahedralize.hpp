@@ -12,18 +12,19 @@ struct TetgenOptions {
   bool keep_boundary = true;  // TetGen's Y: no Steiner point on the surface, its triangles are the mesh's faces
   bool refine = true;         // TetGen's q: add interior points until radius-edge ratio <= radius_edge
   double radius_edge = 1.414;
-  double max_volume = 0.0;    // TetGen's a: upper bound on tet volume (0: none)
+  double max_volume = 0.0;  // TetGen's a: upper bound on tet volume (0: none)
   // TetGen's own tetrahedralize() instead of hexdom's driver of its steps (src/tetgen_run.cpp: the same steps, with
   // the Delaunay recovery after -Y in slices, a third of the memory); for benchmarks that time "TetGen alone".
   bool stock_tetgen = false;
-  std::vector<Point> interior_points;  // inserted as they are (isolated vertices of the PLC), e.g. the point insertion's output
+  std::vector<Point>
+      interior_points;  // inserted as they are (isolated vertices of the PLC), e.g. the point insertion's output
 };
 
 struct TetgenResult {
   TetMesh mesh;
-  std::size_t steiner_points = 0;     // points TetGen added beyond the input and interior points
-  std::size_t dropped_points = 0;     // interior points TetGen did not use (outside, or duplicates)
-  std::size_t peeled_tets = 0;        // flat tets on the boundary removed (peel_flat_boundary_tets)
+  std::size_t steiner_points = 0;  // points TetGen added beyond the input and interior points
+  std::size_t dropped_points = 0;  // interior points TetGen did not use (outside, or duplicates)
+  std::size_t peeled_tets = 0;     // flat tets on the boundary removed (peel_flat_boundary_tets)
 };
 
 // Runs TetGen in a worker process (forked once, reused): TetGen 1.5 frees memory twice on its error paths, which

@@ -13,16 +13,17 @@
 namespace hexdom {
 
 struct CheckOptions {
-  double feature_angle = defaults::feature_angle;   // degrees between adjacent normals above which an edge counts as sharp
-  bool self_intersections = true; // the costliest test; off only where the caller knows the surface is clean
+  double feature_angle =
+      defaults::feature_angle;     // degrees between adjacent normals above which an edge counts as sharp
+  bool self_intersections = true;  // the costliest test; off only where the caller knows the surface is clean
 };
 
 struct SurfaceReport {
   std::size_t vertices = 0, triangles = 0, edges = 0;
   std::size_t unused_vertices = 0;  // referenced by no triangle; removed
   std::size_t components = 0;
-  int genus = 0;          // sum over components, from the Euler characteristic
-  double volume = 0.0;    // enclosed (after any orientation repair)
+  int genus = 0;        // sum over components, from the Euler characteristic
+  double volume = 0.0;  // enclosed (after any orientation repair)
   double area = 0.0;
   BoundingBox box;
   std::size_t sharp_edges = 0;
@@ -32,8 +33,8 @@ struct SurfaceReport {
   std::size_t boundary_edges = 0, non_manifold_edges = 0, non_manifold_vertices = 0;
   std::size_t degenerate_triangles = 0, duplicate_triangles = 0, self_intersections = 0;
   std::pair<int, int> intersecting_pair{-1, -1};  // the first one, by triangle index
-  std::size_t misoriented_edges = 0;               // as read, before repair
-  std::size_t flipped_triangles = 0;               // by the orientation repair
+  std::size_t misoriented_edges = 0;              // as read, before repair
+  std::size_t flipped_triangles = 0;              // by the orientation repair
   std::vector<int> defective;  // triangles in any defect above (flipped ones included), sorted, as numbered given
 
   std::vector<std::string> repairs;  // what was repaired, one sentence each

@@ -45,9 +45,12 @@ FaceMatching match_faces(const std::vector<Cell>& cells) {
     std::size_t j = i + 1;
     while (j < faces.size() && faces[j].key == faces[i].key) ++j;
     const std::size_t n = j - i;
-    if (n == 1) single.push_back(faces[i]);
-    else if (n == 2) ++m.interior;
-    else ++m.non_manifold;
+    if (n == 1)
+      single.push_back(faces[i]);
+    else if (n == 2)
+      ++m.interior;
+    else
+      ++m.non_manifold;
     i = j;
   }
   // A one-cell quad is hanging when both triangles of one of its diagonal splits are one-cell faces too.

@@ -12,12 +12,11 @@ std::string_view cell_type_name(CellType t) {
 namespace {
 // The corner triples were checked by hand on the reference cells (all give det > 0) and are checked again by the
 // quality tests on unit elements.
-const CellTopology tet_topology{
-    4,
-    {{{3, {0, 2, 1, -1}}, {3, {0, 1, 3, -1}}, {3, {0, 3, 2, -1}}, {3, {1, 2, 3, -1}}}},
-    4,
-    {{{0, 1, 2, 3}, {1, 2, 0, 3}, {2, 0, 1, 3}, {3, 0, 2, 1}}},
-    std::sqrt(2.0)};
+const CellTopology tet_topology{4,
+                                {{{3, {0, 2, 1, -1}}, {3, {0, 1, 3, -1}}, {3, {0, 3, 2, -1}}, {3, {1, 2, 3, -1}}}},
+                                4,
+                                {{{0, 1, 2, 3}, {1, 2, 0, 3}, {2, 0, 1, 3}, {3, 0, 2, 1}}},
+                                std::sqrt(2.0)};
 const CellTopology pyramid_topology{
     5,
     {{{4, {0, 3, 2, 1}}, {3, {0, 1, 4, -1}}, {3, {1, 2, 4, -1}}, {3, {2, 3, 4, -1}}, {3, {3, 0, 4, -1}}}},
@@ -39,14 +38,7 @@ const CellTopology hex_topology{
       {4, {2, 3, 7, 6}},
       {4, {3, 0, 4, 7}}}},
     8,
-    {{{0, 1, 3, 4},
-      {1, 2, 0, 5},
-      {2, 3, 1, 6},
-      {3, 0, 2, 7},
-      {4, 7, 5, 0},
-      {5, 4, 6, 1},
-      {6, 5, 7, 2},
-      {7, 6, 4, 3}}},
+    {{{0, 1, 3, 4}, {1, 2, 0, 5}, {2, 3, 1, 6}, {3, 0, 2, 7}, {4, 7, 5, 0}, {5, 4, 6, 1}, {6, 5, 7, 2}, {7, 6, 4, 3}}},
     1.0};
 }  // namespace
 

@@ -65,8 +65,8 @@ double quad_fold_degrees(const std::vector<Point>& p, int a, int b, int c, int d
 double hex_jacobian_lower_bound(const std::vector<Point>& pts, const int* v) {
   const Point* x[8];
   for (int k = 0; k < 8; ++k) x[k] = &pts[v[k]];
-  // det J at u, v, w in {0, 1/2, 1}, then per direction to Bernstein form: c0 = f(0), c1 = 2 f(1/2) - (f(0) + f(1)) / 2,
-  // c2 = f(1).
+  // det J at u, v, w in {0, 1/2, 1}, then per direction to Bernstein form: c0 = f(0), c1 = 2 f(1/2) - (f(0) + f(1)) /
+  // 2, c2 = f(1).
   double c[3][3][3];
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)

@@ -30,8 +30,10 @@ MeshStats compute_stats(const MixedMesh& mesh) {
     s.volume += vol;
   }
   for (auto& t : s.by_type) {
-    if (t.count == 0) t.min_quality = 0.0;
-    else t.mean_quality /= static_cast<double>(t.count);
+    if (t.count == 0)
+      t.min_quality = 0.0;
+    else
+      t.mean_quality /= static_cast<double>(t.count);
     s.inverted_cells += t.inverted;
   }
   const CellTypeStats& hex = s.by_type[static_cast<int>(CellType::hex)];

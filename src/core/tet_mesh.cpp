@@ -7,12 +7,15 @@
 namespace hexdom {
 
 void vertex_neighbours(const TetMesh& m, std::vector<int>& offset, std::vector<int>& neighbours) {
-  group_by_vertex(m.points.size(), [&](auto&& emit) {
-    for (const Tet& t : m.tets)
-      for (int a : t)
-        for (int b : t)
-          if (a != b) emit(a, b);
-  }, offset, neighbours);
+  group_by_vertex(
+      m.points.size(),
+      [&](auto&& emit) {
+        for (const Tet& t : m.tets)
+          for (int a : t)
+            for (int b : t)
+              if (a != b) emit(a, b);
+      },
+      offset, neighbours);
   pack_sorted_unique_runs(neighbours, offset);
 }
 
@@ -28,7 +31,8 @@ MixedMesh to_mixed_mesh(const TetMesh& t) {
   }
   m.boundary.reserve(t.boundary.size());
   for (std::size_t f = 0; f < t.boundary.size(); ++f)
-    m.boundary.push_back({3, {t.boundary[f][0], t.boundary[f][1], t.boundary[f][2], -1},
+    m.boundary.push_back({3,
+                          {t.boundary[f][0], t.boundary[f][1], t.boundary[f][2], -1},
                           f < t.boundary_patch.size() ? t.boundary_patch[f] : 0});
   return m;
 }
@@ -48,7 +52,8 @@ std::size_t peel_flat_boundary_tets(TetMesh& m, double max_volume) {
     for (std::size_t t = 0; t < m.tets.size(); ++t) {
       const Tet& q = m.tets[t];
       const Point& a = m.points[q[0]];
-      if (std::fabs(det3(m.points[q[1]] - a, m.points[q[2]] - a, m.points[q[3]] - a)) / 6 <= max_volume) flat.push_back(t);
+      if (std::fabs(det3(m.points[q[1]] - a, m.points[q[2]] - a, m.points[q[3]] - a)) / 6 <= max_volume)
+        flat.push_back(t);
     }
     if (flat.empty()) return peeled;
     std::map<std::array<int, 3>, std::size_t> on_boundary;

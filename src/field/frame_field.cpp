@@ -1,15 +1,15 @@
 #include "hexdom/frame_field.hpp"
 
 #include <algorithm>
-#include <cstdint>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <queue>
 #include <tuple>
 
-#include "hexdom/error.hpp"
 #include "core/nearest.hpp"
+#include "hexdom/error.hpp"
 #include "hexdom/tetrahedralize.hpp"
 
 namespace hexdom {
@@ -50,7 +50,8 @@ std::vector<Quaternion> surface_frames(const Surface& s, const FeatureGraph& f, 
       Vec3 a{1, 0, 0}, b{0, 1, 0};
       for (std::size_t i = 0; i < sharp[v].size(); ++i)
         for (std::size_t j = i + 1; j < sharp[v].size(); ++j) {
-          const Vec3 x = unit_or_x(s.points[sharp[v][i]] - s.points[v]), y = unit_or_x(s.points[sharp[v][j]] - s.points[v]);
+          const Vec3 x = unit_or_x(s.points[sharp[v][i]] - s.points[v]),
+                     y = unit_or_x(s.points[sharp[v][j]] - s.points[v]);
           if (std::fabs(dot(x, y)) < best) best = std::fabs(dot(x, y)), a = x, b = y;
         }
       q[v] = frame_of(a, b);
@@ -203,7 +204,8 @@ FrameField build_frame_field(const Surface& surface, const FeatureGraph& feature
     boundary_points.push_back(f.mesh.points[v]);
     boundary_nodes.push_back(static_cast<int>(v));
   }
-  if (boundary_nodes.empty()) throw Error(ExitCode::meshing_failed, "frame field: the background mesh has no surface node");
+  if (boundary_nodes.empty())
+    throw Error(ExitCode::meshing_failed, "frame field: the background mesh has no surface node");
   build_adjacency(f);
   if (o.init == FrameInit::nearest) {
     // Interior nodes start from the nearest boundary node's frame (the paper's initialisation).

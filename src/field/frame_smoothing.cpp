@@ -18,8 +18,10 @@ bool symmetric(SmoothnessEstimator e) { return e == SmoothnessEstimator::minimal
 // node only; the paper's estimate is taken from each node's side.
 void edge_distance(const FrameField& f, SmoothnessEstimator e, int v, int k, std::vector<double>& d) {
   const int w = f.neighbours[k];
-  if (!symmetric(e)) d[k] = paper_frame_distance(f.frame[v], f.frame[w]);
-  else if (w > v) d[k] = frame_distance(f.frame[v], f.frame[w]);
+  if (!symmetric(e))
+    d[k] = paper_frame_distance(f.frame[v], f.frame[w]);
+  else if (w > v)
+    d[k] = frame_distance(f.frame[v], f.frame[w]);
 }
 
 double node_smoothness(const FrameField& f, SmoothnessEstimator e, int v, const std::vector<double>& d) {

@@ -6,12 +6,11 @@
 #include <queue>
 #include <unordered_map>
 
-#include "hexdom/inside.hpp"
 #include "core/nearest.hpp"
+#include "hexdom/inside.hpp"
 #include "insertion/point_grid.hpp"
 
 namespace hexdom {
-
 
 InsertedPoints insert_points(const FrameField& field, const Surface& surface, const InsertionOptions& o) {
   InsertedPoints out;
@@ -41,7 +40,8 @@ InsertedPoints insert_points(const FrameField& field, const Surface& surface, co
     int id;
   };
   auto later = [](const Entry& a, const Entry& b) {
-    return a.smoothness < b.smoothness || (a.smoothness == b.smoothness && (a.tie > b.tie || (a.tie == b.tie && a.id > b.id)));
+    return a.smoothness < b.smoothness ||
+           (a.smoothness == b.smoothness && (a.tie > b.tie || (a.tie == b.tie && a.id > b.id)));
   };
   std::priority_queue<Entry, std::vector<Entry>, decltype(later)> heap(later);
   std::deque<int> fifo;
@@ -53,15 +53,19 @@ InsertedPoints insert_points(const FrameField& field, const Surface& surface, co
     return z ^ (z >> 31);
   };
   auto push = [&](int id) {
-    if (o.mode == Insertion::smooth) heap.push({field.smoothness[node[id]], tie(id), id});
-    else fifo.push_back(id);
+    if (o.mode == Insertion::smooth)
+      heap.push({field.smoothness[node[id]], tie(id), id});
+    else
+      fifo.push_back(id);
   };
   for (int id = 0; id < static_cast<int>(pts.size()); ++id) push(id);
 
   while (!heap.empty() || !fifo.empty()) {
     int id;
-    if (o.mode == Insertion::smooth) id = heap.top().id, heap.pop();
-    else id = fifo.front(), fifo.pop_front();
+    if (o.mode == Insertion::smooth)
+      id = heap.top().id, heap.pop();
+    else
+      id = fifo.front(), fifo.pop_front();
     if (++out.popped % 4096 == 0)
       report(o.progress, static_cast<double>(out.popped) / static_cast<double>(out.popped + heap.size() + fifo.size()));
     const Point p = pts[id];

@@ -21,20 +21,42 @@ MixedMesh from_msh(const msh::Content& c, MeshReadInfo& info) {
     // Gmsh writes linear and higher-order elements with the corner nodes first; only the corners are kept.
     const int base = [&] {
       switch (c.type[e]) {
-        case 4: case 11: return 4;
-        case 5: case 12: case 17: return 5;
-        case 6: case 13: case 18: return 6;
-        case 7: case 14: case 19: return 7;
-        default: return c.type[e];
+        case 4:
+        case 11:
+          return 4;
+        case 5:
+        case 12:
+        case 17:
+          return 5;
+        case 6:
+        case 13:
+        case 18:
+          return 6;
+        case 7:
+        case 14:
+        case 19:
+          return 7;
+        default:
+          return c.type[e];
       }
     }();
     Cell cell;
     switch (base) {
-      case msh::tet: cell.type = CellType::tet; break;
-      case msh::pyramid: cell.type = CellType::pyramid; break;
-      case msh::prism: cell.type = CellType::prism; break;
-      case msh::hex: cell.type = CellType::hex; break;
-      case msh::trihedron: ++info.trihedra; continue;
+      case msh::tet:
+        cell.type = CellType::tet;
+        break;
+      case msh::pyramid:
+        cell.type = CellType::pyramid;
+        break;
+      case msh::prism:
+        cell.type = CellType::prism;
+        break;
+      case msh::hex:
+        cell.type = CellType::hex;
+        break;
+      case msh::trihedron:
+        ++info.trihedra;
+        continue;
       default:
         if (msh::dimension_of(c.type[e]) == 2) {
           BoundaryFace f;
@@ -62,8 +84,10 @@ MixedMesh read_mesh(const std::string& path, MeshReadInfo* info) {
   MeshReadInfo local;
   MeshReadInfo& i = info ? *info : local;
   switch (detect_format(path)) {
-    case FileFormat::msh: return from_msh(msh::read(path), i);
-    case FileFormat::vtu: return detail::read_vtu(path, i);
+    case FileFormat::msh:
+      return from_msh(msh::read(path), i);
+    case FileFormat::vtu:
+      return detail::read_vtu(path, i);
     default:
       throw Error(ExitCode::unreadable_input, path + ": not a volume mesh (hexdom reads .msh 2.2/4.1 and .vtu)");
   }
@@ -77,13 +101,16 @@ void write_surface(const Surface& surface, const std::string& path, const std::v
     MixedMesh m;
     m.points = surface.points;
     for (std::size_t t = 0; t < surface.triangles.size(); ++t)
-      m.boundary.push_back({3, {surface.triangles[t][0], surface.triangles[t][1], surface.triangles[t][2], -1},
+      m.boundary.push_back({3,
+                            {surface.triangles[t][0], surface.triangles[t][1], surface.triangles[t][2], -1},
                             surface.patch.empty() ? 0 : surface.patch[t]});
     write_mesh(m, path);
     return;
   }
-  if (ext != ".vtu") throw Error(ExitCode::usage, path + ": unknown surface output format '" + ext + "' (use .vtu or .msh)");
-  write_atomically(path, [&](const std::string& tmp) { return detail::write_surface_vtu(surface, tmp, point_data, cell_data); });
+  if (ext != ".vtu")
+    throw Error(ExitCode::usage, path + ": unknown surface output format '" + ext + "' (use .vtu or .msh)");
+  write_atomically(
+      path, [&](const std::string& tmp) { return detail::write_surface_vtu(surface, tmp, point_data, cell_data); });
 }
 
 void write_mesh(const MixedMesh& mesh, const std::string& path, const WriteOptions& options) {

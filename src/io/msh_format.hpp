@@ -9,7 +9,15 @@
 namespace hexdom::msh {
 
 enum ElementType : int {
-  line = 1, triangle = 2, quad = 3, tet = 4, hex = 5, prism = 6, pyramid = 7, point = 15, trihedron = 135
+  line = 1,
+  triangle = 2,
+  quad = 3,
+  tet = 4,
+  hex = 5,
+  prism = 6,
+  pyramid = 7,
+  point = 15,
+  trihedron = 135
 };
 
 // Number of nodes of a Gmsh element type, 0 when unknown (then a binary file cannot be skipped through).
@@ -20,11 +28,11 @@ int dimension_of(int type);
 
 struct Content {
   std::vector<Point> nodes;
-  std::vector<int> type;      // per element
-  std::vector<int> physical;  // first physical tag of the element's entity (2.2: of the element), 0 if none
-  std::vector<int> entity;    // elementary entity tag
-  std::vector<int> offset{0}; // element e's corner nodes are corners[offset[e] .. offset[e+1])
-  std::vector<int> corners;   // dense node indices
+  std::vector<int> type;       // per element
+  std::vector<int> physical;   // first physical tag of the element's entity (2.2: of the element), 0 if none
+  std::vector<int> entity;     // elementary entity tag
+  std::vector<int> offset{0};  // element e's corner nodes are corners[offset[e] .. offset[e+1])
+  std::vector<int> corners;    // dense node indices
 };
 
 // Reads MSH 2.2 or 4.1, ASCII or binary. Throws Error(unreadable_input) with the path and the problem.

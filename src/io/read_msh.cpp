@@ -13,38 +13,105 @@ namespace hexdom::msh {
 
 int nodes_of(int type) {
   switch (type) {
-    case 1: return 2; case 2: return 3; case 3: return 4; case 4: return 4; case 5: return 8;
-    case 6: return 6; case 7: return 5; case 8: return 3; case 9: return 6; case 10: return 9;
-    case 11: return 10; case 12: return 27; case 13: return 18; case 14: return 14; case 15: return 1;
-    case 16: return 8; case 17: return 20; case 18: return 15; case 19: return 13; case 135: return 4;
-    default: return 0;
+    case 1:
+      return 2;
+    case 2:
+      return 3;
+    case 3:
+      return 4;
+    case 4:
+      return 4;
+    case 5:
+      return 8;
+    case 6:
+      return 6;
+    case 7:
+      return 5;
+    case 8:
+      return 3;
+    case 9:
+      return 6;
+    case 10:
+      return 9;
+    case 11:
+      return 10;
+    case 12:
+      return 27;
+    case 13:
+      return 18;
+    case 14:
+      return 14;
+    case 15:
+      return 1;
+    case 16:
+      return 8;
+    case 17:
+      return 20;
+    case 18:
+      return 15;
+    case 19:
+      return 13;
+    case 135:
+      return 4;
+    default:
+      return 0;
   }
 }
 
 int corners_of(int type) {
   switch (type) {
-    case 1: case 8: return 2;
-    case 2: case 9: return 3;
-    case 3: case 10: case 16: return 4;
-    case 4: case 11: return 4;
-    case 5: case 12: case 17: return 8;
-    case 6: case 13: case 18: return 6;
-    case 7: case 14: case 19: return 5;
-    case 15: return 1;
-    case 135: return 4;
-    default: return 0;
+    case 1:
+    case 8:
+      return 2;
+    case 2:
+    case 9:
+      return 3;
+    case 3:
+    case 10:
+    case 16:
+      return 4;
+    case 4:
+    case 11:
+      return 4;
+    case 5:
+    case 12:
+    case 17:
+      return 8;
+    case 6:
+    case 13:
+    case 18:
+      return 6;
+    case 7:
+    case 14:
+    case 19:
+      return 5;
+    case 15:
+      return 1;
+    case 135:
+      return 4;
+    default:
+      return 0;
   }
 }
 
 int dimension_of(int type) {
   switch (corners_of(type)) {
-    case 1: return 0;
-    case 2: return 1;
-    default: break;
+    case 1:
+      return 0;
+    case 2:
+      return 1;
+    default:
+      break;
   }
   switch (type) {
-    case 2: case 3: case 9: case 10: case 16: return 2;
-    default: return 3;
+    case 2:
+    case 3:
+    case 9:
+    case 10:
+    case 16:
+      return 2;
+    default:
+      return 3;
   }
 }
 

@@ -52,8 +52,8 @@ void add_polygon(const std::string& path, Surface& s, const std::vector<std::siz
       s.triangles.push_back({id(1), id(2), id(3)});
     }
   } else {
-    throw Error(ExitCode::unreadable_input, path + ": has a face with " + std::to_string(poly.size()) +
-                                                " sides; hexdom reads triangles and quads");
+    throw Error(ExitCode::unreadable_input,
+                path + ": has a face with " + std::to_string(poly.size()) + " sides; hexdom reads triangles and quads");
   }
 }
 
@@ -65,22 +65,30 @@ Surface read_with_cgal(const std::string& path, FileFormat format) {
   if (!in) throw Error(ExitCode::unreadable_input, path + ": cannot open");
   bool ok = false;
   switch (format) {
-    case FileFormat::stl: ok = CGAL::IO::read_STL(in, points, polygons); break;
-    case FileFormat::obj: ok = CGAL::IO::read_OBJ(in, points, polygons); break;
-    case FileFormat::off: ok = CGAL::IO::read_OFF(in, points, polygons); break;
-    case FileFormat::ply: ok = CGAL::IO::read_PLY(in, points, polygons); break;
-    default: break;
+    case FileFormat::stl:
+      ok = CGAL::IO::read_STL(in, points, polygons);
+      break;
+    case FileFormat::obj:
+      ok = CGAL::IO::read_OBJ(in, points, polygons);
+      break;
+    case FileFormat::off:
+      ok = CGAL::IO::read_OFF(in, points, polygons);
+      break;
+    case FileFormat::ply:
+      ok = CGAL::IO::read_PLY(in, points, polygons);
+      break;
+    default:
+      break;
   }
-  if (!ok)
-    throw Error(ExitCode::unreadable_input, path + ": not a valid " + format_name(format) + " file");
+  if (!ok) throw Error(ExitCode::unreadable_input, path + ": not a valid " + format_name(format) + " file");
   Surface s;
   s.points.reserve(points.size());
   for (const P& p : points) s.points.push_back({p.x(), p.y(), p.z()});
   for (const auto& poly : polygons) {
     for (std::size_t v : poly)
       if (v >= points.size())
-        throw Error(ExitCode::unreadable_input, path + ": a face refers to vertex " + std::to_string(v) +
-                                                    " of " + std::to_string(points.size()));
+        throw Error(ExitCode::unreadable_input,
+                    path + ": a face refers to vertex " + std::to_string(v) + " of " + std::to_string(points.size()));
     add_polygon(path, s, poly);
   }
   return s;
@@ -105,14 +113,22 @@ Surface read_msh_surface(const std::string& path) {
 
 const char* format_name(FileFormat f) {
   switch (f) {
-    case FileFormat::stl: return "STL";
-    case FileFormat::obj: return "OBJ";
-    case FileFormat::off: return "OFF";
-    case FileFormat::ply: return "PLY";
-    case FileFormat::msh: return "Gmsh MSH";
-    case FileFormat::vtu: return "VTK XML (.vtu)";
-    case FileFormat::step: return "STEP";
-    default: return "unknown";
+    case FileFormat::stl:
+      return "STL";
+    case FileFormat::obj:
+      return "OBJ";
+    case FileFormat::off:
+      return "OFF";
+    case FileFormat::ply:
+      return "PLY";
+    case FileFormat::msh:
+      return "Gmsh MSH";
+    case FileFormat::vtu:
+      return "VTK XML (.vtu)";
+    case FileFormat::step:
+      return "STEP";
+    default:
+      return "unknown";
   }
 }
 
@@ -157,20 +173,26 @@ Surface read_surface(const std::string& path) {
     case FileFormat::stl:
     case FileFormat::obj:
     case FileFormat::off:
-    case FileFormat::ply: s = read_with_cgal(path, format); break;
-    case FileFormat::msh: s = read_msh_surface(path); break;
+    case FileFormat::ply:
+      s = read_with_cgal(path, format);
+      break;
+    case FileFormat::msh:
+      s = read_msh_surface(path);
+      break;
     case FileFormat::step:
       throw Error(ExitCode::unreadable_input,
                   path + ": STEP input needs OpenCASCADE, which this build of hexdom does not include");
     case FileFormat::vtu:
       throw Error(ExitCode::unreadable_input, path + ": a .vtu file is a volume mesh, not a surface");
-    default: throw Error(ExitCode::unreadable_input, path + ": unknown file format");
+    default:
+      throw Error(ExitCode::unreadable_input, path + ": unknown file format");
   }
   if (s.triangles.empty()) throw Error(ExitCode::unreadable_input, path + ": holds no triangles");
   for (std::size_t i = 0; i < s.points.size(); ++i)
     for (double x : s.points[i])
       if (!std::isfinite(x))
-        throw Error(ExitCode::unreadable_input, path + ": vertex " + std::to_string(i) + " has a non-finite coordinate");
+        throw Error(ExitCode::unreadable_input,
+                    path + ": vertex " + std::to_string(i) + " has a non-finite coordinate");
   return s;
 }
 

@@ -111,7 +111,8 @@ bool write_surface_vtu(const Surface& s, const std::string& path, const std::vec
   }
   add_point_arrays(grid, point_data, s.points.size());
   for (const CellArray& a : cell_data) {
-    if (a.values.size() != s.triangles.size()) throw Error(ExitCode::internal, "cell array '" + a.name + "' has the wrong size");
+    if (a.values.size() != s.triangles.size())
+      throw Error(ExitCode::internal, "cell array '" + a.name + "' has the wrong size");
     vtkNew<vtkDoubleArray> array;
     array->SetName(a.name.c_str());
     array->SetNumberOfTuples(static_cast<vtkIdType>(a.values.size()));
@@ -144,10 +145,18 @@ MixedMesh read_vtu(const std::string& path, MeshReadInfo& info) {
     Cell cell;
     cell.region = region;
     switch (t) {
-      case VTK_TETRA: cell.type = CellType::tet; break;
-      case VTK_PYRAMID: cell.type = CellType::pyramid; break;
-      case VTK_WEDGE: cell.type = CellType::prism; break;
-      case VTK_HEXAHEDRON: cell.type = CellType::hex; break;
+      case VTK_TETRA:
+        cell.type = CellType::tet;
+        break;
+      case VTK_PYRAMID:
+        cell.type = CellType::pyramid;
+        break;
+      case VTK_WEDGE:
+        cell.type = CellType::prism;
+        break;
+      case VTK_HEXAHEDRON:
+        cell.type = CellType::hex;
+        break;
       case VTK_TRIANGLE:
       case VTK_QUAD: {
         BoundaryFace f;
@@ -157,7 +166,9 @@ MixedMesh read_vtu(const std::string& path, MeshReadInfo& info) {
         mesh.boundary.push_back(f);
         continue;
       }
-      default: ++info.ignored_elements; continue;
+      default:
+        ++info.ignored_elements;
+        continue;
     }
     for (vtkIdType k = 0; k < n; ++k)
       cell.v[k] = static_cast<int>(pts[cell.type == CellType::prism ? prism_to_vtk[k] : k]);

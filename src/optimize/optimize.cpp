@@ -15,10 +15,13 @@ namespace {
 // The cells around each vertex, flat (CSR).
 struct CellsAround {
   explicit CellsAround(const MixedMesh& m) {
-    group_by_vertex(m.points.size(), [&](auto&& emit) {
-      for (std::size_t i = 0; i < m.cells.size(); ++i)
-        for (int k = 0; k < node_count(m.cells[i].type); ++k) emit(m.cells[i].v[k], static_cast<int>(i));
-    }, off, at);
+    group_by_vertex(
+        m.points.size(),
+        [&](auto&& emit) {
+          for (std::size_t i = 0; i < m.cells.size(); ++i)
+            for (int k = 0; k < node_count(m.cells[i].type); ++k) emit(m.cells[i].v[k], static_cast<int>(i));
+        },
+        off, at);
   }
   std::size_t size(std::size_t v) const { return off[v + 1] - off[v]; }
   std::vector<std::size_t> off;

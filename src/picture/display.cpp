@@ -95,8 +95,10 @@ RenderDisplay::~RenderDisplay() {
   if (xvfb_ <= 0) return;
   kill(xvfb_, SIGTERM);
   waitpid(xvfb_, nullptr, 0);
-  if (had_display_) setenv("DISPLAY", saved_display_.c_str(), 1);
-  else unsetenv("DISPLAY");
+  if (had_display_)
+    setenv("DISPLAY", saved_display_.c_str(), 1);
+  else
+    unsetenv("DISPLAY");
 }
 
 }  // namespace hexdom::detail

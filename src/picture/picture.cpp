@@ -25,10 +25,10 @@
 #include <limits>
 #include <sstream>
 
-#include "io/vtk_grid.hpp"
 #include "display.hpp"
 #include "hexdom/atomic_file.hpp"
 #include "hexdom/error.hpp"
+#include "io/vtk_grid.hpp"
 
 namespace hexdom {
 
@@ -55,8 +55,8 @@ const std::array<std::array<double, 3>, cell_type_count>& cell_type_colours() {
 
 std::string cut_caption(const MeshStats& stats) {
   char text[160];
-  std::snprintf(text, sizeof text, "N = %zu   H# = %.1f %%   Hvol = %.1f %%", stats.cells,
-                100 * stats.hex_ratio_number, 100 * stats.hex_ratio_volume);
+  std::snprintf(text, sizeof text, "N = %zu   H# = %.1f %%   Hvol = %.1f %%", stats.cells, 100 * stats.hex_ratio_number,
+                100 * stats.hex_ratio_volume);
   return text;
 }
 

@@ -13,20 +13,26 @@ namespace hexdom::recombination {
 Adjacency::Adjacency(const TetMesh& mesh) : mesh_(mesh) {
   // Flat buffers (tet_mesh.hpp), not a vector per vertex: at a million points those were 0.8 GB of temporaries.
   const std::size_t n = mesh.points.size();
-  group_by_vertex(n, [&](auto&& emit) {
-    for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
-      for (int a : mesh.tets[t]) emit(a, t);
-  }, tet_off_, tet_);
+  group_by_vertex(
+      n,
+      [&](auto&& emit) {
+        for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
+          for (int a : mesh.tets[t]) emit(a, t);
+      },
+      tet_off_, tet_);
   vertex_neighbours(mesh, nbr_off_, nbr_);
   // Faces: at their smallest vertex, as the pair of the other two.
-  group_by_vertex(n, [&](auto&& emit) {
-    for (const Tet& t : mesh.tets)
-      for (int k = 0; k < 4; ++k) {
-        std::array<int, 3> f{t[(k + 1) % 4], t[(k + 2) % 4], t[(k + 3) % 4]};
-        std::sort(f.begin(), f.end());
-        emit(f[0], std::make_pair(f[1], f[2]));
-      }
-  }, face_off_, face_);
+  group_by_vertex(
+      n,
+      [&](auto&& emit) {
+        for (const Tet& t : mesh.tets)
+          for (int k = 0; k < 4; ++k) {
+            std::array<int, 3> f{t[(k + 1) % 4], t[(k + 2) % 4], t[(k + 3) % 4]};
+            std::sort(f.begin(), f.end());
+            emit(f[0], std::make_pair(f[1], f[2]));
+          }
+      },
+      face_off_, face_);
   pack_sorted_unique_runs(face_, face_off_);
 }
 
@@ -153,8 +159,10 @@ bool make_candidate(const Adjacency& adj, CellType type, const std::array<int, 8
   for (std::size_t i = 0; i < faces.size();) {
     std::size_t j = i + 1;
     while (j < faces.size() && faces[j] == faces[i]) ++j;
-    if (j - i == 1) boundary.push_back(faces[i]);
-    else if (j - i > 2) return false;
+    if (j - i == 1)
+      boundary.push_back(faces[i]);
+    else if (j - i > 2)
+      return false;
     i = j;
   }
   int expected = 0;
@@ -263,7 +271,8 @@ std::vector<Candidate> hex_candidates(const Adjacency& adj, const CandidateOptio
                   const std::array<int, 8> v{v0, v1, v2, v3, v4, v5, v6, v7};
                   // Kept without its tets: the selection does not ask for them (recombine() finds the chosen
                   // ones' again), and a million small lists would stay as freed, fragmented heap.
-                  if (make_candidate(adj, CellType::hex, v, o, c)) out.push_back({c.type, c.v, c.quality, c.volume, {}, {}});
+                  if (make_candidate(adj, CellType::hex, v, o, c))
+                    out.push_back({c.type, c.v, c.quality, c.volume, {}, {}});
                 }
               }
             }
@@ -273,7 +282,8 @@ std::vector<Candidate> hex_candidates(const Adjacency& adj, const CandidateOptio
   });
 }
 
-std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOptions& o, const std::vector<char>& used) {
+std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOptions& o,
+                                        const std::vector<char>& used) {
   const std::vector<Point>& p = adj.mesh().points;
   const double corner_min = o.min_quality * std::sqrt(3.0) / 2.0;  // a prism corner's scaled Jacobian, unscaled
   return for_each_vertex(static_cast<int>(p.size()), [&](int v0, std::vector<Candidate>& out) {

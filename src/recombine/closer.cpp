@@ -19,7 +19,8 @@ Closer::Closer(const TetMesh& m, std::vector<char>& free_tet, std::vector<Point>
     if (free_[t])
       for (int k = 0; k < 4; ++k) {
         const Tet& x = m.tets[t];
-        auto slot = by_face_.try_emplace(key3(x[(k + 1) % 4], x[(k + 2) % 4], x[(k + 3) % 4]), std::array<int, 2>{-1, -1});
+        auto slot =
+            by_face_.try_emplace(key3(x[(k + 1) % 4], x[(k + 2) % 4], x[(k + 3) % 4]), std::array<int, 2>{-1, -1});
         auto& s = slot.first->second;
         (s[0] < 0 ? s[0] : s[1]) = t;
       }

@@ -17,8 +17,8 @@ constexpr std::size_t max_star_quads = 24;
 constexpr int remesh_rings = 2;  // a cavity larger than this is not star-shaped in practice
 
 struct OpenQuad {
-  std::array<int, 4> v;  // outward from its cell: into the region to close
-  int owner;             // candidate index
+  std::array<int, 4> v;     // outward from its cell: into the region to close
+  int owner;                // candidate index
   std::array<Key3, 2> tri;  // the two tet faces behind it (one diagonal), when found
   std::array<int, 2> tet{-1, -1};
 };

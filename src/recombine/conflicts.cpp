@@ -69,10 +69,13 @@ Conflicts::Conflicts(const std::vector<Candidate>& c) : c_(c) {
   std::size_t vertex_count = 0;
   for (const Candidate& x : c)
     for (int k = 0; k < node_count(x.type); ++k) vertex_count = std::max<std::size_t>(vertex_count, x.v[k] + 1);
-  group_by_vertex(vertex_count, [&](auto&& emit) {  // ascending within each vertex
-    for (std::size_t i = 0; i < c.size(); ++i)
-      for (int k = 0; k < node_count(c[i].type); ++k) emit(c[i].v[k], static_cast<int>(i));
-  }, off_, at_);
+  group_by_vertex(
+      vertex_count,
+      [&](auto&& emit) {  // ascending within each vertex
+        for (std::size_t i = 0; i < c.size(); ++i)
+          for (int k = 0; k < node_count(c[i].type); ++k) emit(c[i].v[k], static_cast<int>(i));
+      },
+      off_, at_);
 }
 
 bool Conflicts::conflict(int i, int j) const {

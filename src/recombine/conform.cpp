@@ -5,18 +5,18 @@
 // centre does not see a face (src/recombine/closer.cpp); TetGen on the cavity last.
 // A chosen cell with a face that cannot be closed is given back as tets, and everything runs again.
 #include <algorithm>
-#include <map>
 #include <functional>
+#include <map>
 #include <numeric>
 #include <set>
 #include <unordered_map>
 
-#include "hexdom/error.hpp"
+#include "closer.hpp"
 #include "core/faces.hpp"
+#include "hexdom/error.hpp"
 #include "hexdom/quality.hpp"
 #include "hexdom/tetrahedralize.hpp"
 #include "hexdom/validate.hpp"
-#include "closer.hpp"
 #include "internal.hpp"
 
 namespace hexdom::recombination {
@@ -29,7 +29,6 @@ struct Layout {
   std::vector<int> drop;
   std::size_t hanging = 0, pyramids = 0, stars = 0, vertex_stars = 0, remeshed = 0, remesh_points = 0, slivers = 0;
 };
-
 
 Layout lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const std::vector<char>& chosen,
                const FaceMap<int>& boundary, bool close) {
@@ -74,8 +73,8 @@ Layout lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const s
     const CellFace& f = faces[i];
     if (j - i == 1 && f.size == 4 && f.cell < static_cast<int>(chosen_count)) {
       const auto& v = f.nodes;
-      const std::array<std::array<Key3, 2>, 2> splits = {{{key3(v[0], v[1], v[2]), key3(v[0], v[2], v[3])},
-                                                         {key3(v[0], v[1], v[3]), key3(v[1], v[2], v[3])}}};
+      const std::array<std::array<Key3, 2>, 2> splits = {
+          {{key3(v[0], v[1], v[2]), key3(v[0], v[2], v[3])}, {key3(v[0], v[1], v[3]), key3(v[1], v[2], v[3])}}};
       bool on_boundary = false;
       for (const auto& s : splits) {
         const auto b0 = boundary.find(s[0]), b1 = boundary.find(s[1]);
@@ -138,9 +137,11 @@ Layout lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const s
       // Not closed: give back the worst cell of the group only (often a skewed hex grown into a hole), and try
       // again; the good cells around a hole usually survive.
       if (!closed) {
-        const OpenQuad* worst = *std::min_element(quads.begin(), quads.end(), [&](const OpenQuad* a, const OpenQuad* b) {
-          return std::make_pair(cand[a->owner].quality, a->owner) < std::make_pair(cand[b->owner].quality, b->owner);
-        });
+        const OpenQuad* worst =
+            *std::min_element(quads.begin(), quads.end(), [&](const OpenQuad* a, const OpenQuad* b) {
+              return std::make_pair(cand[a->owner].quality, a->owner) <
+                     std::make_pair(cand[b->owner].quality, b->owner);
+            });
         if (!dropped[worst->owner]) dropped[worst->owner] = 1, L.drop.push_back(worst->owner);
       }
     }

@@ -23,7 +23,7 @@ class Adjacency {
   const int* tets_begin(int v) const { return tet_.data() + tet_off_[v]; }
   const int* tets_end(int v) const { return tet_.data() + tet_off_[v + 1]; }
   bool edge(int a, int b) const;
-  bool face(int a, int b, int c) const;     // a triangle of some tet
+  bool face(int a, int b, int c) const;         // a triangle of some tet
   bool quad(int a, int b, int c, int d) const;  // both triangles of one of its diagonal splits are tet faces
 
  private:
@@ -86,7 +86,8 @@ class Conflicts {
   // Only the candidates j with keep(j) (tested before the costlier conflict test).
   template <class Keep>
   void neighbours_where(int i, Scratch& s, std::vector<int>& out, Keep keep) const {
-    gather(i, s, out, [&](int v) { return std::pair(at_.data() + off_[v], at_.data() + off_[v + 1]); }, keep);
+    gather(
+        i, s, out, [&](int v) { return std::pair(at_.data() + off_[v], at_.data() + off_[v + 1]); }, keep);
   }
   // The core: among the candidates that lists(v) gives at each vertex v of i (a [begin, end) pointer pair).
   // With first_only, it stops at the first conflict found.
@@ -166,7 +167,8 @@ std::size_t boundary_pyramids(std::vector<Cell>& cells, const std::vector<Point>
                               const RecombineOptions& options);
 // Then: four tets around an edge whose other vertices close a ring of four (folded at most the limit), an
 // octahedron, made two pyramids on the ring — two cells fewer. Returns how many octahedra.
-std::size_t octahedron_pyramids(std::vector<Cell>& cells, const std::vector<Point>& points, const RecombineOptions& options);
+std::size_t octahedron_pyramids(std::vector<Cell>& cells, const std::vector<Point>& points,
+                                const RecombineOptions& options);
 
 // From the chosen cells and the remaining tets, a mesh whose every quad face is shared by two cells, on the
 // boundary, or closed by a pyramid made of two tets; cells that cannot be closed are given back as tets.

@@ -10,8 +10,8 @@
 #include <cmath>
 #include <map>
 
-#include "hexdom/error.hpp"
 #include "core/faces.hpp"
+#include "hexdom/error.hpp"
 #include "hexdom/quality.hpp"
 #include "internal.hpp"
 
@@ -30,9 +30,12 @@ double seconds_since(std::chrono::steady_clock::time_point& t) {
 
 double weight_of(const Candidate& c, SelectionWeight w) {
   switch (w) {
-    case SelectionWeight::count: return 1.0 + 1e-3 * c.quality;  // as many as possible, better ones first
-    case SelectionWeight::volume: return c.volume * (1.0 + 1e-3 * c.quality);
-    default: return c.quality;
+    case SelectionWeight::count:
+      return 1.0 + 1e-3 * c.quality;  // as many as possible, better ones first
+    case SelectionWeight::volume:
+      return c.volume * (1.0 + 1e-3 * c.quality);
+    default:
+      return c.quality;
   }
 }
 
@@ -50,9 +53,8 @@ void require_valid_tet_mesh(const TetMesh& t, const std::string& name) {
   }
   if (out_of_range) throw Error(ExitCode::invalid_geometry, name + ": tetrahedra refer to missing vertices");
   if (bad)
-    throw Error(ExitCode::invalid_geometry,
-                name + ": " + std::to_string(bad) + " of " + std::to_string(t.tets.size()) +
-                    " tetrahedra are inverted or have zero volume");
+    throw Error(ExitCode::invalid_geometry, name + ": " + std::to_string(bad) + " of " + std::to_string(t.tets.size()) +
+                                                " tetrahedra are inverted or have zero volume");
   std::vector<Cell> cells(t.tets.size());
   for (std::size_t i = 0; i < t.tets.size(); ++i) std::copy(t.tets[i].begin(), t.tets[i].end(), cells[i].v.begin());
   const FaceMatching fm = match_faces(cells);
@@ -125,13 +127,15 @@ MixedMesh recombine(const TetMesh& tets, const RecombineOptions& options, Recomb
     for (std::size_t i = 0; i < cand.size(); ++i)
       if (chosen[i]) picked.push_back(i);
     std::atomic<bool> tiled{true};
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, picked.size(), 1024), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t k = r.begin(); k != r.end(); ++k) {
-        Candidate& c = cand[picked[k]];
-        if (!make_candidate(adj, c.type, c.v, co, c)) tiled = false;
-      }
-    });
-    if (!tiled) throw Error(ExitCode::meshing_failed, "recombination: a chosen hexahedron is no longer tiled by its tets");
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, picked.size(), 1024),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t k = r.begin(); k != r.end(); ++k) {
+                          Candidate& c = cand[picked[k]];
+                          if (!make_candidate(adj, c.type, c.v, co, c)) tiled = false;
+                        }
+                      });
+    if (!tiled)
+      throw Error(ExitCode::meshing_failed, "recombination: a chosen hexahedron is no longer tiled by its tets");
   }
   stats.seconds_selection = seconds_since(clock);
   report(options.progress, 0.5);

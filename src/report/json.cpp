@@ -33,22 +33,22 @@ ordered_json stats_json(const MeshStats& s) {
   for (int t = 0; t < cell_type_count; ++t) {
     const CellTypeStats& c = s.by_type[t];
     types[std::string(cell_type_name(static_cast<CellType>(t)))] = {{"count", c.count},
-                                                                     {"volume", c.volume},
-                                                                     {"min_quality", c.min_quality},
-                                                                     {"mean_quality", c.mean_quality},
-                                                                     {"inverted", c.inverted}};
+                                                                    {"volume", c.volume},
+                                                                    {"min_quality", c.min_quality},
+                                                                    {"mean_quality", c.mean_quality},
+                                                                    {"inverted", c.inverted}};
   }
   j["cells_by_type"] = types;
   j["volume"] = s.volume;
   j["hex_ratio"] = {{"number", s.hex_ratio_number}, {"volume", s.hex_ratio_volume}};
-  j["boundary"] = {{"triangles", s.boundary_triangles},
-                   {"quads", s.boundary_quads},
-                   {"enclosed_volume", s.boundary_volume}};
+  j["boundary"] = {
+      {"triangles", s.boundary_triangles}, {"quads", s.boundary_quads}, {"enclosed_volume", s.boundary_volume}};
   j["conformity"] = {{"conforming", s.conforming()},
                      {"interior_faces", s.interior_faces},
                      {"non_manifold_faces", s.non_manifold_faces},
                      {"hanging_quads", s.hanging_quads}};
-  j["validity"] = {{"valid", s.valid()}, {"inverted_cells", s.inverted_cells}, {"zero_volume_cells", s.zero_volume_cells}};
+  j["validity"] = {
+      {"valid", s.valid()}, {"inverted_cells", s.inverted_cells}, {"zero_volume_cells", s.zero_volume_cells}};
   return j;
 }
 
@@ -71,18 +71,25 @@ double seconds_per_sweep(const MeshResult& r) {
 }
 
 ordered_json recombination_json(const RecombineStats& rs) {
-  return ordered_json{{"hex_candidates", rs.hex_candidates},   {"prism_candidates", rs.prism_candidates},
-                      {"conflicting_candidates", rs.conflicting_candidates},             {"greedy_hexes", rs.greedy_hexes},
+  return ordered_json{{"hex_candidates", rs.hex_candidates},
+                      {"prism_candidates", rs.prism_candidates},
+                      {"conflicting_candidates", rs.conflicting_candidates},
+                      {"greedy_hexes", rs.greedy_hexes},
                       {"hexes_from_local_search", rs.hexes_from_local_search},
-                      {"given_back", rs.dropped_for_conformity}, {"closing_pyramids", rs.closing_pyramids},
+                      {"given_back", rs.dropped_for_conformity},
+                      {"closing_pyramids", rs.closing_pyramids},
                       {"closing_vertex_stars", rs.closing_vertex_stars},
-                      {"closing_stars", rs.closing_stars},     {"remeshed_cavities", rs.remeshed_cavities},
-                      {"boundary_pyramids", rs.boundary_pyramids}, {"octahedron_pyramids", rs.octahedron_pyramids}};
+                      {"closing_stars", rs.closing_stars},
+                      {"remeshed_cavities", rs.remeshed_cavities},
+                      {"boundary_pyramids", rs.boundary_pyramids},
+                      {"octahedron_pyramids", rs.octahedron_pyramids}};
 }
 
 ordered_json optimization_json(const OptimizeStats& os) {
-  return ordered_json{{"vertices", os.vertices}, {"moved", os.moved},
-                      {"worst_before", os.worst_before}, {"worst_after", os.worst_after}};
+  return ordered_json{{"vertices", os.vertices},
+                      {"moved", os.moved},
+                      {"worst_before", os.worst_before},
+                      {"worst_after", os.worst_after}};
 }
 
 }  // namespace
@@ -92,7 +99,6 @@ std::size_t peak_memory() {
   getrusage(RUSAGE_SELF, &ru);
   return static_cast<std::size_t>(ru.ru_maxrss) * 1024;
 }
-
 
 std::string to_json(const MeshResult& r, const std::string& input, const MeshOptions& o) {
   ordered_json j;
@@ -117,10 +123,12 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
   for (int t = 0; t < cell_type_count; ++t) hist[std::string(cell_type_name(static_cast<CellType>(t)))] = bins[t];
   j["quality_histograms"] = hist;
   j["points"] = {{"inserted", r.inserted_points}, {"steiner", r.steiner_points}};
-  j["boundary"] = {{"resampling", boundary_outcome_name(r.boundary)}, {"note", r.resample_note},
-                   {"input_volume", r.surface.volume},
-                   {"volume_change", r.surface.volume != 0 ? r.stats.volume / r.surface.volume - 1 : 0.0},
-                   {"thinnest_wall_h", std::isfinite(r.thinnest_wall) ? nlohmann::json(r.thinnest_wall) : nlohmann::json()}};
+  j["boundary"] = {
+      {"resampling", boundary_outcome_name(r.boundary)},
+      {"note", r.resample_note},
+      {"input_volume", r.surface.volume},
+      {"volume_change", r.surface.volume != 0 ? r.stats.volume / r.surface.volume - 1 : 0.0},
+      {"thinnest_wall_h", std::isfinite(r.thinnest_wall) ? nlohmann::json(r.thinnest_wall) : nlohmann::json()}};
   j["frame_field"] = {{"nodes", r.frames.nodes},
                       {"sweeps", r.frames.sweeps},
                       {"energy_before", r.frames.energy_before},
@@ -142,9 +150,12 @@ std::string to_json(const FieldResult& r, const std::string& input, const FieldO
                   {"estimator", o.frames.estimator == SmoothnessEstimator::paper ? "paper" : "minimal-rotation"},
                   {"frame_init", o.frames.init == FrameInit::nearest ? "nearest" : "smoothest"},
                   {"feature_angle", o.feature_angle}};
-  j["surface"] = {{"vertices", r.surface.points.size()},     {"triangles", r.surface.triangles.size()},
-                  {"sharp_edges", r.features.edges.size()},  {"curves", r.features.curves.size()},
-                  {"corners", r.features.corners.size()},    {"patches", r.features.patch_count},
+  j["surface"] = {{"vertices", r.surface.points.size()},
+                  {"triangles", r.surface.triangles.size()},
+                  {"sharp_edges", r.features.edges.size()},
+                  {"curves", r.features.curves.size()},
+                  {"corners", r.features.corners.size()},
+                  {"patches", r.features.patch_count},
                   {"unconstrained_components", r.cross.unconstrained_components}};
   // Smoothness histogram: ten bins over [0, 1].
   std::array<std::size_t, 10> bins{};
@@ -170,8 +181,10 @@ std::string to_json(const SurfaceResult& run, const std::string& input) {
   j["schema"] = "hexdom.surface";
   j["schema_version"] = report_schema_version;
   j["input"] = input;
-  j["options"] = {{"size", run.options.size}, {"insertion", insertion_name(run.options.mode)},
-                  {"exclusion", run.options.exclusion}, {"max_volume_change", run.options.max_volume_change},
+  j["options"] = {{"size", run.options.size},
+                  {"insertion", insertion_name(run.options.mode)},
+                  {"exclusion", run.options.exclusion},
+                  {"max_volume_change", run.options.max_volume_change},
                   {"max_deviation_h", run.options.max_deviation}};
   j["resampled"] = r.resampled;
   if (!r.why_not.empty()) j["why_not"] = r.why_not;
@@ -192,11 +205,12 @@ std::string comparison_table(const std::vector<ComparisonRow>& rows, TableFormat
   std::ostringstream o;
   if (f == TableFormat::json) {
     ordered_json j = ordered_json::array();
-    for (const auto& row : rows) j.push_back(nlohmann::ordered_json::parse(to_json(row.result, row.input, row.options)));
+    for (const auto& row : rows)
+      j.push_back(nlohmann::ordered_json::parse(to_json(row.result, row.input, row.options)));
     return j.dump(2) + "\n";
   }
-  const char* head[] = {"input", "size", "insertion", "vertices", "elements", "s/iteration", "hex #", "hex vol",
-                        "hexahedra", "prisms", "pyramids", "tetrahedra", "min quality", "total s"};
+  const char* head[] = {"input",   "size",      "insertion", "vertices", "elements",   "s/iteration", "hex #",
+                        "hex vol", "hexahedra", "prisms",    "pyramids", "tetrahedra", "min quality", "total s"};
   auto cells = [](const ComparisonRow& row) {
     const MeshStats& s = row.result.stats;
     double q = 1;
@@ -280,7 +294,8 @@ std::string to_json(const SurfaceReport& r, const std::string& input) {
                   {"duplicate_triangles", r.duplicate_triangles},
                   {"self_intersections", r.self_intersections},
                   {"misoriented_edges", r.misoriented_edges}};
-  if (r.self_intersections > 0) j["defects"]["first_intersecting_pair"] = {r.intersecting_pair.first, r.intersecting_pair.second};
+  if (r.self_intersections > 0)
+    j["defects"]["first_intersecting_pair"] = {r.intersecting_pair.first, r.intersecting_pair.second};
   j["repairs"] = r.repairs;
   return j.dump(2);
 }

@@ -48,15 +48,14 @@ std::string summary(const MeshStats& s) {
   return o.str();
 }
 
-
 namespace {
 
 void recombination_lines(std::ostream& o, const RecombineStats& s, const OptimizeStats& opt, const Timings& timings) {
   o << "recombination: " << s.hex_candidates << " hex and " << s.prism_candidates << " prism candidates, "
     << s.conflicting_candidates << " left out for conflicts; " << s.greedy_hexes << " hexes by greedy, +"
-    << s.hexes_from_local_search << " by swaps; " << s.dropped_for_conformity << " given back, "
-    << s.closing_pyramids << " pyramids, " << s.closing_stars << " stars (" << s.closing_vertex_stars
-    << " on a vertex), " << s.remeshed_cavities << " cavities remeshed to conform; " << s.boundary_pyramids
+    << s.hexes_from_local_search << " by swaps; " << s.dropped_for_conformity << " given back, " << s.closing_pyramids
+    << " pyramids, " << s.closing_stars << " stars (" << s.closing_vertex_stars << " on a vertex), "
+    << s.remeshed_cavities << " cavities remeshed to conform; " << s.boundary_pyramids
     << " pyramids on boundary quads, " << s.octahedron_pyramids << " octahedra made two\n"
     << "recombination time: candidates " << s.seconds_candidates << " s, conflicts " << s.seconds_conflicts
     << " s, selection " << s.seconds_selection << " s, conformity " << s.seconds_conformity << " s\n";
@@ -79,8 +78,7 @@ std::string summary(const MeshResult& r, const std::string& output, bool verbose
   if (verbose) {
     o << "boundary: " << boundary_outcome_name(r.boundary)
       << (r.resample_note.empty() ? "" : " (" + r.resample_note + ")") << "; thinnest wall "
-      << (std::isfinite(r.thinnest_wall) ? format("%.3g", r.thinnest_wall) + " h" : std::string("none found"))
-      << "\n";
+      << (std::isfinite(r.thinnest_wall) ? format("%.3g", r.thinnest_wall) + " h" : std::string("none found")) << "\n";
     o << "frame field: " << r.frames.nodes << " nodes (" << r.frames.boundary_nodes << " on the boundary), "
       << r.frames.sweeps << " sweeps, energy " << r.frames.energy_before << " -> " << r.frames.energy_after
       << ", smoothness mean " << r.frames.smoothness_mean << "\n";
@@ -105,11 +103,11 @@ std::string summary(const FieldResult& r, const std::string& output, const std::
   std::ostringstream o;
   o << "wrote " << output << " (background mesh and frames) and " << surface_output << " (cross field)\n"
     << "surface: " << r.surface.points.size() << " vertices, " << r.features.edges.size() << " sharp edges in "
-    << r.features.curves.size() << " curves, " << r.features.corners.size() << " corners, "
-    << r.features.patch_count << " patches"
-    << (r.cross.unconstrained_components ? ", no feature on some component: smallest eigenvector" : "") << "\n"
-    << "frame field: " << s.nodes << " nodes (" << s.boundary_nodes << " on the boundary), size h = "
-    << (r.field.size.empty() ? 0 : r.field.size[0]) << "\n"
+    << r.features.curves.size() << " curves, " << r.features.corners.size() << " corners, " << r.features.patch_count
+    << " patches" << (r.cross.unconstrained_components ? ", no feature on some component: smallest eigenvector" : "")
+    << "\n"
+    << "frame field: " << s.nodes << " nodes (" << s.boundary_nodes
+    << " on the boundary), size h = " << (r.field.size.empty() ? 0 : r.field.size[0]) << "\n"
     << "smoothing: " << s.sweeps << " sweeps over " << s.colours << " colours, "
     << (s.sweeps && s.nodes ? 100.0 * static_cast<double>(s.visits) / (s.sweeps * s.nodes) : 0.0)
     << " % of the node visits made, largest rotation of the last " << s.last_max_rotation << " rad, energy "
@@ -126,8 +124,8 @@ std::string summary(const SurfaceResult& run, const std::string& output) {
   const ResampleMeasures& m = run.measures;
   std::ostringstream o;
   o << "wrote " << output << " (size h = " << run.options.size << ")\n"
-    << r.curve_points << " points on feature curves (" << r.seams << " seams), " << r.patch_points
-    << " on patches (" << r.added_input_vertices << " of them input vertices, where the new faces strayed over "
+    << r.curve_points << " points on feature curves (" << r.seams << " seams), " << r.patch_points << " on patches ("
+    << r.added_input_vertices << " of them input vertices, where the new faces strayed over "
     << run.options.max_deviation << " h), " << r.surface.triangles.size() << " triangles, genus " << m.genus
     << ", smallest angle " << m.min_angle << " deg\n"
     << "distance input -> new " << m.input_to_new << " h, new -> input " << m.new_to_input << " h (vertices)\n"
@@ -156,7 +154,10 @@ std::string comparison_verdicts(const std::vector<ComparisonRow>& rows) {
   for (std::size_t i = 0; i + 1 < rows.size(); i += 2) {
     const double f = rows[i].result.stats.hex_ratio_volume, s = rows[i + 1].result.stats.hex_ratio_volume;
     o << rows[i].input << " (h = " << rows[i].result.size << "): smooth "
-      << (s > f ? "beats" : s == f ? "ties" : "loses to") << " frontal by volume\n";
+      << (s > f    ? "beats"
+          : s == f ? "ties"
+                   : "loses to")
+      << " frontal by volume\n";
   }
   return o.str();
 }

@@ -8,16 +8,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <cstdio>
+#include <deque>
 #include <map>
 #include <queue>
 
-#include "hexdom/error.hpp"
 #include "core/nearest.hpp"
-#include "resample/patch_cuts.hpp"
-#include "insertion/point_grid.hpp"
+#include "hexdom/error.hpp"
 #include "hexdom/validate.hpp"
+#include "insertion/point_grid.hpp"
+#include "resample/patch_cuts.hpp"
 #include "resample/patch_map.hpp"
 #include "resample/patch_triangulation.hpp"
 
@@ -82,12 +82,12 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
     }
 
   // 1. Feature curves: a whole number of near-equal segments of length about h; their end vertices are kept.
-  std::vector<CurvePoint> points;   // curve points first, then patch points (as CurvePoint with a = -1)
-  std::map<int, int> at_vertex;      // input vertex -> new point
+  std::vector<CurvePoint> points;  // curve points first, then patch points (as CurvePoint with a = -1)
+  std::map<int, int> at_vertex;    // input vertex -> new point
   struct Segment {
-    int a, b;         // new points
+    int a, b;  // new points
     int patch[2];
-    bool resampled;   // false: an input edge (the curve borders a kept patch)
+    bool resampled;  // false: an input edge (the curve borders a kept patch)
   };
   std::vector<Segment> segments;
   auto vertex_point = [&](int v) {
@@ -98,10 +98,12 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
   for (const auto& chain : f.curves) {
     if (chain.size() < 2) continue;
     std::vector<double> acc{0.0};
-    for (std::size_t i = 1; i < chain.size(); ++i) acc.push_back(acc.back() + norm(s.points[chain[i]] - s.points[chain[i - 1]]));
+    for (std::size_t i = 1; i < chain.size(); ++i)
+      acc.push_back(acc.back() + norm(s.points[chain[i]] - s.points[chain[i - 1]]));
     const resampling::CurveSegments cut = resampling::curve_segments(s, chain, acc.back(), h);
     const int n = cut.count;
-    if (cut.bent && acc.back() / n / h < out.min_step) out.min_step = acc.back() / n / h, out.min_step_at = s.points[chain[0]];
+    if (cut.bent && acc.back() / n / h < out.min_step)
+      out.min_step = acc.back() / n / h, out.min_step_at = s.points[chain[0]];
     const auto& tris = edge_tris[{std::min(chain[0], chain[1]), std::max(chain[0], chain[1])}];
     const int pa = f.patch[tris[0]], pb = tris.size() > 1 ? f.patch[tris[1]] : pa;
     if (keep[pa] || keep[pb]) {  // a kept patch's border stays as it is, on both sides
@@ -177,8 +179,8 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
     };
 
     // The patch's points: its curve points, then points laid along the cross field.
-    std::vector<int> ids;              // new point ids in this patch
-    resampling::PatchPoints here;      // the same points in the map and in space, and the border's segments
+    std::vector<int> ids;          // new point ids in this patch
+    resampling::PatchPoints here;  // the same points in the map and in space, and the border's segments
     std::map<int, std::size_t> slot;
     auto add = [&](int id, const P2& q) {
       if (slot.emplace(id, ids.size()).second) {
@@ -228,8 +230,10 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
     std::deque<int> fifo;
     auto smooth_at = [&](const Point& q) { return field.smoothness[nearest_vertex.nearest(q)]; };
     auto push = [&](int k) {
-      if (o.mode == Insertion::smooth) heap.push({smooth_at(kept[k]), -k});
-      else fifo.push_back(k);
+      if (o.mode == Insertion::smooth)
+        heap.push({smooth_at(kept[k]), -k});
+      else
+        fifo.push_back(k);
     };
     for (std::size_t k = 0; k < kept.size(); ++k) push(static_cast<int>(k));
     // The step where the patch curves: chords of length s on a radius R stray s^2 / 8R from it, kept under 0.15 h
@@ -244,8 +248,10 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
     };
     while (!heap.empty() || !fifo.empty()) {
       int k;
-      if (o.mode == Insertion::smooth) k = -heap.top().second, heap.pop();
-      else k = fifo.front(), fifo.pop_front();
+      if (o.mode == Insertion::smooth)
+        k = -heap.top().second, heap.pop();
+      else
+        k = fifo.front(), fifo.pop_front();
       const Point q0 = kept[k];
       const int vtx = nearest_vertex.nearest(q0);
       const double step = step_at(q0);
@@ -303,7 +309,8 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
     // both mark their vertices on_feature).
     resampling::PatchPoints extras;
     std::vector<int> extra_vertex;
-    for (const auto& g : constraints) here.constraints.push_back({static_cast<int>(slot[g[0]]), static_cast<int>(slot[g[1]])});
+    for (const auto& g : constraints)
+      here.constraints.push_back({static_cast<int>(slot[g[0]]), static_cast<int>(slot[g[1]])});
     for (std::size_t i = 0; i < map.global.size(); ++i)
       if (!f.on_feature[map.global[i]]) {
         extra_vertex.push_back(map.global[i]);
@@ -328,7 +335,8 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
     // a curve point next to an input vertex can copy an input sliver to the last digits), the patch keeps its input.
     double least = 4, least_input = 4;
     for (const auto& face : tri.faces)
-      least = std::min(least, smallest_angle(points[id_of[face[0]]].p, points[id_of[face[1]]].p, points[id_of[face[2]]].p));
+      least =
+          std::min(least, smallest_angle(points[id_of[face[0]]].p, points[id_of[face[1]]].p, points[id_of[face[2]]].p));
     for (int t : tris)
       least_input = std::min(least_input, smallest_angle(s.points[s.triangles[t][0]], s.points[s.triangles[t][1]],
                                                          s.points[s.triangles[t][2]]));
@@ -342,7 +350,8 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
     out.added_input_vertices += tri.added.size();
     // Orientation: the parametrisation keeps or mirrors the outward side; one input triangle tells which.
     const Triangle& t0 = s.triangles[tris[0]];
-    const bool flip = CGAL::orientation(uv_of_vertex(t0[0]), uv_of_vertex(t0[1]), uv_of_vertex(t0[2])) == CGAL::CLOCKWISE;
+    const bool flip =
+        CGAL::orientation(uv_of_vertex(t0[0]), uv_of_vertex(t0[1]), uv_of_vertex(t0[2])) == CGAL::CLOCKWISE;
     for (const auto& face : tri.faces) {
       Triangle t{id_of[face[0]], id_of[face[1]], id_of[face[2]]};
       if (flip) std::swap(t[1], t[2]);
@@ -361,8 +370,8 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
   const SurfaceReport report = check_surface(check);
 
   const long chi_in = static_cast<long>(s.points.size()) - static_cast<long>(edge_tris.size()) + nt;
-  const long chi_out = static_cast<long>(report.vertices) - static_cast<long>(report.edges) +
-                       static_cast<long>(report.triangles);
+  const long chi_out =
+      static_cast<long>(report.vertices) - static_cast<long>(report.edges) + static_cast<long>(report.triangles);
   if (report.valid() && chi_in != chi_out) {
     out.why_not = "the resampled boundary changed the topology (Euler characteristic " + std::to_string(chi_in) +
                   " -> " + std::to_string(chi_out) + ")";
@@ -375,9 +384,9 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
       if (!keep[result_patch[t]]) failed.push_back(result_patch[t]);
     std::sort(failed.begin(), failed.end());
     failed.erase(std::unique(failed.begin(), failed.end()), failed.end());
-    out.why_not = "the resampled boundary is not a valid solid (" +
-                  (report.valid() ? std::to_string(report.flipped_triangles) + " triangles the wrong way"
-                                  : report.refusal) + ")";
+    out.why_not =
+        "the resampled boundary is not a valid solid (" +
+        (report.valid() ? std::to_string(report.flipped_triangles) + " triangles the wrong way" : report.refusal) + ")";
     out.surface = s;
     return out;
   }
@@ -387,8 +396,10 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
   const double change = (report.volume - volume_in) / volume_in;
   if (!(std::fabs(change) <= o.max_volume_change)) {
     char text[160];
-    std::snprintf(text, sizeof text, "the resampled boundary would change the volume by %+.2f %% (more than %.2g %%): "
-                  "h is coarse for the curvature, try a smaller --size", 100 * change, 100 * o.max_volume_change);
+    std::snprintf(text, sizeof text,
+                  "the resampled boundary would change the volume by %+.2f %% (more than %.2g %%): "
+                  "h is coarse for the curvature, try a smaller --size",
+                  100 * change, 100 * o.max_volume_change);
     out.why_not = text;
     out.surface = s;
     // Which patches moved it: each one's share of the enclosed volume, before and after (about a common centre; the
@@ -465,8 +476,10 @@ ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& featur
       bool splitting = false;
       for (int p : failed) {
         const bool map_failed = std::binary_search(unmapped.begin(), unmapped.end(), p);
-        if (map_failed && !charted[p] && area[p] > 2 * chart_area) split[p] = 1, splitting = true;
-        else keep[p] = 1;
+        if (map_failed && !charted[p] && area[p] > 2 * chart_area)
+          split[p] = 1, splitting = true;
+        else
+          keep[p] = 1;
       }
       if (splitting) {
         std::vector<char> kept_tri(nt);  // carried across the renumbering
@@ -492,9 +505,11 @@ ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& featur
     // (measured on the real parts: docs/BENCHMARKS.md): past max_kept_area the input is kept whole.
     if ((out.resampled || given_up) && out.kept_area > o.max_kept_area) {
       char text[200];
-      std::snprintf(text, sizeof text, "%s %.0f %% of the area could be resampled (%zu of %d patches keep their "
-                    "input, first: %s)", given_up ? "at most" : "only", 100 * (1 - out.kept_area), out.kept_patches,
-                    f.patch_count, first_reason.c_str());
+      std::snprintf(text, sizeof text,
+                    "%s %.0f %% of the area could be resampled (%zu of %d patches keep their "
+                    "input, first: %s)",
+                    given_up ? "at most" : "only", 100 * (1 - out.kept_area), out.kept_patches, f.patch_count,
+                    first_reason.c_str());
       ResampledBoundary whole;  // the input, with what was tried
       whole.surface = s;
       whole.seams = seams;

@@ -32,12 +32,12 @@ std::vector<std::vector<int>> border_loops(const std::map<std::array<int, 2>, in
   return loops;
 }
 
-
 // Dijkstra over the patch's interior edges from `starts` to the first vertex of a loop marked in `targets`, through
 // vertices on no border and no earlier seam; ties by vertex index. Returns the vertex chain, start first, or nothing.
-std::vector<int> shortest_path(const Surface& s, std::map<int, std::vector<int>>& adj, const std::map<int, int>& loop_of,
-                               const std::vector<int>& starts, const std::vector<char>& targets,
-                               const std::set<int>& on_seam, const std::vector<char>& on_feature) {
+std::vector<int> shortest_path(const Surface& s, std::map<int, std::vector<int>>& adj,
+                               const std::map<int, int>& loop_of, const std::vector<int>& starts,
+                               const std::vector<char>& targets, const std::set<int>& on_seam,
+                               const std::vector<char>& on_feature) {
   std::map<int, double> dist;
   std::map<int, int> from;
   using Item = std::pair<double, int>;
@@ -77,7 +77,8 @@ std::vector<int> shortest_path(const Surface& s, std::map<int, std::vector<int>>
 void split_patches(const Surface& s, FeatureGraph& f, const std::vector<std::vector<int>>& seams) {
   std::vector<std::array<int, 2>> cut(f.edges.begin(), f.edges.end());  // sorted, for binary search
   for (const auto& seam : seams)
-    for (std::size_t i = 0; i + 1 < seam.size(); ++i) cut.push_back({std::min(seam[i], seam[i + 1]), std::max(seam[i], seam[i + 1])});
+    for (std::size_t i = 0; i + 1 < seam.size(); ++i)
+      cut.push_back({std::min(seam[i], seam[i + 1]), std::max(seam[i], seam[i + 1])});
   std::sort(cut.begin(), cut.end());
   const std::vector<std::array<int, 3>> across = side_neighbours(s);
   const int nt = static_cast<int>(s.triangles.size());
@@ -117,8 +118,8 @@ PatchTopology patch_topology(const Surface& s, const std::vector<int>& tris) {
       vertices.insert(a);
     }
   topo.loops = border_loops(topo.edge_count);
-  topo.euler = static_cast<long>(vertices.size()) - static_cast<long>(topo.edge_count.size()) +
-               static_cast<long>(tris.size());
+  topo.euler =
+      static_cast<long>(vertices.size()) - static_cast<long>(topo.edge_count.size()) + static_cast<long>(tris.size());
   return topo;
 }
 
@@ -160,7 +161,8 @@ bool patch_is_planar(const Surface& s, const std::vector<int>& tris) {
   const Vec3 nbar = unit(mean);
   for (int t : tris) {
     const Triangle& x = s.triangles[t];
-    if (dot(unit(cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]])), nbar) <= 0.9995) return false;
+    if (dot(unit(cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]])), nbar) <= 0.9995)
+      return false;
   }
   return true;
 }

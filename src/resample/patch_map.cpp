@@ -17,7 +17,8 @@
 
 namespace hexdom::resampling {
 
-std::string map_patch(const Surface& s, const std::vector<int>& tris, const std::vector<char>& is_corner, PatchMap& out) {
+std::string map_patch(const Surface& s, const std::vector<int>& tris, const std::vector<char>& is_corner,
+                      PatchMap& out) {
   // Local mesh of the patch.
   std::map<int, int>& local = out.local;
   std::vector<int>& global = out.global;
@@ -44,7 +45,8 @@ std::string map_patch(const Surface& s, const std::vector<int>& tris, const std:
     const Vec3 nbar = unit(mean);
     const Vec3 e1 = unit(std::fabs(nbar[0]) < 0.9 ? cross(nbar, Vec3{1, 0, 0}) : cross(nbar, Vec3{0, 1, 0}));
     const Vec3 e2 = cross(nbar, e1);
-    for (std::size_t i = 0; i < global.size(); ++i) uv[i] = P2(dot(s.points[global[i]], e1), dot(s.points[global[i]], e2));
+    for (std::size_t i = 0; i < global.size(); ++i)
+      uv[i] = P2(dot(s.points[global[i]], e1), dot(s.points[global[i]], e2));
   } else {
     std::vector<Mesh::Halfedge_index> borders;
     CGAL::Polygon_mesh_processing::extract_boundary_cycles(mesh, std::back_inserter(borders));
@@ -61,7 +63,8 @@ std::string map_patch(const Surface& s, const std::vector<int>& tris, const std:
     std::vector<double> at{0.0};
     for (Mesh::Halfedge_index he : CGAL::halfedges_around_face(borders[0], mesh)) {
       ring.push_back(mesh.source(he));
-      at.push_back(at.back() + std::sqrt(CGAL::squared_distance(mesh.point(mesh.source(he)), mesh.point(mesh.target(he)))));
+      at.push_back(at.back() +
+                   std::sqrt(CGAL::squared_distance(mesh.point(mesh.source(he)), mesh.point(mesh.target(he)))));
     }
     std::vector<std::size_t> corner_at;
     for (std::size_t i = 0; i < ring.size(); ++i)
@@ -105,7 +108,8 @@ std::string map_patch(const Surface& s, const std::vector<int>& tris, const std:
     if (square.size() == 4) {
       auto square_map = mesh.add_property_map<Mesh::Vertex_index, P2>("v:uv_square").first;
       using Square = SMP::Square_border_arc_length_parameterizer_3<Mesh>;
-      SMP::Mean_value_coordinates_parameterizer_3<Mesh, Square> on_square(Square(square[0], square[1], square[2], square[3]));
+      SMP::Mean_value_coordinates_parameterizer_3<Mesh, Square> on_square(
+          Square(square[0], square[1], square[2], square[3]));
       if (SMP::parameterize(mesh, on_square, borders[0], square_map) == SMP::OK &&
           (status != SMP::OK || angle_error(square_map) < angle_error(uvmap))) {
         for (auto vd : mesh.vertices()) uvmap[vd] = square_map[vd];
@@ -149,8 +153,9 @@ CurveSegments curve_segments(const Surface& s, const std::vector<int>& chain, do
   double turning = 0;
   for (std::size_t i = 1; i + 1 < chain.size() + (closed ? 1 : 0); ++i) {
     const std::size_t j = i + 1 < chain.size() ? i + 1 : 1;
-    turning += std::acos(std::clamp(dot(unit(s.points[chain[i]] - s.points[chain[i - 1]]),
-                                        unit(s.points[chain[j]] - s.points[chain[i]])), -1.0, 1.0));
+    turning += std::acos(std::clamp(
+        dot(unit(s.points[chain[i]] - s.points[chain[i - 1]]), unit(s.points[chain[j]] - s.points[chain[i]])), -1.0,
+        1.0));
   }
   if (turning > 0 && length > 0) {
     const double step = std::max(0.5 * h, std::sqrt(1.2 * h * length / turning));

@@ -32,8 +32,10 @@ void mark_nesting(CDT& cdt) {
     for (int i = 0; i < 3; ++i) {
       const CDT::Face_handle nb = fh->neighbor(i);
       if (nb->info().nesting != -1) continue;
-      if (cdt.is_constrained(CDT::Edge(fh, i))) todo.emplace_back(nb, level + 1);
-      else todo.emplace_front(nb, level);
+      if (cdt.is_constrained(CDT::Edge(fh, i)))
+        todo.emplace_back(nb, level + 1);
+      else
+        todo.emplace_front(nb, level);
     }
   }
 }

@@ -11,9 +11,9 @@
 namespace hexdom::resampling {
 
 struct PatchPoints {
-  std::vector<P2> uv;                            // per point of the patch, in its map
-  std::vector<Point> xyz;                        // the same points in space
-  std::vector<std::array<int, 2>> constraints;   // border segments, as point indices
+  std::vector<P2> uv;                           // per point of the patch, in its map
+  std::vector<Point> xyz;                       // the same points in space
+  std::vector<std::array<int, 2>> constraints;  // border segments, as point indices
 };
 
 struct PatchTriangulation {

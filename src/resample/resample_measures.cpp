@@ -31,7 +31,8 @@ double quad_pairing_ratio(const Surface& s) {
     const int quad[4] = {a, other(t1), b, other(t2)};
     double worst = 0;
     for (int k = 0; k < 4; ++k) {
-      const Vec3 u = s.points[quad[(k + 3) % 4]] - s.points[quad[k]], w = s.points[quad[(k + 1) % 4]] - s.points[quad[k]];
+      const Vec3 u = s.points[quad[(k + 3) % 4]] - s.points[quad[k]],
+                 w = s.points[quad[(k + 1) % 4]] - s.points[quad[k]];
       const double l = norm(u) * norm(w);
       if (l <= 0) return -1.0;
       const double angle = std::acos(std::clamp(dot(u, w) / l, -1.0, 1.0)) * 180 / pi;
@@ -104,9 +105,10 @@ ResampleMeasures measure_resampling(const Surface& input, const ResampledBoundar
 
 std::string spacing_note(const ResampledBoundary& r) {
   char text[200];
-  std::snprintf(text, sizeof text, "boundary spacing down to %.2f h where the surface bends (near %.6g, %.6g, %.6g), "
-                "so that its chords stay within 0.15 h of it", r.min_step, r.min_step_at[0], r.min_step_at[1],
-                r.min_step_at[2]);
+  std::snprintf(text, sizeof text,
+                "boundary spacing down to %.2f h where the surface bends (near %.6g, %.6g, %.6g), "
+                "so that its chords stay within 0.15 h of it",
+                r.min_step, r.min_step_at[0], r.min_step_at[1], r.min_step_at[2]);
   return text;
 }
 

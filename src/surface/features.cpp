@@ -42,8 +42,10 @@ FeatureGraph detect_features(const Surface& s, double angle, double corner_angle
       const double l = norm(n1) * norm(n2);
       sharp = l > 0 && dot(n1, n2) / l < cos_limit;
     }
-    if (sharp) g.edges.push_back(e);
-    else patches.unite(tris[0], tris[1]);
+    if (sharp)
+      g.edges.push_back(e);
+    else
+      patches.unite(tris[0], tris[1]);
   }
   // Patches numbered in order of their first triangle.
   g.patch.assign(nt, -1);

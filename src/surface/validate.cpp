@@ -51,9 +51,8 @@ std::vector<Side> sorted_sides(const Surface& s) {
       const int a = s.triangles[t][k], b = s.triangles[t][(k + 1) % 3];
       if (a != b) sides.push_back({std::min(a, b), std::max(a, b), a < b, t});
     }
-  std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) {
-    return std::tie(x.lo, x.hi, x.tri) < std::tie(y.lo, y.hi, y.tri);
-  });
+  std::sort(sides.begin(), sides.end(),
+            [](const Side& x, const Side& y) { return std::tie(x.lo, x.hi, x.tri) < std::tie(y.lo, y.hi, y.tri); });
   return sides;
 }
 
@@ -61,7 +60,8 @@ std::vector<Side> sorted_sides(const Surface& s) {
 std::size_t weld_vertices(Surface& s) {
   std::vector<int> order(s.points.size());
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return s.points[a] != s.points[b] ? s.points[a] < s.points[b] : a < b; });
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return s.points[a] != s.points[b] ? s.points[a] < s.points[b] : a < b; });
   std::vector<int> same(s.points.size());
   std::size_t merged = 0;
   for (std::size_t i = 0; i < order.size(); ++i) {
@@ -106,9 +106,12 @@ void count_edges(const Surface& s, SurfaceReport& r, UnionFind& components) {
     while (j < sides.size() && sides[j].lo == sides[i].lo && sides[j].hi == sides[i].hi) ++j;
     ++r.edges;
     const std::size_t n = j - i;
-    if (n == 1) ++r.boundary_edges;
-    else if (n > 2) ++r.non_manifold_edges;
-    else if (sides[i].forward == sides[i + 1].forward) ++r.misoriented_edges;
+    if (n == 1)
+      ++r.boundary_edges;
+    else if (n > 2)
+      ++r.non_manifold_edges;
+    else if (sides[i].forward == sides[i + 1].forward)
+      ++r.misoriented_edges;
     if (n != 2)
       for (std::size_t k = i; k < j; ++k) r.defective.push_back(sides[k].tri);
     for (std::size_t k = i + 1; k < j; ++k) components.unite(sides[i].tri, sides[k].tri);
@@ -222,7 +225,8 @@ void find_self_intersections(const Surface& s, SurfaceReport& r) {
   std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
   CGAL::Polygon_mesh_processing::self_intersections<CGAL::Parallel_if_available_tag>(mesh, std::back_inserter(pairs));
   r.self_intersections = pairs.size();
-  for (const auto& [f, g] : pairs) r.defective.push_back(static_cast<int>(f)), r.defective.push_back(static_cast<int>(g));
+  for (const auto& [f, g] : pairs)
+    r.defective.push_back(static_cast<int>(f)), r.defective.push_back(static_cast<int>(g));
   // The parallel search returns pairs in any order: report the smallest, so that messages are reproducible.
   for (const auto& [f, g] : pairs) {
     std::pair<int, int> p(std::min<int>(f, g), std::max<int>(f, g));
@@ -233,8 +237,10 @@ void find_self_intersections(const Surface& s, SurfaceReport& r) {
 std::string plural(std::size_t n, const std::string& what) {
   std::string word = what;
   if (n != 1) {
-    if (word.size() >= 6 && word.compare(word.size() - 6, 6, "vertex") == 0) word.replace(word.size() - 2, 2, "ices");
-    else word += "s";
+    if (word.size() >= 6 && word.compare(word.size() - 6, 6, "vertex") == 0)
+      word.replace(word.size() - 2, 2, "ices");
+    else
+      word += "s";
   }
   return std::to_string(n) + " " + word;
 }
@@ -269,8 +275,8 @@ SurfaceReport check_and_repair(Surface& s, const CheckOptions& options) {
   if (!r.valid()) return r;
 
   // Closed and manifold: the Euler characteristic gives the genus, orientation can be repaired.
-  long long chi = static_cast<long long>(r.vertices) - static_cast<long long>(r.edges) +
-                  static_cast<long long>(r.triangles);
+  long long chi =
+      static_cast<long long>(r.vertices) - static_cast<long long>(r.edges) + static_cast<long long>(r.triangles);
   r.genus = static_cast<int>((2 * static_cast<long long>(r.components) - chi) / 2);
   const double volume_as_read = r.volume;
   repair_orientation(s, r);
@@ -283,8 +289,9 @@ SurfaceReport check_and_repair(Surface& s, const CheckOptions& options) {
   r.sharp_edges = count_sharp_edges(s, options.feature_angle);
   if (options.self_intersections) find_self_intersections(s, r);
   if (r.self_intersections > 0)
-    r.refusal = "self-intersecting: " + plural(r.self_intersections, "pair") + " of triangles cross (first: " +
-                std::to_string(r.intersecting_pair.first) + " and " + std::to_string(r.intersecting_pair.second) + ")";
+    r.refusal = "self-intersecting: " + plural(r.self_intersections, "pair") +
+                " of triangles cross (first: " + std::to_string(r.intersecting_pair.first) + " and " +
+                std::to_string(r.intersecting_pair.second) + ")";
   else if (!(r.volume > 0))
     r.refusal = "encloses no volume (" + std::to_string(r.volume) + ")";
   return r;
@@ -298,6 +305,5 @@ SurfaceReport check_surface(Surface& s, const CheckOptions& options) {
   r.defective.erase(std::unique(r.defective.begin(), r.defective.end()), r.defective.end());
   return r;
 }
-
 
 }  // namespace hexdom

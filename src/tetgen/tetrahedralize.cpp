@@ -6,8 +6,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <map>
 #include <mutex>
@@ -135,7 +135,8 @@ bool run_once(int fd, const Surface& surface, const TetgenOptions& options) {
     }
     ok = ok && write_all(fd, out.trifacelist, sizeof(int) * 3 * static_cast<std::size_t>(out.numberoftrifaces));
     std::vector<int> markers(static_cast<std::size_t>(out.numberoftrifaces), 0);
-    if (out.trifacemarkerlist) std::copy(out.trifacemarkerlist, out.trifacemarkerlist + out.numberoftrifaces, markers.begin());
+    if (out.trifacemarkerlist)
+      std::copy(out.trifacemarkerlist, out.trifacemarkerlist + out.numberoftrifaces, markers.begin());
     ok = ok && write_all(fd, markers.data(), sizeof(int) * markers.size());
     return ok;
   } catch (int code) {
@@ -154,8 +155,13 @@ struct Request {
 };
 
 bool send_request(int fd, const Surface& s, const TetgenOptions& o) {
-  const Request r{static_cast<std::int64_t>(s.points.size()), static_cast<std::int64_t>(s.triangles.size()),
-                  static_cast<std::int64_t>(o.interior_points.size()), o.keep_boundary, o.refine, o.stock_tetgen, o.radius_edge,
+  const Request r{static_cast<std::int64_t>(s.points.size()),
+                  static_cast<std::int64_t>(s.triangles.size()),
+                  static_cast<std::int64_t>(o.interior_points.size()),
+                  o.keep_boundary,
+                  o.refine,
+                  o.stock_tetgen,
+                  o.radius_edge,
                   o.max_volume};
   return write_all(fd, &r, sizeof r) && write_all(fd, s.points.data(), sizeof(Point) * s.points.size()) &&
          write_all(fd, s.triangles.data(), sizeof(Triangle) * s.triangles.size()) &&
@@ -248,13 +254,20 @@ Worker& worker() {
 
 const char* tetgen_reason(std::int64_t code) {
   switch (code) {
-    case 1: return "out of memory";
-    case 2: return "internal error";
-    case 3: return "the surface self-intersects";
-    case 4: return "a very small input feature (below TetGen's tolerance)";
-    case 5: return "two very close input facets";
-    case 10: return "input error";
-    default: return "failure";
+    case 1:
+      return "out of memory";
+    case 2:
+      return "internal error";
+    case 3:
+      return "the surface self-intersects";
+    case 4:
+      return "a very small input feature (below TetGen's tolerance)";
+    case 5:
+      return "two very close input facets";
+    case 10:
+      return "input error";
+    default:
+      return "failure";
   }
 }
 
@@ -270,7 +283,8 @@ TetgenResult tetrahedralize(const Surface& surface, const TetgenOptions& options
   Worker& w = worker();
   std::lock_guard<std::mutex> lock(w.mutex);
   const int fd = w.ask(surface, options);
-  if (fd < 0) throw Error(ExitCode::meshing_failed, std::string("TetGen: cannot start its process: ") + std::strerror(errno));
+  if (fd < 0)
+    throw Error(ExitCode::meshing_failed, std::string("TetGen: cannot start its process: ") + std::strerror(errno));
   Header h{};
   TetgenResult result;
   TetMesh& m = result.mesh;
