@@ -380,8 +380,8 @@ int main(int argc, char** argv) {
                    "Point insertion queue: smooth (by frame-field smoothness, default) | frontal (FIFO, the baseline)")
       ->transform(CLI::CheckedTransformer(insertions));
   mesh->add_option("--seed", mesh_args.options.insertion.seed,
-                   "Ties in the insertion queue broken by a hash of this seed instead of by age (0, the default); "
-                   "each seed gives its own mesh, the same one every time");
+                   "Ties in the insertion queues (boundary and volume) broken by a hash of this seed instead of by "
+                   "age (0, the default); each seed gives its own mesh, the same one every time");
   mesh->add_option("--exclusion", mesh_args.options.insertion.exclusion,
                    "Kept points at least this * h apart (default " + shown(hexdom::defaults::exclusion_smooth) +
                        " smooth, " + shown(hexdom::defaults::exclusion_frontal) + " frontal)")
@@ -407,6 +407,9 @@ int main(int argc, char** argv) {
   surface_cmd->add_option("--feature-angle", surface_args.options.feature_angle, angle_help)
       ->check(CLI::Range(0.0, 180.0));
   surface_cmd->add_option("--report", surface_args.report, "Write a JSON report (docs/report-schema.md)");
+  surface_cmd->add_option(
+      "--seed", surface_args.options.resample.seed,
+      "Ties in the insertion queue broken by a hash of this seed instead of by age (0, the default)");
   surface_cmd->add_option("--insertion", surface_args.options.resample.mode, "smooth (default) | frontal")
       ->transform(CLI::CheckedTransformer(std::map<std::string, hexdom::Insertion>{
           {"smooth", hexdom::Insertion::smooth}, {"frontal", hexdom::Insertion::frontal}}));

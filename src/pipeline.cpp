@@ -187,6 +187,7 @@ MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress
     ResampleOptions ro;
     ro.size = r.size;
     ro.mode = options.insertion.mode;
+    ro.seed = options.insertion.seed;
     ResampledBoundary b = resample_boundary(surface, features, cross, ro);
     r.boundary = !b.resampled     ? BoundaryOutcome::kept
                  : b.kept_patches ? BoundaryOutcome::partly_resampled

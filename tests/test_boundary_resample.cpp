@@ -87,6 +87,22 @@ TEST(BoundaryResample, CubeHemisphereKeepsTheRimAndTheShape) {
 
 // A cylinder's side (two border loops) is cut by two seams into two disks, each resampled; the result is a valid
 // closed surface of the same genus whose circles are still chains of edges.
+// The boundary's queue takes the seed as the volume's does: another tie-break order gives other points, the same
+// seed the same ones, and every order a valid closed surface.
+TEST(BoundaryResample, SeedChangesTheOrderNotTheValidity) {
+  const Surface input = read_surface(fixtures::data("paper/cube_hemisphere_h0.05.stl"));
+  SurfaceOptions o;
+  o.resample.size = 0.08;
+  const SurfaceResult by_age = hexdom::resample(input, o);
+  o.resample.seed = 7;
+  const SurfaceResult seeded = hexdom::resample(input, o), again = hexdom::resample(input, o);
+  ASSERT_TRUE(by_age.result.resampled && seeded.result.resampled);
+  EXPECT_EQ(seeded.result.surface.points, again.result.surface.points);
+  EXPECT_NE(seeded.result.surface.points, by_age.result.surface.points);
+  Surface s = seeded.result.surface;
+  EXPECT_TRUE(check_surface(s).valid());
+}
+
 TEST(BoundaryResample, CutsACylinderSideIntoDisks) {
   Surface cyl = fixtures::cylinder(32, 4);
   ASSERT_TRUE(check_surface(cyl).valid());

@@ -4,6 +4,7 @@
 // their plane; disk-like patches: Floater's mean-value map, CGAL). Watertight by construction: patches share the
 // sampled curves.
 #pragma once
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@ namespace hexdom {
 struct ResampleOptions {
   double size = 0.0;  // h (required)
   Insertion mode = Insertion::smooth;
+  std::uint64_t seed = 0;  // as InsertionOptions::seed: ties in the queue by a hash of it instead of by age
   double exclusion =
       defaults::surface_exclusion;   // kept points at least this * h apart (L-infinity in the cross's frame)
   double max_volume_change = 0.005;  // relative: a resampled boundary enclosing more or less than this is refused

@@ -17,9 +17,11 @@ struct Surface {
   std::vector<int> patch;
 };
 
-inline double triangle_area(const Surface& s, int t) {
-  const Triangle& x = s.triangles[t];
-  return 0.5 * norm(cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]]));
+// Twice the area times the unit normal (right-handed in the triangle's vertex order).
+inline Vec3 area_normal(const Surface& s, const Triangle& x) {
+  return cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]]);
 }
+
+inline double triangle_area(const Surface& s, int t) { return 0.5 * norm(area_normal(s, s.triangles[t])); }
 
 }  // namespace hexdom

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include "core/topology.hpp"
 
 namespace hexdom {
 

@@ -38,7 +38,7 @@ std::vector<Quaternion> surface_frames(const Surface& s, const FeatureGraph& f, 
   std::vector<double> best_area(n, -1);
   std::vector<Vec3> face_normal(n, Vec3{0, 0, 1});
   for (const Triangle& t : s.triangles) {
-    const Vec3 nn = cross(s.points[t[1]] - s.points[t[0]], s.points[t[2]] - s.points[t[0]]);
+    const Vec3 nn = area_normal(s, t);
     const double a = norm(nn);
     for (int v : t)
       if (a > best_area[v]) best_area[v] = a, face_normal[v] = unit_or_x(nn);

@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
-#include <queue>
 #include <unordered_map>
 
 #include "core/nearest.hpp"
 #include "hexdom/inside.hpp"
 #include "insertion/point_grid.hpp"
+#include "insertion/queue.hpp"
 
 namespace hexdom {
 
@@ -32,42 +31,14 @@ InsertedPoints insert_points(const FrameField& field, const Surface& surface, co
       node.push_back(static_cast<int>(v));
     }
 
-  // The queue: highest smoothness first, ties by point index (deterministic) or, with a seed, by a hash of it — a
-  // different but equally deterministic order, for users who try a few; or first in, first out.
-  struct Entry {
-    double smoothness;
-    std::uint64_t tie;
-    int id;
-  };
-  auto later = [](const Entry& a, const Entry& b) {
-    return a.smoothness < b.smoothness ||
-           (a.smoothness == b.smoothness && (a.tie > b.tie || (a.tie == b.tie && a.id > b.id)));
-  };
-  std::priority_queue<Entry, std::vector<Entry>, decltype(later)> heap(later);
-  std::deque<int> fifo;
-  auto tie = [&](int id) {
-    if (o.seed == 0) return static_cast<std::uint64_t>(id);
-    std::uint64_t z = o.seed + 0x9E3779B97F4A7C15ull * (static_cast<std::uint64_t>(id) + 1);  // splitmix64
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  };
-  auto push = [&](int id) {
-    if (o.mode == Insertion::smooth)
-      heap.push({field.smoothness[node[id]], tie(id), id});
-    else
-      fifo.push_back(id);
-  };
+  InsertionQueue queue(o.mode, o.seed);
+  auto push = [&](int id) { queue.push(id, field.smoothness[node[id]]); };
   for (int id = 0; id < static_cast<int>(pts.size()); ++id) push(id);
 
-  while (!heap.empty() || !fifo.empty()) {
-    int id;
-    if (o.mode == Insertion::smooth)
-      id = heap.top().id, heap.pop();
-    else
-      id = fifo.front(), fifo.pop_front();
+  while (!queue.empty()) {
+    const int id = queue.pop();
     if (++out.popped % 4096 == 0)
-      report(o.progress, static_cast<double>(out.popped) / static_cast<double>(out.popped + heap.size() + fifo.size()));
+      report(o.progress, static_cast<double>(out.popped) / static_cast<double>(out.popped + queue.size()));
     const Point p = pts[id];
     const int n = node[id];
     const std::array<Vec3, 3> a = axes(field.frame[n]);

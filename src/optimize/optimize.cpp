@@ -7,6 +7,7 @@
 #include "core/faces.hpp"
 #include "hexdom/quality.hpp"
 #include "hexdom/tet_mesh.hpp"
+#include "core/topology.hpp"
 
 namespace hexdom {
 

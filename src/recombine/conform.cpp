@@ -18,6 +18,7 @@
 #include "hexdom/tetrahedralize.hpp"
 #include "hexdom/validate.hpp"
 #include "internal.hpp"
+#include "core/topology.hpp"
 
 namespace hexdom::recombination {
 
@@ -99,18 +100,16 @@ Layout lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const s
   L.cells.assign(cells.begin(), cells.begin() + static_cast<std::ptrdiff_t>(chosen_count));
   if (close && !open.empty()) {
     // Group the open quads whose tets touch (share a tet or a face), then close each group.
-    std::vector<int> group(open.size());
-    std::iota(group.begin(), group.end(), 0);
-    std::function<int(int)> find = [&](int x) { return group[x] == x ? x : group[x] = find(group[x]); };
+    UnionFind group(open.size());
     std::map<int, int> first_quad_of_tet;
     for (int i = 0; i < static_cast<int>(open.size()); ++i)
       for (int t : open[i].tet) {
         if (t < 0) continue;
         const auto [it, fresh] = first_quad_of_tet.emplace(t, i);
-        if (!fresh) group[find(i)] = find(it->second);
+        if (!fresh) group.attach(i, it->second);
       }
     std::map<int, std::vector<const OpenQuad*>> groups;
-    for (int i = 0; i < static_cast<int>(open.size()); ++i) groups[find(i)].push_back(&open[i]);
+    for (int i = 0; i < static_cast<int>(open.size()); ++i) groups[group.find(i)].push_back(&open[i]);
     std::vector<char> dropped(cand.size(), 0);
     closer.set_open_quads(open);
     for (auto& [root, group_quads] : groups) {

@@ -10,6 +10,7 @@
 #include "hexdom/mixed_mesh.hpp"
 #include "hexdom/recombine.hpp"
 #include "hexdom/tet_mesh.hpp"
+#include "core/topology.hpp"
 
 namespace hexdom::recombination {
 

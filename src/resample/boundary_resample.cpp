@@ -9,14 +9,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <deque>
 #include <map>
-#include <queue>
 
 #include "core/nearest.hpp"
+#include "core/topology.hpp"
 #include "hexdom/error.hpp"
 #include "hexdom/validate.hpp"
 #include "insertion/point_grid.hpp"
+#include "insertion/queue.hpp"
 #include "resample/patch_cuts.hpp"
 #include "resample/patch_map.hpp"
 #include "resample/patch_triangulation.hpp"
@@ -74,12 +74,7 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
   const int nt = static_cast<int>(s.triangles.size());
 
   // Edge -> triangles, to know which patches a curve separates.
-  std::map<std::array<int, 2>, std::vector<int>> edge_tris;
-  for (int t = 0; t < nt; ++t)
-    for (int k = 0; k < 3; ++k) {
-      const int a = s.triangles[t][k], b = s.triangles[t][(k + 1) % 3];
-      edge_tris[{std::min(a, b), std::max(a, b)}].push_back(t);
-    }
+  std::map<Edge, std::vector<int>> edge_tris = triangles_at_edges(s.triangles);
 
   // 1. Feature curves: a whole number of near-equal segments of length about h; their end vertices are kept.
   std::vector<CurvePoint> points;  // curve points first, then patch points (as CurvePoint with a = -1)
@@ -225,16 +220,9 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
     std::vector<Point>& kept = here.xyz;  // this patch's points so far, for the exclusion test
     PointGrid near_kept(o.exclusion * hp);
     for (std::size_t i = 0; i < kept.size(); ++i) near_kept.add(kept[i], static_cast<int>(i));
-    using Entry = std::pair<double, int>;
-    std::priority_queue<Entry> heap;  // (smoothness, -index): highest smoothness, then lowest index
-    std::deque<int> fifo;
+    InsertionQueue queue(o.mode, o.seed);
     auto smooth_at = [&](const Point& q) { return field.smoothness[nearest_vertex.nearest(q)]; };
-    auto push = [&](int k) {
-      if (o.mode == Insertion::smooth)
-        heap.push({smooth_at(kept[k]), -k});
-      else
-        fifo.push_back(k);
-    };
+    auto push = [&](int k) { queue.push(k, smooth_at(kept[k])); };
     for (std::size_t k = 0; k < kept.size(); ++k) push(static_cast<int>(k));
     // The step where the patch curves: chords of length s on a radius R stray s^2 / 8R from it, kept under 0.15 h
     // (the issue asks 0.2 h) by s <= sqrt(1.2 h R), down to half the patch's step at most.
@@ -246,12 +234,8 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
       if (step < hp && step / h < out.min_step) out.min_step = step / h, out.min_step_at = q;
       return step;
     };
-    while (!heap.empty() || !fifo.empty()) {
-      int k;
-      if (o.mode == Insertion::smooth)
-        k = -heap.top().second, heap.pop();
-      else
-        k = fifo.front(), fifo.pop_front();
+    while (!queue.empty()) {
+      const int k = queue.pop();
       const Point q0 = kept[k];
       const int vtx = nearest_vertex.nearest(q0);
       const double step = step_at(q0);
@@ -259,7 +243,7 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
       // vertex normal is a compromise between the faces, the patch's own triangle normal is not.
       const auto at = tree.closest_point_and_primitive(P3(q0[0], q0[1], q0[2]));
       const Triangle& tq = s.triangles[tris[static_cast<std::size_t>(at.second - tri3.cbegin())]];
-      const Vec3 nt = unit(cross(s.points[tq[1]] - s.points[tq[0]], s.points[tq[2]] - s.points[tq[0]]));
+      const Vec3 nt = unit(area_normal(s, tq));
       Vec3 t1 = field.d1[vtx] - dot(field.d1[vtx], nt) * nt;
       if (norm(t1) < 0.3) t1 = field.d2[vtx] - dot(field.d2[vtx], nt) * nt;
       t1 = unit(t1);

@@ -156,12 +156,12 @@ bool patch_is_planar(const Surface& s, const std::vector<int>& tris) {
   Vec3 mean{0, 0, 0};
   for (int t : tris) {
     const Triangle& x = s.triangles[t];
-    mean = mean + cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]]);
+    mean = mean + area_normal(s, x);
   }
   const Vec3 nbar = unit(mean);
   for (int t : tris) {
     const Triangle& x = s.triangles[t];
-    if (dot(unit(cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]])), nbar) <= 0.9995)
+    if (dot(unit(area_normal(s, x)), nbar) <= 0.9995)
       return false;
   }
   return true;

@@ -40,7 +40,7 @@ std::string map_patch(const Surface& s, const std::vector<int>& tris, const std:
     Vec3 mean{0, 0, 0};
     for (int t : tris) {
       const Triangle& x = s.triangles[t];
-      mean = mean + cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]]);
+      mean = mean + area_normal(s, x);
     }
     const Vec3 nbar = unit(mean);
     const Vec3 e1 = unit(std::fabs(nbar[0]) < 0.9 ? cross(nbar, Vec3{1, 0, 0}) : cross(nbar, Vec3{0, 1, 0}));
@@ -169,7 +169,7 @@ std::vector<double> patch_curvature(const Surface& s, const std::vector<int>& tr
   std::vector<Vec3> normal(n, Vec3{0, 0, 0});
   for (int t : tris) {
     const Triangle& x = s.triangles[t];
-    const Vec3 a = cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]]);  // twice the area
+    const Vec3 a = area_normal(s, x);  // twice the area
     for (int v : x) normal[map.local.at(v)] = normal[map.local.at(v)] + a;
   }
   for (Vec3& m : normal) m = unit(m);

@@ -9,18 +9,14 @@
 
 #include "hexdom/inside.hpp"
 #include "hexdom/validate.hpp"
+#include "core/topology.hpp"
 
 namespace hexdom {
 
 double quad_pairing_ratio(const Surface& s) {
   const int nt = static_cast<int>(s.triangles.size());
   if (nt == 0) return 0.0;
-  std::map<std::array<int, 2>, std::vector<int>> edge_tris;
-  for (int t = 0; t < nt; ++t)
-    for (int k = 0; k < 3; ++k) {
-      const int a = s.triangles[t][k], b = s.triangles[t][(k + 1) % 3];
-      edge_tris[{std::min(a, b), std::max(a, b)}].push_back(t);
-    }
+  const std::map<Edge, std::vector<int>> edge_tris = triangles_at_edges(s.triangles);
   // How far from square the quad of two triangles across edge (a, b) is: the largest |corner - 90 deg|, or -1.
   auto badness = [&](int t1, int t2, int a, int b) {
     auto other = [&](int t) {

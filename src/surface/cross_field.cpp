@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <numeric>
+#include "core/topology.hpp"
 
 namespace hexdom {
 
@@ -39,7 +40,7 @@ SurfaceCrossField solve_cross_field(const Surface& s, const FeatureGraph& f) {
   std::vector<Vec3> normal(nv, Vec3{0, 0, 0});
   std::map<std::array<int, 2>, double> weight;
   for (const Triangle& t : s.triangles) {
-    const Vec3 n = unit(cross(s.points[t[1]] - s.points[t[0]], s.points[t[2]] - s.points[t[0]]));
+    const Vec3 n = unit(area_normal(s, t));
     for (int k = 0; k < 3; ++k) {
       const int a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
       const Vec3 u = s.points[b] - s.points[a], w = s.points[c] - s.points[a];
@@ -101,12 +102,10 @@ SurfaceCrossField solve_cross_field(const Surface& s, const FeatureGraph& f) {
               edges.end());
 
   // One problem per connected component.
-  std::vector<int> comp(nv);
-  std::iota(comp.begin(), comp.end(), 0);
-  std::function<int(int)> find = [&](int x) { return comp[x] == x ? x : comp[x] = find(comp[x]); };
-  for (const Edge& e : edges) comp[find(e.u)] = find(e.v);
+  UnionFind comp(nv);
+  for (const Edge& e : edges) comp.attach(e.u, e.v);
   std::map<int, std::vector<int>> components;
-  for (int v = 0; v < nv; ++v) components[find(v)].push_back(v);
+  for (int v = 0; v < nv; ++v) components[comp.find(v)].push_back(v);
   std::vector<int> local(nv, -1);
   for (const auto& [root, verts] : components) {
     if (verts.size() == 1 && excluded[verts[0]]) continue;  // a corner on its own: filled in below
@@ -126,7 +125,7 @@ SurfaceCrossField solve_cross_field(const Surface& s, const FeatureGraph& f) {
       trip.emplace_back(i + n, j + n, value.real());
     };
     for (const Edge& e : edges) {
-      if (find(e.u) != root) continue;
+      if (comp.find(e.u) != root) continue;
       // Energy w |z_v - r z_u|^2: L_uu += w, L_vv += w, L_vu -= w r, L_uv -= w conj(r).
       const int iu = local[e.u], iv = local[e.v];
       if (iu >= 0) add(iu, iu, e.w);

@@ -4,37 +4,19 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include "core/topology.hpp"
 
 namespace hexdom {
 
-namespace {
-
-struct Dsu {
-  std::vector<int> p;
-  explicit Dsu(std::size_t n) : p(n) { std::iota(p.begin(), p.end(), 0); }
-  int find(int x) { return p[x] == x ? x : p[x] = find(p[x]); }
-  void unite(int a, int b) {
-    a = find(a), b = find(b);
-    if (a != b) p[std::max(a, b)] = std::min(a, b);
-  }
-};
-}  // namespace
+namespace {}  // namespace
 
 FeatureGraph detect_features(const Surface& s, double angle, double corner_angle) {
   FeatureGraph g;
   const std::size_t nv = s.points.size(), nt = s.triangles.size();
-  std::map<std::array<int, 2>, std::vector<int>> edge_tris;
-  for (int t = 0; t < static_cast<int>(nt); ++t)
-    for (int k = 0; k < 3; ++k) {
-      int a = s.triangles[t][k], b = s.triangles[t][(k + 1) % 3];
-      edge_tris[{std::min(a, b), std::max(a, b)}].push_back(t);
-    }
-  auto normal = [&](int t) {
-    const Triangle& x = s.triangles[t];
-    return cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]]);
-  };
+  const std::map<Edge, std::vector<int>> edge_tris = triangles_at_edges(s.triangles);
+  auto normal = [&](int t) { return area_normal(s, s.triangles[t]); };
   const double cos_limit = std::cos(angle * pi / 180.0);
-  Dsu patches(nt);
+  UnionFind patches(nt);
   for (const auto& [e, tris] : edge_tris) {
     bool sharp = tris.size() != 2;
     if (!sharp) {

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/topology.hpp"
 #include "hexdom/error.hpp"
 
 namespace hexdom {
@@ -22,19 +23,6 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using KPoint = Kernel::Point_3;
 using Mesh = CGAL::Surface_mesh<KPoint>;
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int a, int b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 // One record per triangle side: undirected key, direction, triangle.
 struct Side {
@@ -80,16 +68,12 @@ void drop_unused_vertices(Surface& s, SurfaceReport& r) {
   r.unused_vertices = before - s.points.size();
 }
 
-Vec3 normal(const Surface& s, const Triangle& t) {
-  return cross(s.points[t[1]] - s.points[t[0]], s.points[t[2]] - s.points[t[0]]);
-}
-
 void measure(const Surface& s, SurfaceReport& r) {
   for (const Point& p : s.points) r.box.add(p);
   const Point o = 0.5 * (r.box.min + r.box.max);
   double min_angle = pi, volume = 0.0, area = 0.0;
   for (const Triangle& t : s.triangles) {
-    const Vec3 n = normal(s, t);
+    const Vec3 n = area_normal(s, t);
     area += 0.5 * norm(n);
     volume += det3(s.points[t[0]] - o, s.points[t[1]] - o, s.points[t[2]] - o) / 6.0;
     min_angle = std::min(min_angle, smallest_angle(s.points[t[0]], s.points[t[1]], s.points[t[2]]));
@@ -172,7 +156,7 @@ std::size_t count_sharp_edges(const Surface& s, double feature_angle) {
   std::size_t sharp = 0;
   for (std::size_t i = 0; i + 1 < sides.size(); ++i) {
     if (sides[i].lo != sides[i + 1].lo || sides[i].hi != sides[i + 1].hi) continue;
-    const Vec3 n1 = normal(s, s.triangles[sides[i].tri]), n2 = normal(s, s.triangles[sides[i + 1].tri]);
+    const Vec3 n1 = area_normal(s, s.triangles[sides[i].tri]), n2 = area_normal(s, s.triangles[sides[i + 1].tri]);
     const double l = norm(n1) * norm(n2);
     if (l > 0 && dot(n1, n2) / l < cos_limit) ++sharp;
   }

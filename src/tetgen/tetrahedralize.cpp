@@ -13,6 +13,7 @@
 #include <mutex>
 #include <string>
 
+#include "core/topology.hpp"
 #include "hexdom/error.hpp"
 #include "hexdom/inside.hpp"
 #include "tetgen/tetgen_run.hpp"
@@ -32,19 +33,15 @@ struct Header {
 // regions need not be numbered — 8 bytes per tet less in TetGen, in the pipe and here (a tenth of the background
 // mesh's peak).
 bool one_piece(const Surface& s) {
-  std::vector<int> parent(s.points.size());
-  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
-  auto root = [&](int v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
+  UnionFind pieces_of(s.points.size());
   for (const Triangle& t : s.triangles)
-    for (int k = 1; k < 3; ++k) parent[root(t[k])] = root(t[0]);
+    for (int k = 1; k < 3; ++k) pieces_of.unite(t[k], t[0]);
   int pieces = 0;
   std::vector<char> used(s.points.size(), 0);
   for (const Triangle& t : s.triangles)
     for (int v : t) used[v] = 1;
-  for (std::size_t v = 0; v < parent.size(); ++v) pieces += used[v] && root(static_cast<int>(v)) == static_cast<int>(v);
+  for (std::size_t v = 0; v < s.points.size(); ++v)
+    pieces += used[v] && pieces_of.find(static_cast<int>(v)) == static_cast<int>(v);
   return pieces == 1;
 }
 
