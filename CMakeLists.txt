@@ -67,6 +67,9 @@ add_library(hexdom_core
   src/surface/features.cpp
   src/surface/validate.cpp
   src/resample/boundary_resample.cpp
+  src/resample/resample_accept.cpp
+  src/resample/resample_curves.cpp
+  src/resample/resample_patch.cpp
   src/resample/patch_charts.cpp
   src/resample/patch_cuts.cpp
   src/resample/patch_map.cpp

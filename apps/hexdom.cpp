@@ -332,10 +332,163 @@ int run_compare(const Global& g, const CompareArgs& a) {
   return 0;
 }
 
+// Every subcommand's options, and which one was given.
+struct Commands {
+  std::string input;
+  bool json = false;
+  double feature_angle = hexdom::defaults::feature_angle;
+  MeshArgs mesh_args;  // mesh and recombine
+  SurfaceArgs surface_args;
+  CompareArgs compare_args;
+  FieldArgs field_args;
+  CLI::App *check = nullptr, *stats = nullptr, *mesh = nullptr, *surface_cmd = nullptr, *compare = nullptr,
+           *field = nullptr, *recombine = nullptr;
+};
+
+std::string size_help() {
+  return "(default: the bounding-box diagonal / " + shown(hexdom::defaults::size_divisor) + ")";
+}
+std::string angle_help() {
+  return "Dihedral angle (degrees) above which an edge is sharp (default " + shown(hexdom::defaults::feature_angle) +
+         ")";
+}
+
+void add_check_and_stats(CLI::App& app, Commands& c) {
+  c.check = app.add_subcommand("check", "Read and validate a closed surface; print what was found");
+  c.check->add_option("input", c.input, "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh)")->required();
+  c.check->add_flag("--json", c.json, "Print a JSON report instead of the summary");
+  c.check->add_option("--feature-angle", c.feature_angle, angle_help())->check(CLI::Range(0.0, 180.0));
+
+  c.stats = app.add_subcommand("stats", "Hex ratio, validity, quality and conformity of a mixed mesh");
+  c.stats->add_option("mesh", c.input, "Mesh file (.msh 2.2/4.1, .vtu)")->required();
+  c.stats->add_flag("--json", c.json, "Print a JSON report instead of the summary");
+}
+
+void add_mesh(CLI::App& app, Commands& c) {
+  c.mesh = app.add_subcommand("mesh", "Surface in, volume mesh out (the whole pipeline)");
+  c.mesh->add_option("input", c.input, "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh)")->required();
+  c.mesh->add_option("-o,--output", c.mesh_args.output, "Output mesh (.vtu or .msh)")->required();
+  c.mesh->add_option("--size", c.mesh_args.options.size, "Target edge length h " + size_help())
+      ->check(CLI::PositiveNumber);
+  c.mesh->add_option("--feature-angle", c.mesh_args.options.feature_angle, angle_help())->check(CLI::Range(0.0, 180.0));
+  c.mesh->add_flag("--binary", c.mesh_args.binary, "Binary .msh instead of ASCII");
+  c.mesh->add_option("--report", c.mesh_args.report, "Write a JSON report (docs/report-schema.md)");
+  add_recombine_options(c.mesh, c.mesh_args.options.recombine);
+  add_optimize_option(c.mesh, c.mesh_args.options.optimize);
+  add_picture_options(c.mesh, c.mesh_args.picture, "cells coloured by type, as the paper's Figs. 6, 8, 9");
+  c.mesh->add_option("--picture-order", c.mesh_args.picture.order_png,
+                     "Write a PNG cut view coloured by insertion order (the paper's Fig. 5(d))");
+  const std::map<std::string, hexdom::Insertion> insertions{{"smooth", hexdom::Insertion::smooth},
+                                                            {"frontal", hexdom::Insertion::frontal}};
+  c.mesh
+      ->add_option("--insertion", c.mesh_args.options.insertion.mode,
+                   "Point insertion queue: smooth (by frame-field smoothness, default) | frontal (FIFO, the baseline)")
+      ->transform(CLI::CheckedTransformer(insertions));
+  c.mesh->add_option("--seed", c.mesh_args.options.insertion.seed,
+                     "Ties in the insertion queues (boundary and volume) broken by a hash of this seed instead of by "
+                     "age (0, the default); each seed gives its own mesh, the same one every time");
+  c.mesh
+      ->add_option("--exclusion", c.mesh_args.options.insertion.exclusion,
+                   "Kept points at least this * h apart (default " + shown(hexdom::defaults::exclusion_smooth) +
+                       " smooth, " + shown(hexdom::defaults::exclusion_frontal) + " frontal)")
+      ->check(CLI::Range(0.1, 1.5));
+  c.mesh
+      ->add_option("--smooth-iterations", c.mesh_args.options.frames.iterations,
+                   "Frame smoothing sweeps (default " + shown(hexdom::defaults::smooth_iterations) + ")")
+      ->check(CLI::NonNegativeNumber);
+  add_frame_init_option(c.mesh, c.mesh_args.options.frames);
+  const std::map<std::string, hexdom::BoundaryMode> boundary_modes{{"resample", hexdom::BoundaryMode::resample},
+                                                                   {"keep", hexdom::BoundaryMode::keep}};
+  c.mesh
+      ->add_option("--surface", c.mesh_args.options.boundary,
+                   "resample (default): new boundary points along the cross field, patch by patch; a patch that "
+                   "cannot be resampled keeps its input triangles, and past half the area the whole input is kept, "
+                   "saying why; keep: the input triangles are the boundary")
+      ->transform(CLI::CheckedTransformer(boundary_modes));
+}
+
+void add_surface(CLI::App& app, Commands& c) {
+  c.surface_cmd = app.add_subcommand("surface", "Resample the boundary along the cross field");
+  c.surface_cmd->add_option("input", c.input, "Surface file")->required();
+  c.surface_cmd->add_option("-o,--output", c.surface_args.output, "Output surface (.vtu or .msh)")->required();
+  c.surface_cmd->add_option("--size", c.surface_args.options.resample.size, "Spacing h " + size_help())
+      ->check(CLI::PositiveNumber);
+  c.surface_cmd->add_option("--feature-angle", c.surface_args.options.feature_angle, angle_help())
+      ->check(CLI::Range(0.0, 180.0));
+  c.surface_cmd->add_option("--report", c.surface_args.report, "Write a JSON report (docs/report-schema.md)");
+  c.surface_cmd->add_option(
+      "--seed", c.surface_args.options.resample.seed,
+      "Ties in the insertion queue broken by a hash of this seed instead of by age (0, the default)");
+  c.surface_cmd->add_option("--insertion", c.surface_args.options.resample.mode, "smooth (default) | frontal")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, hexdom::Insertion>{
+          {"smooth", hexdom::Insertion::smooth}, {"frontal", hexdom::Insertion::frontal}}));
+}
+
+void add_compare(CLI::App& app, Commands& c) {
+  c.compare = app.add_subcommand("compare", "Frontal against smoothness-ordered insertion: the paper's Table 1");
+  c.compare->add_option("inputs", c.compare_args.inputs, "Surface files")->required();
+  c.compare->add_option("--size", c.compare_args.sizes, "Target edge length " + size_help())
+      ->check(CLI::PositiveNumber)
+      ->expected(1);
+  c.compare->add_option("--sizes", c.compare_args.sizes, "Several sizes, comma separated")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
+  const std::map<std::string, hexdom::TableFormat> formats{{"text", hexdom::TableFormat::text},
+                                                           {"markdown", hexdom::TableFormat::markdown},
+                                                           {"csv", hexdom::TableFormat::csv},
+                                                           {"json", hexdom::TableFormat::json}};
+  c.compare->add_option("--format", c.compare_args.format, "text (default) | markdown | csv | json")
+      ->transform(CLI::CheckedTransformer(formats));
+  c.compare->add_option("--report", c.compare_args.report, "Write every run's JSON report to this file");
+  c.compare->add_option("--smooth-iterations", c.compare_args.options.frames.iterations, "Frame smoothing sweeps")
+      ->check(CLI::NonNegativeNumber);
+  add_frame_init_option(c.compare, c.compare_args.options.frames);
+  c.compare->add_option("--seed", c.compare_args.options.insertion.seed,
+                        "Tie-break seed of the insertion queue (0: by age)");
+  add_recombine_options(c.compare, c.compare_args.options.recombine);
+  add_optimize_option(c.compare, c.compare_args.options.optimize);
+  add_picture_options(c.compare, c.compare_args.picture, "frontal and smooth side by side");
+}
+
+void add_field(CLI::App& app, Commands& c) {
+  c.field = app.add_subcommand("field", "Cross field, 3D frame field and smoothness, for inspection");
+  c.field->add_option("input", c.input, "Surface file")->required();
+  c.field->add_option("-o,--output", c.field_args.output, "Output .vtu (the surface goes to <stem>_surface.vtu)")
+      ->required();
+  c.field->add_option("--size", c.field_args.options.frames.size, "Background edge length h " + size_help())
+      ->check(CLI::PositiveNumber);
+  c.field
+      ->add_option("--smooth-iterations", c.field_args.options.frames.iterations,
+                   "Smoothing sweeps at most (default " + shown(hexdom::defaults::smooth_iterations) + ")")
+      ->check(CLI::NonNegativeNumber);
+  add_frame_init_option(c.field, c.field_args.options.frames);
+  c.field->add_option("--feature-angle", c.field_args.options.feature_angle, angle_help())
+      ->check(CLI::Range(0.0, 180.0));
+  const std::map<std::string, hexdom::SmoothnessEstimator> estimators{
+      {"minimal-rotation", hexdom::SmoothnessEstimator::minimal_rotation},
+      {"paper", hexdom::SmoothnessEstimator::paper}};
+  c.field
+      ->add_option("--estimator", c.field_args.options.frames.estimator,
+                   "Smoothness estimator: minimal-rotation (default) | paper")
+      ->transform(CLI::CheckedTransformer(estimators));
+  add_picture_options(c.field, c.field_args.picture, "the smoothness on the background mesh (the paper's Fig. 7)");
+  c.field->add_option("--report", c.field_args.report, "Write a JSON report (docs/report-schema.md)");
+}
+
+void add_recombine(CLI::App& app, Commands& c) {
+  c.recombine = app.add_subcommand("recombine", "Recombine a tetrahedral mesh into a hex-dominant one");
+  c.recombine->add_option("input", c.input, "Tetrahedral mesh (.msh 2.2/4.1, .vtu), made by anyone")->required();
+  c.recombine->add_option("-o,--output", c.mesh_args.output, "Output mesh (.vtu or .msh)")->required();
+  c.recombine->add_flag("--binary", c.mesh_args.binary, "Binary .msh instead of ASCII");
+  c.recombine->add_option("--report", c.mesh_args.report, "Write a JSON report (docs/report-schema.md)");
+  add_recombine_options(c.recombine, c.mesh_args.options.recombine);
+  add_optimize_option(c.recombine, c.mesh_args.options.optimize);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  hexdom::map_large_buffers_separately();  // peak memory: docs/BENCHMARKS.md
+  hexdom::map_large_buffers_separately();  // peak memory: docs/benchmarks.md
   CLI::App app{"hexdom: hex-dominant volume meshes from closed surfaces"};
   app.set_version_flag("--version", std::string("hexdom ") + HEXDOM_VERSION);
   app.require_subcommand(1);
@@ -344,131 +497,13 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", g.quiet, "Print nothing but errors");
   app.add_flag("-v,--verbose", g.verbose, "Print each stage's figures too (mesh, recombine)");
   app.add_option("--threads", g.threads, "Worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
-
-  std::string input;
-  bool json = false;
-  double feature_angle = hexdom::defaults::feature_angle;
-  const std::string size_help = "(default: the bounding-box diagonal / " + shown(hexdom::defaults::size_divisor) + ")";
-  const std::string angle_help =
-      "Dihedral angle (degrees) above which an edge is sharp (default " + shown(hexdom::defaults::feature_angle) + ")";
-
-  auto* check = app.add_subcommand("check", "Read and validate a closed surface; print what was found");
-  check->add_option("input", input, "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh)")->required();
-  check->add_flag("--json", json, "Print a JSON report instead of the summary");
-  check->add_option("--feature-angle", feature_angle, angle_help)->check(CLI::Range(0.0, 180.0));
-
-  auto* stats = app.add_subcommand("stats", "Hex ratio, validity, quality and conformity of a mixed mesh");
-  stats->add_option("mesh", input, "Mesh file (.msh 2.2/4.1, .vtu)")->required();
-  stats->add_flag("--json", json, "Print a JSON report instead of the summary");
-
-  MeshArgs mesh_args;
-  auto* mesh = app.add_subcommand("mesh", "Surface in, volume mesh out (the whole pipeline)");
-  mesh->add_option("input", input, "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh)")->required();
-  mesh->add_option("-o,--output", mesh_args.output, "Output mesh (.vtu or .msh)")->required();
-  mesh->add_option("--size", mesh_args.options.size, "Target edge length h " + size_help)->check(CLI::PositiveNumber);
-  mesh->add_option("--feature-angle", mesh_args.options.feature_angle, angle_help)->check(CLI::Range(0.0, 180.0));
-  mesh->add_flag("--binary", mesh_args.binary, "Binary .msh instead of ASCII");
-  mesh->add_option("--report", mesh_args.report, "Write a JSON report (docs/report-schema.md)");
-  add_recombine_options(mesh, mesh_args.options.recombine);
-  add_optimize_option(mesh, mesh_args.options.optimize);
-  add_picture_options(mesh, mesh_args.picture, "cells coloured by type, as the paper's Figs. 6, 8, 9");
-  mesh->add_option("--picture-order", mesh_args.picture.order_png,
-                   "Write a PNG cut view coloured by insertion order (the paper's Fig. 5(d))");
-  const std::map<std::string, hexdom::Insertion> insertions{{"smooth", hexdom::Insertion::smooth},
-                                                            {"frontal", hexdom::Insertion::frontal}};
-  mesh->add_option("--insertion", mesh_args.options.insertion.mode,
-                   "Point insertion queue: smooth (by frame-field smoothness, default) | frontal (FIFO, the baseline)")
-      ->transform(CLI::CheckedTransformer(insertions));
-  mesh->add_option("--seed", mesh_args.options.insertion.seed,
-                   "Ties in the insertion queues (boundary and volume) broken by a hash of this seed instead of by "
-                   "age (0, the default); each seed gives its own mesh, the same one every time");
-  mesh->add_option("--exclusion", mesh_args.options.insertion.exclusion,
-                   "Kept points at least this * h apart (default " + shown(hexdom::defaults::exclusion_smooth) +
-                       " smooth, " + shown(hexdom::defaults::exclusion_frontal) + " frontal)")
-      ->check(CLI::Range(0.1, 1.5));
-  mesh->add_option("--smooth-iterations", mesh_args.options.frames.iterations,
-                   "Frame smoothing sweeps (default " + shown(hexdom::defaults::smooth_iterations) + ")")
-      ->check(CLI::NonNegativeNumber);
-  add_frame_init_option(mesh, mesh_args.options.frames);
-  const std::map<std::string, hexdom::BoundaryMode> boundary_modes{{"resample", hexdom::BoundaryMode::resample},
-                                                                   {"keep", hexdom::BoundaryMode::keep}};
-  mesh->add_option("--surface", mesh_args.options.boundary,
-                   "resample (default): new boundary points along the cross field, patch by patch; a patch that "
-                   "cannot be resampled keeps its input triangles, and past half the area the whole input is kept, "
-                   "saying why; keep: the input triangles are the boundary")
-      ->transform(CLI::CheckedTransformer(boundary_modes));
-
-  SurfaceArgs surface_args;
-  auto* surface_cmd = app.add_subcommand("surface", "Resample the boundary along the cross field");
-  surface_cmd->add_option("input", input, "Surface file")->required();
-  surface_cmd->add_option("-o,--output", surface_args.output, "Output surface (.vtu or .msh)")->required();
-  surface_cmd->add_option("--size", surface_args.options.resample.size, "Spacing h " + size_help)
-      ->check(CLI::PositiveNumber);
-  surface_cmd->add_option("--feature-angle", surface_args.options.feature_angle, angle_help)
-      ->check(CLI::Range(0.0, 180.0));
-  surface_cmd->add_option("--report", surface_args.report, "Write a JSON report (docs/report-schema.md)");
-  surface_cmd->add_option(
-      "--seed", surface_args.options.resample.seed,
-      "Ties in the insertion queue broken by a hash of this seed instead of by age (0, the default)");
-  surface_cmd->add_option("--insertion", surface_args.options.resample.mode, "smooth (default) | frontal")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, hexdom::Insertion>{
-          {"smooth", hexdom::Insertion::smooth}, {"frontal", hexdom::Insertion::frontal}}));
-
-  CompareArgs compare_args;
-  auto* compare = app.add_subcommand("compare", "Frontal against smoothness-ordered insertion: the paper's Table 1");
-  compare->add_option("inputs", compare_args.inputs, "Surface files")->required();
-  compare->add_option("--size", compare_args.sizes, "Target edge length " + size_help)
-      ->check(CLI::PositiveNumber)
-      ->expected(1);
-  compare->add_option("--sizes", compare_args.sizes, "Several sizes, comma separated")
-      ->delimiter(',')
-      ->check(CLI::PositiveNumber);
-  const std::map<std::string, hexdom::TableFormat> formats{{"text", hexdom::TableFormat::text},
-                                                           {"markdown", hexdom::TableFormat::markdown},
-                                                           {"csv", hexdom::TableFormat::csv},
-                                                           {"json", hexdom::TableFormat::json}};
-  compare->add_option("--format", compare_args.format, "text (default) | markdown | csv | json")
-      ->transform(CLI::CheckedTransformer(formats));
-  compare->add_option("--report", compare_args.report, "Write every run's JSON report to this file");
-  compare->add_option("--smooth-iterations", compare_args.options.frames.iterations, "Frame smoothing sweeps")
-      ->check(CLI::NonNegativeNumber);
-  add_frame_init_option(compare, compare_args.options.frames);
-  compare->add_option("--seed", compare_args.options.insertion.seed,
-                      "Tie-break seed of the insertion queue (0: by age)");
-  add_recombine_options(compare, compare_args.options.recombine);
-  add_optimize_option(compare, compare_args.options.optimize);
-  add_picture_options(compare, compare_args.picture, "frontal and smooth side by side");
-
-  FieldArgs field_args;
-  auto* field = app.add_subcommand("field", "Cross field, 3D frame field and smoothness, for inspection");
-  field->add_option("input", input, "Surface file")->required();
-  field->add_option("-o,--output", field_args.output, "Output .vtu (the surface goes to <stem>_surface.vtu)")
-      ->required();
-  field->add_option("--size", field_args.options.frames.size, "Background edge length h " + size_help)
-      ->check(CLI::PositiveNumber);
-  field
-      ->add_option("--smooth-iterations", field_args.options.frames.iterations,
-                   "Smoothing sweeps at most (default " + shown(hexdom::defaults::smooth_iterations) + ")")
-      ->check(CLI::NonNegativeNumber);
-  add_frame_init_option(field, field_args.options.frames);
-  field->add_option("--feature-angle", field_args.options.feature_angle, angle_help)->check(CLI::Range(0.0, 180.0));
-  const std::map<std::string, hexdom::SmoothnessEstimator> estimators{
-      {"minimal-rotation", hexdom::SmoothnessEstimator::minimal_rotation},
-      {"paper", hexdom::SmoothnessEstimator::paper}};
-  field
-      ->add_option("--estimator", field_args.options.frames.estimator,
-                   "Smoothness estimator: minimal-rotation (default) | paper")
-      ->transform(CLI::CheckedTransformer(estimators));
-  add_picture_options(field, field_args.picture, "the smoothness on the background mesh (the paper's Fig. 7)");
-  field->add_option("--report", field_args.report, "Write a JSON report (docs/report-schema.md)");
-
-  auto* recombine = app.add_subcommand("recombine", "Recombine a tetrahedral mesh into a hex-dominant one");
-  recombine->add_option("input", input, "Tetrahedral mesh (.msh 2.2/4.1, .vtu), made by anyone")->required();
-  recombine->add_option("-o,--output", mesh_args.output, "Output mesh (.vtu or .msh)")->required();
-  recombine->add_flag("--binary", mesh_args.binary, "Binary .msh instead of ASCII");
-  recombine->add_option("--report", mesh_args.report, "Write a JSON report (docs/report-schema.md)");
-  add_recombine_options(recombine, mesh_args.options.recombine);
-  add_optimize_option(recombine, mesh_args.options.optimize);
+  Commands c;
+  add_check_and_stats(app, c);
+  add_mesh(app, c);
+  add_surface(app, c);
+  add_compare(app, c);
+  add_field(app, c);
+  add_recombine(app, c);
 
   try {
     app.parse(argc, argv);
@@ -483,13 +518,13 @@ int main(int argc, char** argv) {
     threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                     static_cast<std::size_t>(g.threads));
   try {
-    if (check->parsed()) return run_check(g, input, json, feature_angle);
-    if (stats->parsed()) return run_stats(g, input, json);
-    if (mesh->parsed()) return run_mesh(g, input, mesh_args);
-    if (recombine->parsed()) return run_recombine(g, input, mesh_args);
-    if (field->parsed()) return run_field(g, input, field_args);
-    if (compare->parsed()) return run_compare(g, compare_args);
-    if (surface_cmd->parsed()) return run_surface(g, input, surface_args);
+    if (c.check->parsed()) return run_check(g, c.input, c.json, c.feature_angle);
+    if (c.stats->parsed()) return run_stats(g, c.input, c.json);
+    if (c.mesh->parsed()) return run_mesh(g, c.input, c.mesh_args);
+    if (c.recombine->parsed()) return run_recombine(g, c.input, c.mesh_args);
+    if (c.field->parsed()) return run_field(g, c.input, c.field_args);
+    if (c.compare->parsed()) return run_compare(g, c.compare_args);
+    if (c.surface_cmd->parsed()) return run_surface(g, c.input, c.surface_args);
   } catch (const Error& e) {
     std::cerr << "hexdom: " << e.what() << "\n";
     return static_cast<int>(e.code());

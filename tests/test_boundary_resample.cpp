@@ -512,7 +512,7 @@ TEST(Pipeline, QuadFoldLimitIsHonoured) {
 }
 
 // The paper's size (h = 0.045, about 16 k vertices, the paper's Table 1 row): labelled `paper` in ctest. Conforming,
-// the paper's 95.5 % by volume is reached (95.5 measured), its 81.1 % by number is not (77.8: docs/BENCHMARKS.md);
+// the paper's 95.5 % by volume is reached (95.5 measured), its 81.1 % by number is not (77.8: docs/benchmarks.md);
 // the floors are what this implementation does, with margin.
 TEST(PaperSize, CubeHemisphereSmoothBeatsFrontal) {
   MeshOptions o;

@@ -1,6 +1,6 @@
 // Handing freed heap back to the system. glibc keeps freed blocks for reuse, and the stages allocate differently:
 // the background field's hundreds of MB of small blocks, once freed, would stay in the process under the
-// recombination's own. Given back, the peak is the larger stage's instead of their sum (docs/BENCHMARKS.md).
+// recombination's own. Given back, the peak is the larger stage's instead of their sum (docs/benchmarks.md).
 #pragma once
 #if defined(__GLIBC__)
 #include <malloc.h>

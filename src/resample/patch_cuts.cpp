@@ -161,8 +161,7 @@ bool patch_is_planar(const Surface& s, const std::vector<int>& tris) {
   const Vec3 nbar = unit(mean);
   for (int t : tris) {
     const Triangle& x = s.triangles[t];
-    if (dot(unit(area_normal(s, x)), nbar) <= 0.9995)
-      return false;
+    if (dot(unit(area_normal(s, x)), nbar) <= 0.9995) return false;
   }
   return true;
 }

@@ -7,9 +7,9 @@
 #include <map>
 #include <vector>
 
+#include "core/topology.hpp"
 #include "hexdom/inside.hpp"
 #include "hexdom/validate.hpp"
-#include "core/topology.hpp"
 
 namespace hexdom {
 

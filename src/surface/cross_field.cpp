@@ -31,6 +31,78 @@ Vec3 transport(const Vec3& a, const Vec3& b, const Vec3& v) {
   return c * v + s * cross(k, v) + (1 - c) * dot(k, v) * k;
 }
 
+// An edge with the transport between its vertices' tangent bases: a direction at angle t in u's basis has angle
+// t + phi in v's basis.
+struct TransportEdge {
+  int u, v;
+  double w;
+  Complex r;  // exp(4 i phi)
+};
+
+// The cross field on one connected component (vertices `verts`, its edges `edges`): the Laplacian of z = e^{4 i
+// theta} solved with the constrained vertices fixed, or with none fixed its smallest eigenvector. `local` is scratch
+// (per vertex, -1 outside the unknowns); z is written at the free vertices.
+void solve_component(const std::vector<int>& verts, const std::vector<TransportEdge>& edges,
+                     const std::vector<char>& constrained, std::vector<int>& local, std::vector<Complex>& z,
+                     std::size_t& unconstrained) {
+  bool any = false;
+  for (int v : verts) any = any || constrained[v];
+  // Unknowns: the free vertices (all of them when nothing is fixed), real and imaginary parts.
+  int n = 0;
+  for (int v : verts)
+    if (!constrained[v] || !any) local[v] = n++;
+  if (n == 0) return;
+  std::vector<Eigen::Triplet<double>> trip;
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * n);
+  auto add = [&](int i, int j, Complex value) {  // complex entry L_ij in the real 2x2 block form
+    trip.emplace_back(i, j, value.real());
+    trip.emplace_back(i, j + n, -value.imag());
+    trip.emplace_back(i + n, j, value.imag());
+    trip.emplace_back(i + n, j + n, value.real());
+  };
+  for (const TransportEdge& e : edges) {
+    // Energy w |z_v - r z_u|^2: L_uu += w, L_vv += w, L_vu -= w r, L_uv -= w conj(r).
+    const int iu = local[e.u], iv = local[e.v];
+    if (iu >= 0) add(iu, iu, e.w);
+    if (iv >= 0) add(iv, iv, e.w);
+    if (iu >= 0 && iv >= 0) {
+      add(iv, iu, -e.w * e.r);
+      add(iu, iv, -e.w * std::conj(e.r));
+    } else if (iv >= 0) {  // u fixed
+      const Complex b = e.w * e.r * z[e.u];
+      rhs[iv] += b.real(), rhs[iv + n] += b.imag();
+    } else if (iu >= 0) {  // v fixed
+      const Complex b = e.w * std::conj(e.r) * z[e.v];
+      rhs[iu] += b.real(), rhs[iu + n] += b.imag();
+    }
+  }
+  Eigen::SparseMatrix<double> L(2 * n, 2 * n);
+  L.setFromTriplets(trip.begin(), trip.end());
+  Eigen::VectorXd x;
+  if (any) {
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(L);
+    x = solver.solve(rhs);
+  } else {
+    // No feature: the smallest eigenvector, by inverse iteration on a slightly shifted Laplacian.
+    ++unconstrained;
+    double trace = 0;
+    for (int k = 0; k < L.outerSize(); ++k)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(L, k); it; ++it)
+        if (it.row() == it.col()) trace += it.value();
+    Eigen::SparseMatrix<double> I(2 * n, 2 * n);
+    I.setIdentity();
+    Eigen::SparseMatrix<double> shifted = L + (1e-8 * trace / (2 * n)) * I;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(shifted);
+    x = Eigen::VectorXd::Ones(2 * n);
+    for (int it = 0; it < 40; ++it) {
+      x = solver.solve(x);
+      x /= x.norm();
+    }
+  }
+  for (int v : verts)
+    if (local[v] >= 0) z[v] = Complex(x[local[v]], x[local[v] + n]);
+}
+
 }  // namespace
 
 SurfaceCrossField solve_cross_field(const Surface& s, const FeatureGraph& f) {
@@ -59,13 +131,7 @@ SurfaceCrossField solve_cross_field(const Surface& s, const FeatureGraph& f) {
     e1[v] = tangent_reference(normal[v]);
     e2[v] = cross(normal[v], e1[v]);
   }
-  // Edges with the transport: a direction at angle t in u's basis has angle t + phi in v's basis.
-  struct Edge {
-    int u, v;
-    double w;
-    Complex r;  // exp(4 i phi)
-  };
-  std::vector<Edge> edges;
+  std::vector<TransportEdge> edges;
   edges.reserve(weight.size());
   for (const auto& [e, w] : weight) {
     const Vec3 moved = transport(normal[e[0]], normal[e[1]], e1[e[0]]);
@@ -98,74 +164,22 @@ SurfaceCrossField solve_cross_field(const Surface& s, const FeatureGraph& f) {
   // neighbours' mean afterwards.
   std::vector<char> excluded(nv, 0);
   for (int v = 0; v < nv; ++v) excluded[v] = f.is_corner[v] && !out.constrained[v];
-  edges.erase(std::remove_if(edges.begin(), edges.end(), [&](const Edge& e) { return excluded[e.u] || excluded[e.v]; }),
+  edges.erase(std::remove_if(edges.begin(), edges.end(),
+                             [&](const TransportEdge& e) { return excluded[e.u] || excluded[e.v]; }),
               edges.end());
 
   // One problem per connected component.
   UnionFind comp(nv);
-  for (const Edge& e : edges) comp.attach(e.u, e.v);
+  for (const TransportEdge& e : edges) comp.attach(e.u, e.v);
   std::map<int, std::vector<int>> components;
   for (int v = 0; v < nv; ++v) components[comp.find(v)].push_back(v);
   std::vector<int> local(nv, -1);
   for (const auto& [root, verts] : components) {
     if (verts.size() == 1 && excluded[verts[0]]) continue;  // a corner on its own: filled in below
-    bool any = false;
-    for (int v : verts) any = any || out.constrained[v];
-    // Unknowns: the free vertices (all of them when nothing is fixed), real and imaginary parts.
-    int n = 0;
-    for (int v : verts)
-      if (!out.constrained[v] || !any) local[v] = n++;
-    if (n == 0) continue;
-    std::vector<Eigen::Triplet<double>> trip;
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * n);
-    auto add = [&](int i, int j, Complex value) {  // complex entry L_ij in the real 2x2 block form
-      trip.emplace_back(i, j, value.real());
-      trip.emplace_back(i, j + n, -value.imag());
-      trip.emplace_back(i + n, j, value.imag());
-      trip.emplace_back(i + n, j + n, value.real());
-    };
-    for (const Edge& e : edges) {
-      if (comp.find(e.u) != root) continue;
-      // Energy w |z_v - r z_u|^2: L_uu += w, L_vv += w, L_vu -= w r, L_uv -= w conj(r).
-      const int iu = local[e.u], iv = local[e.v];
-      if (iu >= 0) add(iu, iu, e.w);
-      if (iv >= 0) add(iv, iv, e.w);
-      if (iu >= 0 && iv >= 0) {
-        add(iv, iu, -e.w * e.r);
-        add(iu, iv, -e.w * std::conj(e.r));
-      } else if (iv >= 0) {  // u fixed
-        const Complex b = e.w * e.r * z[e.u];
-        rhs[iv] += b.real(), rhs[iv + n] += b.imag();
-      } else if (iu >= 0) {  // v fixed
-        const Complex b = e.w * std::conj(e.r) * z[e.v];
-        rhs[iu] += b.real(), rhs[iu + n] += b.imag();
-      }
-    }
-    Eigen::SparseMatrix<double> L(2 * n, 2 * n);
-    L.setFromTriplets(trip.begin(), trip.end());
-    Eigen::VectorXd x;
-    if (any) {
-      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(L);
-      x = solver.solve(rhs);
-    } else {
-      // No feature: the smallest eigenvector, by inverse iteration on a slightly shifted Laplacian.
-      ++out.unconstrained_components;
-      double trace = 0;
-      for (int k = 0; k < L.outerSize(); ++k)
-        for (Eigen::SparseMatrix<double>::InnerIterator it(L, k); it; ++it)
-          if (it.row() == it.col()) trace += it.value();
-      Eigen::SparseMatrix<double> I(2 * n, 2 * n);
-      I.setIdentity();
-      Eigen::SparseMatrix<double> shifted = L + (1e-8 * trace / (2 * n)) * I;
-      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(shifted);
-      x = Eigen::VectorXd::Ones(2 * n);
-      for (int it = 0; it < 40; ++it) {
-        x = solver.solve(x);
-        x /= x.norm();
-      }
-    }
-    for (int v : verts)
-      if (local[v] >= 0) z[v] = Complex(x[local[v]], x[local[v] + n]);
+    std::vector<TransportEdge> own;
+    for (const TransportEdge& e : edges)
+      if (comp.find(e.u) == root) own.push_back(e);
+    solve_component(verts, own, out.constrained, local, z, out.unconstrained_components);
   }
 
   for (int v = 0; v < nv; ++v)
@@ -190,7 +204,7 @@ SurfaceCrossField solve_cross_field(const Surface& s, const FeatureGraph& f) {
   // Smoothness: the mean cross angle to the neighbours, in [0, pi/4], mapped to [1, 0].
   std::vector<double> sum(nv, 0.0);
   std::vector<int> count(nv, 0);
-  for (const Edge& e : edges) {
+  for (const TransportEdge& e : edges) {
     const Complex zu = std::abs(z[e.u]) > 0 ? z[e.u] / std::abs(z[e.u]) : Complex(1, 0);
     const Complex zv = std::abs(z[e.v]) > 0 ? z[e.v] / std::abs(z[e.v]) : Complex(1, 0);
     const double delta = std::fabs(std::arg(zv * std::conj(e.r * zu))) / 4;
