@@ -1,16 +1,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(hexdom_tests
-  test_quality.cpp
-  test_validate.cpp
+  test_core.cpp
+  test_surface.cpp
   test_io.cpp
   test_cli.cpp
-  test_tetrahedralize.cpp
+  test_tetgen.cpp
   test_recombine.cpp
-  test_frame_field.cpp
-  test_point_insertion.cpp
-  test_boundary_resample.cpp
+  test_field.cpp
+  test_insertion.cpp
+  test_pipeline.cpp
+  test_resample.cpp
   test_picture.cpp
+  test_report.cpp
   test_real_meshes.cpp
   test_optimize.cpp
 )

@@ -157,11 +157,16 @@ TEST(Cli, RecombineATetMeshFile) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["cells"],
             nlohmann::json::parse(r.out)["cells_by_type"]["tetrahedron"]["count"]);
-  r = run_hexdom("recombine -q " + tets.string() + " -o " + out.string());
+  const fs::path report = dir / "recombine.json";
+  r = run_hexdom("-v recombine " + tets.string() + " -o " + out.string() + " --report " + report.string());
   ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("peak memory"), std::string::npos) << r.out;  // -v: each stage's figures
+  const auto rep = nlohmann::json::parse(slurp(report));
+  EXPECT_EQ(rep["schema"], "hexdom.recombine");
   r = run_hexdom("stats --json " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(rep["stats"]["cells"], doc["cells"]);
   EXPECT_EQ(doc["conformity"]["conforming"], true);
   EXPECT_EQ(doc["validity"]["valid"], true);
   EXPECT_GT(doc["cells_by_type"]["hexahedron"]["count"].get<int>(), 0);

@@ -66,7 +66,8 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
   EXPECT_NEAR(s.volume, r.surface.volume, 5e-3 * r.surface.volume);
   EXPECT_GT(s.by_type[static_cast<int>(CellType::hex)].count, 0u);
   lattice::expect_cells_within_limits(r.mesh);
-  // Floors by volume on parts whose boundary resamples, wholly or partly (measured 68.0, 72.5, 43.3 %: docs/benchmarks.md).
+  // Floors by volume on parts whose boundary resamples, wholly or partly (measured 68.0, 72.5, 43.3 %:
+  // docs/benchmarks.md).
   const std::map<std::string, double> floor{{"fandisk.off", 0.60}, {"t20_data_gmsh.msh", 0.65}, {"joint.off", 0.36}};
   if (const auto it = floor.find(GetParam()); it != floor.end()) EXPECT_GE(s.hex_ratio_volume, it->second);
   std::printf("%s: %zu vertices, %zu cells, hex ratio %.1f %% / %.1f %%, volume %+.3f %%%s\n", GetParam(), s.vertices,

@@ -1,8 +1,14 @@
+// The core: cell quality and volumes, mesh statistics, the inside test and the thinnest wall.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "fixtures.hpp"
+#include "hexdom/inside.hpp"
+#include "hexdom/pipeline.hpp"
 #include "hexdom/quality.hpp"
 #include "hexdom/stats.hpp"
 
@@ -182,4 +188,27 @@ TEST(Stats, PrismAndPyramidFillACube) {
   EXPECT_EQ(s.by_type[1].count, 3u);
   EXPECT_TRUE(s.conforming());
   EXPECT_TRUE(s.valid());
+}
+
+// The thinnest wall: a cylinder of radius 1 and height 2 is 2 across (1.995 between the flats of its 32 sides);
+// squashed to 0.2, 0.2 thick (top centre to bottom centre). The pipeline says so when h is above it.
+TEST(InsideTest, ThinnestWallOfACylinderAndASlab) {
+  const Surface tall = fixtures::cylinder(32, 4);
+  EXPECT_NEAR(InsideTest(tall).thinnest_wall().thickness, 2.0, 0.01);
+  Surface slab = fixtures::cylinder(32, 1);
+  for (Point& p : slab.points) p[2] *= 0.1;
+  const InsideTest::Wall wall = InsideTest(slab).thinnest_wall();
+  EXPECT_NEAR(wall.thickness, 0.2, 1e-9);
+  EXPECT_NEAR(wall.at[0], 0.0, 1e-12);  // from a cap's centre
+  EXPECT_NEAR(wall.at[1], 0.0, 1e-12);
+  std::vector<std::string> said;
+  MeshOptions o;
+  o.size = 0.5;
+  const MeshResult r = mesh(slab, o, [&](const std::string& s, double f) {
+    if (f < 0) said.push_back(s);
+  });
+  EXPECT_NEAR(r.thinnest_wall, 0.4, 1e-9);
+  EXPECT_TRUE(std::any_of(said.begin(), said.end(), [](const std::string& s) {
+    return s.find("the part is 0.40 h thick near (") != std::string::npos;
+  }));
 }

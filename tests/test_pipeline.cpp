@@ -1,0 +1,153 @@
+// The whole pipeline in memory (hexdom/pipeline.hpp): the boundary resampled or kept, the frame field, the points,
+// TetGen and the recombination together, on the paper's shapes and generated ones.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "fixtures.hpp"
+#include "hexdom/io.hpp"
+#include "hexdom/pipeline.hpp"
+#include "invariants.hpp"
+#include "lattice.hpp"
+#include "pipeline_runs.hpp"
+
+using namespace hexdom;
+
+namespace {
+
+// At h = 0.1 the curves divide into whole segments of h; at 0.08 they are split into 13 of 0.0769, and the surface
+// rows and the volume lattice must take that spacing, or the rows from opposite faces meet in a seam of prisms.
+TEST(Pipeline, ResampledCubeIsAlmostAllHexes) {
+  for (double h : {0.1, 0.08}) {
+    MeshOptions o;
+    o.size = h;
+    o.boundary = BoundaryMode::resample;
+    const MeshResult r = mesh(read_surface(fixtures::data("paper/cube_h0.1.stl")), o);
+    EXPECT_TRUE(r.resample_note.empty()) << r.resample_note;
+    EXPECT_TRUE(r.stats.valid());
+    EXPECT_TRUE(r.stats.conforming());
+    EXPECT_NEAR(r.stats.volume, 1.0, 1e-9);
+    std::printf("cube (h0.1 STL) resampled, h = %g: %zu vertices, %zu cells, hex ratio %.1f %% / %.1f %%\n", h,
+                r.stats.vertices, r.stats.cells, 100 * r.stats.hex_ratio_number, 100 * r.stats.hex_ratio_volume);
+    EXPECT_GE(r.stats.hex_ratio_volume, 0.99) << h;
+    EXPECT_GE(r.stats.hex_ratio_number, 0.9) << h;
+  }
+}
+
+// The paper's Fig. 6 case at a size the default suite can afford (3.5 k vertices): valid, conforming, the volume
+// kept, the hex ratio above a floor, and the smooth order ahead of the frontal one with everything else equal.
+TEST(Pipeline, ResampledCubeHemisphere) {
+  MeshOptions o;
+  o.size = 0.08;
+  o.boundary = BoundaryMode::resample;
+  const auto [r, frontal] = smooth_and_frontal(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o,
+                                               "cube + half-sphere resampled, h = 0.08");
+  for (const MeshResult* m : {&r, &frontal}) {
+    EXPECT_TRUE(m->resample_note.empty()) << m->resample_note;
+    EXPECT_TRUE(m->stats.valid());
+    EXPECT_TRUE(m->stats.conforming());
+    EXPECT_NEAR(m->stats.boundary_volume, m->stats.volume, 1e-9 * m->stats.volume);
+    // Within the resampling's discretisation error of the input's volume.
+    EXPECT_NEAR(m->stats.volume, m->surface.volume, 5e-3 * m->surface.volume);
+    lattice::expect_cells_within_limits(m->mesh);
+  }
+  EXPECT_GE(r.stats.hex_ratio_number, 0.60);
+  EXPECT_GE(r.stats.hex_ratio_volume, 0.90);
+  EXPECT_GT(r.stats.hex_ratio_number, frontal.stats.hex_ratio_number);
+  EXPECT_GT(r.stats.hex_ratio_volume, frontal.stats.hex_ratio_volume);
+}
+
+// The fold limit of the candidates' quad faces is honoured at any setting, and the default (45 degrees) lets more
+// hexahedra in than the first one (20) on the curved case: most lost hexes were folded by the curvature, not bad.
+TEST(Pipeline, QuadFoldLimitIsHonoured) {
+  MeshOptions o;
+  o.size = 0.08;
+  const auto [loose, tight] = mesh_as_given_and_changed(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o,
+                                                        [](MeshOptions& x) { x.recombine.max_warp_degrees = 20; });
+  lattice::expect_cells_within_limits(loose.mesh, RecombineOptions{}.max_warp_degrees);
+  lattice::expect_cells_within_limits(tight.mesh, 20);
+  EXPECT_TRUE(tight.stats.valid() && tight.stats.conforming());
+  std::printf("fold limit 45: %.1f %% / %.1f %%, 20: %.1f %% / %.1f %%\n", 100 * loose.stats.hex_ratio_number,
+              100 * loose.stats.hex_ratio_volume, 100 * tight.stats.hex_ratio_number,
+              100 * tight.stats.hex_ratio_volume);
+  EXPECT_GT(loose.stats.hex_ratio_volume, tight.stats.hex_ratio_volume + 0.02);
+}
+
+// The paper's size (h = 0.045, about 16 k vertices, the paper's Table 1 row): labelled `paper` in ctest. Conforming,
+// the paper's 95.5 % by volume is reached (95.5 measured), its 81.1 % by number is not (77.8: docs/benchmarks.md);
+// the floors are what this implementation does, with margin.
+TEST(PaperSize, CubeHemisphereSmoothBeatsFrontal) {
+  MeshOptions o;
+  o.size = 0.045;
+  const auto [smooth, frontal] =
+      smooth_and_frontal(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o, "cube + half-sphere, h = 0.045");
+  for (const MeshResult* m : {&smooth, &frontal}) {
+    EXPECT_TRUE(m->stats.valid());
+    EXPECT_TRUE(m->stats.conforming());
+    EXPECT_GT(m->stats.vertices, 14000u);
+    EXPECT_LT(m->stats.vertices, 19000u);
+    lattice::expect_cells_within_limits(m->mesh);
+  }
+  EXPECT_GE(smooth.stats.hex_ratio_number, 0.76);
+  EXPECT_GE(smooth.stats.hex_ratio_volume, 0.95);
+  EXPECT_GT(smooth.stats.hex_ratio_number, frontal.stats.hex_ratio_number + 0.08);
+  EXPECT_GT(smooth.stats.hex_ratio_volume, frontal.stats.hex_ratio_volume);
+}
+
+// Counted as the paper's Gmsh counts (its recombination leaves quad faces hanging against triangles unless asked):
+// `--conformity none` at the paper's size. Labelled `paper`; the floors are the paper's own figures, 81.1 % / 95.5 %
+// (81.7 / 95.8 measured).
+TEST(PaperSize, CubeHemisphereCountedAsGmshCounts) {
+  MeshOptions o;
+  o.size = 0.045;
+  o.recombine.conformity = Conformity::none;
+  const MeshResult r = mesh(read_surface(fixtures::data("paper/cube_hemisphere_h0.05.stl")), o);
+  std::printf(
+      "cube + half-sphere, h = 0.045, --conformity none: %zu vertices, %zu cells, %.1f %% / %.1f %%, %zu hanging "
+      "quads\n",
+      r.stats.vertices, r.stats.cells, 100 * r.stats.hex_ratio_number, 100 * r.stats.hex_ratio_volume,
+      r.stats.hanging_quads);
+  EXPECT_TRUE(r.stats.valid());
+  EXPECT_EQ(r.stats.non_manifold_faces, 0u);
+  EXPECT_GT(r.stats.hanging_quads, 0u);  // what the count allows, and says
+  EXPECT_NEAR(r.stats.volume, r.surface.volume, 5e-3 * r.surface.volume);
+  EXPECT_GE(r.stats.hex_ratio_number, 0.811);
+  EXPECT_GE(r.stats.hex_ratio_volume, 0.955);
+}
+
+TEST(Pipeline, GridCubeIsAlmostAllHexes) {
+  MeshOptions o;
+  o.size = 0.1;
+  o.boundary = BoundaryMode::keep;  // the grid (n x n squares per face, quad-friendly) is the boundary
+  const MeshResult r = mesh(lattice::grid_box_surface(10, 0.1), o);
+  EXPECT_EQ(r.inserted_points, 729u);  // the 9^3 interior lattice, exactly
+  EXPECT_TRUE(r.stats.valid());
+  EXPECT_TRUE(r.stats.conforming());
+  EXPECT_NEAR(r.stats.volume, 1.0, 1e-9);
+  EXPECT_NEAR(r.stats.boundary_volume, r.stats.volume, 1e-9);
+  EXPECT_GE(r.stats.hex_ratio_volume, 0.95);
+  std::printf("grid cube, h = 0.1: %zu cells, hex ratio %.1f %% / %.1f %%\n", r.stats.cells,
+              100 * r.stats.hex_ratio_number, 100 * r.stats.hex_ratio_volume);
+}
+
+// The paper's claim on its Fig. 6 case: ordering by smoothness gives more hexahedra than the frontal order, all else
+// equal, with the input STL kept as the boundary (`--surface keep`).
+TEST(Pipeline, SmoothBeatsFrontalOnTheCubeHemisphere) {
+  MeshOptions o;
+  o.size = 0.08;
+  o.boundary = BoundaryMode::keep;
+  const auto [smooth, frontal] = smooth_and_frontal(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o,
+                                                    "cube + half-sphere, --surface keep, h = 0.08");
+  for (const MeshResult* r : {&smooth, &frontal}) {
+    EXPECT_TRUE(r->stats.valid());
+    EXPECT_TRUE(r->stats.conforming());
+    EXPECT_NEAR(r->stats.boundary_volume, r->stats.volume, 1e-9 * r->stats.volume);
+    // The boundary is the input's, but a boundary quad on the curved half-sphere is bilinear where the input had two
+    // flat triangles: the volumes differ by that bulge only.
+    EXPECT_NEAR(r->stats.volume, r->surface.volume, 2e-4 * r->surface.volume);
+  }
+  EXPECT_GT(smooth.stats.hex_ratio_volume, frontal.stats.hex_ratio_volume);
+  EXPECT_GE(smooth.stats.hex_ratio_volume, 0.25);
+}
+
+}  // namespace
