@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "core/faces.hpp"
+#include "core/topology.hpp"
 #include "hexdom/quality.hpp"
 #include "hexdom/tet_mesh.hpp"
-#include "core/topology.hpp"
 
 namespace hexdom {
 
@@ -40,13 +40,31 @@ std::vector<char> movable_vertices(const MixedMesh& m) {
   return movable;
 }
 
+// The mean length of the edges from v to the other vertices of its cells.
+double mean_edge_length(const MixedMesh& mesh, const CellsAround& around, std::size_t v) {
+  double length = 0;
+  int edges = 0;
+  for (std::size_t k = around.off[v]; k < around.off[v + 1]; ++k) {
+    const Cell& c = mesh.cells[around.at[k]];
+    for (int j = 0; j < node_count(c.type); ++j)
+      if (c.v[j] != static_cast<int>(v)) length += norm(mesh.points[c.v[j]] - mesh.points[v]), ++edges;
+  }
+  return length / std::max(edges, 1);
+}
+
+// The mesh's smallest scaled Jacobian (1 for no cell).
+double worst_cell(const MixedMesh& mesh) {
+  double worst = 1.0;
+  for (const Cell& c : mesh.cells) worst = std::min(worst, scaled_jacobian(mesh, c));
+  return worst;
+}
+
 }  // namespace
 
 OptimizeStats optimize_vertices(MixedMesh& mesh, const OptimizeOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   OptimizeStats stats;
-  for (const Cell& c : mesh.cells) stats.worst_before = std::min(stats.worst_before, scaled_jacobian(mesh, c));
-  stats.worst_after = stats.worst_before;
+  stats.worst_before = stats.worst_after = worst_cell(mesh);
   if (options.sweeps <= 0 || mesh.cells.empty()) return stats;
   const std::vector<char> movable = movable_vertices(mesh);
   const CellsAround around(mesh);
@@ -123,15 +141,7 @@ OptimizeStats optimize_vertices(MixedMesh& mesh, const OptimizeOptions& options)
       const double fold_limit = std::max(options.max_warp_degrees, fold_at(v));
       // Hexahedra and prisms stay above the recombination's floor (or no worse, if one already is below it).
       const double solid_limit = std::min(options.min_quality, best.solid_worst);
-      // The mean length of the edges from v to the other vertices of its cells sets the steps.
-      double length = 0;
-      int edges = 0;
-      for (std::size_t k = around.off[v]; k < around.off[v + 1]; ++k) {
-        const Cell& c = mesh.cells[around.at[k]];
-        for (int j = 0; j < node_count(c.type); ++j)
-          if (c.v[j] != static_cast<int>(v)) length += norm(p[c.v[j]] - p[v]), ++edges;
-      }
-      length /= std::max(edges, 1);
+      const double length = mean_edge_length(mesh, around, v);  // sets the steps
       bool any = false;
       for (double step = 0.25 * length; step > 0.01 * length; step *= 0.5) {
         bool better = true;
@@ -161,8 +171,7 @@ OptimizeStats optimize_vertices(MixedMesh& mesh, const OptimizeOptions& options)
     }
     if (moved_now == 0) break;
   }
-  stats.worst_after = HUGE_VAL;
-  for (const Cell& c : mesh.cells) stats.worst_after = std::min(stats.worst_after, scaled_jacobian(mesh, c));
+  stats.worst_after = worst_cell(mesh);
   stats.moved = static_cast<std::size_t>(std::count(moved.begin(), moved.end(), 1));
   stats.vertices = static_cast<std::size_t>(std::count(seen.begin(), seen.end(), 1));
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

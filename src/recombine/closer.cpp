@@ -181,10 +181,124 @@ bool Closer::try_remesh(std::vector<const OpenQuad*>& quads, Cavity& cav, std::v
   return false;
 }
 
+double Closer::cone(const StarSite& site, const std::map<Key3, Face>& fs, int apex, std::vector<Cell>* cells,
+                    std::vector<int>* grow, double stop_at) {
+  const bool evaluating = cells == nullptr && grow == nullptr;
+  double worst = 1.0;
+  std::vector<char> quad_done(site.quads.size(), 0);
+  for (const auto& [k, e] : fs) {
+    if (e.count != 1) continue;
+    const auto qi = site.quad_of.find(k);
+    if (qi == site.quad_of.end() && std::find(k.begin(), k.end(), apex) != k.end()) continue;
+    Cell cell;
+    if (qi != site.quad_of.end()) {
+      const auto idx =
+          static_cast<std::size_t>(std::find(site.quads.begin(), site.quads.end(), qi->second) - site.quads.begin());
+      if (quad_done[idx]) continue;  // its other triangle made the pyramid already
+      quad_done[idx] = 1;
+      cell.type = CellType::pyramid;
+      std::copy(qi->second->v.begin(), qi->second->v.end(), cell.v.begin());
+      cell.v[4] = apex;
+    } else {
+      cell.type = CellType::tet;
+      cell.v = {e.v[0], e.v[1], e.v[2], apex, -1, -1, -1, -1};
+    }
+    const double q = scaled_jacobian(points_, cell.type, cell.v.data());
+    worst = std::min(worst, q);
+    if (evaluating && worst <= stop_at) return worst;
+    if (cells) cells->push_back(cell);
+    // Where the centre does not see a face, the cavity may grow across it (a free tet, not a quad).
+    if (grow && q <= star_min_quality && qi == site.quad_of.end()) {
+      const int behind = tet_at(k, e.tet);
+      if (behind >= 0 && !std::binary_search(site.cavity.begin(), site.cavity.end(), behind)) grow->push_back(behind);
+    }
+  }
+  // Every quad must have both its triangles on the cavity's boundary.
+  for (char done : quad_done)
+    if (!done) worst = -1.0;
+  return worst;
+}
+
+bool Closer::star_on_a_vertex(const StarSite& site, const std::vector<int>& tets, const std::map<Key3, Face>& tet_faces,
+                              std::vector<Cell>& out) {
+  std::vector<int> corners;  // of the faces on its boundary, each once, in order (the smallest wins a tie)
+  for (const auto& [k, e] : tet_faces)
+    if (e.count == 1) corners.insert(corners.end(), k.begin(), k.end());
+  std::sort(corners.begin(), corners.end());
+  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  int best_vertex = -1;
+  double best_at_vertex = star_min_quality;
+  for (int v : corners) {
+    const double q = cone(site, tet_faces, v, nullptr, nullptr, best_at_vertex);
+    if (q > best_at_vertex) best_at_vertex = q, best_vertex = v;
+  }
+  if (best_vertex < 0) return false;
+  std::vector<Cell> cells;
+  cone(site, tet_faces, best_vertex, &cells, nullptr);
+  for (int t : tets) free_[t] = 0;
+  closed_.insert(site.quads.begin(), site.quads.end());
+  out.insert(out.end(), cells.begin(), cells.end());
+  ++vertex_stars_;
+  return true;
+}
+
+bool Closer::star_on_a_vertex_of_grown(const StarSite& site, std::vector<int> grown, std::vector<Cell>& out) {
+  std::sort(grown.begin(), grown.end());
+  grown.erase(std::unique(grown.begin(), grown.end()), grown.end());
+  if (grown.size() <= site.cavity.size()) return false;
+  const std::map<Key3, Face> grown_faces = faces_of(grown);
+  for (const auto& [k, e] : grown_faces)
+    if (e.count == 1 && !site.quad_of.count(k) && any_quad_.count(k)) return false;
+  return star_on_a_vertex(site, grown, grown_faces, out);
+}
+
+bool Closer::star_on_a_new_point(const StarSite& site, const std::map<Key3, Face>& faces, std::vector<Cell>& out,
+                                 std::vector<int>& grow) {
+  std::vector<int> verts;
+  for (const auto& [k, e] : faces)
+    if (e.count == 1) verts.insert(verts.end(), k.begin(), k.end());
+  std::sort(verts.begin(), verts.end());
+  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+  const int c = static_cast<int>(points_.size());
+  points_.push_back({0, 0, 0});
+  auto build = [&](const Point& centre, std::vector<Cell>* cells, std::vector<int>* grown, double stop_at = -HUGE_VAL) {
+    points_[c] = centre;
+    return cone(site, faces, c, cells, grown, stop_at);
+  };
+  Point centre{0, 0, 0};
+  for (int v : verts) centre = centre + (1.0 / static_cast<double>(verts.size())) * m_.points[v];
+  double radius = 0;
+  for (int v : verts) radius = std::max(radius, norm(m_.points[v] - centre));
+  double best = build(centre, nullptr, nullptr);
+  for (double step = 0.25 * radius; step > 0.01 * radius && best <= star_min_quality; step *= 0.5) {
+    bool moved = true;
+    while (moved && best <= star_min_quality) {
+      moved = false;
+      for (int axis = 0; axis < 3; ++axis)
+        for (double sign : {-1.0, 1.0}) {
+          Point trial = centre;
+          trial[axis] += sign * step;
+          const double q = build(trial, nullptr, nullptr, best);
+          if (q > best) best = q, centre = trial, moved = true;
+        }
+    }
+  }
+  std::vector<Cell> cells;
+  build(centre, &cells, &grow);
+  if (best > star_min_quality) {
+    for (int t : site.cavity) free_[t] = 0;
+    closed_.insert(site.quads.begin(), site.quads.end());
+    out.insert(out.end(), cells.begin(), cells.end());
+    return true;
+  }
+  points_.pop_back();
+  return false;
+}
+
 bool Closer::star(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out) {
   Cavity cav(quads);
   std::vector<int>& cavity = cav.tets;
-  const std::map<Key3, const OpenQuad*>& quad_of = cav.quad_of;
+  const StarSite site{quads, cav.quad_of, cavity};
   for (int round = 0; round <= star_growth_rounds; ++round) {
     std::sort(cavity.begin(), cavity.end());
     cavity.erase(std::unique(cavity.begin(), cavity.end()), cavity.end());
@@ -194,7 +308,7 @@ bool Closer::star(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out) {
     // Another open quad reached by the cavity joins it, and the round starts again.
     bool joined = false;
     for (const auto& [k, e] : faces) {
-      if (e.count != 1 || quad_of.count(k)) continue;
+      if (e.count != 1 || cav.quad_of.count(k)) continue;
       const auto other = any_quad_.find(k);
       if (other == any_quad_.end()) continue;
       quads.push_back(other->second);
@@ -206,140 +320,26 @@ bool Closer::star(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out) {
       if (quads.size() > max_star_quads) return false;
       continue;
     }
-    // The star's cells for a centre: a pyramid on each quad, a tet on each other face; the worst quality tells.
-    // The centre is a new point, or one of the cavity's own vertices: then the faces around it need no cell (a
-    // quad around it cannot be closed by it).
-    // Only evaluating (no cells, no growth), it stops as soon as the worst quality is down to `stop_at`: the caller
-    // keeps a centre only if it beats that (the vertex stars try every corner of the cavity; most fail at once).
-    auto cone = [&](const std::map<Key3, Face>& fs, int apex, std::vector<Cell>* cells, std::vector<int>* grow,
-                    double stop_at = -HUGE_VAL) {
-      const bool evaluating = cells == nullptr && grow == nullptr;
-      double worst = 1.0;
-      std::vector<char> quad_done(quads.size(), 0);
-      for (const auto& [k, e] : fs) {
-        if (e.count != 1) continue;
-        const auto qi = quad_of.find(k);
-        if (qi == quad_of.end() && std::find(k.begin(), k.end(), apex) != k.end()) continue;
-        Cell cell;
-        if (qi != quad_of.end()) {
-          const auto idx = static_cast<std::size_t>(std::find(quads.begin(), quads.end(), qi->second) - quads.begin());
-          if (quad_done[idx]) continue;  // its other triangle made the pyramid already
-          quad_done[idx] = 1;
-          cell.type = CellType::pyramid;
-          std::copy(qi->second->v.begin(), qi->second->v.end(), cell.v.begin());
-          cell.v[4] = apex;
-        } else {
-          cell.type = CellType::tet;
-          cell.v = {e.v[0], e.v[1], e.v[2], apex, -1, -1, -1, -1};
-        }
-        const double q = scaled_jacobian(points_, cell.type, cell.v.data());
-        worst = std::min(worst, q);
-        if (evaluating && worst <= stop_at) return worst;
-        if (cells) cells->push_back(cell);
-        // Where the centre does not see a face, the cavity may grow across it (a free tet, not a quad).
-        if (grow && q <= star_min_quality && qi == quad_of.end()) {
-          const int behind = tet_at(k, e.tet);
-          if (behind >= 0 && !std::binary_search(cavity.begin(), cavity.end(), behind)) grow->push_back(behind);
-        }
-      }
-      // Every quad must have both its triangles on the cavity's boundary.
-      for (char done : quad_done)
-        if (!done) worst = -1.0;
-      return worst;
-    };
-    // Centres tried: the mean of the cavity's boundary vertices, then a pattern search that moves it toward the
-    // best worst quality (a few dozen evaluations: cavities are small).
-    std::vector<int> verts;
-    for (const auto& [k, e] : faces)
-      if (e.count == 1) verts.insert(verts.end(), k.begin(), k.end());
-    std::sort(verts.begin(), verts.end());
-    verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-    // First a vertex of the cavity it is star-shaped from, the best if several: fewer cells, and no new point.
-    // Then the same with the tets around each quad's diagonal added (three tets around it make a pyramid and
-    // two tets), then with every tet across the cavity's faces, where those tets are behind no other open quad
-    // and the cavity meets no other open quad.
-    auto on_a_vertex = [&](const std::vector<int>& tets, const std::map<Key3, Face>& tet_faces) {
-      std::vector<int> corners;  // of the faces on its boundary, each once, in order (the smallest wins a tie)
-      for (const auto& [k, e] : tet_faces)
-        if (e.count == 1) corners.insert(corners.end(), k.begin(), k.end());
-      std::sort(corners.begin(), corners.end());
-      corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
-      int best_vertex = -1;
-      double best_at_vertex = star_min_quality;
-      for (int v : corners) {
-        const double q = cone(tet_faces, v, nullptr, nullptr, best_at_vertex);
-        if (q > best_at_vertex) best_at_vertex = q, best_vertex = v;
-      }
-      if (best_vertex < 0) return false;
-      std::vector<Cell> cells;
-      cone(tet_faces, best_vertex, &cells, nullptr);
-      for (int t : tets) free_[t] = 0;
-      closed_.insert(quads.begin(), quads.end());
-      out.insert(out.end(), cells.begin(), cells.end());
-      ++vertex_stars_;
-      return true;
-    };
-    // The cavity grown by some tets, if that adds any and reaches no other open quad.
-    auto on_a_vertex_of_grown = [&](std::vector<int> grown) {
-      std::sort(grown.begin(), grown.end());
-      grown.erase(std::unique(grown.begin(), grown.end()), grown.end());
-      if (grown.size() <= cavity.size()) return false;
-      const std::map<Key3, Face> grown_faces = faces_of(grown);
-      for (const auto& [k, e] : grown_faces)
-        if (e.count == 1 && !quad_of.count(k) && any_quad_.count(k)) return false;
-      return on_a_vertex(grown, grown_faces);
-    };
-    if (on_a_vertex(cavity, faces)) return true;
+    // The centre is a vertex of the cavity it is star-shaped from, the best if several: fewer cells, and no new
+    // point. Then the same with the tets around each quad's diagonal added (three tets around it make a pyramid
+    // and two tets), then with every tet across the cavity's faces, where those tets are behind no other open quad
+    // and the cavity meets no other open quad. Else a new point.
+    if (star_on_a_vertex(site, cavity, faces, out)) return true;
     if (round == 0) {
       std::vector<int> fanned = cavity;
       bool usable = true;
       for (const OpenQuad* q : quads) usable = usable && add_diagonal_fan(*q, fanned);
-      if (usable && on_a_vertex_of_grown(fanned)) return true;
-      // Last, the cavity with every free tet across its faces (none behind another open quad).
+      if (usable && star_on_a_vertex_of_grown(site, fanned, out)) return true;
       std::vector<int> ring = cavity;
       for (const auto& [k, e] : faces) {
-        if (e.count != 1 || quad_of.count(k)) continue;
+        if (e.count != 1 || cav.quad_of.count(k)) continue;
         const int behind = tet_at(k, e.tet);
         if (behind >= 0 && !behind_open_quad_.count(behind)) ring.push_back(behind);
       }
-      if (on_a_vertex_of_grown(ring)) return true;
+      if (star_on_a_vertex_of_grown(site, ring, out)) return true;
     }
-    // Else a new point.
-    const int c = static_cast<int>(points_.size());
-    points_.push_back({0, 0, 0});
-    auto build = [&](const Point& centre, std::vector<Cell>* cells, std::vector<int>* grow,
-                     double stop_at = -HUGE_VAL) {
-      points_[c] = centre;
-      return cone(faces, c, cells, grow, stop_at);
-    };
-    Point centre{0, 0, 0};
-    for (int v : verts) centre = centre + (1.0 / static_cast<double>(verts.size())) * m_.points[v];
-    double radius = 0;
-    for (int v : verts) radius = std::max(radius, norm(m_.points[v] - centre));
-    double best = build(centre, nullptr, nullptr);
-    for (double step = 0.25 * radius; step > 0.01 * radius && best <= star_min_quality; step *= 0.5) {
-      bool moved = true;
-      while (moved && best <= star_min_quality) {
-        moved = false;
-        for (int axis = 0; axis < 3; ++axis)
-          for (double sign : {-1.0, 1.0}) {
-            Point trial = centre;
-            trial[axis] += sign * step;
-            const double q = build(trial, nullptr, nullptr, best);
-            if (q > best) best = q, centre = trial, moved = true;
-          }
-      }
-    }
-    std::vector<Cell> cells;
     std::vector<int> grow;
-    build(centre, &cells, &grow);
-    if (best > star_min_quality) {
-      for (int t : cavity) free_[t] = 0;
-      closed_.insert(quads.begin(), quads.end());
-      out.insert(out.end(), cells.begin(), cells.end());
-      return true;
-    }
-    points_.pop_back();
+    if (star_on_a_new_point(site, faces, out, grow)) return true;
     if (grow.empty()) return false;
     cavity.insert(cavity.end(), grow.begin(), grow.end());
   }

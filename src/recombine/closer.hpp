@@ -3,6 +3,7 @@
 // point), or by TetGen on the cavity as the last resort.
 #pragma once
 #include <array>
+#include <cmath>
 #include <map>
 #include <set>
 #include <vector>
@@ -83,6 +84,28 @@ class Closer {
   bool add_diagonal_fan(const OpenQuad& q, std::vector<int>& tets) const;
 
   bool try_remesh(std::vector<const OpenQuad*>& quads, Cavity& cav, std::vector<Cell>& out);
+
+  // What a star is built over: the quads it closes (by their triangles) and the cavity's tets, sorted.
+  struct StarSite {
+    const std::vector<const OpenQuad*>& quads;
+    const std::map<Key3, const OpenQuad*>& quad_of;
+    const std::vector<int>& cavity;
+  };
+  // The star's cells for a centre `apex`: a pyramid on each quad, a tet on each other face of `faces` (not the
+  // faces around the apex when it is one of the cavity's vertices); returns the worst quality, -1 when a quad is
+  // not on the boundary of `faces`. Evaluating only (no `cells`, no `grow`), it stops as soon as the worst is down
+  // to `stop_at`. `grow` gets the free tets behind the faces the centre does not see well.
+  double cone(const StarSite& site, const std::map<Key3, Face>& faces, int apex, std::vector<Cell>* cells,
+              std::vector<int>* grow, double stop_at = -HUGE_VAL);
+  // The star centred on the best vertex of the cavity `tets` (faces `tet_faces`) it is star-shaped from, if any.
+  bool star_on_a_vertex(const StarSite& site, const std::vector<int>& tets, const std::map<Key3, Face>& tet_faces,
+                        std::vector<Cell>& out);
+  // The same on the cavity grown by some tets, if that adds any and reaches no other open quad.
+  bool star_on_a_vertex_of_grown(const StarSite& site, std::vector<int> grown, std::vector<Cell>& out);
+  // The star on a new point, placed by a pattern search from the mean of the cavity's boundary vertices; when no
+  // centre is good enough, `grow` gets the tets the cavity may take.
+  bool star_on_a_new_point(const StarSite& site, const std::map<Key3, Face>& faces, std::vector<Cell>& out,
+                           std::vector<int>& grow);
 
   // The vertex of tet t not on its face f.
   int apex(int t, const Key3& f) const {
