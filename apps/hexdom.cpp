@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -164,7 +165,21 @@ struct MeshArgs {
   bool binary = false;
   hexdom::MeshOptions options;
   PictureArgs picture;
+  std::string size_field;  // --size-field FILE, read before the run
 };
+
+// `--size H` (absolute) or `--size P%` (P % of the bounding-box diagonal).
+void set_size(const std::string& text, hexdom::MeshOptions& o) {
+  std::istringstream in(text);
+  double v = 0;
+  char percent = 0;
+  if (!(in >> v) || ((in >> percent) && percent != '%') || !(in >> std::ws).eof() || !(v > 0) || !std::isfinite(v))
+    throw CLI::ValidationError("--size", "'" + text + "': expected a positive length, or a percentage such as 2%");
+  if (percent == '%')
+    o.size = 0, o.sizing.fraction = v / 100;
+  else
+    o.size = v;
+}
 
 void write_report(const std::string& path, const std::string& text) {
   hexdom::write_atomically(path, [&](const std::string& tmp) {
@@ -269,8 +284,12 @@ int run_surface(const Global& g, const std::string& input, const SurfaceArgs& a)
   return 0;
 }
 
-int run_mesh(const Global& g, const std::string& input, const MeshArgs& a) {
+int run_mesh(const Global& g, const std::string& input, MeshArgs& a) {
   a.picture.options();
+  const hexdom::SizeOptions& s = a.options.sizing;
+  if (s.size_min > 0 && s.size_max > 0 && s.size_min > s.size_max)
+    throw Error(ExitCode::usage, "--size-min is larger than --size-max");
+  if (!a.size_field.empty()) a.options.sizing.user = hexdom::read_size_field(a.size_field);
   ProgressPrinter printer(g);
   const hexdom::MeshResult r = hexdom::mesh_file(input, a.output, a.options, a.binary, printer.callback());
   printer.finish();
@@ -368,8 +387,23 @@ void add_mesh(CLI::App& app, Commands& c) {
   c.mesh = app.add_subcommand("mesh", "Surface in, volume mesh out (the whole pipeline)");
   c.mesh->add_option("input", c.input, "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh)")->required();
   c.mesh->add_option("-o,--output", c.mesh_args.output, "Output mesh (.vtu or .msh)")->required();
-  c.mesh->add_option("--size", c.mesh_args.options.size, "Target edge length h " + size_help())
+  c.mesh
+      ->add_option_function<std::string>(
+          "--size", [&c](const std::string& text) { set_size(text, c.mesh_args.options); },
+          "Target edge length h, or a percentage of the bounding-box diagonal (2%) " + size_help())
+      ->type_name("H|P%");
+  c.mesh->add_option("--size-min", c.mesh_args.options.sizing.size_min, "Every size at least this (default: none)")
       ->check(CLI::PositiveNumber);
+  c.mesh->add_option("--size-max", c.mesh_args.options.sizing.size_max, "Every size at most this (default: none)")
+      ->check(CLI::PositiveNumber);
+  c.mesh
+      ->add_option("--gradation", c.mesh_args.options.sizing.gradation,
+                   "Neighbouring sizes differ by at most (g - 1) times their distance (default " +
+                       shown(hexdom::defaults::gradation) + ")")
+      ->check(CLI::Range(1.0, 100.0));
+  c.mesh->add_option("--size-field", c.mesh_args.size_field,
+                     "Sizes from a .msh ($NodeData \"size\") or .vtu (point array \"size\") file, on any mesh or "
+                     "points; the smaller of it and --size applies");
   c.mesh->add_option("--feature-angle", c.mesh_args.options.feature_angle, angle_help())->check(CLI::Range(0.0, 180.0));
   c.mesh->add_flag("--binary", c.mesh_args.binary, "Binary .msh instead of ASCII");
   c.mesh->add_option("--report", c.mesh_args.report, "Write a JSON report (docs/report-schema.md)");

@@ -1,5 +1,6 @@
 #include "hexdom/pipeline.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -55,6 +56,21 @@ OptimizeStats optimize_recombined(MixedMesh& mesh, OptimizeOptions optimize, con
 StageProgress fraction_of(const Progress& progress, const std::string& message) {
   if (!progress) return {};
   return [progress, message](double f) { progress(message, f); };
+}
+
+// The size field as the background mesh's nodes have it.
+void summarise_sizes(MeshResult& r, const FrameField& field, const SizeField& sizes) {
+  if (field.size.empty()) return;
+  r.size_min = *std::min_element(field.size.begin(), field.size.end());
+  r.size_max = *std::max_element(field.size.begin(), field.size.end());
+  double sum = 0;
+  std::size_t user = 0;
+  for (std::size_t v = 0; v < field.size.size(); ++v) {
+    sum += field.size[v];
+    if (!sizes.uniform() && sizes.from_user(field.mesh.points[v]) && field.size[v] < r.size) ++user;
+  }
+  r.size_mean = sum / static_cast<double>(field.size.size());
+  r.user_share = static_cast<double>(user) / static_cast<double>(field.size.size());
 }
 
 // Labels every mesh point with its insertion order and smoothness. TetGen and the recombination copy coordinates
@@ -158,7 +174,10 @@ MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress
   say("validating " + name);
   const Surface surface = validated(input, r.surface, options.feature_angle, name);
   clock.lap(Stage::validate);
-  r.size = target_size(options.size, r.surface.box);
+  const SizeField sizes(options.size, options.sizing, r.surface.box, name);
+  r.size = sizes.global();
+  const std::function<double(const Point&)> size_at =
+      sizes.uniform() ? std::function<double(const Point&)>{} : [&sizes](const Point& p) { return sizes.at(p); };
 
   // A wall thinner than h has no room for a hexahedron: say where, and what size would let them in.
   {
@@ -188,6 +207,7 @@ MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress
     ro.size = r.size;
     ro.mode = options.insertion.mode;
     ro.seed = options.insertion.seed;
+    ro.size_at = size_at;
     ResampledBoundary b = resample_boundary(surface, features, cross, ro);
     r.boundary = !b.resampled     ? BoundaryOutcome::kept
                  : b.kept_patches ? BoundaryOutcome::partly_resampled
@@ -208,6 +228,8 @@ MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress
   say("frame field");
   FrameFieldOptions frames = options.frames;
   frames.size = r.size;
+  frames.size_at = size_at;
+  frames.gradation = sizes.gradation();
   frames.progress = fraction_of(progress, "frame field");
   if (boundary == &resampled) frames.boundary_size = boundary_spacing(resampled, features, r.size);
   InsertedPoints inserted;
@@ -215,6 +237,7 @@ MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress
   {
     const FrameField field = build_frame_field(*boundary, features, cross, frames);
     r.frames = field.stats;
+    summarise_sizes(r, field, sizes);
     r.timings.push_back({Stage::background_mesh, field.stats.seconds_background});
     r.timings.push_back({Stage::smoothing, field.stats.seconds_smoothing});
     clock.restart();

@@ -382,3 +382,56 @@ TEST(Cli, FieldAndSurfaceReports) {
 }
 
 }  // namespace
+
+namespace {
+
+// An ASCII .msh 2.2 with the eight corners of [lo, hi]^3 and a $NodeData view `name` of `value` at each.
+std::string size_field_msh(const fs::path& path, double lo, double hi, const std::string& name, double value) {
+  std::ofstream out(path);
+  out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n8\n";
+  for (int i = 0; i < 8; ++i)
+    out << i + 1 << " " << (i & 1 ? hi : lo) << " " << (i & 2 ? hi : lo) << " " << (i & 4 ? hi : lo) << "\n";
+  out << "$EndNodes\n$NodeData\n1\n\"" << name << "\"\n1\n0.0\n3\n0\n1\n8\n";
+  for (int i = 0; i < 8; ++i) out << i + 1 << " " << value << "\n";
+  out << "$EndNodeData\n";
+  return path.string();
+}
+
+// --size-field: a file without a `size` view, with a size that is not positive, or not covering the part, is refused
+// in one line with its code, and nothing is written; a good one is used; --size P% and the clipping options are read.
+TEST(Cli, SizeFieldAndSizeOptions) {
+  const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_size_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string cube = fixtures::data("paper/cube_h0.1.stl"), out = (dir / "x.msh").string();
+  struct Bad {
+    std::string file;
+    int code;
+  };
+  const Bad bad[] = {{size_field_msh(dir / "named.msh", -1, 2, "density", 0.1), 3},
+                     {size_field_msh(dir / "zero.msh", -1, 2, "size", 0.0), 3},
+                     {size_field_msh(dir / "small.msh", 0.2, 0.8, "size", 0.1), 4}};
+  for (const Bad& b : bad) {
+    const CommandResult r = run_hexdom("-q mesh " + cube + " -o " + out + " --size-field " + b.file);
+    EXPECT_EQ(r.code, b.code) << b.file << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(b.code == 4 ? "cube_h0.1.stl" : b.file), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  EXPECT_EQ(run_hexdom("mesh " + cube + " -o " + out + " --size-min 0.5 --size-max 0.1").code, 2);
+  EXPECT_EQ(run_hexdom("mesh " + cube + " -o " + out + " --size 2x").code, 2);
+  EXPECT_FALSE(fs::exists(out));
+  const std::string report = (dir / "r.json").string();
+  CommandResult r = run_hexdom("-q mesh " + cube + " -o " + out + " --size 12% --report " + report);
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto doc = nlohmann::json::parse(slurp(report));
+  EXPECT_NEAR(doc["options"]["size"].get<double>(), 0.12 * std::sqrt(3.0), 1e-12);
+  r = run_hexdom("-q mesh " + cube + " -o " + out + " --size 0.2 --report " + report + " --size-field " +
+                 size_field_msh(dir / "good.msh", -1, 2, "size", 0.125));
+  ASSERT_EQ(r.code, 0) << r.err;
+  doc = nlohmann::json::parse(slurp(report));
+  EXPECT_NEAR(doc["size_field"]["max"].get<double>(), 0.125, 1e-12);
+  EXPECT_EQ(doc["options"]["size_field"], true);
+  fs::remove_all(dir);
+}
+
+}  // namespace

@@ -2,11 +2,16 @@
 // TetGen and the recombination together, on the paper's shapes and generated ones.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "fixtures.hpp"
+#include "hexdom/error.hpp"
 #include "hexdom/io.hpp"
 #include "hexdom/pipeline.hpp"
+#include "hexdom/size_field.hpp"
 #include "invariants.hpp"
 #include "lattice.hpp"
 #include "pipeline_runs.hpp"
@@ -148,6 +153,45 @@ TEST(Pipeline, SmoothBeatsFrontalOnTheCubeHemisphere) {
   }
   EXPECT_GT(smooth.stats.hex_ratio_volume, frontal.stats.hex_ratio_volume);
   EXPECT_GE(smooth.stats.hex_ratio_volume, 0.25);
+}
+
+}  // namespace
+
+namespace {
+
+// A user size field on the unit cube: 0.05 for x < 0.5, 0.2 beyond, as point samples, the jump let through (a
+// gradation of 10; at the default 1.3 the sizes reach 0.2 only at the far face, and ideal hexahedra would give 6.4
+// times the cells). The fine half gets many times the cells of the coarse one (64 for ideal hexahedra; 6.4 measured:
+// the tets and pyramids of the transition layer sit on the coarse side), valid and conforming, the volume exact.
+TEST(SizeField, UserFieldRefinesHalfTheCube) {
+  MeshOptions o;
+  o.size = 0.2;
+  o.sizing.gradation = 10;
+  for (int i = 0; i <= 20; ++i)
+    for (int j = 0; j <= 20; ++j)
+      for (int k = 0; k <= 20; ++k) {
+        const Point p{i / 20.0, j / 20.0, k / 20.0};
+        o.sizing.user.points.push_back(p);
+        o.sizing.user.size.push_back(p[0] < 0.5 ? 0.05 : 0.2);
+      }
+  const MeshResult r = mesh(read_surface(fixtures::data("paper/cube_h0.1.stl")), o);
+  EXPECT_TRUE(r.stats.valid());
+  EXPECT_TRUE(r.stats.conforming());
+  EXPECT_NEAR(r.stats.volume, 1.0, 1e-9);
+  std::size_t fine = 0, coarse = 0;
+  for (const Cell& c : r.mesh.cells) {
+    double x = 0;
+    for (int k = 0; k < node_count(c.type); ++k) x += r.mesh.points[c.v[k]][0] / node_count(c.type);
+    ++(x < 0.5 ? fine : coarse);
+  }
+  std::printf(
+      "cube with a user size field: %zu cells in the fine half, %zu in the coarse one; h %.3g / %.3g / %.3g, "
+      "user share %.2f\n",
+      fine, coarse, r.size_min, r.size_mean, r.size_max, r.user_share);
+  EXPECT_GE(fine, 5 * coarse);
+  EXPECT_NEAR(r.size_min, 0.05, 1e-12);
+  EXPECT_NEAR(r.size_max, 0.2, 1e-12);
+  EXPECT_GT(r.user_share, 0.3);
 }
 
 }  // namespace

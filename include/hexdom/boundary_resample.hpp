@@ -5,6 +5,7 @@
 // sampled curves.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,10 @@ namespace hexdom {
 struct ResampleOptions {
   double size = 0.0;  // h (required)
   Insertion mode = Insertion::smooth;
-  std::uint64_t seed = 0;  // as InsertionOptions::seed: ties in the queue by a hash of it instead of by age
+  std::uint64_t seed = 0;
+  // The size field: the spacing at a point, where it is below `size` (empty: `size` everywhere).
+  std::function<double(const Point&)>
+      size_at;  // as InsertionOptions::seed: ties in the queue by a hash of it instead of by age
   double exclusion =
       defaults::surface_exclusion;   // kept points at least this * h apart (L-infinity in the cross's frame)
   double max_volume_change = 0.005;  // relative: a resampled boundary enclosing more or less than this is refused

@@ -7,6 +7,9 @@ namespace hexdom::defaults {
 // Size: the target edge length h is the bounding-box diagonal divided by this when no size is given.
 inline constexpr double size_divisor = 25.0;
 
+// Size field: neighbouring sizes differ by at most (gradation - 1) times their distance.
+inline constexpr double gradation = 1.3;
+
 // Features: an edge is sharp when its two normals differ by more than this (degrees); a feature curve turning by
 // more than `corner_angle` at a vertex makes a corner there.
 inline constexpr double feature_angle = 35.0;

@@ -2,6 +2,7 @@
 // the cross field, interior ones from the nearest boundary node), smoothed by rotation averaging, and the scalar
 // smoothness of every node.
 #pragma once
+#include <functional>
 #include <vector>
 
 #include "hexdom/cross_field.hpp"
@@ -43,6 +44,9 @@ struct FrameFieldOptions {
   // Per surface vertex: the target spacing there (boundary_spacing of a resampled boundary). Interior nodes take the
   // size of the boundary node their frame came from. Empty: `size` everywhere.
   std::vector<double> boundary_size;
+  // The size field: every node's size lowered to it, then graded by `gradation` (empty: as above).
+  std::function<double(const Point&)> size_at;
+  double gradation = defaults::gradation;
   StageProgress progress;  // after each smoothing sweep
 };
 

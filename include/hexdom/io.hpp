@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "hexdom/mixed_mesh.hpp"
+#include "hexdom/size_field.hpp"
 #include "hexdom/surface.hpp"
 #include "hexdom/validate.hpp"
 
@@ -28,6 +29,11 @@ struct MeshReadInfo {
 };
 // 3D cells and boundary faces of a .msh (2.2/4.1) or .vtu file. Higher-order cells keep their corner nodes.
 MixedMesh read_mesh(const std::string& path, MeshReadInfo* info = nullptr);
+
+// A user size field: the nodes of a .msh ($NodeData view "size") or .vtu (point array "size") file, of any mesh
+// or of points alone, with their sizes. Throws Error(unreadable_input) naming the file when it has no such array,
+// or a size that is not positive and finite.
+SizeSamples read_size_field(const std::string& path);
 
 // Named per-point arrays for the .vtu writer (e.g. a frame field): `components` values per point.
 struct PointArray {

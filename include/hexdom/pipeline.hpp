@@ -15,6 +15,7 @@
 #include "hexdom/optimize.hpp"
 #include "hexdom/point_insertion.hpp"
 #include "hexdom/recombine.hpp"
+#include "hexdom/size_field.hpp"
 #include "hexdom/stats.hpp"
 #include "hexdom/tet_mesh.hpp"
 #include "hexdom/validate.hpp"
@@ -62,7 +63,8 @@ enum class BoundaryOutcome { resampled, partly_resampled, kept };
 const char* boundary_outcome_name(BoundaryOutcome b);  // "resampled", "partly resampled", "kept"
 
 struct MeshOptions {
-  double size = 0.0;  // target edge length h; 0: the bounding-box diagonal / defaults::size_divisor
+  double size = 0.0;   // target edge length h; 0: sizing.fraction of the bounding-box diagonal
+  SizeOptions sizing;  // the rest of the size field: a fraction of the diagonal, clipping, gradation, a user field
   // resample: the boundary resampled along the cross field (where that fails, the input's triangles); keep: the
   // input's triangles are the boundary.
   BoundaryMode boundary = BoundaryMode::resample;
@@ -79,7 +81,10 @@ struct MeshResult {
   MixedMesh mesh;
   MeshStats stats;
   SurfaceReport surface;  // the input's validation
-  double size = 0.0;      // the h actually used
+  double size = 0.0;      // the global h actually used
+  // The size field over the background mesh's nodes: smallest, mean and largest h, and the share of the nodes
+  // whose h the user field set (the rest: the global size, the boundary's spacing, the gradation).
+  double size_min = 0, size_mean = 0, size_max = 0, user_share = 0;
   std::size_t steiner_points = 0;
   std::size_t inserted_points = 0;
   BoundaryOutcome boundary = BoundaryOutcome::kept;

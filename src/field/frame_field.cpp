@@ -10,6 +10,7 @@
 
 #include "core/nearest.hpp"
 #include "hexdom/error.hpp"
+#include "hexdom/size_field.hpp"
 #include "hexdom/tetrahedralize.hpp"
 
 namespace hexdom {
@@ -178,7 +179,7 @@ FrameField build_frame_field(const Surface& surface, const FeatureGraph& feature
   FrameField f;
   BoundingBox box;
   for (const Point& p : surface.points) box.add(p);
-  const double h = o.size > 0 ? o.size : box.diagonal() / 25.0;
+  const double h = o.size > 0 ? o.size : box.diagonal() / defaults::size_divisor;
   TetgenOptions tg;
   const double edge = o.background_edge * h;
   tg.max_volume = edge * edge * edge / (6.0 * std::sqrt(2.0));
@@ -223,6 +224,11 @@ FrameField build_frame_field(const Surface& surface, const FeatureGraph& feature
       if (it != surface_index.end()) source[v] = cross.smoothness[it->second];
     }
     grow_from_smoothest(f, source, o.init_bin);
+  }
+  if (o.size_at) {
+    // The size field where it asks for less, graded along the background mesh's edges.
+    for (std::size_t v = 0; v < n; ++v) f.size[v] = std::min(f.size[v], o.size_at(f.mesh.points[v]));
+    grade_sizes(f.mesh.points, f.offset, f.neighbours, o.gradation, f.size);
   }
   f.stats.nodes = n;
   f.stats.boundary_nodes = boundary_nodes.size();

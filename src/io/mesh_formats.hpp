@@ -7,6 +7,8 @@
 namespace hexdom::detail {
 
 MixedMesh read_vtu(const std::string& path, MeshReadInfo& info);
+// The points of a .vtu and their point array `name` (empty when the file has none).
+std::vector<double> read_vtu_point_array(const std::string& path, const std::string& name, std::vector<Point>& points);
 bool write_vtu(const MixedMesh& mesh, const std::string& path, const WriteOptions& options);
 bool write_surface_vtu(const Surface& s, const std::string& path, const std::vector<PointArray>& point_data,
                        const std::vector<CellArray>& cell_data);

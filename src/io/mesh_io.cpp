@@ -1,4 +1,6 @@
 // read_mesh / write_mesh: dispatch on the format, Gmsh .msh content turned into a MixedMesh.
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "hexdom/atomic_file.hpp"
@@ -121,6 +123,37 @@ void write_mesh(const MixedMesh& mesh, const std::string& path, const WriteOptio
   write_atomically(path, [&](const std::string& tmp) {
     return ext == ".vtu" ? detail::write_vtu(mesh, tmp, options) : detail::write_msh(mesh, tmp, options);
   });
+}
+
+SizeSamples read_size_field(const std::string& path) {
+  SizeSamples out;
+  switch (detect_format(path)) {
+    case FileFormat::msh: {
+      msh::Content c = msh::read(path, false);
+      out.points = std::move(c.nodes);
+      const auto it = c.node_data.find("size");
+      if (it != c.node_data.end()) out.size = std::move(it->second);
+      break;
+    }
+    case FileFormat::vtu:
+      out.size = detail::read_vtu_point_array(path, "size", out.points);
+      break;
+    default:
+      throw Error(ExitCode::unreadable_input, path + ": a size field is read from .msh ($NodeData \"size\") or .vtu");
+  }
+  if (out.size.empty() || out.points.empty())
+    throw Error(ExitCode::unreadable_input, path + ": no point data named \"size\" (the size field)");
+  for (std::size_t i = 0; i < out.size.size(); ++i) {
+    if (!(out.size[i] > 0) || !std::isfinite(out.size[i])) {
+      char text[64];
+      std::snprintf(text, sizeof text, "%.6g", out.size[i]);
+      throw Error(ExitCode::unreadable_input, path + ": size " + text + " at point " + std::to_string(i) +
+                                                  " (sizes must be positive and finite, at every point)");
+    }
+    for (double x : out.points[i])
+      if (!std::isfinite(x)) throw Error(ExitCode::unreadable_input, path + ": a point with a non-finite coordinate");
+  }
+  return out;
 }
 
 }  // namespace hexdom

@@ -1,6 +1,7 @@
 // Internal to src/io: the Gmsh element types hexdom understands and the raw content of a .msh file.
 #pragma once
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -33,9 +34,12 @@ struct Content {
   std::vector<int> entity;     // elementary entity tag
   std::vector<int> offset{0};  // element e's corner nodes are corners[offset[e] .. offset[e+1])
   std::vector<int> corners;    // dense node indices
+  // $NodeData views by name: the first component per dense node index, NaN where the view gives none.
+  std::map<std::string, std::vector<double>> node_data;
 };
 
-// Reads MSH 2.2 or 4.1, ASCII or binary. Throws Error(unreadable_input) with the path and the problem.
-Content read(const std::string& path);
+// Reads MSH 2.2 or 4.1, ASCII or binary. Throws Error(unreadable_input) with the path and the problem; a file
+// without $Elements too when `elements` is true.
+Content read(const std::string& path, bool elements = true);
 
 }  // namespace hexdom::msh

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <unordered_map>
 
@@ -275,6 +276,40 @@ struct Reader {
     }
     in.expect("$EndNodes");
   }
+  // $NodeData: string tags (the first is the view's name), real tags, integer tags (time step, components, count),
+  // then per node its tag and its components; the first component is kept.
+  void node_data() {
+    const long long strings = in.integer();
+    if (strings < 0 || strings > 64) in.fail("$NodeData with " + std::to_string(strings) + " string tags");
+    std::string name;
+    for (long long i = 0; i < strings; ++i) {
+      std::string w = in.word();
+      if (w.size() >= 2 && w.front() == '"' && w.back() == '"') w = w.substr(1, w.size() - 2);
+      if (i == 0) name = w;
+    }
+    const long long reals = in.integer();
+    if (reals < 0 || reals > 64) in.fail("$NodeData with " + std::to_string(reals) + " real tags");
+    for (long long i = 0; i < reals; ++i) in.real();
+    const long long ints = in.integer();
+    if (ints < 3 || ints > 64) in.fail("$NodeData needs a time step, a component count and a node count");
+    std::vector<long long> tags;
+    for (long long i = 0; i < ints; ++i) tags.push_back(in.integer());
+    const long long components = tags[1], count = tags[2];
+    if (components < 1 || components > 9) in.fail("$NodeData with " + std::to_string(components) + " components");
+    if (count < 0 || count > static_cast<long long>(out.nodes.size()))
+      in.fail("$NodeData for " + std::to_string(count) + " nodes of " + std::to_string(out.nodes.size()));
+    std::vector<double>& values = out.node_data[name];
+    values.assign(out.nodes.size(), std::numeric_limits<double>::quiet_NaN());
+    if (binary) in.end_line();
+    for (long long i = 0; i < count; ++i) {
+      const long long tag = binary ? in.binary<int>() : in.integer();
+      const int node = tag < 0 ? -1 : index.find(static_cast<std::size_t>(tag));
+      if (node < 0) in.fail("$NodeData for node " + std::to_string(tag) + ", which is not defined");
+      values[static_cast<std::size_t>(node)] = real();
+      for (long long k = 1; k < components; ++k) real();
+    }
+    in.expect("$EndNodeData");
+  }
   void elements41() {
     const auto size = [&] { return binary ? static_cast<long long>(in.binary<std::uint64_t>()) : in.integer(); };
     const long long blocks = size();
@@ -357,7 +392,7 @@ struct Reader {
 
 }  // namespace
 
-Content read(const std::string& path) {
+Content read(const std::string& path, bool elements) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw Error(ExitCode::unreadable_input, path + ": cannot open");
   std::string data((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
@@ -393,13 +428,16 @@ Content read(const std::string& path) {
       if (r.binary && v41) in.end_line();
       v41 ? r.elements41() : r.elements22();
       elements_seen = true;
+    } else if (section == "$NodeData") {
+      if (!nodes_seen) in.fail("$NodeData before $Nodes");
+      r.node_data();
     } else if (section.size() > 1 && section[0] == '$') {
       in.skip_to("$End" + section.substr(1));
     } else {
       in.fail("unexpected '" + section.substr(0, 40) + "'");
     }
   }
-  if (!elements_seen) in.fail("no $Elements section");
+  if (elements && !elements_seen) in.fail("no $Elements section");
   return std::move(r.out);
 }
 

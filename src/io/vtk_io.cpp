@@ -177,4 +177,23 @@ MixedMesh read_vtu(const std::string& path, MeshReadInfo& info) {
   return mesh;
 }
 
+std::vector<double> read_vtu_point_array(const std::string& path, const std::string& name, std::vector<Point>& points) {
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  if (!reader->CanReadFile(path.c_str()))
+    throw Error(ExitCode::unreadable_input, path + ": not a readable VTK XML unstructured grid");
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkUnstructuredGrid* grid = reader->GetOutput();
+  if (!grid || reader->GetErrorCode() != 0)
+    throw Error(ExitCode::unreadable_input, path + ": not a readable VTK XML unstructured grid");
+  points.resize(static_cast<std::size_t>(grid->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i) grid->GetPoint(i, points[i].data());
+  vtkDataArray* array = grid->GetPointData()->GetArray(name.c_str());
+  std::vector<double> values;
+  if (!array || array->GetNumberOfTuples() != grid->GetNumberOfPoints()) return values;
+  values.resize(points.size());
+  for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i) values[i] = array->GetComponent(i, 0);
+  return values;
+}
+
 }  // namespace hexdom::detail

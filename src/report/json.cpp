@@ -106,6 +106,9 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
   j["schema_version"] = report_schema_version;
   j["input"] = input;
   j["options"] = {{"size", r.size},
+                  {"size_min", o.sizing.size_min},
+                  {"size_max", o.sizing.size_max},
+                  {"size_field", !o.sizing.user.points.empty()},
                   {"insertion", insertion_name(o.insertion.mode)},
                   {"exclusion", exclusion_of(o.insertion)},
                   {"smooth_iterations", o.frames.iterations},
@@ -122,6 +125,8 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
   }
   for (int t = 0; t < cell_type_count; ++t) hist[std::string(cell_type_name(static_cast<CellType>(t)))] = bins[t];
   j["quality_histograms"] = hist;
+  j["size_field"] = {{"global", r.size},  {"min", r.size_min},          {"mean", r.size_mean},
+                     {"max", r.size_max}, {"user_share", r.user_share}, {"gradation", o.sizing.gradation}};
   j["points"] = {{"inserted", r.inserted_points}, {"steiner", r.steiner_points}};
   j["boundary"] = {
       {"resampling", boundary_outcome_name(r.boundary)},

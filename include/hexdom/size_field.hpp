@@ -1,0 +1,62 @@
+// The size field h(x): the target edge length at every point of the part. Sources, combined by taking the minimum,
+// then clipped to [size_min, size_max]: the global size (absolute, or a fraction of the bounding-box diagonal) and
+// a user field (point samples of `size`, from any mesh file). The stages sample it where they place points: the
+// feature curves and the boundary's 2D insertion, the background mesh's nodes (graded there, so that sizes change
+// smoothly), and through them the 3D insertion.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hexdom/defaults.hpp"
+#include "hexdom/geometry.hpp"
+
+namespace hexdom {
+
+// A user size field: `size` at each of `points` (the nodes of any mesh: tets, hexes or points alone).
+struct SizeSamples {
+  std::vector<Point> points;
+  std::vector<double> size;
+};
+
+struct SizeOptions {
+  double fraction = 0.0;  // with no absolute size: h = fraction * diagonal; 0: 1 / defaults::size_divisor
+  double size_min = 0.0;  // every h at least this; 0: no floor
+  double size_max = 0.0;  // every h at most this; 0: no ceiling
+  double gradation = defaults::gradation;  // h(y) <= h(x) + (gradation - 1) |x - y| on the background mesh
+  SizeSamples user;                        // --size-field: empty for none
+};
+
+class SizeField {
+ public:
+  // `size` > 0: the global size; else the fraction of `box`'s diagonal. Throws Error(usage) for a non-positive or
+  // non-finite size, size_min > size_max or a gradation below 1; Error(invalid_geometry) when the user samples do
+  // not cover `box` (`name` names the part in that message).
+  SizeField(double size, const SizeOptions& options, const BoundingBox& box, const std::string& name = "surface");
+  ~SizeField();
+  SizeField(const SizeField&) = delete;
+  SizeField& operator=(const SizeField&) = delete;
+
+  double global() const { return global_; }  // the global size, clipped
+  // No source but the global size: every h(x) is global().
+  bool uniform() const { return uniform_; }
+  double at(const Point& p) const;  // h(p): the minimum of the sources at p, clipped
+  double gradation() const { return gradation_; }
+  // Whether the user field sets h(p) (it is below the global size there).
+  bool from_user(const Point& p) const;
+
+ private:
+  double clip(double h) const;
+  double global_ = 0, min_ = 0, max_ = 0, gradation_ = 1;
+  bool uniform_ = true;
+  std::vector<double> user_size_;
+  struct Nearest;
+  std::unique_ptr<Nearest> nearest_;
+};
+
+// Lowers `size` (per node of a graph given by CSR `offset`, `neighbours`) until h(y) <= h(x) + (g - 1) |x - y| for
+// every edge: Dijkstra from the smallest sizes, so each node takes the least bound over all paths.
+void grade_sizes(const std::vector<Point>& points, const std::vector<int>& offset, const std::vector<int>& neighbours,
+                 double g, std::vector<double>& size);
+
+}  // namespace hexdom

@@ -1,0 +1,101 @@
+#include "hexdom/size_field.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <queue>
+#include <utility>
+
+#include "core/nearest.hpp"
+#include "hexdom/error.hpp"
+
+namespace hexdom {
+
+struct SizeField::Nearest {
+  explicit Nearest(const std::vector<Point>& points) : index(points) {}
+  NearestPoints index;
+};
+
+namespace {
+
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
+
+}  // namespace
+
+SizeField::SizeField(double size, const SizeOptions& o, const BoundingBox& box, const std::string& name)
+    : min_(o.size_min), max_(o.size_max), gradation_(o.gradation) {
+  if (!(min_ >= 0) || !(max_ >= 0) || !std::isfinite(min_) || !std::isfinite(max_))
+    throw Error(ExitCode::usage, "--size-min and --size-max must be finite and not negative");
+  if (min_ > 0 && max_ > 0 && min_ > max_)
+    throw Error(ExitCode::usage, "--size-min " + number(min_) + " is larger than --size-max " + number(max_));
+  if (!(gradation_ >= 1) || !std::isfinite(gradation_))
+    throw Error(ExitCode::usage, "--gradation must be a finite number of at least 1");
+  const double h = size > 0       ? size
+                   : o.fraction > 0 ? box.diagonal() * o.fraction
+                                    : box.diagonal() / defaults::size_divisor;
+  if (!(h > 0) || !std::isfinite(h)) throw Error(ExitCode::usage, "mesh size must be positive");
+  global_ = clip(h);
+  uniform_ = o.user.points.empty();
+  if (uniform_) return;
+  if (o.user.size.size() != o.user.points.size())
+    throw Error(ExitCode::unreadable_input, name + ": the size field has " + std::to_string(o.user.size.size()) +
+                                                " sizes for " + std::to_string(o.user.points.size()) + " points");
+  for (double v : o.user.size)
+    if (!(v > 0) || !std::isfinite(v))
+      throw Error(ExitCode::unreadable_input,
+                  name + ": the size field holds the size " + number(v) + " (sizes must be positive and finite)");
+  // The user's samples must reach the whole part: its bounding box within theirs, to a millionth of the diagonal.
+  BoundingBox reach;
+  for (const Point& p : o.user.points) reach.add(p);
+  const double slack = 1e-6 * box.diagonal();
+  for (int k = 0; k < 3; ++k)
+    if (box.min[k] < reach.min[k] - slack || box.max[k] > reach.max[k] + slack)
+      throw Error(ExitCode::invalid_geometry, name + ": the size field does not cover the part (its points reach [" +
+                                                  number(reach.min[k]) + ", " + number(reach.max[k]) + "] along " +
+                                                  "xyz"[k] + ", the part [" + number(box.min[k]) + ", " +
+                                                  number(box.max[k]) + "])");
+  user_size_ = o.user.size;
+  nearest_ = std::make_unique<Nearest>(o.user.points);
+}
+
+SizeField::~SizeField() = default;
+
+double SizeField::clip(double h) const {
+  if (max_ > 0) h = std::min(h, max_);
+  if (min_ > 0) h = std::max(h, min_);
+  return h;
+}
+
+double SizeField::at(const Point& p) const {
+  if (!nearest_) return global_;
+  return clip(std::min(global_, user_size_[static_cast<std::size_t>(nearest_->index.nearest(p))]));
+}
+
+bool SizeField::from_user(const Point& p) const {
+  return nearest_ && user_size_[static_cast<std::size_t>(nearest_->index.nearest(p))] < global_;
+}
+
+void grade_sizes(const std::vector<Point>& points, const std::vector<int>& offset, const std::vector<int>& neighbours,
+                 double g, std::vector<double>& size) {
+  using Entry = std::pair<double, int>;  // (size, node): the smallest first, ties by index
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  for (int v = 0; v < static_cast<int>(size.size()); ++v) queue.push({size[v], v});
+  std::vector<char> done(size.size(), 0);
+  while (!queue.empty()) {
+    const auto [h, v] = queue.top();
+    queue.pop();
+    if (done[v] || h > size[v]) continue;
+    done[v] = 1;
+    for (int k = offset[v]; k < offset[v + 1]; ++k) {
+      const int w = neighbours[k];
+      const double bound = h + (g - 1) * norm(points[w] - points[v]);
+      if (bound < size[w]) size[w] = bound, queue.push({bound, w});
+    }
+  }
+}
+
+}  // namespace hexdom
