@@ -122,7 +122,10 @@ bool write_surface_vtu(const Surface& s, const std::string& path, const std::vec
   return write_grid(grid, path);
 }
 
-MixedMesh read_vtu(const std::string& path, MeshReadInfo& info) {
+namespace {
+
+// The grid of a .vtu file; throws Error(unreadable_input) naming the file when VTK cannot read it.
+vtkSmartPointer<vtkUnstructuredGrid> read_grid(const std::string& path) {
   vtkNew<vtkXMLUnstructuredGridReader> reader;
   if (!reader->CanReadFile(path.c_str()))
     throw Error(ExitCode::unreadable_input, path + ": not a readable VTK XML unstructured grid");
@@ -131,6 +134,13 @@ MixedMesh read_vtu(const std::string& path, MeshReadInfo& info) {
   vtkUnstructuredGrid* grid = reader->GetOutput();
   if (!grid || reader->GetErrorCode() != 0)
     throw Error(ExitCode::unreadable_input, path + ": not a readable VTK XML unstructured grid");
+  return grid;
+}
+
+}  // namespace
+
+MixedMesh read_vtu(const std::string& path, MeshReadInfo& info) {
+  const vtkSmartPointer<vtkUnstructuredGrid> grid = read_grid(path);
 
   MixedMesh mesh;
   mesh.points.resize(static_cast<std::size_t>(grid->GetNumberOfPoints()));
@@ -178,14 +188,7 @@ MixedMesh read_vtu(const std::string& path, MeshReadInfo& info) {
 }
 
 std::vector<double> read_vtu_point_array(const std::string& path, const std::string& name, std::vector<Point>& points) {
-  vtkNew<vtkXMLUnstructuredGridReader> reader;
-  if (!reader->CanReadFile(path.c_str()))
-    throw Error(ExitCode::unreadable_input, path + ": not a readable VTK XML unstructured grid");
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkUnstructuredGrid* grid = reader->GetOutput();
-  if (!grid || reader->GetErrorCode() != 0)
-    throw Error(ExitCode::unreadable_input, path + ": not a readable VTK XML unstructured grid");
+  const vtkSmartPointer<vtkUnstructuredGrid> grid = read_grid(path);
   points.resize(static_cast<std::size_t>(grid->GetNumberOfPoints()));
   for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i) grid->GetPoint(i, points[i].data());
   vtkDataArray* array = grid->GetPointData()->GetArray(name.c_str());
