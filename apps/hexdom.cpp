@@ -401,6 +401,16 @@ void add_mesh(CLI::App& app, Commands& c) {
                    "Neighbouring sizes differ by at most (g - 1) times their distance (default " +
                        shown(hexdom::defaults::gradation) + ")")
       ->check(CLI::Range(1.0, 100.0));
+  c.mesh
+      ->add_option("--curvature-angle", c.mesh_args.options.sizing.curvature_angle,
+                   "On curved surface regions h <= R * this angle (degrees; R the radius of curvature; 0: off; default " +
+                       shown(hexdom::defaults::curvature_angle) + ")")
+      ->check(CLI::Range(0.0, 90.0));
+  c.mesh
+      ->add_option("--cells-across", c.mesh_args.options.sizing.cells_across,
+                   "h <= the wall thickness / this, inside walls too (0: off; default " +
+                       shown(hexdom::defaults::cells_across) + ")")
+      ->check(CLI::Range(0.0, 100.0));
   c.mesh->add_option("--size-field", c.mesh_args.size_field,
                      "Sizes from a .msh ($NodeData \"size\") or .vtu (point array \"size\") file, on any mesh or "
                      "points; the smaller of it and --size applies");

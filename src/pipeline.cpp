@@ -1,11 +1,13 @@
 #include "hexdom/pipeline.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <memory>
 
 #include "hexdom/error.hpp"
 #include "hexdom/heap.hpp"
@@ -58,19 +60,47 @@ StageProgress fraction_of(const Progress& progress, const std::string& message) 
   return [progress, message](double f) { progress(message, f); };
 }
 
-// The size field as the background mesh's nodes have it.
+// The size field of a validated surface (the automatic sources measured on it when they are on), and its thinnest
+// wall, said when under h: no room for a hexahedron there, and the size that would let them in.
+std::unique_ptr<SizeField> size_field_of(const Surface& surface, const FeatureGraph& features, const MeshOptions& o,
+                                         MeshResult& r, const std::string& name,
+                                         const std::function<void(const std::string&)>& say) {
+  SurfaceMeasures m;
+  m.thickness = InsideTest(surface).wall_thickness();
+  const bool automatic = o.sizing.curvature_angle > 0 || o.sizing.cells_across > 0;
+  if (automatic) m.points = surface.points, m.curvature = vertex_curvature(surface, features);
+  auto sizes = std::make_unique<SizeField>(o.size, o.sizing, r.surface.box, name, automatic ? &m : nullptr);
+  r.size = sizes->global();
+  const auto thinnest = std::min_element(m.thickness.begin(), m.thickness.end());
+  if (thinnest == m.thickness.end() || !std::isfinite(*thinnest)) return sizes;
+  const Point at = surface.points[static_cast<std::size_t>(thinnest - m.thickness.begin())];
+  r.thinnest_wall = *thinnest / r.size;
+  r.thinnest_wall_at = at;
+  if (r.thinnest_wall < 1) {
+    char text[240];
+    std::snprintf(text, sizeof text,
+                  "the part is %.2f h thick near (%.6g, %.6g, %.6g): only tetrahedra, pyramids "
+                  "and prisms fit there (--size %.3g or less would let hexahedra in)",
+                  r.thinnest_wall, at[0], at[1], at[2], *thinnest / 2);
+    say(text);
+  }
+  return sizes;
+}
+
+// The size field as the background mesh's nodes have it: the range and, per source, the share of the nodes it sets.
 void summarise_sizes(MeshResult& r, const FrameField& field, const SizeField& sizes) {
   if (field.size.empty()) return;
   r.size_min = *std::min_element(field.size.begin(), field.size.end());
   r.size_max = *std::max_element(field.size.begin(), field.size.end());
   double sum = 0;
-  std::size_t user = 0;
+  std::array<std::size_t, size_source_count> by_source{};
   for (std::size_t v = 0; v < field.size.size(); ++v) {
     sum += field.size[v];
-    if (!sizes.uniform() && sizes.from_user(field.mesh.points[v]) && field.size[v] < r.size) ++user;
+    by_source[static_cast<int>(sizes.source(field.mesh.points[v], field.boundary[v]))]++;
   }
   r.size_mean = sum / static_cast<double>(field.size.size());
-  r.user_share = static_cast<double>(user) / static_cast<double>(field.size.size());
+  for (int k = 0; k < size_source_count; ++k)
+    r.size_share[k] = static_cast<double>(by_source[k]) / static_cast<double>(field.size.size());
 }
 
 // Labels every mesh point with its insertion order and smoothness. TetGen and the recombination copy coordinates
@@ -174,29 +204,15 @@ MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress
   say("validating " + name);
   const Surface surface = validated(input, r.surface, options.feature_angle, name);
   clock.lap(Stage::validate);
-  const SizeField sizes(options.size, options.sizing, r.surface.box, name);
-  r.size = sizes.global();
+  FeatureGraph features = detect_features(surface, options.feature_angle);
+  const std::unique_ptr<SizeField> sizes = size_field_of(surface, features, options, r, name, say);
+  const SizeField& field_sizes = *sizes;
   const std::function<double(const Point&)> size_at =
-      sizes.uniform() ? std::function<double(const Point&)>{} : [&sizes](const Point& p) { return sizes.at(p); };
-
-  // A wall thinner than h has no room for a hexahedron: say where, and what size would let them in.
-  {
-    const InsideTest::Wall wall = InsideTest(surface).thinnest_wall();
-    r.thinnest_wall = wall.thickness / r.size;
-    r.thinnest_wall_at = wall.at;
-    if (r.thinnest_wall < 1) {
-      char text[240];
-      std::snprintf(text, sizeof text,
-                    "the part is %.2f h thick near (%.6g, %.6g, %.6g): only tetrahedra, pyramids "
-                    "and prisms fit there (--size %.3g or less would let hexahedra in)",
-                    r.thinnest_wall, wall.at[0], wall.at[1], wall.at[2], wall.thickness / 2);
-      say(text);
-    }
-  }
+      field_sizes.uniform() ? std::function<double(const Point&)>{}
+                            : [&field_sizes](const Point& p) { return field_sizes.at(p, true); };
 
   // The frame field on a background mesh at the target size, then the points along it (section 3.4), the boundary
   // resampled first.
-  FeatureGraph features = detect_features(surface, options.feature_angle);
   SurfaceCrossField cross = solve_cross_field(surface, features);
   clock.lap(Stage::features_and_cross_field);
   Surface resampled;
@@ -228,8 +244,9 @@ MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress
   say("frame field");
   FrameFieldOptions frames = options.frames;
   frames.size = r.size;
-  frames.size_at = size_at;
-  frames.gradation = sizes.gradation();
+  if (!field_sizes.uniform())
+    frames.size_at = [&field_sizes](const Point& p, bool on_boundary) { return field_sizes.at(p, on_boundary); };
+  frames.gradation = field_sizes.gradation();
   frames.progress = fraction_of(progress, "frame field");
   if (boundary == &resampled) frames.boundary_size = boundary_spacing(resampled, features, r.size);
   InsertedPoints inserted;
@@ -237,7 +254,7 @@ MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress
   {
     const FrameField field = build_frame_field(*boundary, features, cross, frames);
     r.frames = field.stats;
-    summarise_sizes(r, field, sizes);
+    summarise_sizes(r, field, field_sizes);
     r.timings.push_back({Stage::background_mesh, field.stats.seconds_background});
     r.timings.push_back({Stage::smoothing, field.stats.seconds_smoothing});
     clock.restart();

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -187,11 +188,56 @@ TEST(SizeField, UserFieldRefinesHalfTheCube) {
   std::printf(
       "cube with a user size field: %zu cells in the fine half, %zu in the coarse one; h %.3g / %.3g / %.3g, "
       "user share %.2f\n",
-      fine, coarse, r.size_min, r.size_mean, r.size_max, r.user_share);
+      fine, coarse, r.size_min, r.size_mean, r.size_max, r.size_share[static_cast<int>(SizeSource::user)]);
   EXPECT_GE(fine, 5 * coarse);
   EXPECT_NEAR(r.size_min, 0.05, 1e-12);
   EXPECT_NEAR(r.size_max, 0.2, 1e-12);
-  EXPECT_GT(r.user_share, 0.3);
+  EXPECT_GT(r.size_share[static_cast<int>(SizeSource::user)], 0.3);
+}
+
+}  // namespace
+
+namespace {
+
+// A plate a quarter of h thick (a 1 x 1 x 0.05 box at h = 0.2) with --cells-across 3: every background node's size
+// is at most a third of the thickness, and the mesh's vertices stand in at least two layers inside the plate, so at
+// least three cells across it.
+TEST(SizeField, ThicknessPutsThreeCellsAcrossAThinPlate) {
+  Surface plate = lattice::grid_box_surface(10, 0.1);
+  const double t = 0.05;
+  for (Point& p : plate.points) p[2] *= t;
+  MeshOptions o;
+  o.size = 0.2;
+  o.sizing.cells_across = 3;
+  const MeshResult r = mesh(plate, o);
+  EXPECT_TRUE(r.stats.valid() && r.stats.conforming());
+  EXPECT_NEAR(r.stats.volume, t, 1e-9 * t);
+  EXPECT_LE(r.size_min, t / 3 * (1 + 1e-9));
+  std::vector<int> layers;
+  for (const Point& p : r.mesh.points)
+    if (p[2] > 1e-9 && p[2] < t - 1e-9) layers.push_back(static_cast<int>(std::lround(p[2] / t * 12)));
+  std::sort(layers.begin(), layers.end());
+  layers.erase(std::unique(layers.begin(), layers.end()), layers.end());
+  std::printf("plate h/4 thick, --cells-across 3: %zu cells, h %.3g / %.3g, %zu vertex levels inside (in twelfths)\n",
+              r.stats.cells, r.size_min, r.size_max, layers.size());
+  EXPECT_GE(layers.size(), 2u);
+}
+
+// The curvature source on a sphere of radius 1 at h = 0.4: h <= R * 5 degrees on the surface, so the boundary is
+// resampled within the 0.5 % volume rule where the uniform size is not (at 10 degrees: -1.28 %, still refused).
+TEST(SizeField, CurvatureRefinesASphere) {
+  const Surface sphere = fixtures::icosphere(4);
+  MeshOptions o;
+  o.size = 0.4;
+  const MeshResult uniform = mesh(sphere, o);
+  o.sizing.curvature_angle = 5;
+  const MeshResult curved = mesh(sphere, o);
+  std::printf("sphere at h = 0.4: uniform %s (%s), with --curvature-angle 5 %s (%s); h %.3g / %.3g\n",
+              boundary_outcome_name(uniform.boundary), uniform.resample_note.c_str(),
+              boundary_outcome_name(curved.boundary), curved.resample_note.c_str(), curved.size_min, curved.size_max);
+  EXPECT_TRUE(curved.stats.valid() && curved.stats.conforming());
+  EXPECT_LE(curved.size_min, 5 * pi / 180 * 1.05);
+  EXPECT_EQ(curved.boundary, BoundaryOutcome::resampled) << curved.resample_note;
 }
 
 }  // namespace

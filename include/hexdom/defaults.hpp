@@ -7,8 +7,13 @@ namespace hexdom::defaults {
 // Size: the target edge length h is the bounding-box diagonal divided by this when no size is given.
 inline constexpr double size_divisor = 25.0;
 
-// Size field: neighbouring sizes differ by at most (gradation - 1) times their distance.
+// Size field: neighbouring sizes differ by at most (gradation - 1) times their distance. Curvature: h <= R * angle
+// (degrees) on curved regions; thickness: h <= t / cells_across. 0 switches a source off. Neither automatic source
+// goes below finest_fraction of the global size (the curvature of a noisy scan is noise at its triangles' scale).
 inline constexpr double gradation = 1.3;
+inline constexpr double curvature_angle = 0.0;
+inline constexpr double cells_across = 0.0;
+inline constexpr double finest_fraction = 0.05;
 
 // Features: an edge is sharp when its two normals differ by more than this (degrees); a feature curve turning by
 // more than `corner_angle` at a vertex makes a corner there.

@@ -44,8 +44,9 @@ struct FrameFieldOptions {
   // Per surface vertex: the target spacing there (boundary_spacing of a resampled boundary). Interior nodes take the
   // size of the boundary node their frame came from. Empty: `size` everywhere.
   std::vector<double> boundary_size;
-  // The size field: every node's size lowered to it, then graded by `gradation` (empty: as above).
-  std::function<double(const Point&)> size_at;
+  // The size field (at a point, on the boundary or not): every node's size lowered to it, then graded by
+  // `gradation` (empty: as above).
+  std::function<double(const Point&, bool on_boundary)> size_at;
   double gradation = defaults::gradation;
   StageProgress progress;  // after each smoothing sweep
 };

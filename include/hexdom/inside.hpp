@@ -3,6 +3,7 @@
 #pragma once
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "hexdom/surface.hpp"
 
@@ -26,6 +27,8 @@ class InsideTest {
     Point at{0, 0, 0};
   };
   Wall thinnest_wall() const;
+  // The same per vertex of the surface: the wall's thickness along its inward normal, HUGE_VAL where no ray hits.
+  std::vector<double> wall_thickness() const;
 
  private:
   struct Impl;

@@ -1,6 +1,7 @@
 // The in-memory API: one function per command, plain data in and out, no file touched. The only module that knows
 // the order of the stages. `hexdom/pipeline_files.hpp` wraps each function as read, call, write.
 #pragma once
+#include <array>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -82,9 +83,11 @@ struct MeshResult {
   MeshStats stats;
   SurfaceReport surface;  // the input's validation
   double size = 0.0;      // the global h actually used
-  // The size field over the background mesh's nodes: smallest, mean and largest h, and the share of the nodes
-  // whose h the user field set (the rest: the global size, the boundary's spacing, the gradation).
-  double size_min = 0, size_mean = 0, size_max = 0, user_share = 0;
+  // The size field over the background mesh's nodes: smallest, mean and largest h, and per source (SizeSource) the
+  // share of the nodes where it is the smallest (the nodes' sizes may be lower still: the boundary's spacing, the
+  // gradation).
+  double size_min = 0, size_mean = 0, size_max = 0;
+  std::array<double, size_source_count> size_share{};
   std::size_t steiner_points = 0;
   std::size_t inserted_points = 0;
   BoundaryOutcome boundary = BoundaryOutcome::kept;

@@ -6,10 +6,13 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hexdom/defaults.hpp"
+#include "hexdom/features.hpp"
 #include "hexdom/geometry.hpp"
+#include "hexdom/surface.hpp"
 
 namespace hexdom {
 
@@ -23,16 +26,33 @@ struct SizeOptions {
   double fraction = 0.0;  // with no absolute size: h = fraction * diagonal; 0: 1 / defaults::size_divisor
   double size_min = 0.0;  // every h at least this; 0: no floor
   double size_max = 0.0;  // every h at most this; 0: no ceiling
-  double gradation = defaults::gradation;  // h(y) <= h(x) + (gradation - 1) |x - y| on the background mesh
-  SizeSamples user;                        // --size-field: empty for none
+  double gradation = defaults::gradation;              // h(y) <= h(x) + (gradation - 1) |x - y| on the background mesh
+  double curvature_angle = defaults::curvature_angle;  // degrees: h <= R * angle on the surface; 0: off
+  double cells_across = defaults::cells_across;        // h <= wall thickness / this; 0: off
+  SizeSamples user;                                    // --size-field: empty for none
 };
+
+// What the automatic sources measure on the input surface, per vertex: the largest curvature (1 / radius, 0 where
+// flat; vertex_curvature) and the wall thickness along the inward normal (InsideTest::wall_thickness).
+struct SurfaceMeasures {
+  std::vector<Point> points;
+  std::vector<double> curvature, thickness;
+};
+std::vector<double> vertex_curvature(const Surface& surface, const FeatureGraph& features);
+
+// Which source sets h at a point.
+enum class SizeSource { global, user, curvature, thickness };
+constexpr int size_source_count = 4;
+const char* size_source_name(SizeSource s);
 
 class SizeField {
  public:
   // `size` > 0: the global size; else the fraction of `box`'s diagonal. Throws Error(usage) for a non-positive or
   // non-finite size, size_min > size_max or a gradation below 1; Error(invalid_geometry) when the user samples do
   // not cover `box` (`name` names the part in that message).
-  SizeField(double size, const SizeOptions& options, const BoundingBox& box, const std::string& name = "surface");
+  // `measures`: needed by the curvature and thickness sources (ignored when both are off).
+  SizeField(double size, const SizeOptions& options, const BoundingBox& box, const std::string& name = "surface",
+            const SurfaceMeasures* measures = nullptr);
   ~SizeField();
   SizeField(const SizeField&) = delete;
   SizeField& operator=(const SizeField&) = delete;
@@ -40,18 +60,22 @@ class SizeField {
   double global() const { return global_; }  // the global size, clipped
   // No source but the global size: every h(x) is global().
   bool uniform() const { return uniform_; }
-  double at(const Point& p) const;  // h(p): the minimum of the sources at p, clipped
+  // h(p): the minimum of the sources at p, clipped; `on_surface`: p is on the boundary, where the curvature source
+  // applies (inside, the gradation carries it).
+  double at(const Point& p, bool on_surface = false) const;
+  SizeSource source(const Point& p, bool on_surface = false) const;  // the source of that minimum
   double gradation() const { return gradation_; }
-  // Whether the user field sets h(p) (it is below the global size there).
-  bool from_user(const Point& p) const;
 
  private:
   double clip(double h) const;
+  void add_surface_sources(const SizeOptions& options, const SurfaceMeasures* measures);
+  std::pair<double, SizeSource> smallest(const Point& p, bool on_surface) const;
   double global_ = 0, min_ = 0, max_ = 0, gradation_ = 1;
   bool uniform_ = true;
   std::vector<double> user_size_;
+  std::vector<double> curvature_size_, thickness_size_;  // per surface vertex; empty when off
   struct Nearest;
-  std::unique_ptr<Nearest> nearest_;
+  std::unique_ptr<Nearest> nearest_user_, nearest_surface_;
 };
 
 // Lowers `size` (per node of a graph given by CSR `offset`, `neighbours`) until h(y) <= h(x) + (g - 1) |x - y| for

@@ -45,8 +45,18 @@ bool InsideTest::inside(const Point& p) const {
 }
 
 InsideTest::Wall InsideTest::thinnest_wall() const {
+  const std::vector<double> t = wall_thickness();
   const Mesh& m = impl_->mesh;
   Wall wall;
+  for (const auto v : m.vertices())
+    if (t[v.idx()] < wall.thickness)
+      wall.thickness = t[v.idx()], wall.at = {m.point(v).x(), m.point(v).y(), m.point(v).z()};
+  return wall;
+}
+
+std::vector<double> InsideTest::wall_thickness() const {
+  const Mesh& m = impl_->mesh;
+  std::vector<double> thickness(m.number_of_vertices(), HUGE_VAL);
   const auto box = impl_->tree.bbox();
   const double hair = 1e-6 * std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                                        CGAL::square(box.zmax() - box.zmin()));
@@ -78,9 +88,9 @@ InsideTest::Wall InsideTest::thinnest_wall() const {
     if (!q) continue;  // along a face: no wall across
     const double d = std::sqrt(CGAL::to_double(CGAL::squared_distance(*q, m.point(v))));
     if (!(d > 2 * hair)) continue;
-    if (d < wall.thickness) wall.thickness = d, wall.at = {m.point(v).x(), m.point(v).y(), m.point(v).z()};
+    thickness[v.idx()] = d;
   }
-  return wall;
+  return thickness;
 }
 
 double InsideTest::distance(const Point& p) const {

@@ -227,7 +227,7 @@ FrameField build_frame_field(const Surface& surface, const FeatureGraph& feature
   }
   if (o.size_at) {
     // The size field where it asks for less, graded along the background mesh's edges.
-    for (std::size_t v = 0; v < n; ++v) f.size[v] = std::min(f.size[v], o.size_at(f.mesh.points[v]));
+    for (std::size_t v = 0; v < n; ++v) f.size[v] = std::min(f.size[v], o.size_at(f.mesh.points[v], f.boundary[v]));
     grade_sizes(f.mesh.points, f.offset, f.neighbours, o.gradation, f.size);
   }
   f.stats.nodes = n;

@@ -125,8 +125,16 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
   }
   for (int t = 0; t < cell_type_count; ++t) hist[std::string(cell_type_name(static_cast<CellType>(t)))] = bins[t];
   j["quality_histograms"] = hist;
-  j["size_field"] = {{"global", r.size},  {"min", r.size_min},          {"mean", r.size_mean},
-                     {"max", r.size_max}, {"user_share", r.user_share}, {"gradation", o.sizing.gradation}};
+  ordered_json shares = ordered_json::object();
+  for (int k = 0; k < size_source_count; ++k) shares[size_source_name(static_cast<SizeSource>(k))] = r.size_share[k];
+  j["size_field"] = {{"global", r.size},
+                     {"min", r.size_min},
+                     {"mean", r.size_mean},
+                     {"max", r.size_max},
+                     {"source_share", shares},
+                     {"gradation", o.sizing.gradation},
+                     {"curvature_angle", o.sizing.curvature_angle},
+                     {"cells_across", o.sizing.cells_across}};
   j["points"] = {{"inserted", r.inserted_points}, {"steiner", r.steiner_points}};
   j["boundary"] = {
       {"resampling", boundary_outcome_name(r.boundary)},

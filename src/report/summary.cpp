@@ -83,10 +83,13 @@ std::string summary(const MeshResult& r, const std::string& output, bool verbose
       << r.frames.sweeps << " sweeps, energy " << r.frames.energy_before << " -> " << r.frames.energy_after
       << ", smoothness mean " << r.frames.smoothness_mean << "\n";
   }
-  if (verbose)
+  if (verbose) {
     o << "size field: h " << r.size_min << " / " << r.size_mean << " / " << r.size_max
-      << " (min / mean / max over the background nodes), " << format("%.1f", 100 * r.user_share)
-      << " % of them set by the user field\n";
+      << " (min / mean / max over the background nodes); the smallest source there:";
+    for (int k = 0; k < size_source_count; ++k)
+      o << " " << size_source_name(static_cast<SizeSource>(k)) << " " << format("%.1f", 100 * r.size_share[k]) << " %"
+        << (k + 1 < size_source_count ? "," : "\n");
+  }
   if (r.inserted_points > 0) o << "points: " << r.inserted_points << " inserted along the frame field\n";
   if (verbose) o << "tetrahedralization: " << r.steiner_points << " Steiner points added by TetGen\n";
   recombination_lines(o, r.recombination, r.optimization, r.timings);

@@ -26,7 +26,22 @@ std::string number(double v) {
 
 }  // namespace
 
-SizeField::SizeField(double size, const SizeOptions& o, const BoundingBox& box, const std::string& name)
+const char* size_source_name(SizeSource s) {
+  switch (s) {
+    case SizeSource::global:
+      return "global";
+    case SizeSource::user:
+      return "user";
+    case SizeSource::curvature:
+      return "curvature";
+    case SizeSource::thickness:
+      return "thickness";
+  }
+  return "?";
+}
+
+SizeField::SizeField(double size, const SizeOptions& o, const BoundingBox& box, const std::string& name,
+                     const SurfaceMeasures* measures)
     : min_(o.size_min), max_(o.size_max), gradation_(o.gradation) {
   if (!(min_ >= 0) || !(max_ >= 0) || !std::isfinite(min_) || !std::isfinite(max_))
     throw Error(ExitCode::usage, "--size-min and --size-max must be finite and not negative");
@@ -34,13 +49,16 @@ SizeField::SizeField(double size, const SizeOptions& o, const BoundingBox& box, 
     throw Error(ExitCode::usage, "--size-min " + number(min_) + " is larger than --size-max " + number(max_));
   if (!(gradation_ >= 1) || !std::isfinite(gradation_))
     throw Error(ExitCode::usage, "--gradation must be a finite number of at least 1");
-  const double h = size > 0       ? size
+  if (!(o.curvature_angle >= 0 && o.curvature_angle < 180) || !(o.cells_across >= 0) || !std::isfinite(o.cells_across))
+    throw Error(ExitCode::usage, "--curvature-angle must be in [0, 180) and --cells-across not negative");
+  const double h = size > 0         ? size
                    : o.fraction > 0 ? box.diagonal() * o.fraction
                                     : box.diagonal() / defaults::size_divisor;
   if (!(h > 0) || !std::isfinite(h)) throw Error(ExitCode::usage, "mesh size must be positive");
   global_ = clip(h);
-  uniform_ = o.user.points.empty();
-  if (uniform_) return;
+  add_surface_sources(o, measures);
+  uniform_ = o.user.points.empty() && curvature_size_.empty() && thickness_size_.empty();
+  if (o.user.points.empty()) return;
   if (o.user.size.size() != o.user.points.size())
     throw Error(ExitCode::unreadable_input, name + ": the size field has " + std::to_string(o.user.size.size()) +
                                                 " sizes for " + std::to_string(o.user.points.size()) + " points");
@@ -59,7 +77,25 @@ SizeField::SizeField(double size, const SizeOptions& o, const BoundingBox& box, 
                                                   "xyz"[k] + ", the part [" + number(box.min[k]) + ", " +
                                                   number(box.max[k]) + "])");
   user_size_ = o.user.size;
-  nearest_ = std::make_unique<Nearest>(o.user.points);
+  nearest_user_ = std::make_unique<Nearest>(o.user.points);
+}
+
+void SizeField::add_surface_sources(const SizeOptions& o, const SurfaceMeasures* m) {
+  if (!m || (o.curvature_angle <= 0 && o.cells_across <= 0)) return;
+  const double floor = defaults::finest_fraction * global_;
+  const std::size_t n = m->points.size();
+  if (o.curvature_angle > 0) {
+    const double angle = o.curvature_angle * pi / 180;
+    curvature_size_.assign(n, HUGE_VAL);
+    for (std::size_t v = 0; v < n; ++v)
+      if (m->curvature[v] > 0) curvature_size_[v] = std::max(floor, angle / m->curvature[v]);
+  }
+  if (o.cells_across > 0) {
+    thickness_size_.assign(n, HUGE_VAL);
+    for (std::size_t v = 0; v < n; ++v)
+      if (std::isfinite(m->thickness[v])) thickness_size_[v] = std::max(floor, m->thickness[v] / o.cells_across);
+  }
+  nearest_surface_ = std::make_unique<Nearest>(m->points);
 }
 
 SizeField::~SizeField() = default;
@@ -70,13 +106,27 @@ double SizeField::clip(double h) const {
   return h;
 }
 
-double SizeField::at(const Point& p) const {
-  if (!nearest_) return global_;
-  return clip(std::min(global_, user_size_[static_cast<std::size_t>(nearest_->index.nearest(p))]));
+std::pair<double, SizeSource> SizeField::smallest(const Point& p, bool on_surface) const {
+  std::pair<double, SizeSource> best{global_, SizeSource::global};
+  auto take = [&](double h, SizeSource s) {
+    if (h < best.first) best = {h, s};
+  };
+  if (nearest_user_) take(user_size_[static_cast<std::size_t>(nearest_user_->index.nearest(p))], SizeSource::user);
+  if (nearest_surface_) {
+    const auto v = static_cast<std::size_t>(nearest_surface_->index.nearest(p));
+    if (on_surface && !curvature_size_.empty()) take(curvature_size_[v], SizeSource::curvature);
+    if (!thickness_size_.empty()) take(thickness_size_[v], SizeSource::thickness);
+  }
+  return best;
 }
 
-bool SizeField::from_user(const Point& p) const {
-  return nearest_ && user_size_[static_cast<std::size_t>(nearest_->index.nearest(p))] < global_;
+double SizeField::at(const Point& p, bool on_surface) const {
+  if (uniform_) return global_;
+  return clip(smallest(p, on_surface).first);
+}
+
+SizeSource SizeField::source(const Point& p, bool on_surface) const {
+  return uniform_ ? SizeSource::global : smallest(p, on_surface).second;
 }
 
 void grade_sizes(const std::vector<Point>& points, const std::vector<int>& offset, const std::vector<int>& neighbours,
