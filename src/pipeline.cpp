@@ -136,6 +136,8 @@ const char* stage_name(Stage s) {
       return "validate";
     case Stage::features_and_cross_field:
       return "features and cross field";
+    case Stage::size_field:
+      return "size field";
     case Stage::features:
       return "features";
     case Stage::cross_field:
@@ -206,6 +208,7 @@ MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress
   clock.lap(Stage::validate);
   FeatureGraph features = detect_features(surface, options.feature_angle);
   const std::unique_ptr<SizeField> sizes = size_field_of(surface, features, options, r, name, say);
+  clock.lap(Stage::size_field);  // with the features, which the curvature source needs
   const SizeField& field_sizes = *sizes;
   const std::function<double(const Point&)> size_at =
       field_sizes.uniform() ? std::function<double(const Point&)>{}
@@ -214,7 +217,7 @@ MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress
   // The frame field on a background mesh at the target size, then the points along it (section 3.4), the boundary
   // resampled first.
   SurfaceCrossField cross = solve_cross_field(surface, features);
-  clock.lap(Stage::features_and_cross_field);
+  clock.lap(Stage::cross_field);
   Surface resampled;
   const Surface* boundary = &surface;
   if (options.boundary == BoundaryMode::resample) {

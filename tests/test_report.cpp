@@ -44,6 +44,7 @@ TEST(Report, StageNamesAreDistinct) {
   const Stage all[] = {Stage::read,
                        Stage::validate,
                        Stage::features_and_cross_field,
+                       Stage::size_field,
                        Stage::features,
                        Stage::cross_field,
                        Stage::boundary_resampling,

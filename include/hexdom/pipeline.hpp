@@ -28,6 +28,7 @@ enum class Stage {
   read,
   validate,
   features_and_cross_field,
+  size_field,
   features,
   cross_field,
   boundary_resampling,
