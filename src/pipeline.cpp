@@ -76,6 +76,7 @@ std::unique_ptr<SizeField> size_field_of(const Surface& surface, const FeatureGr
   const Point at = surface.points[static_cast<std::size_t>(thinnest - m.thickness.begin())];
   r.thinnest_wall = *thinnest / r.size;
   r.thinnest_wall_at = at;
+  r.thinnest_wall_cells = *thinnest / sizes->at(at, true);
   if (r.thinnest_wall < 1) {
     char text[240];
     std::snprintf(text, sizeof text,

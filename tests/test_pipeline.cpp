@@ -213,6 +213,7 @@ TEST(SizeField, ThicknessPutsThreeCellsAcrossAThinPlate) {
   EXPECT_TRUE(r.stats.valid() && r.stats.conforming());
   EXPECT_NEAR(r.stats.volume, t, 1e-9 * t);
   EXPECT_LE(r.size_min, t / 3 * (1 + 1e-9));
+  EXPECT_GE(r.thinnest_wall_cells, 3 * (1 - 1e-9));  // the report: cells across the thinnest wall
   std::vector<int> layers;
   for (const Point& p : r.mesh.points)
     if (p[2] > 1e-9 && p[2] < t - 1e-9) layers.push_back(static_cast<int>(std::lround(p[2] / t * 12)));

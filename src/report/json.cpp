@@ -141,7 +141,9 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
       {"note", r.resample_note},
       {"input_volume", r.surface.volume},
       {"volume_change", r.surface.volume != 0 ? r.stats.volume / r.surface.volume - 1 : 0.0},
-      {"thinnest_wall_h", std::isfinite(r.thinnest_wall) ? nlohmann::json(r.thinnest_wall) : nlohmann::json()}};
+      {"thinnest_wall_h", std::isfinite(r.thinnest_wall) ? nlohmann::json(r.thinnest_wall) : nlohmann::json()},
+      {"thinnest_wall_cells_across",
+       std::isfinite(r.thinnest_wall_cells) ? nlohmann::json(r.thinnest_wall_cells) : nlohmann::json()}};
   j["frame_field"] = {{"nodes", r.frames.nodes},
                       {"sweeps", r.frames.sweeps},
                       {"energy_before", r.frames.energy_before},
