@@ -17,6 +17,41 @@
 
 namespace hexdom::resampling {
 
+namespace {
+
+// The border's corners for a square map: the curve corners nearest to the quarters of the border's length, from
+// the first; empty when the border has fewer than four.
+std::vector<Mesh::Vertex_index> square_corners(const Mesh& mesh, Mesh::Halfedge_index border,
+                                               const std::vector<char>& is_corner, const std::vector<int>& global) {
+  std::vector<Mesh::Vertex_index> ring;
+  std::vector<double> at{0.0};
+  for (Mesh::Halfedge_index he : CGAL::halfedges_around_face(border, mesh)) {
+    ring.push_back(mesh.source(he));
+    at.push_back(at.back() +
+                 std::sqrt(CGAL::squared_distance(mesh.point(mesh.source(he)), mesh.point(mesh.target(he)))));
+  }
+  std::vector<std::size_t> corner_at;
+  for (std::size_t i = 0; i < ring.size(); ++i)
+    if (is_corner[global[ring[i].idx()]]) corner_at.push_back(i);
+  std::vector<Mesh::Vertex_index> square;
+  if (corner_at.size() >= 4) {
+    const double start = at[corner_at[0]], length = at.back();
+    square.push_back(ring[corner_at[0]]);
+    std::size_t last = 0;
+    for (int q = 1; q < 4; ++q) {
+      const double target = start + q * length / 4;
+      std::size_t best = last + 1;
+      for (std::size_t c = last + 1; c + (4 - q) <= corner_at.size(); ++c)
+        if (std::fabs(at[corner_at[c]] - target) < std::fabs(at[corner_at[best]] - target)) best = c;
+      square.push_back(ring[corner_at[best]]);
+      last = best;
+    }
+  }
+  return square;
+}
+
+}  // namespace
+
 std::string map_patch(const Surface& s, const std::vector<int>& tris, const std::vector<char>& is_corner,
                       PatchMap& out) {
   // Local mesh of the patch.
@@ -59,30 +94,7 @@ std::string map_patch(const Surface& s, const std::vector<int>& tris, const std:
     // The border on a square when it has four corners or more (its straight runs stay straight: on a circle, three
     // consecutive border points always make an ear, and two pieces sharing a seam would both take it), else on a
     // circle. Corners: the curve corners nearest to the quarters of the border's length.
-    std::vector<Mesh::Vertex_index> ring;
-    std::vector<double> at{0.0};
-    for (Mesh::Halfedge_index he : CGAL::halfedges_around_face(borders[0], mesh)) {
-      ring.push_back(mesh.source(he));
-      at.push_back(at.back() +
-                   std::sqrt(CGAL::squared_distance(mesh.point(mesh.source(he)), mesh.point(mesh.target(he)))));
-    }
-    std::vector<std::size_t> corner_at;
-    for (std::size_t i = 0; i < ring.size(); ++i)
-      if (is_corner[global[ring[i].idx()]]) corner_at.push_back(i);
-    std::vector<Mesh::Vertex_index> square;
-    if (corner_at.size() >= 4) {
-      const double start = at[corner_at[0]], length = at.back();
-      square.push_back(ring[corner_at[0]]);
-      std::size_t last = 0;
-      for (int q = 1; q < 4; ++q) {
-        const double target = start + q * length / 4;
-        std::size_t best = last + 1;
-        for (std::size_t c = last + 1; c + (4 - q) <= corner_at.size(); ++c)
-          if (std::fabs(at[corner_at[c]] - target) < std::fabs(at[corner_at[best]] - target)) best = c;
-        square.push_back(ring[corner_at[best]]);
-        last = best;
-      }
-    }
+    const std::vector<Mesh::Vertex_index> square = square_corners(mesh, borders[0], is_corner, global);
     // Both borders when there are four corners, the one whose map keeps the triangles' angles better wins: the
     // triangulation is Delaunay in the parameter plane, so angle distortion there is bad triangles on the surface.
     auto angle_error = [&](const decltype(uvmap)& map) {
