@@ -162,7 +162,7 @@ namespace {
 
 // A user size field on the unit cube: 0.05 for x < 0.5, 0.2 beyond, as point samples, the jump let through (a
 // gradation of 10; at the default 1.3 the sizes reach 0.2 only at the far face, and ideal hexahedra would give 6.4
-// times the cells). The fine half gets many times the cells of the coarse one (64 for ideal hexahedra; 6.4 measured:
+// times the cells). The fine half gets many times the cells of the coarse one (64 for ideal hexahedra; 8.2 measured:
 // the tets and pyramids of the transition layer sit on the coarse side), valid and conforming, the volume exact.
 TEST(SizeField, UserFieldRefinesHalfTheCube) {
   MeshOptions o;
@@ -189,7 +189,7 @@ TEST(SizeField, UserFieldRefinesHalfTheCube) {
       "cube with a user size field: %zu cells in the fine half, %zu in the coarse one; h %.3g / %.3g / %.3g, "
       "user share %.2f\n",
       fine, coarse, r.size_min, r.size_mean, r.size_max, r.size_share[static_cast<int>(SizeSource::user)]);
-  EXPECT_GE(fine, 5 * coarse);
+  EXPECT_GE(fine, 6 * coarse);
   EXPECT_NEAR(r.size_min, 0.05, 1e-12);
   EXPECT_NEAR(r.size_max, 0.2, 1e-12);
   EXPECT_GT(r.size_share[static_cast<int>(SizeSource::user)], 0.3);

@@ -50,6 +50,22 @@ TEST(Tetrahedralize, CubeKeepsItsBoundaryAndVolume) {
 }
 
 // The vertex adjacency from the flat buffers is what a set per vertex gives, on TetGen's mesh of the cube.
+// Sizes at the surface points (TetGen's m): TetGen refines inside to them, beyond what the volume bound asks, and
+// the mesh still fills the cube exactly.
+TEST(Tetrahedralize, PointSizesRefineInside) {
+  SurfaceReport r;
+  const Surface s = read_valid_surface(fixtures::data("paper/cube_h0.1.stl"), &r);
+  TetgenOptions o;
+  o.max_volume = 0.5 * 0.5 * 0.5 / (6 * std::sqrt(2.0));
+  const TetgenResult coarse = tetrahedralize(s, o);
+  o.point_sizes.assign(s.points.size(), 0.1);
+  const TetgenResult sized = tetrahedralize(s, o);
+  expect_fills(s, sized.mesh, r.volume);
+  std::printf("points: %zu with the volume bound alone, %zu with sizes of 0.1 at the surface\n",
+              coarse.mesh.points.size(), sized.mesh.points.size());
+  EXPECT_GT(sized.mesh.points.size(), coarse.mesh.points.size() + s.points.size() / 4);
+}
+
 TEST(TetMesh, VertexNeighboursAreThoseSharingATet) {
   const Surface s = read_valid_surface(fixtures::data("paper/cube_h0.1.stl"));
   TetgenOptions o;

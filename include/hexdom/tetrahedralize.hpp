@@ -18,6 +18,9 @@ struct TetgenOptions {
   bool stock_tetgen = false;
   std::vector<Point>
       interior_points;  // inserted as they are (isolated vertices of the PLC), e.g. the point insertion's output
+  // TetGen's m: the target edge length at each surface point, which its refinement interpolates inside (empty:
+  // none; then only max_volume and radius_edge bound the tets).
+  std::vector<double> point_sizes;
 };
 
 struct TetgenResult {

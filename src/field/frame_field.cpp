@@ -183,6 +183,12 @@ FrameField build_frame_field(const Surface& surface, const FeatureGraph& feature
   TetgenOptions tg;
   const double edge = o.background_edge * h;
   tg.max_volume = edge * edge * edge / (6.0 * std::sqrt(2.0));
+  if (o.size_at) {
+    // The size field at the surface's points, for TetGen to refine the background mesh to inside.
+    tg.point_sizes.resize(surface.points.size());
+    for (std::size_t i = 0; i < surface.points.size(); ++i)
+      tg.point_sizes[i] = o.background_edge * std::min(h, o.size_at(surface.points[i], true));
+  }
   f.mesh = tetrahedralize(surface, tg).mesh;
   sort_along_morton_curve(f.mesh, box);
   const std::size_t n = f.mesh.points.size();

@@ -73,6 +73,7 @@ std::string switches(const TetgenOptions& o, bool regions) {
   // p: the input is a surface; A: number the regions it encloses; Q: quiet; z: number from zero.
   std::string s = regions ? "pAQz" : "pQz";
   if (o.keep_boundary) s += "Y";
+  if (!o.point_sizes.empty()) s += "m";
   if (o.refine) s += "q" + std::to_string(o.radius_edge);
   if (o.max_volume > 0) {
     char buffer[64];
@@ -97,6 +98,12 @@ bool run_once(int fd, const Surface& surface, const TetgenOptions& options) {
       for (int k = 0; k < 3; ++k) in.pointlist[3 * i + k] = surface.points[i][k];
     for (std::size_t i = 0; i < options.interior_points.size(); ++i)
       for (int k = 0; k < 3; ++k) in.pointlist[3 * (surface.points.size() + i) + k] = options.interior_points[i][k];
+    if (!options.point_sizes.empty()) {
+      in.numberofpointmtrs = 1;
+      in.pointmtrlist = new REAL[np];
+      for (std::size_t i = 0; i < np; ++i)
+        in.pointmtrlist[i] = i < options.point_sizes.size() ? options.point_sizes[i] : 0.0;
+    }
     in.numberoffacets = static_cast<int>(surface.triangles.size());
     in.facetlist = new tetgenio::facet[surface.triangles.size()];
     in.facetmarkerlist = new int[surface.triangles.size()];
@@ -146,7 +153,7 @@ bool run_once(int fd, const Surface& surface, const TetgenOptions& options) {
 
 // The request the parent sends: sizes, options, then the arrays.
 struct Request {
-  std::int64_t points, triangles, interior;
+  std::int64_t points, triangles, interior, sizes;
   std::int64_t keep_boundary, refine, stock;
   double radius_edge, max_volume;
 };
@@ -155,6 +162,7 @@ bool send_request(int fd, const Surface& s, const TetgenOptions& o) {
   const Request r{static_cast<std::int64_t>(s.points.size()),
                   static_cast<std::int64_t>(s.triangles.size()),
                   static_cast<std::int64_t>(o.interior_points.size()),
+                  static_cast<std::int64_t>(o.point_sizes.size()),
                   o.keep_boundary,
                   o.refine,
                   o.stock_tetgen,
@@ -162,7 +170,8 @@ bool send_request(int fd, const Surface& s, const TetgenOptions& o) {
                   o.max_volume};
   return write_all(fd, &r, sizeof r) && write_all(fd, s.points.data(), sizeof(Point) * s.points.size()) &&
          write_all(fd, s.triangles.data(), sizeof(Triangle) * s.triangles.size()) &&
-         write_all(fd, o.interior_points.data(), sizeof(Point) * o.interior_points.size());
+         write_all(fd, o.interior_points.data(), sizeof(Point) * o.interior_points.size()) &&
+         write_all(fd, o.point_sizes.data(), sizeof(double) * o.point_sizes.size());
 }
 
 // The worker's loop: one request, one answer, until the parent closes the pipe.
@@ -175,6 +184,7 @@ bool send_request(int fd, const Surface& s, const TetgenOptions& o) {
     s.points.resize(static_cast<std::size_t>(r.points));
     s.triangles.resize(static_cast<std::size_t>(r.triangles));
     o.interior_points.resize(static_cast<std::size_t>(r.interior));
+    o.point_sizes.resize(static_cast<std::size_t>(r.sizes));
     o.keep_boundary = r.keep_boundary != 0;
     o.refine = r.refine != 0;
     o.stock_tetgen = r.stock != 0;
@@ -182,7 +192,8 @@ bool send_request(int fd, const Surface& s, const TetgenOptions& o) {
     o.max_volume = r.max_volume;
     if (!read_all(in, s.points.data(), sizeof(Point) * s.points.size()) ||
         !read_all(in, s.triangles.data(), sizeof(Triangle) * s.triangles.size()) ||
-        !read_all(in, o.interior_points.data(), sizeof(Point) * o.interior_points.size()) || !run_once(out, s, o))
+        !read_all(in, o.interior_points.data(), sizeof(Point) * o.interior_points.size()) ||
+        !read_all(in, o.point_sizes.data(), sizeof(double) * o.point_sizes.size()) || !run_once(out, s, o))
       ::_exit(0);
   }
 }
