@@ -13,12 +13,12 @@
 
 #include "closer.hpp"
 #include "core/faces.hpp"
+#include "core/topology.hpp"
 #include "hexdom/error.hpp"
 #include "hexdom/quality.hpp"
 #include "hexdom/tetrahedralize.hpp"
 #include "hexdom/validate.hpp"
 #include "internal.hpp"
-#include "core/topology.hpp"
 
 namespace hexdom::recombination {
 
@@ -31,20 +31,30 @@ struct Layout {
   std::size_t hanging = 0, pyramids = 0, stars = 0, vertex_stars = 0, remeshed = 0, remesh_points = 0, slivers = 0;
 };
 
+// The tets the chosen cells take (free_tet 0) and, of those, the flat ones on their quad faces (sliver 1): they go,
+// and the quad then faces what was behind the flat tet. Returns how many flat tets went.
+std::size_t take_chosen_tets(const std::vector<Candidate>& cand, const std::vector<char>& chosen, std::size_t tets,
+                             std::vector<char>& free_tet, std::vector<char>& sliver) {
+  free_tet.assign(tets, 1);
+  sliver.assign(tets, 0);
+  std::size_t slivers = 0;
+  for (std::size_t i = 0; i < cand.size(); ++i)
+    if (chosen[i])
+      for (int t : cand[i].tets) free_tet[t] = 0;
+  for (std::size_t i = 0; i < cand.size(); ++i)
+    if (chosen[i])
+      for (int t : cand[i].slivers)
+        if (free_tet[t]) free_tet[t] = 0, sliver[t] = 1, ++slivers;
+  return slivers;
+}
+
 Layout lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const std::vector<char>& chosen,
                const FaceMap<int>& boundary, bool close) {
   const TetMesh& m = adj.mesh();
   Layout L;
   L.points = m.points;
-  std::vector<char> free_tet(m.tets.size(), 1), sliver(m.tets.size(), 0);
-  for (std::size_t i = 0; i < cand.size(); ++i)
-    if (chosen[i])
-      for (int t : cand[i].tets) free_tet[t] = 0;
-  // Flat tets on a chosen cell's quad face go: the quad then faces what was behind the flat tet.
-  for (std::size_t i = 0; i < cand.size(); ++i)
-    if (chosen[i])
-      for (int t : cand[i].slivers)
-        if (free_tet[t]) free_tet[t] = 0, sliver[t] = 1, ++L.slivers;
+  std::vector<char> free_tet, sliver;
+  L.slivers = take_chosen_tets(cand, chosen, m.tets.size(), free_tet, sliver);
 
   std::vector<Cell> cells;
   std::vector<int> source;
