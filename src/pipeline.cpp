@@ -39,12 +39,9 @@ class Stopwatch {
 
 // The surface checked and repaired; a refused one throws with its name.
 Surface validated(const Surface& surface, SurfaceReport& report, double feature_angle, const std::string& name) {
-  Surface s = surface;
   CheckOptions check;
   check.feature_angle = feature_angle;
-  report = check_surface(s, check);
-  if (!report.valid()) throw Error(ExitCode::invalid_geometry, name + ": " + report.refusal);
-  return s;
+  return checked_surface(surface, report, check, name);
 }
 
 // The optimization after a recombination, held to the limits that recombination used.
@@ -190,12 +187,6 @@ const char* boundary_outcome_name(BoundaryOutcome b) {
   return "?";
 }
 
-double target_size(double size, const BoundingBox& box) {
-  const double h = size > 0 ? size : box.diagonal() / defaults::size_divisor;
-  if (!(h > 0) || !std::isfinite(h)) throw Error(ExitCode::usage, "mesh size must be positive");
-  return h;
-}
-
 MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress& progress, const std::string& name) {
   auto say = [&](const std::string& s) {
     if (progress) progress(s, -1.0);
@@ -322,7 +313,7 @@ FieldResult field(const Surface& input, const FieldOptions& options, const Progr
   say("frame field");
   FrameFieldOptions frames = options.frames;
   frames.progress = fraction_of(progress, "frame field");
-  frames.size = target_size(frames.size, r.report.box);
+  frames.size = global_size(frames.size, 0, r.report.box);
   r.field = build_frame_field(r.surface, r.features, r.cross, frames);
   r.timings.push_back({Stage::background_mesh, r.field.stats.seconds_background});
   r.timings.push_back({Stage::smoothing, r.field.stats.seconds_smoothing});
@@ -340,7 +331,7 @@ SurfaceResult resample(const Surface& input, const SurfaceOptions& options, cons
   const SurfaceCrossField c = solve_cross_field(in, f);
   clock.lap(Stage::features_and_cross_field);
   run.options = options.resample;
-  run.options.size = target_size(run.options.size, report.box);
+  run.options.size = global_size(run.options.size, 0, report.box);
   run.result = resample_boundary(in, f, c, run.options);
   clock.lap(Stage::boundary_resampling);
   // Measured either way: when the input is kept, these are the input's (what `hexdom mesh` would use), distances 0.

@@ -55,10 +55,6 @@ double total_seconds(const Timings& timings);
 // stage (smoothing, point insertion, recombination) goes on.
 using Progress = std::function<void(const std::string& message, double fraction)>;
 
-// The target edge length for a surface whose bounding box is `box`: `size` when positive, else the box's diagonal
-// divided by defaults::size_divisor. Throws Error(usage) when the result is not a positive finite number.
-double target_size(double size, const BoundingBox& box);
-
 // ---- hexdom mesh: a closed surface in, a hex-dominant volume mesh out ----
 enum class BoundaryMode { resample, keep };
 enum class BoundaryOutcome { resampled, partly_resampled, kept };

@@ -16,6 +16,8 @@
 
 namespace hexdom {
 
+class NearestPoints;
+
 // A user size field: `size` at each of `points` (the nodes of any mesh: tets, hexes or points alone).
 struct SizeSamples {
   std::vector<Point> points;
@@ -31,6 +33,10 @@ struct SizeOptions {
   double cells_across = defaults::cells_across;        // h <= wall thickness / this; 0: off
   SizeSamples user;                                    // --size-field: empty for none
 };
+
+// The global size: `size` when positive, else `fraction` of `box`'s diagonal (0: 1 / defaults::size_divisor).
+// Throws Error(usage) when that is not a positive finite number.
+double global_size(double size, double fraction, const BoundingBox& box);
 
 // What the automatic sources measure on the input surface, per vertex: the largest curvature (1 / radius, 0 where
 // flat; vertex_curvature) and the wall thickness along the inward normal (InsideTest::wall_thickness).
@@ -74,8 +80,7 @@ class SizeField {
   bool uniform_ = true;
   std::vector<double> user_size_;
   std::vector<double> curvature_size_, thickness_size_;  // per surface vertex; empty when off
-  struct Nearest;
-  std::unique_ptr<Nearest> nearest_user_, nearest_surface_;
+  std::unique_ptr<NearestPoints> nearest_user_, nearest_surface_;
 };
 
 // Lowers `size` (per node of a graph given by CSR `offset`, `neighbours`) until h(y) <= h(x) + (g - 1) |x - y| for

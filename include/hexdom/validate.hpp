@@ -46,4 +46,7 @@ struct SurfaceReport {
 // cavities inward). The report says what was found and done.
 SurfaceReport check_surface(Surface& surface, const CheckOptions& options = {});
 
+// check_surface on `surface`, returned repaired; throws Error(invalid_geometry) with "`name`: refusal" when refused.
+Surface checked_surface(Surface surface, SurfaceReport& report, const CheckOptions& options, const std::string& name);
+
 }  // namespace hexdom

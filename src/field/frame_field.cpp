@@ -179,15 +179,15 @@ FrameField build_frame_field(const Surface& surface, const FeatureGraph& feature
   FrameField f;
   BoundingBox box;
   for (const Point& p : surface.points) box.add(p);
-  const double h = o.size > 0 ? o.size : box.diagonal() / defaults::size_divisor;
+  const double h = global_size(o.size, 0, box);
   TetgenOptions tg;
   const double edge = o.background_edge * h;
   tg.max_volume = edge * edge * edge / (6.0 * std::sqrt(2.0));
+  // The size field at the surface's points: for TetGen to refine the background mesh to, and for the boundary nodes.
+  std::vector<double> surface_h;
   if (o.size_at) {
-    // The size field at the surface's points, for TetGen to refine the background mesh to inside.
-    tg.point_sizes.resize(surface.points.size());
-    for (std::size_t i = 0; i < surface.points.size(); ++i)
-      tg.point_sizes[i] = o.background_edge * std::min(h, o.size_at(surface.points[i], true));
+    for (const Point& p : surface.points) surface_h.push_back(o.size_at(p, true));
+    for (double s : surface_h) tg.point_sizes.push_back(o.background_edge * std::min(h, s));
   }
   f.mesh = tetrahedralize(surface, tg).mesh;
   sort_along_morton_curve(f.mesh, box);
@@ -202,9 +202,11 @@ FrameField build_frame_field(const Surface& surface, const FeatureGraph& feature
   std::vector<Point> boundary_points;
   std::vector<int> boundary_nodes;
   f.size.assign(n, h);
+  std::vector<int> surface_of(n, -1);  // per node: its surface vertex, -1 inside
   for (std::size_t v = 0; v < n; ++v) {
     const auto it = surface_index.find(f.mesh.points[v]);
     if (it == surface_index.end()) continue;
+    surface_of[v] = it->second;
     f.boundary[v] = 1;
     f.frame[v] = on_surface[it->second];
     if (!o.boundary_size.empty()) f.size[v] = o.boundary_size.at(it->second);
@@ -225,15 +227,15 @@ FrameField build_frame_field(const Surface& surface, const FeatureGraph& feature
       }
   } else {
     std::vector<double> source(n, 0.0);
-    for (std::size_t v = 0; v < n; ++v) {
-      const auto it = surface_index.find(f.mesh.points[v]);
-      if (it != surface_index.end()) source[v] = cross.smoothness[it->second];
-    }
+    for (std::size_t v = 0; v < n; ++v)
+      if (surface_of[v] >= 0) source[v] = cross.smoothness[surface_of[v]];
     grow_from_smoothest(f, source, o.init_bin);
   }
   if (o.size_at) {
     // The size field where it asks for less, graded along the background mesh's edges.
-    for (std::size_t v = 0; v < n; ++v) f.size[v] = std::min(f.size[v], o.size_at(f.mesh.points[v], f.boundary[v]));
+    for (std::size_t v = 0; v < n; ++v)
+      f.size[v] =
+          std::min(f.size[v], surface_of[v] >= 0 ? surface_h[surface_of[v]] : o.size_at(f.mesh.points[v], false));
     grade_sizes(f.mesh.points, f.offset, f.neighbours, o.gradation, f.size);
   }
   f.stats.nodes = n;

@@ -197,11 +197,8 @@ Surface read_surface(const std::string& path) {
 }
 
 Surface read_valid_surface(const std::string& path, SurfaceReport* report, const CheckOptions& options) {
-  Surface s = read_surface(path);
-  SurfaceReport r = check_surface(s, options);
-  if (report) *report = r;
-  if (!r.valid()) throw Error(ExitCode::invalid_geometry, path + ": " + r.refusal);
-  return s;
+  SurfaceReport own;
+  return checked_surface(read_surface(path), report ? *report : own, options, path);
 }
 
 }  // namespace hexdom

@@ -139,25 +139,20 @@ void lay_points(Attempt& a, const std::vector<int>& tris, const PatchMap& map, c
   // The step where the patch curves: chords of length s on a radius R stray s^2 / 8R from it, kept under 0.15 h
   // by s <= sqrt(1.2 h R), down to half the patch's step at most.
   const std::vector<double> kappa = patch_curvature(s, tris, map);
+  // With a size field the step starts from its spacing there (at most h) instead of the patch's step; the smallest
+  // step is reported only without one, where a shortened step is the curvature's doing alone.
   auto step_at = [&](const Point& q) {
+    const double base = a.o.size_at ? std::min(a.h, a.o.size_at(q)) : hp;
     const auto it = map.local.find(a.nearest_vertex.nearest(q));
-    if (it == map.local.end() || !(kappa[it->second] > 0)) return hp;
-    const double step = std::clamp(std::sqrt(1.2 * a.h / kappa[it->second]), 0.5 * hp, hp);
-    if (step < hp && step / a.h < a.out.min_step) a.out.min_step = step / a.h, a.out.min_step_at = q;
+    if (it == map.local.end() || !(kappa[it->second] > 0)) return base;
+    const double step = std::clamp(std::sqrt(1.2 * a.h / kappa[it->second]), 0.5 * base, base);
+    if (!a.o.size_at && step < base && step / a.h < a.out.min_step) a.out.min_step = step / a.h, a.out.min_step_at = q;
     return step;
-  };
-  // With a size field the step is its spacing there (at most h), shortened where the patch curves as above.
-  auto sized_step_at = [&](const Point& q) {
-    if (!a.o.size_at) return step_at(q);
-    const double hq = std::min(a.h, a.o.size_at(q));
-    const auto it = map.local.find(a.nearest_vertex.nearest(q));
-    if (it == map.local.end() || !(kappa[it->second] > 0)) return hq;
-    return std::clamp(std::sqrt(1.2 * a.h / kappa[it->second]), 0.5 * hq, hq);
   };
   while (!queue.empty()) {
     const Point q0 = kept[queue.pop()];
     const int vtx = a.nearest_vertex.nearest(q0);
-    const double step = sized_step_at(q0);
+    const double step = step_at(q0);
     // The cross of the nearest input vertex, turned into this patch's tangent plane: at a feature vertex the
     // vertex normal is a compromise between the faces, the patch's own triangle normal is not.
     const auto at = tree.closest_point_and_primitive(P3(q0[0], q0[1], q0[2]));
@@ -173,7 +168,7 @@ void lay_points(Attempt& a, const std::vector<int>& tris, const PatchMap& map, c
         const auto hit = tree.closest_point_and_primitive(P3(c[0], c[1], c[2]));
         const Point q{hit.first.x(), hit.first.y(), hit.first.z()};
         if (norm(q - c) > 0.5 * step) continue;  // walked off the patch
-        const double r = a.o.exclusion * sized_step_at(q);
+        const double r = a.o.exclusion * step_at(q);
         const int vq = a.nearest_vertex.nearest(q);
         const Vec3 a1 = field.d1[vq], a2 = field.d2[vq];
         const bool close = near_kept.any(q, 1.5 * r, [&](int i) {

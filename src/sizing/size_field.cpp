@@ -11,11 +11,6 @@
 
 namespace hexdom {
 
-struct SizeField::Nearest {
-  explicit Nearest(const std::vector<Point>& points) : index(points) {}
-  NearestPoints index;
-};
-
 namespace {
 
 std::string number(double v) {
@@ -25,6 +20,12 @@ std::string number(double v) {
 }
 
 }  // namespace
+
+double global_size(double size, double fraction, const BoundingBox& box) {
+  const double h = size > 0 ? size : fraction > 0 ? box.diagonal() * fraction : box.diagonal() / defaults::size_divisor;
+  if (!(h > 0) || !std::isfinite(h)) throw Error(ExitCode::usage, "mesh size must be positive");
+  return h;
+}
 
 const char* size_source_name(SizeSource s) {
   switch (s) {
@@ -51,11 +52,7 @@ SizeField::SizeField(double size, const SizeOptions& o, const BoundingBox& box, 
     throw Error(ExitCode::usage, "--gradation must be a finite number of at least 1");
   if (!(o.curvature_angle >= 0 && o.curvature_angle < 180) || !(o.cells_across >= 0) || !std::isfinite(o.cells_across))
     throw Error(ExitCode::usage, "--curvature-angle must be in [0, 180) and --cells-across not negative");
-  const double h = size > 0         ? size
-                   : o.fraction > 0 ? box.diagonal() * o.fraction
-                                    : box.diagonal() / defaults::size_divisor;
-  if (!(h > 0) || !std::isfinite(h)) throw Error(ExitCode::usage, "mesh size must be positive");
-  global_ = clip(h);
+  global_ = clip(global_size(size, o.fraction, box));
   add_surface_sources(o, measures);
   uniform_ = o.user.points.empty() && curvature_size_.empty() && thickness_size_.empty();
   if (o.user.points.empty()) return;
@@ -77,7 +74,7 @@ SizeField::SizeField(double size, const SizeOptions& o, const BoundingBox& box, 
                                                   "xyz"[k] + ", the part [" + number(box.min[k]) + ", " +
                                                   number(box.max[k]) + "])");
   user_size_ = o.user.size;
-  nearest_user_ = std::make_unique<Nearest>(o.user.points);
+  nearest_user_ = std::make_unique<NearestPoints>(o.user.points);
 }
 
 void SizeField::add_surface_sources(const SizeOptions& o, const SurfaceMeasures* m) {
@@ -95,7 +92,7 @@ void SizeField::add_surface_sources(const SizeOptions& o, const SurfaceMeasures*
     for (std::size_t v = 0; v < n; ++v)
       if (std::isfinite(m->thickness[v])) thickness_size_[v] = std::max(floor, m->thickness[v] / o.cells_across);
   }
-  nearest_surface_ = std::make_unique<Nearest>(m->points);
+  nearest_surface_ = std::make_unique<NearestPoints>(m->points);
 }
 
 SizeField::~SizeField() = default;
@@ -111,9 +108,9 @@ std::pair<double, SizeSource> SizeField::smallest(const Point& p, bool on_surfac
   auto take = [&](double h, SizeSource s) {
     if (h < best.first) best = {h, s};
   };
-  if (nearest_user_) take(user_size_[static_cast<std::size_t>(nearest_user_->index.nearest(p))], SizeSource::user);
+  if (nearest_user_) take(user_size_[static_cast<std::size_t>(nearest_user_->nearest(p))], SizeSource::user);
   if (nearest_surface_) {
-    const auto v = static_cast<std::size_t>(nearest_surface_->index.nearest(p));
+    const auto v = static_cast<std::size_t>(nearest_surface_->nearest(p));
     if (on_surface && !curvature_size_.empty()) take(curvature_size_[v], SizeSource::curvature);
     if (!thickness_size_.empty()) take(thickness_size_[v], SizeSource::thickness);
   }

@@ -290,4 +290,10 @@ SurfaceReport check_surface(Surface& s, const CheckOptions& options) {
   return r;
 }
 
+Surface checked_surface(Surface surface, SurfaceReport& report, const CheckOptions& options, const std::string& name) {
+  report = check_surface(surface, options);
+  if (!report.valid()) throw Error(ExitCode::invalid_geometry, name + ": " + report.refusal);
+  return surface;
+}
+
 }  // namespace hexdom
