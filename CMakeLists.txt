@@ -87,6 +87,7 @@ add_library(hexdom_core
   src/recombine/closer.cpp
   src/recombine/conflicts.cpp
   src/recombine/conform.cpp
+  src/recombine/covering.cpp
   src/recombine/leftover_pyramids.cpp
   src/recombine/recombine.cpp
   src/recombine/select.cpp
@@ -106,8 +107,14 @@ add_library(hexdom_io
   src/io/atomic_file.cpp
   src/io/mesh_io.cpp
   src/io/read_msh.cpp
+  src/io/read_obj.cpp
+  src/io/read_off.cpp
+  src/io/read_ply.cpp
+  src/io/read_stl.cpp
   src/io/read_surface.cpp
+  src/io/scanner.cpp
   src/io/vtk_io.cpp
+  src/io/vtk_read.cpp
   src/io/write_msh.cpp
   src/pipeline_files.cpp
 )

@@ -29,6 +29,29 @@ namespace {
 using hexdom::Error;
 using hexdom::ExitCode;
 
+// A number in [lo, hi], finite and not subnormal (CLI11's own range checks let NaN through: every comparison with it
+// is false).
+CLI::Validator range(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0') return "'" + text + "' is not a number";
+        if (!std::isfinite(v)) return "'" + text + "' is not a finite number";
+        if (v != 0 && std::fabs(v) < 2.2250738585072014e-308) return "'" + text + "' is too close to 0";
+        if (v < lo || v > hi) {
+          std::ostringstream o;
+          o << "'" << text << "' is not in [" << lo << ", " << hi << "]";
+          if (hi == HUGE_VAL) o.str("'" + text + "' is not a positive number");
+          return o.str();
+        }
+        return std::string();
+      },
+      "NUMBER");
+}
+// A positive number, finite and not subnormal.
+CLI::Validator positive() { return range(std::nextafter(0.0, 1.0), HUGE_VAL); }
+
 struct Global {
   bool quiet = false;
   bool verbose = false;
@@ -208,12 +231,12 @@ void add_recombine_options(CLI::App* sub, hexdom::RecombineOptions& o) {
       ->transform(CLI::CheckedTransformer(weights));
   sub->add_option("--min-quality", o.min_quality,
                   "Smallest scaled Jacobian of a candidate cell (default " + shown(hexdom::defaults::min_quality) + ")")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(range(0.0, 1.0));
   sub->add_option(
          "--max-warp", o.max_warp_degrees,
          "Largest fold of a candidate's quad face in degrees, between the normals of its two triangles (default " +
              shown(hexdom::defaults::max_warp_degrees) + ")")
-      ->check(CLI::Range(0.0, 90.0));
+      ->check(range(0.0, 90.0));
   sub->add_option("--local-search", o.local_search_passes,
                   "Passes of swap search after greedy (default " + shown(hexdom::defaults::local_search_passes) + ")")
       ->check(CLI::NonNegativeNumber);
@@ -376,7 +399,7 @@ void add_check_and_stats(CLI::App& app, Commands& c) {
   c.check = app.add_subcommand("check", "Read and validate a closed surface; print what was found");
   c.check->add_option("input", c.input, "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh)")->required();
   c.check->add_flag("--json", c.json, "Print a JSON report instead of the summary");
-  c.check->add_option("--feature-angle", c.feature_angle, angle_help())->check(CLI::Range(0.0, 180.0));
+  c.check->add_option("--feature-angle", c.feature_angle, angle_help())->check(range(0.0, 180.0));
 
   c.stats = app.add_subcommand("stats", "Hex ratio, validity, quality and conformity of a mixed mesh");
   c.stats->add_option("mesh", c.input, "Mesh file (.msh 2.2/4.1, .vtu)")->required();
@@ -393,28 +416,29 @@ void add_mesh(CLI::App& app, Commands& c) {
           "Target edge length h, or a percentage of the bounding-box diagonal (2%) " + size_help())
       ->type_name("H|P%");
   c.mesh->add_option("--size-min", c.mesh_args.options.sizing.size_min, "Every size at least this (default: none)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   c.mesh->add_option("--size-max", c.mesh_args.options.sizing.size_max, "Every size at most this (default: none)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   c.mesh
       ->add_option("--gradation", c.mesh_args.options.sizing.gradation,
                    "Neighbouring sizes differ by at most (g - 1) times their distance (default " +
                        shown(hexdom::defaults::gradation) + ")")
-      ->check(CLI::Range(1.0, 100.0));
+      ->check(range(1.0, 100.0));
   c.mesh
-      ->add_option("--curvature-angle", c.mesh_args.options.sizing.curvature_angle,
-                   "On curved surface regions h <= R * this angle (degrees; R the radius of curvature; 0: off; default " +
-                       shown(hexdom::defaults::curvature_angle) + ")")
-      ->check(CLI::Range(0.0, 90.0));
+      ->add_option(
+          "--curvature-angle", c.mesh_args.options.sizing.curvature_angle,
+          "On curved surface regions h <= R * this angle (degrees; R the radius of curvature; 0: off; default " +
+              shown(hexdom::defaults::curvature_angle) + ")")
+      ->check(range(0.0, 90.0));
   c.mesh
       ->add_option("--cells-across", c.mesh_args.options.sizing.cells_across,
                    "h <= the wall thickness / this, inside walls too (0: off; default " +
                        shown(hexdom::defaults::cells_across) + ")")
-      ->check(CLI::Range(0.0, 100.0));
+      ->check(range(0.0, 100.0));
   c.mesh->add_option("--size-field", c.mesh_args.size_field,
                      "Sizes from a .msh ($NodeData \"size\") or .vtu (point array \"size\") file, on any mesh or "
                      "points; the smaller of it and --size applies");
-  c.mesh->add_option("--feature-angle", c.mesh_args.options.feature_angle, angle_help())->check(CLI::Range(0.0, 180.0));
+  c.mesh->add_option("--feature-angle", c.mesh_args.options.feature_angle, angle_help())->check(range(0.0, 180.0));
   c.mesh->add_flag("--binary", c.mesh_args.binary, "Binary .msh instead of ASCII");
   c.mesh->add_option("--report", c.mesh_args.report, "Write a JSON report (docs/report-schema.md)");
   add_recombine_options(c.mesh, c.mesh_args.options.recombine);
@@ -435,7 +459,7 @@ void add_mesh(CLI::App& app, Commands& c) {
       ->add_option("--exclusion", c.mesh_args.options.insertion.exclusion,
                    "Kept points at least this * h apart (default " + shown(hexdom::defaults::exclusion_smooth) +
                        " smooth, " + shown(hexdom::defaults::exclusion_frontal) + " frontal)")
-      ->check(CLI::Range(0.1, 1.5));
+      ->check(range(0.1, 1.5));
   c.mesh
       ->add_option("--smooth-iterations", c.mesh_args.options.frames.iterations,
                    "Frame smoothing sweeps (default " + shown(hexdom::defaults::smooth_iterations) + ")")
@@ -456,9 +480,9 @@ void add_surface(CLI::App& app, Commands& c) {
   c.surface_cmd->add_option("input", c.input, "Surface file")->required();
   c.surface_cmd->add_option("-o,--output", c.surface_args.output, "Output surface (.vtu or .msh)")->required();
   c.surface_cmd->add_option("--size", c.surface_args.options.resample.size, "Spacing h " + size_help())
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   c.surface_cmd->add_option("--feature-angle", c.surface_args.options.feature_angle, angle_help())
-      ->check(CLI::Range(0.0, 180.0));
+      ->check(range(0.0, 180.0));
   c.surface_cmd->add_option("--report", c.surface_args.report, "Write a JSON report (docs/report-schema.md)");
   c.surface_cmd->add_option(
       "--seed", c.surface_args.options.resample.seed,
@@ -472,11 +496,11 @@ void add_compare(CLI::App& app, Commands& c) {
   c.compare = app.add_subcommand("compare", "Frontal against smoothness-ordered insertion: the paper's Table 1");
   c.compare->add_option("inputs", c.compare_args.inputs, "Surface files")->required();
   c.compare->add_option("--size", c.compare_args.sizes, "Target edge length " + size_help())
-      ->check(CLI::PositiveNumber)
+      ->check(positive())
       ->expected(1);
   c.compare->add_option("--sizes", c.compare_args.sizes, "Several sizes, comma separated")
       ->delimiter(',')
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   const std::map<std::string, hexdom::TableFormat> formats{{"text", hexdom::TableFormat::text},
                                                            {"markdown", hexdom::TableFormat::markdown},
                                                            {"csv", hexdom::TableFormat::csv},
@@ -500,14 +524,13 @@ void add_field(CLI::App& app, Commands& c) {
   c.field->add_option("-o,--output", c.field_args.output, "Output .vtu (the surface goes to <stem>_surface.vtu)")
       ->required();
   c.field->add_option("--size", c.field_args.options.frames.size, "Background edge length h " + size_help())
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   c.field
       ->add_option("--smooth-iterations", c.field_args.options.frames.iterations,
                    "Smoothing sweeps at most (default " + shown(hexdom::defaults::smooth_iterations) + ")")
       ->check(CLI::NonNegativeNumber);
   add_frame_init_option(c.field, c.field_args.options.frames);
-  c.field->add_option("--feature-angle", c.field_args.options.feature_angle, angle_help())
-      ->check(CLI::Range(0.0, 180.0));
+  c.field->add_option("--feature-angle", c.field_args.options.feature_angle, angle_help())->check(range(0.0, 180.0));
   const std::map<std::string, hexdom::SmoothnessEstimator> estimators{
       {"minimal-rotation", hexdom::SmoothnessEstimator::minimal_rotation},
       {"paper", hexdom::SmoothnessEstimator::paper}};

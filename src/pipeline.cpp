@@ -14,6 +14,7 @@
 #include "hexdom/inside.hpp"
 #include "hexdom/point_insertion.hpp"
 #include "hexdom/recombine.hpp"
+#include "hexdom/stats.hpp"
 #include "hexdom/tet_mesh.hpp"
 #include "hexdom/tetrahedralize.hpp"
 
@@ -66,7 +67,25 @@ std::unique_ptr<SizeField> size_field_of(const Surface& surface, const FeatureGr
   m.thickness = InsideTest(surface).wall_thickness();
   const bool automatic = o.sizing.curvature_angle > 0 || o.sizing.cells_across > 0;
   if (automatic) m.points = surface.points, m.curvature = vertex_curvature(surface, features);
-  auto sizes = std::make_unique<SizeField>(o.size, o.sizing, r.surface.box, name, automatic ? &m : nullptr);
+  // A global size beyond the part's extent is the extent; one that would make more vertices than any machine
+  // holds is refused before the work starts.
+  double size = global_size(o.size, o.sizing.fraction, r.surface.box);
+  if (size > r.surface.box.diagonal()) {
+    char text[160];
+    std::snprintf(text, sizeof text, "size %.6g clipped to the bounding-box diagonal %.6g", size,
+                  r.surface.box.diagonal());
+    r.size_note = text;
+    size = r.surface.box.diagonal();
+  }
+  const double vertices = r.surface.volume / (size * size * size);
+  if (!(vertices <= defaults::max_vertices)) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "size %.6g would make about %.3g vertices (volume / h^3), more than the %.3g taken", size, vertices,
+                  defaults::max_vertices);
+    throw Error(ExitCode::usage, name + ": " + text);
+  }
+  auto sizes = std::make_unique<SizeField>(size, o.sizing, r.surface.box, name, automatic ? &m : nullptr);
   r.size = sizes->global();
   const auto thinnest = std::min_element(m.thickness.begin(), m.thickness.end());
   if (thinnest == m.thickness.end() || !std::isfinite(*thinnest)) return sizes;
@@ -187,7 +206,16 @@ const char* boundary_outcome_name(BoundaryOutcome b) {
   return "?";
 }
 
-MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress& progress, const std::string& name) {
+namespace {
+
+// A mesh about to be given as a result: one a solver takes, or Error(meshing_failed) saying why not.
+void require_solver_ready(const MeshStats& s, const RecombineOptions& o) {
+  const std::string why = mesh_defects(s, o.conformity == Conformity::conforming);
+  if (!why.empty()) throw Error(ExitCode::meshing_failed, "the mesh made is not one a solver takes (" + why + ")");
+}
+
+MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Progress& progress,
+                    const std::string& name) {
   auto say = [&](const std::string& s) {
     if (progress) progress(s, -1.0);
   };
@@ -291,7 +319,18 @@ MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress
   clock.lap(Stage::optimization);
   r.stats = compute_stats(r.mesh);
   clock.lap(Stage::statistics);
+  require_solver_ready(r.stats, options.recombine);
   return r;
+}
+
+}  // namespace
+
+MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress& progress, const std::string& name) {
+  try {
+    return run_mesh(input, options, progress, name);
+  } catch (const Error& e) {
+    throw named(name, e);
+  }
 }
 
 FieldResult field(const Surface& input, const FieldOptions& options, const Progress& progress,
@@ -353,6 +392,7 @@ RecombineResult recombine_tets(const TetMesh& tets, const RecombineRunOptions& o
   clock.lap(Stage::optimization);
   r.stats = compute_stats(r.mesh);
   clock.lap(Stage::statistics);
+  require_solver_ready(r.stats, options.recombine);
   return r;
 }
 

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 
+#include "hexdom/error.hpp"
 #include "hexdom/io.hpp"
 #include "hexdom/tet_mesh.hpp"
 
@@ -58,7 +59,13 @@ RecombineResult recombine_file(const std::string& input, const std::string& outp
                                bool binary, const Progress& progress) {
   if (progress) progress("reading " + input, -1.0);
   RecombineResult r = read_then([&] { return tet_mesh_of(read_mesh(input), input); },
-                                [&](const TetMesh& t) { return recombine_tets(t, options, progress); });
+                                [&](const TetMesh& t) {
+                                  try {
+                                    return recombine_tets(t, options, progress);
+                                  } catch (const Error& e) {
+                                    throw named(input, e);
+                                  }
+                                });
   WriteOptions w;
   w.binary = binary;
   write_mesh(r.mesh, output, w);

@@ -16,6 +16,7 @@ add_executable(hexdom_tests
   test_report.cpp
   test_real_meshes.cpp
   test_optimize.cpp
+  test_reliability.cpp
 )
 target_include_directories(hexdom_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(hexdom_tests PRIVATE hexdom_io hexdom_picture GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json

@@ -6,6 +6,8 @@ namespace hexdom::defaults {
 
 // Size: the target edge length h is the bounding-box diagonal divided by this when no size is given.
 inline constexpr double size_divisor = 25.0;
+// The most vertices a global size may ask for (the part's volume / h^3); a smaller size is refused before any work.
+inline constexpr double max_vertices = 5e7;
 
 // Size field: neighbouring sizes differ by at most (gradation - 1) times their distance. Curvature: h <= R * angle
 // (degrees) on curved regions; thickness: h <= t / cells_across. 0 switches a source off. Neither automatic source

@@ -26,4 +26,11 @@ class Error : public std::runtime_error {
   ExitCode code_;
 };
 
+// `e` with "name: " before its message, unless the message starts with the name already.
+inline Error named(const std::string& name, const Error& e) {
+  const std::string message = e.what();
+  if (name.empty() || message.rfind(name + ":", 0) == 0) return e;
+  return Error(e.code(), name + ": " + message);
+}
+
 }  // namespace hexdom

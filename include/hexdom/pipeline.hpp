@@ -89,6 +89,7 @@ struct MeshResult {
   std::size_t inserted_points = 0;
   BoundaryOutcome boundary = BoundaryOutcome::kept;
   std::string resample_note;        // why the boundary, or some of its patches, kept the input triangles
+  std::string size_note;            // the global size clipped to the part's bounding-box diagonal
   double thinnest_wall = HUGE_VAL;  // of the input, in units of h (InsideTest::thinnest_wall)
   Point thinnest_wall_at{0, 0, 0};
   double thinnest_wall_cells = HUGE_VAL;  // its thickness over the size field's h there: cells across it

@@ -2,6 +2,7 @@
 #pragma once
 #include <array>
 #include <cstddef>
+#include <string>
 
 #include "hexdom/mixed_mesh.hpp"
 
@@ -36,5 +37,10 @@ struct MeshStats {
 };
 
 MeshStats compute_stats(const MixedMesh& mesh);
+
+// Why a mesh with these figures is not one a solver takes, "" when it is: inverted or zero-volume cells; and, when
+// `conforming` is asked, faces shared by more than two cells, hanging quads, or cells whose volumes do not add up to
+// the volume their boundary encloses (overlapping cells, or a hole) to `volume_tolerance` of it.
+std::string mesh_defects(const MeshStats& s, bool conforming = true, double volume_tolerance = 1e-6);
 
 }  // namespace hexdom

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/faces.hpp"
 #include "hexdom/quality.hpp"
@@ -52,6 +53,25 @@ MeshStats compute_stats(const MixedMesh& mesh) {
   }
   s.boundary_volume = flux / 3.0;
   return s;
+}
+
+std::string mesh_defects(const MeshStats& s, bool conforming, double volume_tolerance) {
+  std::string why;
+  auto add = [&](std::size_t n, const std::string& what) {
+    if (n) why += (why.empty() ? "" : ", ") + std::to_string(n) + " " + what;
+  };
+  add(s.inverted_cells, "inverted cells");
+  add(s.zero_volume_cells, "cells of zero volume");
+  if (!conforming) return why;
+  add(s.non_manifold_faces, "faces shared by more than two cells");
+  add(s.hanging_quads, "hanging quads");
+  if (!(std::fabs(s.volume - s.boundary_volume) <= volume_tolerance * std::fabs(s.boundary_volume))) {
+    char text[160];
+    std::snprintf(text, sizeof text, "cells of volume %.9g where the boundary encloses %.9g", s.volume,
+                  s.boundary_volume);
+    why += (why.empty() ? "" : ", ") + std::string(text);
+  }
+  return why;
 }
 
 }  // namespace hexdom

@@ -1,5 +1,6 @@
 // Gmsh MSH 2.2 and 4.1 reader, ASCII and binary (reference: Gmsh manual, "MSH file format").
 #include <cctype>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -9,6 +10,7 @@
 
 #include "hexdom/error.hpp"
 #include "msh_format.hpp"
+#include "scanner.hpp"
 
 namespace hexdom::msh {
 
@@ -118,73 +120,6 @@ int dimension_of(int type) {
 
 namespace {
 
-// A cursor over the whole file in memory; ASCII tokens and binary values read from the same place.
-class Cursor {
- public:
-  Cursor(std::string path, std::string data) : path_(std::move(path)), data_(std::move(data)) {}
-
-  [[noreturn]] void fail(const std::string& what) const {
-    throw Error(ExitCode::unreadable_input, path_ + ": not a valid Gmsh .msh file (" + what + ")");
-  }
-  bool at_end() {
-    skip_space();
-    return pos_ >= data_.size();
-  }
-  std::string word() {
-    skip_space();
-    const std::size_t start = pos_;
-    while (pos_ < data_.size() && !std::isspace(static_cast<unsigned char>(data_[pos_]))) ++pos_;
-    if (start == pos_) fail("unexpected end of file");
-    return data_.substr(start, pos_ - start);
-  }
-  long long integer() {
-    skip_space();
-    char* end = nullptr;
-    const long long v = std::strtoll(data_.c_str() + pos_, &end, 10);
-    if (end == data_.c_str() + pos_) fail("expected an integer near byte " + std::to_string(pos_));
-    pos_ = static_cast<std::size_t>(end - data_.c_str());
-    return v;
-  }
-  double real() {
-    skip_space();
-    char* end = nullptr;
-    const double v = std::strtod(data_.c_str() + pos_, &end);
-    if (end == data_.c_str() + pos_) fail("expected a number near byte " + std::to_string(pos_));
-    pos_ = static_cast<std::size_t>(end - data_.c_str());
-    return v;
-  }
-  // Binary data starts right after the newline that ends the preceding ASCII line.
-  void end_line() {
-    while (pos_ < data_.size() && data_[pos_] != '\n') ++pos_;
-    if (pos_ < data_.size()) ++pos_;
-  }
-  template <class T>
-  T binary() {
-    if (pos_ + sizeof(T) > data_.size()) fail("binary data truncated");
-    T v;
-    std::memcpy(&v, data_.data() + pos_, sizeof(T));
-    pos_ += sizeof(T);
-    return v;
-  }
-  void skip_to(const std::string& marker) {
-    const std::size_t at = data_.find(marker, pos_);
-    if (at == std::string::npos) fail("missing " + marker);
-    pos_ = at + marker.size();
-  }
-  void expect(const std::string& marker) {
-    const std::string w = word();
-    if (w != marker) fail("expected " + marker + ", found '" + w.substr(0, 40) + "'");
-  }
-
- private:
-  void skip_space() {
-    while (pos_ < data_.size() && std::isspace(static_cast<unsigned char>(data_[pos_]))) ++pos_;
-  }
-  std::string path_;
-  std::string data_;
-  std::size_t pos_ = 0;
-};
-
 // Node tags to dense indices.
 class NodeIndex {
  public:
@@ -204,7 +139,7 @@ class NodeIndex {
 };
 
 struct Reader {
-  Cursor& in;
+  detail::Scanner& in;
   bool binary;
   Content out;
   NodeIndex index;
@@ -213,6 +148,8 @@ struct Reader {
   double real() { return binary ? in.binary<double>() : in.real(); }
 
   void add_node(std::size_t tag, const Point& p) {
+    for (double x : p)
+      if (!std::isfinite(x)) in.fail("node " + std::to_string(tag) + " has a non-finite coordinate");
     if (index.add(tag) < 0) in.fail("node " + std::to_string(tag) + " defined twice");
     out.nodes.push_back(p);
   }
@@ -237,19 +174,24 @@ struct Reader {
   // ---- MSH 4.1 ----
   void entities41() {
     long long count[4];
-    for (auto& c : count) c = binary ? static_cast<long long>(in.binary<std::uint64_t>()) : in.integer();
+    for (auto& c : count)
+      c = static_cast<long long>(in.count(binary ? static_cast<long long>(in.binary<std::uint64_t>()) : in.integer(),
+                                          binary ? 36 : 10, "entity"));
     for (int dim = 0; dim < 4; ++dim) {
       for (long long i = 0; i < count[dim]; ++i) {
         const int tag = static_cast<int>(binary ? in.binary<int>() : in.integer());
         for (int k = 0; k < (dim == 0 ? 3 : 6); ++k) real();
-        const long long nphys = binary ? static_cast<long long>(in.binary<std::uint64_t>()) : in.integer();
-        for (long long k = 0; k < nphys; ++k) {
+        const std::size_t nphys = in.count(binary ? static_cast<long long>(in.binary<std::uint64_t>()) : in.integer(),
+                                           binary ? 4 : 2, "physical tag");
+        for (std::size_t k = 0; k < nphys; ++k) {
           const int phys = static_cast<int>(binary ? in.binary<int>() : in.integer());
           if (k == 0) entity_physical[{dim, tag}] = phys;
         }
         if (dim > 0) {
-          const long long nbound = binary ? static_cast<long long>(in.binary<std::uint64_t>()) : in.integer();
-          for (long long k = 0; k < nbound; ++k) binary ? (void)in.binary<int>() : (void)in.integer();
+          const std::size_t nbound =
+              in.count(binary ? static_cast<long long>(in.binary<std::uint64_t>()) : in.integer(), binary ? 4 : 2,
+                       "bounding entity");
+          for (std::size_t k = 0; k < nbound; ++k) binary ? (void)in.binary<int>() : (void)in.integer();
         }
       }
     }
@@ -257,21 +199,21 @@ struct Reader {
   }
   void nodes41() {
     const auto size = [&] { return binary ? static_cast<long long>(in.binary<std::uint64_t>()) : in.integer(); };
-    const long long blocks = size();
+    const std::size_t blocks = in.count(size(), binary ? 20 : 8, "node block");
     size();
     size();
     size();
-    for (long long b = 0; b < blocks; ++b) {
+    for (std::size_t b = 0; b < blocks; ++b) {
       const int dim = static_cast<int>(binary ? in.binary<int>() : in.integer());
       binary ? (void)in.binary<int>() : (void)in.integer();
       const int parametric = static_cast<int>(binary ? in.binary<int>() : in.integer());
-      const long long n = size();
-      std::vector<std::size_t> tags(static_cast<std::size_t>(n));
+      const std::size_t n = in.count(size(), binary ? 32 : 8, "node");
+      std::vector<std::size_t> tags(n);
       for (auto& t : tags) t = static_cast<std::size_t>(size());
-      for (long long i = 0; i < n; ++i) {
+      for (std::size_t i = 0; i < n; ++i) {
         Point p{real(), real(), real()};
         for (int k = 0; k < (parametric ? dim : 0); ++k) real();
-        add_node(tags[static_cast<std::size_t>(i)], p);
+        add_node(tags[i], p);
       }
     }
     in.expect("$EndNodes");
@@ -312,21 +254,21 @@ struct Reader {
   }
   void elements41() {
     const auto size = [&] { return binary ? static_cast<long long>(in.binary<std::uint64_t>()) : in.integer(); };
-    const long long blocks = size();
+    const std::size_t blocks = in.count(size(), binary ? 20 : 8, "element block");
     size();
     size();
     size();
     std::vector<long long> tags;
-    for (long long b = 0; b < blocks; ++b) {
+    for (std::size_t b = 0; b < blocks; ++b) {
       const int dim = static_cast<int>(binary ? in.binary<int>() : in.integer());
       const int entity = static_cast<int>(binary ? in.binary<int>() : in.integer());
       const int type = static_cast<int>(binary ? in.binary<int>() : in.integer());
-      const long long n = size();
       const int nn = known_nodes(type);
+      const std::size_t n = in.count(size(), static_cast<std::size_t>(1 + nn) * (binary ? 8 : 2), "element");
       const auto it = entity_physical.find({dim, entity});
       const int physical = it == entity_physical.end() ? 0 : it->second;
       tags.resize(static_cast<std::size_t>(nn));
-      for (long long i = 0; i < n; ++i) {
+      for (std::size_t i = 0; i < n; ++i) {
         size();  // element tag
         for (auto& t : tags) t = size();
         add_element(type, physical, entity, tags);
@@ -337,9 +279,9 @@ struct Reader {
 
   // ---- MSH 2.2 ----
   void nodes22() {
-    const long long n = in.integer();
+    const std::size_t n = in.count(in.integer(), binary ? 28 : 8, "node");
     if (binary) in.end_line();
-    for (long long i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < n; ++i) {
       const long long tag = binary ? in.binary<int>() : in.integer();
       Point p{real(), real(), real()};
       add_node(static_cast<std::size_t>(tag), p);
@@ -347,15 +289,15 @@ struct Reader {
     in.expect("$EndNodes");
   }
   void elements22() {
-    const long long n = in.integer();
+    const std::size_t n = in.count(in.integer(), 8, "element");
     std::vector<long long> tags;
     if (!binary) {
-      for (long long i = 0; i < n; ++i) {
+      for (std::size_t i = 0; i < n; ++i) {
         in.integer();
         const int type = static_cast<int>(in.integer());
-        const long long ntags = in.integer();
+        const std::size_t ntags = in.count(in.integer(), 2, "element tag");
         int physical = 0, entity = 0;
-        for (long long k = 0; k < ntags; ++k) {
+        for (std::size_t k = 0; k < ntags; ++k) {
           const int t = static_cast<int>(in.integer());
           if (k == 0) physical = t;
           if (k == 1) entity = t;
@@ -366,12 +308,13 @@ struct Reader {
       }
     } else {
       in.end_line();
-      for (long long done = 0; done < n;) {
+      for (std::size_t done = 0; done < n;) {
         const int type = in.binary<int>();
         const int follow = in.binary<int>();
         const int ntags = in.binary<int>();
         if (follow <= 0 || ntags < 0) in.fail("bad binary element header");
         tags.resize(static_cast<std::size_t>(known_nodes(type)));
+        in.count(follow, (1 + static_cast<std::size_t>(ntags) + tags.size()) * 4, "element");
         for (int i = 0; i < follow; ++i) {
           in.binary<int>();
           int physical = 0, entity = 0;
@@ -383,7 +326,7 @@ struct Reader {
           for (auto& t : tags) t = in.binary<int>();
           add_element(type, physical, entity, tags);
         }
-        done += follow;
+        done += static_cast<std::size_t>(follow);
       }
     }
     in.expect("$EndElements");
@@ -393,10 +336,7 @@ struct Reader {
 }  // namespace
 
 Content read(const std::string& path, bool elements) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw Error(ExitCode::unreadable_input, path + ": cannot open");
-  std::string data((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  Cursor in(path, std::move(data));
+  detail::Scanner in(path, detail::read_whole_file(path), "Gmsh .msh");
 
   in.expect("$MeshFormat");
   const std::string version = in.word();
@@ -408,6 +348,7 @@ Content read(const std::string& path, bool elements) {
   if (file_type == 1) {
     if (data_size != 8) in.fail("binary data size " + std::to_string(data_size) + " is not 8");
     in.end_line();
+    in.set_binary();
     if (in.binary<int>() != 1) in.fail("binary file of the other endianness");
   }
   in.expect("$EndMeshFormat");

@@ -1,10 +1,4 @@
-// Surface readers: CGAL's polygon-soup readers for STL, OBJ, OFF and PLY; our .msh reader for Gmsh files.
-#include <CGAL/IO/OBJ.h>
-#include <CGAL/IO/OFF.h>
-#include <CGAL/IO/PLY.h>
-#include <CGAL/IO/STL.h>
-#include <CGAL/Simple_cartesian.h>
-
+// Surface readers: ours for STL, OBJ, OFF and PLY (src/io/read_*.cpp) and for Gmsh .msh; format detection.
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -13,6 +7,7 @@
 #include "hexdom/error.hpp"
 #include "hexdom/io.hpp"
 #include "msh_format.hpp"
+#include "surface_readers.hpp"
 
 namespace hexdom {
 
@@ -57,38 +52,28 @@ void add_polygon(const std::string& path, Surface& s, const std::vector<std::siz
   }
 }
 
-Surface read_with_cgal(const std::string& path, FileFormat format) {
-  using P = CGAL::Simple_cartesian<double>::Point_3;
-  std::vector<P> points;
-  std::vector<std::vector<std::size_t>> polygons;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(ExitCode::unreadable_input, path + ": cannot open");
-  bool ok = false;
+Surface read_soup(const std::string& path, FileFormat format) {
+  detail::Scanner in(path, detail::read_whole_file(path), format_name(format));
+  detail::PolygonSoup soup;
   switch (format) {
     case FileFormat::stl:
-      ok = CGAL::IO::read_STL(in, points, polygons);
+      soup = detail::read_stl(in);
       break;
     case FileFormat::obj:
-      ok = CGAL::IO::read_OBJ(in, points, polygons);
+      soup = detail::read_obj(in);
       break;
     case FileFormat::off:
-      ok = CGAL::IO::read_OFF(in, points, polygons);
-      break;
-    case FileFormat::ply:
-      ok = CGAL::IO::read_PLY(in, points, polygons);
+      soup = detail::read_off(in);
       break;
     default:
+      soup = detail::read_ply(in);
       break;
   }
-  if (!ok) throw Error(ExitCode::unreadable_input, path + ": not a valid " + format_name(format) + " file");
   Surface s;
-  s.points.reserve(points.size());
-  for (const P& p : points) s.points.push_back({p.x(), p.y(), p.z()});
-  for (const auto& poly : polygons) {
-    for (std::size_t v : poly)
-      if (v >= points.size())
-        throw Error(ExitCode::unreadable_input,
-                    path + ": a face refers to vertex " + std::to_string(v) + " of " + std::to_string(points.size()));
+  s.points = std::move(soup.points);
+  std::vector<std::size_t> poly;
+  for (std::size_t p = 0; p < soup.polygons(); ++p) {
+    poly.assign(soup.corners.begin() + soup.offset[p], soup.corners.begin() + soup.offset[p + 1]);
     add_polygon(path, s, poly);
   }
   return s;
@@ -174,7 +159,7 @@ Surface read_surface(const std::string& path) {
     case FileFormat::obj:
     case FileFormat::off:
     case FileFormat::ply:
-      s = read_with_cgal(path, format);
+      s = read_soup(path, format);
       break;
     case FileFormat::msh:
       s = read_msh_surface(path);

@@ -1,4 +1,4 @@
-// .vtu through VTK's XML reader and writer (binary, zlib-compressed). The only place VTK's cell numbering is known.
+// .vtu through VTK's XML writer (binary, zlib-compressed), and the mixed mesh as a VTK grid.
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellType.h>
@@ -9,7 +9,6 @@
 #include <vtkPoints.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
-#include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include "hexdom/error.hpp"
@@ -25,9 +24,6 @@ int vtk_type(CellType t) {
   constexpr int types[] = {VTK_TETRA, VTK_PYRAMID, VTK_WEDGE, VTK_HEXAHEDRON};
   return types[static_cast<int>(t)];
 }
-
-// VTK's wedge is Gmsh's prism with each triangle reversed; the map is its own inverse.
-constexpr int prism_to_vtk[6] = {0, 2, 1, 3, 5, 4};
 
 }  // namespace
 
@@ -120,83 +116,6 @@ bool write_surface_vtu(const Surface& s, const std::string& path, const std::vec
     grid->GetCellData()->AddArray(array);
   }
   return write_grid(grid, path);
-}
-
-namespace {
-
-// The grid of a .vtu file; throws Error(unreadable_input) naming the file when VTK cannot read it.
-vtkSmartPointer<vtkUnstructuredGrid> read_grid(const std::string& path) {
-  vtkNew<vtkXMLUnstructuredGridReader> reader;
-  if (!reader->CanReadFile(path.c_str()))
-    throw Error(ExitCode::unreadable_input, path + ": not a readable VTK XML unstructured grid");
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkUnstructuredGrid* grid = reader->GetOutput();
-  if (!grid || reader->GetErrorCode() != 0)
-    throw Error(ExitCode::unreadable_input, path + ": not a readable VTK XML unstructured grid");
-  return grid;
-}
-
-}  // namespace
-
-MixedMesh read_vtu(const std::string& path, MeshReadInfo& info) {
-  const vtkSmartPointer<vtkUnstructuredGrid> grid = read_grid(path);
-
-  MixedMesh mesh;
-  mesh.points.resize(static_cast<std::size_t>(grid->GetNumberOfPoints()));
-  for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i) grid->GetPoint(i, mesh.points[i].data());
-  vtkDataArray* regions = grid->GetCellData()->GetArray("region");
-  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c) {
-    const int t = grid->GetCellType(c);
-    const vtkIdType* pts = nullptr;
-    vtkIdType n = 0;
-    grid->GetCellPoints(c, n, pts);
-    const int region = regions ? static_cast<int>(regions->GetTuple1(c)) : 0;
-    Cell cell;
-    cell.region = region;
-    switch (t) {
-      case VTK_TETRA:
-        cell.type = CellType::tet;
-        break;
-      case VTK_PYRAMID:
-        cell.type = CellType::pyramid;
-        break;
-      case VTK_WEDGE:
-        cell.type = CellType::prism;
-        break;
-      case VTK_HEXAHEDRON:
-        cell.type = CellType::hex;
-        break;
-      case VTK_TRIANGLE:
-      case VTK_QUAD: {
-        BoundaryFace f;
-        f.size = static_cast<std::uint8_t>(n);
-        for (vtkIdType k = 0; k < n; ++k) f.v[k] = static_cast<int>(pts[k]);
-        f.patch = region;
-        mesh.boundary.push_back(f);
-        continue;
-      }
-      default:
-        ++info.ignored_elements;
-        continue;
-    }
-    for (vtkIdType k = 0; k < n; ++k)
-      cell.v[k] = static_cast<int>(pts[cell.type == CellType::prism ? prism_to_vtk[k] : k]);
-    mesh.cells.push_back(cell);
-  }
-  return mesh;
-}
-
-std::vector<double> read_vtu_point_array(const std::string& path, const std::string& name, std::vector<Point>& points) {
-  const vtkSmartPointer<vtkUnstructuredGrid> grid = read_grid(path);
-  points.resize(static_cast<std::size_t>(grid->GetNumberOfPoints()));
-  for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i) grid->GetPoint(i, points[i].data());
-  vtkDataArray* array = grid->GetPointData()->GetArray(name.c_str());
-  std::vector<double> values;
-  if (!array || array->GetNumberOfTuples() != grid->GetNumberOfPoints()) return values;
-  values.resize(points.size());
-  for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i) values[i] = array->GetComponent(i, 0);
-  return values;
 }
 
 }  // namespace hexdom::detail

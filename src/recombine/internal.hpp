@@ -7,10 +7,11 @@
 #include <utility>
 #include <vector>
 
+#include "core/faces.hpp"
+#include "core/topology.hpp"
 #include "hexdom/mixed_mesh.hpp"
 #include "hexdom/recombine.hpp"
 #include "hexdom/tet_mesh.hpp"
-#include "core/topology.hpp"
 
 namespace hexdom::recombination {
 
@@ -175,5 +176,9 @@ std::size_t octahedron_pyramids(std::vector<Cell>& cells, const std::vector<Poin
 // boundary, or closed by a pyramid made of two tets; cells that cannot be closed are given back as tets.
 MixedMesh conform(const Adjacency& adj, const std::vector<Candidate>& candidates, std::vector<char>& chosen,
                   const RecombineOptions& options, RecombineStats& stats);
+
+// The boundary faces of a tet mesh (as match_faces gives them) just inside which a point is covered by more than
+// one tet: 0 for a mesh that covers its domain once (src/recombine/covering.cpp).
+std::size_t overlapping_boundary_pieces(const TetMesh& tets, const std::vector<CellFace>& boundary);
 
 }  // namespace hexdom::recombination

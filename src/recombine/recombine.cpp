@@ -88,7 +88,11 @@ TetMesh tet_mesh_of(const MixedMesh& m, const std::string& name) {
       std::sort(k.begin(), k.end());
       patch[k] = f.patch;
     }
-  for (const CellFace& f : match_faces(cells).boundary) {
+  const FaceMatching faces = match_faces(cells);
+  if (const std::size_t n = overlapping_boundary_pieces(t, faces.boundary))
+    throw Error(ExitCode::invalid_geometry, name + ": the tetrahedra overlap (" + std::to_string(n) +
+                                                " boundary faces have a place covered twice just inside)");
+  for (const CellFace& f : faces.boundary) {
     t.boundary.push_back({f.nodes[0], f.nodes[1], f.nodes[2]});
     const auto it = patch.find({f.key[0], f.key[1], f.key[2]});
     t.boundary_patch.push_back(it == patch.end() ? 0 : it->second);

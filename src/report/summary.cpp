@@ -143,6 +143,7 @@ std::string summary(const SurfaceResult& run, const std::string& output) {
 std::vector<std::string> notes(const MeshResult& r) {
   std::vector<std::string> out;
   for (const std::string& repair : r.surface.repairs) out.push_back("repaired: " + repair);
+  if (!r.size_note.empty()) out.push_back(r.size_note);
   if (!r.resample_note.empty())
     out.push_back(std::string("boundary ") + (r.boundary == BoundaryOutcome::kept ? "kept" : "partly kept") + ": " +
                   r.resample_note);

@@ -239,6 +239,10 @@ SurfaceReport check_and_repair(Surface& s, const CheckOptions& options) {
   r.vertices = s.points.size();
   r.triangles = s.triangles.size();
   measure(s, r);
+  if (!std::isfinite(r.box.diagonal()) || !std::isfinite(r.area) || !std::isfinite(r.volume)) {
+    r.refusal = "coordinates too large to measure (the bounding box, area or volume overflows a double)";
+    return r;
+  }
   UnionFind components(s.triangles.size());
   count_edges(s, r, components);
   count_degenerate(s, r);

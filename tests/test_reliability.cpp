@@ -1,0 +1,128 @@
+// Bad input, as an attacker or a careless user gives it: every file of data/bad/fuzz/ (README.md there says what
+// each must get) and every out-of-range option gets one line naming the file or the option, its documented exit
+// code, and nothing written; the valid ones among them are read.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+
+#include "cli_runner.hpp"
+#include "fixtures.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+struct FuzzCase {
+  const char* file;
+  const char* command;  // check, stats, mesh or recombine
+  int code;
+};
+
+// Runs `command` on the case; a failure must say one line that starts with the file's name, and write nothing.
+void expect_answer(const FuzzCase& c) {
+  const std::string path = fixtures::data(std::string("bad/fuzz/") + c.file);
+  const fs::path out = fs::temp_directory_path() / ("hexdom_fuzz_" + std::to_string(::getpid()) + ".vtu");
+  fs::remove(out);
+  const std::string command = c.command;
+  const bool writes = command == "mesh" || command == "recombine";
+  const CommandResult r = run_hexdom(command + " -q " + path + (writes ? " -o " + out.string() : ""));
+  EXPECT_EQ(r.code, c.code) << c.file << ": " << r.err;
+  if (r.code == 0) return;
+  EXPECT_EQ(lines(r.err), 1) << c.file << ": " << r.err;
+  EXPECT_EQ(r.err.rfind("hexdom: " + path + ": ", 0), 0u) << c.file << ": " << r.err;
+  EXPECT_FALSE(fs::exists(out)) << c.file;
+  // No temporary left beside the output either.
+  for (const auto& e : fs::directory_iterator(out.parent_path()))
+    EXPECT_EQ(e.path().filename().string().rfind(".~hexdom_fuzz_" + std::to_string(::getpid()), 0), std::string::npos)
+        << e.path();
+}
+
+TEST(Reliability, MalformedReadersInputIsRefusedInOneLine) {
+  const FuzzCase cases[] = {
+      {"crash_check_ply_ascii_vt.ply", "check", 3},
+      {"crash_check_ply_bin_space.ply", "check", 3},
+      {"crash_check_ply_bitflip.ply", "check", 3},
+      {"crash_check_ply_property_before_element.ply", "check", 3},
+      {"crash_stats_vtu_ascii_npoints_0.vtu", "stats", 3},
+      {"crash_stats_vtu_ncells_-1.vtu", "stats", 3},
+      {"crash_stats_vtu_npoints_-1.vtu", "stats", 3},
+      {"crash_stats_vtu_npoints_0_zlib.vtu", "stats", 3},
+      {"wrong_accept_stats_vtu_connectivity_8.vtu", "stats", 3},
+      {"wrong_accept_stats_vtu_npoints_9.vtu", "stats", 3},
+      {"wrong_accept_stats_vtu_celltype_99.vtu", "stats", 3},
+      {"wrong_accept_stats_vtu_celltype12_4nodes.vtu", "stats", 3},
+      {"unclear_stats_vtu_bitflip_xml_exit4.vtu", "stats", 3},
+      {"hang_msh41bin_bitflip.msh", "check", 3},
+      {"hang_stats_vtu_ncells_2147483647.vtu", "stats", 3},
+      {"slow_check_off_nfaces_300M.off", "check", 3},
+      {"internal_error_off_nv_2147483647.off", "check", 3},
+      {"internal_error_off_face_-3.off", "check", 3},
+      {"internal_error_msh41bin_nodes_huge.msh", "check", 3},
+      {"wrong_accept_stats_msh41_nan_coord.msh", "stats", 3},
+      {"wrong_accept_stats_msh22_1Mdigit_coord.msh", "stats", 3},
+      {"wrong_accept_check_binstl_nan_merged.stl", "check", 3},
+      {"ok_rejected_binstl_nan_first_vertex.stl", "check", 3},
+      {"recombine_nan_coord_exit4.msh", "recombine", 3},
+  };
+  for (const FuzzCase& c : cases) expect_answer(c);
+}
+
+TEST(Reliability, WrongGeometryIsRefusedNotMeshed) {
+  const FuzzCase cases[] = {
+      {"wrong_accept_check_coord_1e308.off", "check", 4},
+      {"wrong_accept_check_coord_1e308.off", "mesh", 4},
+      {"wrong_accept_recombine_overlapping_tets.msh", "recombine", 4},
+  };
+  for (const FuzzCase& c : cases) expect_answer(c);
+}
+
+TEST(Reliability, ValidFilesWithTabsAreRead) {
+  for (const char* file : {"false_reject_obj_tabs.obj", "false_reject_stl_tabs.stl", "cube_4x4.stl"}) {
+    const CommandResult r = run_hexdom("check " + fixtures::data(std::string("bad/fuzz/") + file));
+    EXPECT_EQ(r.code, 0) << file << ": " << r.err;
+    EXPECT_NE(r.out.find("1 component"), std::string::npos) << r.out;
+  }
+}
+
+// Two cubes 1e-9 apart: a valid surface on which TetGen once crashed. Meshed, or refused naming the file.
+TEST(Reliability, NearlyTouchingCubesAreMeshedOrRefusedByName) {
+  const std::string path = fixtures::data("bad/fuzz/tetgen_crash_gap_1e-9.stl");
+  const fs::path out = fs::temp_directory_path() / ("hexdom_gap_" + std::to_string(::getpid()) + ".vtu");
+  const CommandResult r = run_hexdom("mesh -q " + path + " -o " + out.string());
+  if (r.code == 0) {
+    EXPECT_EQ(run_hexdom("stats " + out.string()).code, 0);
+    fs::remove(out);
+    return;
+  }
+  EXPECT_TRUE(r.code == 4 || r.code == 5) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("hexdom: " + path + ": ", 0), 0u) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// Out-of-range numbers are usage errors in one line, before any work: NaN and infinities (which range checks let
+// through), subnormal numbers, sizes that would make more vertices than any machine holds.
+TEST(Reliability, NonFiniteAndAbsurdOptionsAreUsageErrors) {
+  const std::string cube = fixtures::data("bad/fuzz/cube_4x4.stl");
+  const fs::path out = fs::temp_directory_path() / ("hexdom_opt_" + std::to_string(::getpid()) + ".vtu");
+  for (const char* option : {"--min-quality nan", "--size nan", "--size inf", "--size 0", "--size -1", "--size 1e-300",
+                             "--size 0.002", "--gradation inf", "--size-min 1e-310", "--max-warp nan",
+                             "--curvature-angle nan", "--cells-across inf", "--exclusion nan"}) {
+    const CommandResult r = run_hexdom("mesh -q " + cube + " -o " + out.string() + " " + option);
+    EXPECT_EQ(r.code, 2) << option << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1) << option << ": " << r.err;
+    EXPECT_LT(r.err.size(), 200u) << option << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << option;
+  }
+  // A size beyond the part is its extent, said in a note; the mesh is made.
+  const CommandResult big = run_hexdom("mesh " + cube + " -o " + out.string() + " --size 1e300");
+  EXPECT_EQ(big.code, 0) << big.err;
+  EXPECT_NE(big.err.find("clipped to the bounding-box diagonal"), std::string::npos) << big.err;
+  fs::remove(out);
+}
+
+}  // namespace
