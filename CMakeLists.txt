@@ -119,7 +119,7 @@ add_library(hexdom_io
   src/pipeline_files.cpp
 )
 hexdom_library_settings(hexdom_io)
-target_link_libraries(hexdom_io PUBLIC hexdom_core PRIVATE CGAL::CGAL ${HEXDOM_VTK_IO_MODULES})
+target_link_libraries(hexdom_io PUBLIC hexdom_core PRIVATE ${HEXDOM_VTK_IO_MODULES})
 vtk_module_autoinit(TARGETS hexdom_io MODULES ${HEXDOM_VTK_IO_MODULES})
 
 # hexdom_picture: cut views rendered by VTK, headless through Xvfb.

@@ -23,34 +23,25 @@
 #include "hexdom/picture.hpp"
 #include "hexdom/pipeline_files.hpp"
 #include "hexdom/report.hpp"
+#include "number_checks.hpp"
 
 namespace {
 
 using hexdom::Error;
 using hexdom::ExitCode;
 
-// A number in [lo, hi], finite and not subnormal (CLI11's own range checks let NaN through: every comparison with it
-// is false).
-CLI::Validator range(double lo, double hi) {
-  return CLI::Validator(
-      [lo, hi](std::string& text) {
-        char* end = nullptr;
-        const double v = std::strtod(text.c_str(), &end);
-        if (end == text.c_str() || *end != '\0') return "'" + text + "' is not a number";
-        if (!std::isfinite(v)) return "'" + text + "' is not a finite number";
-        if (v != 0 && std::fabs(v) < 2.2250738585072014e-308) return "'" + text + "' is too close to 0";
-        if (v < lo || v > hi) {
-          std::ostringstream o;
-          o << "'" << text << "' is not in [" << lo << ", " << hi << "]";
-          if (hi == HUGE_VAL) o.str("'" + text + "' is not a positive number");
-          return o.str();
-        }
-        return std::string();
-      },
-      "NUMBER");
-}
-// A positive number, finite and not subnormal.
-CLI::Validator positive() { return range(std::nextafter(0.0, 1.0), HUGE_VAL); }
+// Every command's outputs: their folders checked before the work starts, and their writes all made or none.
+class Outputs {
+ public:
+  explicit Outputs(std::initializer_list<const std::string*> paths) {
+    for (const std::string* p : paths)
+      if (!p->empty()) hexdom::require_writable(*p);
+  }
+  void commit() { batch_.commit(); }
+
+ private:
+  hexdom::OutputBatch batch_;
+};
 
 struct Global {
   bool quiet = false;
@@ -205,11 +196,7 @@ void set_size(const std::string& text, hexdom::MeshOptions& o) {
 }
 
 void write_report(const std::string& path, const std::string& text) {
-  hexdom::write_atomically(path, [&](const std::string& tmp) {
-    std::ofstream out(tmp);
-    out << text << "\n";
-    return static_cast<bool>(out);
-  });
+  hexdom::write_atomically(path, [&](const std::string& tmp) { return hexdom::write_bytes(tmp, text + "\n"); });
 }
 
 // The recombination options, shared by `mesh` and `recombine`.
@@ -251,11 +238,13 @@ void add_optimize_option(CLI::App* sub, hexdom::OptimizeOptions& o) {
 }
 
 int run_recombine(const Global& g, const std::string& input, const MeshArgs& a) {
+  Outputs outputs{&a.output, &a.report};
   ProgressPrinter printer(g);
   hexdom::RecombineRunOptions options{a.options.recombine, a.options.optimize};
   const hexdom::RecombineResult r = hexdom::recombine_file(input, a.output, options, a.binary, printer.callback());
   printer.finish();
   if (!a.report.empty()) write_report(a.report, hexdom::to_json(r, input, options));
+  outputs.commit();
   if (!g.quiet) std::cout << hexdom::summary(r, a.output, g.verbose);
   return 0;
 }
@@ -273,6 +262,7 @@ int run_field(const Global& g, const std::string& input, const FieldArgs& a) {
   if (std::filesystem::path(a.output).extension() != ".vtu")
     throw Error(ExitCode::usage, a.output + ": the field is written as .vtu");
   a.picture.options();
+  Outputs outputs{&a.output, &a.report, &a.picture.png};
   const hexdom::FieldResult r = hexdom::field_file(input, a.options, progress);
   printer.finish();
   const std::string surface_file = hexdom::write_field(r, a.output);
@@ -286,6 +276,7 @@ int run_field(const Global& g, const std::string& input, const FieldArgs& a) {
         {{&background, file_name(input) + ": frame-field smoothness", caption.str(), "smoothness", r.field.smoothness}},
         a.picture.options(), a.picture.png);
   }
+  outputs.commit();
   if (!g.quiet) std::cout << hexdom::summary(r, a.output, surface_file);
   return 0;
 }
@@ -297,9 +288,11 @@ struct SurfaceArgs {
 };
 
 int run_surface(const Global& g, const std::string& input, const SurfaceArgs& a) {
+  Outputs outputs{&a.output, &a.report};
   const hexdom::SurfaceResult run = hexdom::surface_file(input, a.output, a.options);
   // The report is written either way: a batch job wants to know why a boundary was not resampled.
   if (!a.report.empty()) write_report(a.report, hexdom::to_json(run, input));
+  outputs.commit();
   if (!run.result.resampled)
     throw Error(ExitCode::meshing_failed, input + ": cannot resample the boundary: " + run.result.why_not);
   print_notes(input, hexdom::notes(run));
@@ -312,6 +305,7 @@ int run_mesh(const Global& g, const std::string& input, MeshArgs& a) {
   const hexdom::SizeOptions& s = a.options.sizing;
   if (s.size_min > 0 && s.size_max > 0 && s.size_min > s.size_max)
     throw Error(ExitCode::usage, "--size-min is larger than --size-max");
+  Outputs outputs{&a.output, &a.report, &a.picture.png, &a.picture.order_png};
   if (!a.size_field.empty()) a.options.sizing.user = hexdom::read_size_field(a.size_field);
   ProgressPrinter printer(g);
   const hexdom::MeshResult r = hexdom::mesh_file(input, a.output, a.options, a.binary, printer.callback());
@@ -325,6 +319,7 @@ int run_mesh(const Global& g, const std::string& input, MeshArgs& a) {
         a.picture.options(), a.picture.order_png);
   print_notes(input, hexdom::notes(r));
   if (!a.report.empty()) write_report(a.report, hexdom::to_json(r, input, a.options));
+  outputs.commit();
   if (!g.quiet) std::cout << hexdom::summary(r, a.output, g.verbose);
   return 0;
 }
@@ -340,6 +335,7 @@ struct CompareArgs {
 
 int run_compare(const Global& g, const CompareArgs& a) {
   a.picture.options();
+  Outputs outputs{&a.report, &a.picture.png};
   std::vector<hexdom::ComparisonRow> rows;
   const std::vector<double> sizes = a.sizes.empty() ? std::vector<double>{0.0} : a.sizes;
   for (const std::string& input : a.inputs)
@@ -370,6 +366,7 @@ int run_compare(const Global& g, const CompareArgs& a) {
   }
   std::cout << hexdom::comparison_table(rows, a.format);
   if (!a.report.empty()) write_report(a.report, hexdom::comparison_table(rows, hexdom::TableFormat::json));
+  outputs.commit();
   if (!g.quiet && a.format == hexdom::TableFormat::text) std::cout << hexdom::comparison_verdicts(rows);
   return 0;
 }

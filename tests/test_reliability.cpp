@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "cli_runner.hpp"
@@ -123,6 +124,50 @@ TEST(Reliability, NonFiniteAndAbsurdOptionsAreUsageErrors) {
   EXPECT_EQ(big.code, 0) << big.err;
   EXPECT_NE(big.err.find("clipped to the bounding-box diagonal"), std::string::npos) << big.err;
   fs::remove(out);
+}
+
+}  // namespace
+
+namespace {
+
+// No output of a command is left when one of them cannot be written, nor any temporary: a missing folder is found
+// before the work, a file-size limit (SIGXFSZ) and a full disk (ENOSPC) when writing.
+TEST(Reliability, FailedWritesLeaveNothing) {
+  const std::string cube = fixtures::data("paper/cube_h0.1.stl");
+  const fs::path dir = fs::temp_directory_path() / ("hexdom_writes_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path mesh = dir / "m.vtu";
+  CommandResult r = run_hexdom("mesh -q " + cube + " --size 0.1 -o " + mesh.string() + " --report /nonexistent/r.json");
+  EXPECT_EQ(r.code, 6) << r.err;
+  EXPECT_EQ(r.err, "hexdom: /nonexistent/r.json: cannot write (folder does not exist)\n");
+  r = run_hexdom("mesh -q " + cube + " --size 0.05 -o " + mesh.string() + " --report " + (dir / "r.json").string(),
+                 "ulimit -f 16;");
+  EXPECT_EQ(r.code, 6) << r.err;
+  EXPECT_NE(r.err.find("File too large"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_empty(dir)) << "left behind in " << dir;
+  fs::remove_all(dir);
+}
+
+TEST(Reliability, FullDiskKeepsTheOldFile) {
+  if (::geteuid() != 0) GTEST_SKIP() << "mounting a small tmpfs needs root";
+  const fs::path dir = fs::temp_directory_path() / ("hexdom_full_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  if (std::system(("mount -t tmpfs -o size=64k tmpfs " + dir.string() + " 2>/dev/null").c_str()) != 0) {
+    fs::remove(dir);
+    GTEST_SKIP() << "cannot mount a tmpfs here";
+  }
+  const fs::path out = dir / "x.vtu";
+  { std::ofstream(out) << "old\n"; }
+  const CommandResult r =
+      run_hexdom("mesh -q " + fixtures::data("paper/cube_h0.1.stl") + " --size 0.05 -o " + out.string());
+  EXPECT_EQ(r.code, 6) << r.err;
+  EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(out), "old\n");
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
+  EXPECT_EQ(files, 1u);
+  EXPECT_EQ(std::system(("umount " + dir.string()).c_str()), 0);
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include "hexdom/atomic_file.hpp"
 #include "hexdom/error.hpp"
 #include "hexdom/quality.hpp"
 #include "mesh_formats.hpp"
@@ -88,7 +89,9 @@ bool write_grid(vtkUnstructuredGrid* grid, const std::string& path) {
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
   writer->SetCompressorTypeToZLib();
-  return writer->Write() == 1;
+  // Into memory first: VTK's file writing does not report a full disk; ours does (write_bytes).
+  writer->WriteToOutputStringOn();
+  return writer->Write() == 1 && write_bytes(path, writer->GetOutputString());
 }
 }  // namespace
 

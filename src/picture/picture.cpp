@@ -213,10 +213,13 @@ void write_picture(const std::vector<PicturePanel>& panels, const PictureOptions
   image->Update();
   write_atomically(png, [&](const std::string& tmp) {
     vtkNew<vtkPNGWriter> writer;
-    writer->SetFileName(tmp.c_str());
+    writer->WriteToMemoryOn();
     writer->SetInputConnection(image->GetOutputPort());
     writer->Write();
-    return writer->GetErrorCode() == 0;
+    vtkUnsignedCharArray* bytes = writer->GetResult();
+    if (writer->GetErrorCode() != 0 || !bytes) return false;
+    const auto* data = reinterpret_cast<const char*>(bytes->GetPointer(0));
+    return write_bytes(tmp, std::string(data, data + bytes->GetNumberOfValues()));
   });
 }
 
