@@ -10,6 +10,8 @@
 
 #include "cli_runner.hpp"
 #include "fixtures.hpp"
+#include "hexdom/io.hpp"
+#include "hexdom/pipeline.hpp"
 
 namespace {
 
@@ -168,6 +170,26 @@ TEST(Reliability, FullDiskKeepsTheOldFile) {
   EXPECT_EQ(files, 1u);
   EXPECT_EQ(std::system(("umount " + dir.string()).c_str()), 0);
   fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+// Far from the origin, the volumes are taken about the part's centre: a unit cube moved by 1e9 is resampled and
+// meshed as it is at the origin (before, the volume check lost it to cancellation and kept the input boundary).
+TEST(Reliability, APartFarFromTheOriginMeshesAsAtTheOrigin) {
+  hexdom::Surface cube = hexdom::read_surface(fixtures::data("paper/cube_h0.1.stl"));
+  for (hexdom::Point& p : cube.points)
+    for (double& x : p) x += 1e9;
+  hexdom::MeshOptions o;
+  o.size = 0.1;
+  const hexdom::MeshResult r = hexdom::mesh(cube, o);
+  EXPECT_EQ(r.boundary, hexdom::BoundaryOutcome::resampled) << r.resample_note;
+  EXPECT_NEAR(r.stats.volume, 1.0, 1e-6);
+  EXPECT_TRUE(r.stats.valid());
+  EXPECT_TRUE(r.stats.conforming());
+  EXPECT_GT(r.stats.hex_ratio_volume, 0.95);
 }
 
 }  // namespace
