@@ -12,6 +12,15 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(HEXDOM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HEXDOM_BUILD_BENCH "Build the benchmarks in bench/ (never run by ctest)" ON)
+# AddressSanitizer and UndefinedBehaviorSanitizer on everything built here (scripts/sanitize.sh); any report ends
+# the program.
+option(HEXDOM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# libFuzzer targets for every reader (fuzz/, scripts/fuzz.sh); needs clang.
+option(HEXDOM_FUZZ "Build the libFuzzer targets in fuzz/" OFF)
+if(HEXDOM_SANITIZE OR HEXDOM_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # ---- dependencies: Debian packages only (scripts/setup.sh installs them) ----
 find_package(CGAL 5.4 REQUIRED)
@@ -148,4 +157,14 @@ endif()
 if(HEXDOM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(HEXDOM_FUZZ)
+  foreach(ext stl obj off ply msh vtu)
+    add_executable(fuzz_${ext} fuzz/read_file_fuzzer.cpp)
+    target_compile_definitions(fuzz_${ext} PRIVATE HEXDOM_FUZZ_EXT="${ext}")
+    target_compile_options(fuzz_${ext} PRIVATE -fsanitize=fuzzer)
+    target_link_options(fuzz_${ext} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(fuzz_${ext} PRIVATE hexdom_io)
+  endforeach()
 endif()

@@ -68,6 +68,9 @@ int run_stats(const Global& g, const std::string& input, bool json) {
   const hexdom::MixedMesh mesh = hexdom::read_mesh(input, &info);
   if (mesh.cells.empty()) throw Error(ExitCode::invalid_geometry, input + ": holds no 3D cells");
   const hexdom::MeshStats stats = hexdom::compute_stats(mesh);
+  if (!std::isfinite(stats.volume) || !std::isfinite(stats.boundary_volume))
+    throw Error(ExitCode::invalid_geometry,
+                input + ": coordinates too large to measure (the volume overflows a double)");
   if (json)
     std::cout << hexdom::to_json(stats, input) << "\n";
   else if (!g.quiet)

@@ -6,3 +6,5 @@ scripts/setup.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
 ctest --test-dir build --output-on-failure -j"$(nproc)" --timeout 900 "$@"
+# The readers, every bad file and a small mesh again under AddressSanitizer and UndefinedBehaviorSanitizer.
+scripts/sanitize.sh

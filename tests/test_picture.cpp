@@ -122,10 +122,12 @@ TEST(Picture, FieldSmoothness) {
       << "the colour map's red and blues, not the cell colours";
 }
 
-// No display and no Xvfb: exit 6 with one line that says why, and no picture file.
+// No display and no Xvfb: exit 6 with one line that says why, and neither the picture nor the mesh written (a
+// command's outputs are all written or none).
 TEST(Picture, NoWayToRenderIsAClearError) {
   const fs::path png = scratch("none.png");
   fs::remove(png);
+  fs::remove(scratch("none.vtu"));
   const CommandResult r = run_hexdom("-q mesh " + fixtures::data("paper/cube_h0.1.stl") + " --size 0.25 -o " +
                                          scratch("none.vtu").string() + " --picture " + png.string(),
                                      "env -u DISPLAY PATH=/nonexistent");
@@ -133,6 +135,7 @@ TEST(Picture, NoWayToRenderIsAClearError) {
   EXPECT_NE(r.err.find("cannot render"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(png.string()), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(png));
+  EXPECT_FALSE(fs::exists(scratch("none.vtu")));
   EXPECT_EQ(run_hexdom("mesh x.stl -o y.vtu --picture y.jpg").code, 2);
   EXPECT_EQ(run_hexdom("mesh x.stl -o y.vtu --picture y.png --picture-size 12by4").code, 2);
 }
