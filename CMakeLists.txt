@@ -114,6 +114,7 @@ target_link_libraries(hexdom_core
 # hexdom_io: the readers and writers, and the commands on files (hexdom/pipeline_files.hpp).
 add_library(hexdom_io
   src/io/atomic_file.cpp
+  src/io/contained.cpp
   src/io/mesh_io.cpp
   src/io/read_msh.cpp
   src/io/read_obj.cpp

@@ -5,8 +5,8 @@ byte-flipped, given edited numbers (NaN, inf, -1, 0, 2^31-1, 1e308, a long run o
 repeated, garbage inserted; each result goes through `hexdom check` (surfaces) or `hexdom stats` (volume meshes).
 
 A run fails when hexdom dies by a signal, hangs (10 s), exits with a code docs/cli.md does not give for a bad file
-(1 is a bug), prints more or less than one line on a refusal, or exits 0 with a non-finite volume or a zero
-one. Usage: scripts/mutate_inputs.py HEXDOM [COUNT] [SEED]; prints a line per failure and a summary.
+(1 is a bug), prints more or less than one line on a refusal, or exits 0 with a non-finite volume (for `check`, one
+not positive). Usage: scripts/mutate_inputs.py HEXDOM [COUNT] [SEED]; prints a line per failure and a summary.
 """
 import os
 import random
@@ -131,7 +131,8 @@ def judge(hexdom, path, command):
             v = float(m.group(1))
         except ValueError:
             return f"exit 0 with volume {m.group(1)}"
-        if not np.isfinite(v) or v == 0:
+        # check says a solid is valid only with a volume; stats measures any mesh and says when it is invalid
+        if not np.isfinite(v) or (command == "check" and not v > 0):
             return f"exit 0 with volume {v}"
         return None
     if r.returncode not in (3, 4):

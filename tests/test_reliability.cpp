@@ -70,6 +70,8 @@ TEST(Reliability, MalformedReadersInputIsRefusedInOneLine) {
       {"wrong_accept_check_binstl_nan_merged.stl", "check", 3},
       {"ok_rejected_binstl_nan_first_vertex.stl", "check", 3},
       {"recombine_nan_coord_exit4.msh", "recombine", 3},
+      {"crash_vtk_reader_compressed_block.vtu", "stats", 3},
+      {"crash_vtk_reader_compressed_block.vtu", "recombine", 3},
   };
   for (const FuzzCase& c : cases) expect_answer(c);
 }

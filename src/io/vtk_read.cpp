@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "contained.hpp"
 #include "hexdom/error.hpp"
 #include "mesh_formats.hpp"
 #include "scanner.hpp"
@@ -138,9 +139,7 @@ int nodes_of(int vtk) {
   }
 }
 
-}  // namespace
-
-MixedMesh read_vtu(const std::string& path, MeshReadInfo& info) {
+MixedMesh read_vtu_here(const std::string& path, MeshReadInfo& info) {
   const vtkSmartPointer<vtkUnstructuredGrid> grid = read_grid(path);
   MixedMesh mesh;
   const vtkIdType points = grid->GetNumberOfPoints();
@@ -191,7 +190,7 @@ MixedMesh read_vtu(const std::string& path, MeshReadInfo& info) {
   return mesh;
 }
 
-std::vector<double> read_vtu_point_array(const std::string& path, const std::string& name, std::vector<Point>& points) {
+std::vector<double> point_array_here(const std::string& path, const std::string& name, std::vector<Point>& points) {
   const vtkSmartPointer<vtkUnstructuredGrid> grid = read_grid(path);
   points.resize(static_cast<std::size_t>(grid->GetNumberOfPoints()));
   for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i) grid->GetPoint(i, points[i].data());
@@ -200,6 +199,41 @@ std::vector<double> read_vtu_point_array(const std::string& path, const std::str
   if (!array || array->GetNumberOfTuples() != grid->GetNumberOfPoints()) return values;
   values.resize(points.size());
   for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i) values[i] = array->GetComponent(i, 0);
+  return values;
+}
+
+constexpr const char* vtk_reader = "VTK's .vtu reader";
+
+}  // namespace
+
+MixedMesh read_vtu(const std::string& path, MeshReadInfo& info) {
+  Bytes in;
+  in.data = run_contained(path, vtk_reader, [&] {
+    MeshReadInfo i;
+    const MixedMesh m = read_vtu_here(path, i);
+    Bytes out;
+    out.put(m.points), out.put(m.cells), out.put(m.boundary), out.put(i.trihedra), out.put(i.ignored_elements);
+    return out.data;
+  });
+  MixedMesh m;
+  MeshReadInfo i;
+  in.get(m.points), in.get(m.cells), in.get(m.boundary), in.get(i.trihedra), in.get(i.ignored_elements);
+  info.trihedra += i.trihedra;
+  info.ignored_elements += i.ignored_elements;
+  return m;
+}
+
+std::vector<double> read_vtu_point_array(const std::string& path, const std::string& name, std::vector<Point>& points) {
+  Bytes in;
+  in.data = run_contained(path, vtk_reader, [&] {
+    std::vector<Point> p;
+    const std::vector<double> values = point_array_here(path, name, p);
+    Bytes out;
+    out.put(p), out.put(values);
+    return out.data;
+  });
+  std::vector<double> values;
+  in.get(points), in.get(values);
   return values;
 }
 
