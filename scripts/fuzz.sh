@@ -25,7 +25,7 @@ for r in $readers; do
   log=$build/fuzz_$r.log
   if "$build/fuzz_$r" "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
     -artifact_prefix="$crashes/" -print_final_stats=1 >"$log" 2>&1; then
-    echo "$r: $(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$') inputs in ${seconds} s, no failure"
+    echo "$r: $(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | tail -1 | grep -oE '[0-9]+$') inputs in ${seconds} s, no failure"
   else
     status=1
     echo "$r: FAILED, see $log and $crashes/"

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdint>
 
 #include "hexdom/error.hpp"
@@ -42,6 +43,8 @@ std::string run_contained(const std::string& path, const std::string& what, cons
   }
   if (pid == 0) {
     ::close(pipe_fd[0]);
+    // A crash ends the child by its signal, whatever handlers the parent had (a fuzzer's, a sanitizer's).
+    for (int s : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) std::signal(s, SIG_DFL);
     try {
       send(pipe_fd[1], 0, 0, work());
     } catch (const Error& e) {
