@@ -72,6 +72,7 @@ TEST(Reliability, MalformedReadersInputIsRefusedInOneLine) {
       {"recombine_nan_coord_exit4.msh", "recombine", 3},
       {"crash_vtk_reader_compressed_block.vtu", "stats", 3},
       {"crash_vtk_reader_compressed_block.vtu", "recombine", 3},
+      {"oom_vtk_reader_block_size.vtu", "stats", 3},
   };
   for (const FuzzCase& c : cases) expect_answer(c);
 }

@@ -1,5 +1,6 @@
 #include "contained.hpp"
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -8,6 +9,16 @@
 #include <cstdint>
 
 #include "hexdom/error.hpp"
+
+// clang says whether AddressSanitizer is on with __has_feature, gcc with __SANITIZE_ADDRESS__.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define HEXDOM_HAS_ASAN 1
+#endif
+#endif
+#ifndef HEXDOM_HAS_ASAN
+#define HEXDOM_HAS_ASAN 0
+#endif
 
 namespace hexdom::detail {
 
@@ -33,7 +44,8 @@ void send(int fd, char status, int code, const std::string& bytes) {
 
 }  // namespace
 
-std::string run_contained(const std::string& path, const std::string& what, const std::function<std::string()>& work) {
+std::string run_contained(const std::string& path, const std::string& what, std::size_t memory_limit,
+                          const std::function<std::string()>& work) {
   int pipe_fd[2];
   if (::pipe(pipe_fd) != 0) return work();  // no pipe: read here, uncontained
   const pid_t pid = ::fork();
@@ -45,6 +57,12 @@ std::string run_contained(const std::string& path, const std::string& what, cons
     ::close(pipe_fd[0]);
     // A crash ends the child by its signal, whatever handlers the parent had (a fuzzer's, a sanitizer's).
     for (int s : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) std::signal(s, SIG_DFL);
+#if !defined(__SANITIZE_ADDRESS__) && !HEXDOM_HAS_ASAN
+    if (memory_limit > 0) {
+      const rlimit limit{memory_limit, memory_limit};
+      ::setrlimit(RLIMIT_AS, &limit);
+    }
+#endif
     try {
       send(pipe_fd[1], 0, 0, work());
     } catch (const Error& e) {

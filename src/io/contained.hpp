@@ -12,8 +12,10 @@ namespace hexdom::detail {
 
 // Runs `work` in a forked child and returns the bytes it returned. An Error it throws is thrown again here, with its
 // code and message; when the child dies (a signal, or any other exit) throws Error(unreadable_input) saying that
-// `what` crashed on `path`.
-std::string run_contained(const std::string& path, const std::string& what, const std::function<std::string()>& work);
+// `what` crashed on `path`. The child's address space is limited to `memory_limit` bytes (0: no limit; none in a
+// sanitizer build, whose shadow memory needs the room), so that a header cannot make it allocate beyond that.
+std::string run_contained(const std::string& path, const std::string& what, std::size_t memory_limit,
+                          const std::function<std::string()>& work);
 
 // Plain values and vectors of them to bytes and back, for what a contained reader hands back.
 class Bytes {

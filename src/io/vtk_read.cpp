@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 
 #include "contained.hpp"
 #include "hexdom/error.hpp"
@@ -204,11 +205,19 @@ std::vector<double> point_array_here(const std::string& path, const std::string&
 
 constexpr const char* vtk_reader = "VTK's .vtu reader";
 
+// VTK's reader may allocate what a compressed block's header says, up to 1032 times the file (zlib's largest
+// ratio): past that and a gigabyte, a header is lying.
+std::size_t reader_memory(const std::string& path) {
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  return ec ? 0 : (std::size_t{1} << 30) + 1100 * static_cast<std::size_t>(bytes);
+}
+
 }  // namespace
 
 MixedMesh read_vtu(const std::string& path, MeshReadInfo& info) {
   Bytes in;
-  in.data = run_contained(path, vtk_reader, [&] {
+  in.data = run_contained(path, vtk_reader, reader_memory(path), [&] {
     MeshReadInfo i;
     const MixedMesh m = read_vtu_here(path, i);
     Bytes out;
@@ -225,7 +234,7 @@ MixedMesh read_vtu(const std::string& path, MeshReadInfo& info) {
 
 std::vector<double> read_vtu_point_array(const std::string& path, const std::string& name, std::vector<Point>& points) {
   Bytes in;
-  in.data = run_contained(path, vtk_reader, [&] {
+  in.data = run_contained(path, vtk_reader, reader_memory(path), [&] {
     std::vector<Point> p;
     const std::vector<double> values = point_array_here(path, name, p);
     Bytes out;
