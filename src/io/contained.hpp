@@ -29,7 +29,7 @@ class Bytes {
   void put(const std::vector<T>& v) {
     static_assert(std::is_trivially_copyable_v<T>);
     put<std::size_t>(v.size());
-    data.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    if (!v.empty()) data.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
   template <class T>
   void get(T& v) {
@@ -42,7 +42,7 @@ class Bytes {
     std::size_t n = 0;
     get(n);
     v.resize(n);
-    std::memcpy(static_cast<void*>(v.data()), data.data() + at, n * sizeof(T));
+    if (n > 0) std::memcpy(static_cast<void*>(v.data()), data.data() + at, n * sizeof(T));
     at += n * sizeof(T);
   }
   std::string data;

@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <sys/wait.h>
 #include <tetgen.h>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -241,6 +242,10 @@ class Worker {
     if (pid == 0) {
       ::close(request[1]);
       ::close(answer[0]);
+      // TetGen's own prints and failed assertions are not the user's to read: a crash is reported by the parent in
+      // its one line.
+      const int null = ::open("/dev/null", O_WRONLY);
+      if (null >= 0) ::dup2(null, STDOUT_FILENO), ::dup2(null, STDERR_FILENO), ::close(null);
       serve(request[0], answer[1]);
     }
     ::close(request[0]);
