@@ -1,9 +1,9 @@
 #include "hexdom/tetrahedralize.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <tetgen.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
