@@ -76,6 +76,7 @@ add_library(hexdom_core
   src/surface/features.cpp
   src/surface/validate.cpp
   src/sizing/curvature.cpp
+  src/sizing/narrow_faces.cpp
   src/sizing/size_field.cpp
   src/resample/boundary_resample.cpp
   src/resample/resample_accept.cpp

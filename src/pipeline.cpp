@@ -67,6 +67,7 @@ std::unique_ptr<SizeField> size_field_of(const Surface& surface, const FeatureGr
   m.thickness = InsideTest(surface).wall_thickness();
   const bool automatic = o.sizing.curvature_angle > 0 || o.sizing.cells_across > 0;
   if (automatic) m.points = surface.points, m.curvature = vertex_curvature(surface, features);
+  if (o.sizing.cells_across > 0) m.narrow = narrow_face_widths(surface, features, o.sizing.gradation);
   // A global size beyond the part's extent is the extent; one that would make more vertices than any machine
   // holds is refused before the work starts.
   double size = global_size(o.size, o.sizing.fraction, r.surface.box);

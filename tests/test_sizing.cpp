@@ -2,11 +2,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "hexdom/error.hpp"
+#include "hexdom/features.hpp"
+#include "hexdom/pipeline.hpp"
 #include "hexdom/size_field.hpp"
+#include "lattice.hpp"
 
 using namespace hexdom;
 
@@ -55,6 +60,50 @@ TEST(SizeField, GradationBoundsTheGrowth) {
   size[0] = 0.01;
   grade_sizes(points, offset, neighbours, 1.5, size);
   for (int i = 0; i < 11; ++i) EXPECT_NEAR(size[i], std::min(1.0, 0.01 + 0.5 * 0.1 * i), 1e-12) << i;
+}
+
+}  // namespace
+
+namespace {
+
+// A unit block with a step 0.05 high across its top (the top's vertices past x = 0.5 raised): the step is a strip
+// 0.07 wide between two feature curves, on a part a unit thick. The thickness source leaves it alone; the narrow
+// faces find it: its curves' vertices are 0.07 apart, and that spreads over the surface with the gradation.
+Surface stepped_block() {
+  Surface s = lattice::grid_box_surface(20, 0.05);
+  for (Point& p : s.points)
+    if (p[2] > 1 - 1e-9 && p[0] > 0.5 + 1e-9) p[2] += 0.05;
+  return s;
+}
+
+TEST(SizeField, NarrowFacesAreFoundBetweenTheirCurves) {
+  const Surface s = stepped_block();
+  const FeatureGraph f = detect_features(s);
+  const std::vector<double> w = narrow_face_widths(s, f, 1.3);
+  double narrowest = HUGE_VAL, on_step = 0;
+  for (std::size_t v = 0; v < s.points.size(); ++v) {
+    narrowest = std::min(narrowest, w[v]);
+    const Point& p = s.points[v];
+    if (p[2] > 1 - 1e-9 && std::fabs(p[0] - 0.525) < 0.03 && p[1] > 0.1 && p[1] < 0.9)
+      on_step = std::max(on_step, w[v]);
+  }
+  EXPECT_NEAR(narrowest, 0.05 * std::sqrt(2.0), 1e-9);
+  EXPECT_LT(on_step, 0.08);  // every vertex of the step's two edges, away from the ends
+}
+
+TEST(SizeField, NarrowFacesRefineTheBoundaryThere) {
+  MeshOptions o;
+  o.size = 0.25;
+  o.sizing.cells_across = 3;
+  const MeshResult r = mesh(stepped_block(), o);
+  EXPECT_TRUE(r.stats.valid());
+  EXPECT_TRUE(r.stats.conforming());
+  EXPECT_GT(r.size_share[static_cast<int>(SizeSource::narrow_face)], 0.0);
+  EXPECT_LT(r.size_min, 0.08);
+  EXPECT_NEAR(r.stats.volume, 1.0 + 0.45 * 0.05 + 0.5 * 0.05 * 0.05,
+              1e-9);  // the raised part and the strip under the step
+  std::printf("stepped block: %zu cells, h %.3g / %.3g, narrow share %.3f, boundary %s\n", r.stats.cells, r.size_min,
+              r.size_mean, r.size_share[static_cast<int>(SizeSource::narrow_face)], boundary_outcome_name(r.boundary));
 }
 
 }  // namespace

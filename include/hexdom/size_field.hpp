@@ -30,7 +30,8 @@ struct SizeOptions {
   double size_max = 0.0;  // every h at most this; 0: no ceiling
   double gradation = defaults::gradation;              // h(y) <= h(x) + (gradation - 1) |x - y| on the background mesh
   double curvature_angle = defaults::curvature_angle;  // degrees: h <= R * angle on the surface; 0: off
-  double cells_across = defaults::cells_across;        // h <= wall thickness / this; 0: off
+  double cells_across = defaults::cells_across;        // h <= wall thickness / this, and h <= a narrow face's
+                                                       // width; 0: off
   SizeSamples user;                                    // --size-field: empty for none
 };
 
@@ -43,12 +44,16 @@ double global_size(double size, double fraction, const BoundingBox& box);
 struct SurfaceMeasures {
   std::vector<Point> points;
   std::vector<double> curvature, thickness;
+  std::vector<double> narrow;  // narrow_face_widths: used with the thickness source
 };
 std::vector<double> vertex_curvature(const Surface& surface, const FeatureGraph& features);
+// Per vertex, how narrow its smooth patch is: on a feature curve, the distance to the nearest vertex of another curve
+// of the same patch that shares no corner with it; spread over the surface with `gradation`; infinite elsewhere.
+std::vector<double> narrow_face_widths(const Surface& surface, const FeatureGraph& features, double gradation);
 
 // Which source sets h at a point.
-enum class SizeSource { global, user, curvature, thickness };
-constexpr int size_source_count = 4;
+enum class SizeSource { global, user, curvature, thickness, narrow_face };
+constexpr int size_source_count = 5;
 const char* size_source_name(SizeSource s);
 
 class SizeField {
@@ -79,7 +84,7 @@ class SizeField {
   double global_ = 0, min_ = 0, max_ = 0, gradation_ = 1;
   bool uniform_ = true;
   std::vector<double> user_size_;
-  std::vector<double> curvature_size_, thickness_size_;  // per surface vertex; empty when off
+  std::vector<double> curvature_size_, thickness_size_, narrow_size_;  // per surface vertex; empty when off
   std::unique_ptr<NearestPoints> nearest_user_, nearest_surface_;
 };
 

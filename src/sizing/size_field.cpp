@@ -37,6 +37,8 @@ const char* size_source_name(SizeSource s) {
       return "curvature";
     case SizeSource::thickness:
       return "thickness";
+    case SizeSource::narrow_face:
+      return "narrow_face";
   }
   return "?";
 }
@@ -54,7 +56,7 @@ SizeField::SizeField(double size, const SizeOptions& o, const BoundingBox& box, 
     throw Error(ExitCode::usage, "--curvature-angle must be in [0, 180) and --cells-across not negative");
   global_ = clip(global_size(size, o.fraction, box));
   add_surface_sources(o, measures);
-  uniform_ = o.user.points.empty() && curvature_size_.empty() && thickness_size_.empty();
+  uniform_ = o.user.points.empty() && curvature_size_.empty() && thickness_size_.empty() && narrow_size_.empty();
   if (o.user.points.empty()) return;
   if (o.user.size.size() != o.user.points.size())
     throw Error(ExitCode::unreadable_input, name + ": the size field has " + std::to_string(o.user.size.size()) +
@@ -91,6 +93,11 @@ void SizeField::add_surface_sources(const SizeOptions& o, const SurfaceMeasures*
     thickness_size_.assign(n, HUGE_VAL);
     for (std::size_t v = 0; v < n; ++v)
       if (std::isfinite(m->thickness[v])) thickness_size_[v] = std::max(floor, m->thickness[v] / o.cells_across);
+    if (m->narrow.size() == n) {
+      narrow_size_.assign(n, HUGE_VAL);
+      for (std::size_t v = 0; v < n; ++v)
+        if (std::isfinite(m->narrow[v])) narrow_size_[v] = std::max(floor, m->narrow[v]);
+    }
   }
   nearest_surface_ = std::make_unique<NearestPoints>(m->points);
 }
@@ -113,6 +120,7 @@ std::pair<double, SizeSource> SizeField::smallest(const Point& p, bool on_surfac
     const auto v = static_cast<std::size_t>(nearest_surface_->nearest(p));
     if (on_surface && !curvature_size_.empty()) take(curvature_size_[v], SizeSource::curvature);
     if (!thickness_size_.empty()) take(thickness_size_[v], SizeSource::thickness);
+    if (on_surface && !narrow_size_.empty()) take(narrow_size_[v], SizeSource::narrow_face);
   }
   return best;
 }
