@@ -180,7 +180,14 @@ struct MeshArgs {
   std::string output;
   std::string report;
   bool binary = false;
+  std::string msh_version = "4.1";
   hexdom::MeshOptions options;
+  hexdom::WriteOptions write() const {
+    hexdom::WriteOptions w;
+    w.binary = binary;
+    w.msh_version = msh_version == "2.2" ? hexdom::MshVersion::v22 : hexdom::MshVersion::v41;
+    return w;
+  }
   PictureArgs picture;
   std::string size_field;  // --size-field FILE, read before the run
 };
@@ -244,7 +251,7 @@ int run_recombine(const Global& g, const std::string& input, const MeshArgs& a) 
   Outputs outputs{&a.output, &a.report};
   ProgressPrinter printer(g);
   hexdom::RecombineRunOptions options{a.options.recombine, a.options.optimize};
-  const hexdom::RecombineResult r = hexdom::recombine_file(input, a.output, options, a.binary, printer.callback());
+  const hexdom::RecombineResult r = hexdom::recombine_file(input, a.output, options, a.write(), printer.callback());
   printer.finish();
   if (!a.report.empty()) write_report(a.report, hexdom::to_json(r, input, options));
   outputs.commit();
@@ -311,7 +318,7 @@ int run_mesh(const Global& g, const std::string& input, MeshArgs& a) {
   Outputs outputs{&a.output, &a.report, &a.picture.png, &a.picture.order_png};
   if (!a.size_field.empty()) a.options.sizing.user = hexdom::read_size_field(a.size_field);
   ProgressPrinter printer(g);
-  const hexdom::MeshResult r = hexdom::mesh_file(input, a.output, a.options, a.binary, printer.callback());
+  const hexdom::MeshResult r = hexdom::mesh_file(input, a.output, a.options, a.write(), printer.callback());
   printer.finish();
   if (!a.picture.png.empty())
     hexdom::write_picture({{&r.mesh, file_name(input), hexdom::cut_caption(r.stats), {}, {}}}, a.picture.options(),
@@ -440,6 +447,8 @@ void add_mesh(CLI::App& app, Commands& c) {
                      "points; the smaller of it and --size applies");
   c.mesh->add_option("--feature-angle", c.mesh_args.options.feature_angle, angle_help())->check(range(0.0, 180.0));
   c.mesh->add_flag("--binary", c.mesh_args.binary, "Binary .msh instead of ASCII");
+  c.mesh->add_option("--msh-version", c.mesh_args.msh_version, "Gmsh format of a .msh output: 4.1 (default) | 2.2")
+      ->check(CLI::IsMember({"4.1", "2.2"}));
   c.mesh->add_option("--report", c.mesh_args.report, "Write a JSON report (docs/report-schema.md)");
   add_recombine_options(c.mesh, c.mesh_args.options.recombine);
   add_optimize_option(c.mesh, c.mesh_args.options.optimize);
@@ -547,6 +556,8 @@ void add_recombine(CLI::App& app, Commands& c) {
   c.recombine->add_option("input", c.input, "Tetrahedral mesh (.msh 2.2/4.1, .vtu), made by anyone")->required();
   c.recombine->add_option("-o,--output", c.mesh_args.output, "Output mesh (.vtu or .msh)")->required();
   c.recombine->add_flag("--binary", c.mesh_args.binary, "Binary .msh instead of ASCII");
+  c.recombine->add_option("--msh-version", c.mesh_args.msh_version, "Gmsh format of a .msh output: 4.1 (default) | 2.2")
+      ->check(CLI::IsMember({"4.1", "2.2"}));
   c.recombine->add_option("--report", c.mesh_args.report, "Write a JSON report (docs/report-schema.md)");
   add_recombine_options(c.recombine, c.mesh_args.options.recombine);
   add_optimize_option(c.recombine, c.mesh_args.options.optimize);

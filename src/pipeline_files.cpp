@@ -24,14 +24,14 @@ auto read_then(Read read, Call call) {
 
 }  // namespace
 
-MeshResult mesh_file(const std::string& input, const std::string& output, const MeshOptions& options, bool binary,
-                     const Progress& progress) {
+MeshResult mesh_file(const std::string& input, const std::string& output, const MeshOptions& options,
+                     const WriteOptions& write, const Progress& progress) {
   if (progress) progress("reading " + input, -1.0);
   MeshResult r = read_then([&] { return read_surface(input); },
                            [&](const Surface& s) { return mesh(s, options, progress, input); });
-  WriteOptions w;
-  w.binary = binary;
-  w.point_data = {{"order", 1, r.point_order}, {"smoothness", 1, r.point_smoothness}};
+  WriteOptions w = write;
+  w.point_data.push_back({"order", 1, r.point_order});
+  w.point_data.push_back({"smoothness", 1, r.point_smoothness});
   write_mesh(r.mesh, output, w);
   return r;
 }
@@ -56,7 +56,7 @@ SurfaceResult surface_file(const std::string& input, const std::string& output, 
 }
 
 RecombineResult recombine_file(const std::string& input, const std::string& output, const RecombineRunOptions& options,
-                               bool binary, const Progress& progress) {
+                               const WriteOptions& write, const Progress& progress) {
   if (progress) progress("reading " + input, -1.0);
   RecombineResult r = read_then([&] { return tet_mesh_of(read_mesh(input), input); },
                                 [&](const TetMesh& t) {
@@ -66,9 +66,7 @@ RecombineResult recombine_file(const std::string& input, const std::string& outp
                                     throw named(input, e);
                                   }
                                 });
-  WriteOptions w;
-  w.binary = binary;
-  write_mesh(r.mesh, output, w);
+  write_mesh(r.mesh, output, write);
   return r;
 }
 

@@ -247,11 +247,20 @@ void expect_same_mesh(const MixedMesh& a, const MixedMesh& b, bool with_boundary
 TEST(MeshIO, RoundTripsEveryFormat) {
   const fs::path d = temp_dir();
   const MixedMesh m = mixed_sample();
-  for (const auto& [name, binary] : std::vector<std::pair<std::string, bool>>{
-           {"mixed.msh", false}, {"mixed_binary.msh", true}, {"mixed.vtu", false}}) {
+  struct Case {
+    std::string name;
+    bool binary;
+    MshVersion version;
+  };
+  for (const auto& [name, binary, version] : std::vector<Case>{{"mixed.msh", false, MshVersion::v41},
+                                                               {"mixed_binary.msh", true, MshVersion::v41},
+                                                               {"mixed22.msh", false, MshVersion::v22},
+                                                               {"mixed22_binary.msh", true, MshVersion::v22},
+                                                               {"mixed.vtu", false, MshVersion::v41}}) {
     SCOPED_TRACE(name);
     WriteOptions o;
     o.binary = binary;
+    o.msh_version = version;
     write_mesh(m, (d / name).string(), o);
     const MixedMesh back = read_mesh((d / name).string());
     expect_same_mesh(m, back, name != "mixed.vtu");
@@ -288,16 +297,20 @@ TEST(MeshIO, VtkAgreesOnOurVtu) {
   EXPECT_EQ(checked, 2);
 }
 
-// meshio (an independent reader) reads our .msh (ASCII and binary) and .vtu with the right cell types, and every
-// cell has positive volume in meshio's node order: this is what catches a mirrored wedge.
+// meshio (an independent reader) reads our .msh (4.1 and 2.2, ASCII and binary) and .vtu with the right cell types, and
+// every cell has positive volume in meshio's node order: this is what catches a mirrored wedge.
 TEST(MeshIO, MeshioReadsOurFiles) {
   const fs::path d = temp_dir();
   const MixedMesh m = mixed_sample();
   const std::string script = std::string(HEXDOM_SOURCE_DIR) + "/tests/meshio_check.py";
-  for (const auto& [name, binary] : std::vector<std::pair<std::string, bool>>{
-           {"meshio.msh", false}, {"meshio_b.msh", true}, {"meshio.vtu", false}}) {
+  for (const auto& [name, binary] : std::vector<std::pair<std::string, bool>>{{"meshio.msh", false},
+                                                                              {"meshio_b.msh", true},
+                                                                              {"meshio22.msh", false},
+                                                                              {"meshio22_b.msh", true},
+                                                                              {"meshio.vtu", false}}) {
     WriteOptions o;
     o.binary = binary;
+    if (name.find("22") != std::string::npos) o.msh_version = MshVersion::v22;
     write_mesh(m, (d / name).string(), o);
     const std::string cmd = "/usr/bin/python3 " + script + " " + (d / name).string() + " 2>&1";
     FILE* pipe = ::popen(cmd.c_str(), "r");

@@ -42,9 +42,12 @@ struct PointArray {
   std::vector<double> values;
 };
 
+enum class MshVersion { v41, v22 };
+
 struct WriteOptions {
-  bool binary = false;                 // .msh only: binary 4.1 instead of ASCII (.vtu is always binary, compressed)
-  std::vector<PointArray> point_data;  // .vtu only
+  bool binary = false;                       // .msh only: binary instead of ASCII (.vtu is always binary, compressed)
+  MshVersion msh_version = MshVersion::v41;  // .msh only: 2.2 for the tools that read no 4.1
+  std::vector<PointArray> point_data;        // .vtu only
 };
 
 // A surface with per-vertex and per-triangle arrays, as .vtu (triangles; for inspection in ParaView) or .msh.
@@ -55,8 +58,9 @@ struct CellArray {
 void write_surface(const Surface& surface, const std::string& path, const std::vector<PointArray>& point_data = {},
                    const std::vector<CellArray>& cell_data = {});
 
-// Writes .vtu (cells with cell data cell_type, quality, region) or .msh 4.1 (cells and boundary faces, entities and
-// physical groups). Chosen by the extension. Written to a temporary file first and renamed: never half-written.
+// Writes .vtu (cells with cell data cell_type, quality, region) or .msh 4.1 or 2.2 (cells and boundary faces, with
+// physical groups; entities in 4.1). Chosen by the extension. Written to a temporary file first and renamed: never
+// half-written.
 void write_mesh(const MixedMesh& mesh, const std::string& path, const WriteOptions& options = {});
 
 }  // namespace hexdom

@@ -3,14 +3,15 @@
 #pragma once
 #include <string>
 
+#include "hexdom/io.hpp"
 #include "hexdom/pipeline.hpp"
 
 namespace hexdom {
 
 // Reads a surface file, meshes it and writes the mesh (.vtu or .msh, with the points' insertion order and
-// smoothness as point data). `binary`: binary .msh.
+// smoothness as point data added to `write`'s).
 MeshResult mesh_file(const std::string& input, const std::string& output, const MeshOptions& options,
-                     bool binary = false, const Progress& progress = {});
+                     const WriteOptions& write = {}, const Progress& progress = {});
 
 // The frame field of a surface file, not written (for `hexdom field`, which may draw it first).
 FieldResult field_file(const std::string& input, const FieldOptions& options, const Progress& progress = {});
@@ -23,6 +24,6 @@ SurfaceResult surface_file(const std::string& input, const std::string& output, 
 
 // Reads a tet mesh file (.msh, .vtu), recombines it and writes the result.
 RecombineResult recombine_file(const std::string& input, const std::string& output, const RecombineRunOptions& options,
-                               bool binary = false, const Progress& progress = {});
+                               const WriteOptions& write = {}, const Progress& progress = {});
 
 }  // namespace hexdom

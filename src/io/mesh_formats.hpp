@@ -13,6 +13,7 @@ bool write_vtu(const MixedMesh& mesh, const std::string& path, const WriteOption
 bool write_surface_vtu(const Surface& s, const std::string& path, const std::vector<PointArray>& point_data,
                        const std::vector<CellArray>& cell_data);
 bool write_msh(const MixedMesh& mesh, const std::string& path, const WriteOptions& options);
+bool write_msh22(const MixedMesh& mesh, const std::string& path, const WriteOptions& options);
 
 // Gmsh element type of a cell type, and back.
 int gmsh_type(CellType t);

@@ -1,5 +1,5 @@
 // Gmsh MSH 4.1 writer, ASCII or binary: one volume entity per region, one surface entity per boundary patch,
-// a physical group on each so that solvers can find them.
+// a physical group on each so that solvers can find them. MSH 2.2 is in write_msh22.cpp.
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -9,6 +9,7 @@
 
 #include "hexdom/quality.hpp"
 #include "mesh_formats.hpp"
+#include "msh_writer.hpp"
 
 namespace hexdom::detail {
 
@@ -17,41 +18,8 @@ int gmsh_type(CellType t) {
   return types[static_cast<int>(t)];
 }
 
-namespace {
-
-class MshWriter {
- public:
-  MshWriter(std::ofstream& out, bool binary) : out_(out), binary_(binary) {}
-  template <class T>
-  void value(T v, char sep = ' ') {
-    if (binary_) {
-      out_.write(reinterpret_cast<const char*>(&v), sizeof v);
-    } else {
-      if constexpr (std::is_floating_point_v<T>) {
-        char buffer[32];
-        std::snprintf(buffer, sizeof buffer, "%.17g", v);
-        out_ << buffer;
-      } else {
-        out_ << v;
-      }
-      out_ << sep;
-    }
-  }
-  void size(std::size_t v, char sep = ' ') { binary_ ? value<std::uint64_t>(v) : value<std::size_t>(v, sep); }
-  void integer(int v, char sep = ' ') { value<int>(v, sep); }
-  void line() {
-    if (!binary_) out_ << '\n';
-  }
-  void text(const std::string& s) { out_ << s; }
-
- private:
-  std::ofstream& out_;
-  bool binary_;
-};
-
-}  // namespace
-
 bool write_msh(const MixedMesh& mesh, const std::string& path, const WriteOptions& options) {
+  if (options.msh_version == MshVersion::v22) return write_msh22(mesh, path, options);
   std::ofstream out(path, std::ios::binary);
   if (!out) return false;
   MshWriter w(out, options.binary);
@@ -59,21 +27,10 @@ bool write_msh(const MixedMesh& mesh, const std::string& path, const WriteOption
 
   BoundingBox box;
   for (const Point& p : mesh.points) box.add(p);
-  std::set<int> regions, patches;
-  for (const Cell& c : mesh.cells) regions.insert(c.region);
-  for (const BoundaryFace& f : mesh.boundary) patches.insert(f.patch);
-  // Entity tags must be positive: region r becomes volume r+1, patch p becomes surface p+1 (also the physical tags).
-  auto tag_of = [](int id) { return id + 1; };
-
-  w.text(binary ? "$MeshFormat\n4.1 1 8\n" : "$MeshFormat\n4.1 0 8\n");
-  if (binary) {
-    w.integer(1);
-    w.text("\n");
-  }
-  w.text("$EndMeshFormat\n$PhysicalNames\n" + std::to_string(regions.size() + patches.size()) + "\n");
-  for (int p : patches) w.text("2 " + std::to_string(tag_of(p)) + " \"boundary_" + std::to_string(p) + "\"\n");
-  for (int r : regions) w.text("3 " + std::to_string(tag_of(r)) + " \"region_" + std::to_string(r) + "\"\n");
-  w.text("$EndPhysicalNames\n$Entities\n");
+  const Groups groups = groups_of(mesh);
+  const std::set<int>&regions = groups.regions, &patches = groups.patches;
+  write_preamble(w, "4.1", binary, groups);
+  w.text("$Entities\n");
   w.size(0), w.size(0), w.size(patches.size()), w.size(regions.size());
   w.line();
   auto entity = [&](int tag, const std::set<int>* bounding) {
@@ -105,12 +62,7 @@ bool write_msh(const MixedMesh& mesh, const std::string& path, const WriteOption
   }
   w.text(binary ? "\n$EndNodes\n$Elements\n" : "$EndNodes\n$Elements\n");
 
-  // Blocks: (dim, entity, gmsh type) -> element indices, in a fixed order so that output is reproducible.
-  std::map<std::tuple<int, int, int>, std::vector<std::size_t>> blocks;
-  for (std::size_t i = 0; i < mesh.boundary.size(); ++i)
-    blocks[{2, tag_of(mesh.boundary[i].patch), mesh.boundary[i].size == 3 ? 2 : 3}].push_back(i);
-  for (std::size_t i = 0; i < mesh.cells.size(); ++i)
-    blocks[{3, tag_of(mesh.cells[i].region), gmsh_type(mesh.cells[i].type)}].push_back(i);
+  const ElementBlocks blocks = element_blocks(mesh);
   const std::size_t total = mesh.boundary.size() + mesh.cells.size();
   w.size(blocks.size()), w.size(total), w.size(total ? 1 : 0), w.size(total);
   w.line();
