@@ -15,6 +15,7 @@
 #include <sstream>
 #include <string>
 
+#include "checks.hpp"
 #include "hexdom/atomic_file.hpp"
 #include "hexdom/defaults.hpp"
 #include "hexdom/error.hpp"
@@ -23,25 +24,11 @@
 #include "hexdom/picture.hpp"
 #include "hexdom/pipeline_files.hpp"
 #include "hexdom/report.hpp"
-#include "number_checks.hpp"
 
 namespace {
 
 using hexdom::Error;
 using hexdom::ExitCode;
-
-// Every command's outputs: their folders checked before the work starts, and their writes all made or none.
-class Outputs {
- public:
-  explicit Outputs(std::initializer_list<const std::string*> paths) {
-    for (const std::string* p : paths)
-      if (!p->empty()) hexdom::require_writable(*p);
-  }
-  void commit() { batch_.commit(); }
-
- private:
-  hexdom::OutputBatch batch_;
-};
 
 struct Global {
   bool quiet = false;
@@ -248,6 +235,7 @@ void add_optimize_option(CLI::App* sub, hexdom::OptimizeOptions& o) {
 }
 
 int run_recombine(const Global& g, const std::string& input, const MeshArgs& a) {
+  require_extension(a.output, {".vtu", ".msh"});
   Outputs outputs{&a.output, &a.report};
   ProgressPrinter printer(g);
   hexdom::RecombineRunOptions options{a.options.recombine, a.options.optimize};
@@ -298,6 +286,7 @@ struct SurfaceArgs {
 };
 
 int run_surface(const Global& g, const std::string& input, const SurfaceArgs& a) {
+  require_extension(a.output, {".vtu", ".msh", ".stl", ".obj", ".off", ".ply"});
   Outputs outputs{&a.output, &a.report};
   const hexdom::SurfaceResult run = hexdom::surface_file(input, a.output, a.options);
   // The report is written either way: a batch job wants to know why a boundary was not resampled.
@@ -315,6 +304,7 @@ int run_mesh(const Global& g, const std::string& input, MeshArgs& a) {
   const hexdom::SizeOptions& s = a.options.sizing;
   if (s.size_min > 0 && s.size_max > 0 && s.size_min > s.size_max)
     throw Error(ExitCode::usage, "--size-min is larger than --size-max");
+  require_extension(a.output, {".vtu", ".msh"});
   Outputs outputs{&a.output, &a.report, &a.picture.png, &a.picture.order_png};
   if (!a.size_field.empty()) a.options.sizing.user = hexdom::read_size_field(a.size_field);
   ProgressPrinter printer(g);
@@ -487,7 +477,8 @@ void add_mesh(CLI::App& app, Commands& c) {
 void add_surface(CLI::App& app, Commands& c) {
   c.surface_cmd = app.add_subcommand("surface", "Resample the boundary along the cross field");
   c.surface_cmd->add_option("input", c.input, "Surface file")->required();
-  c.surface_cmd->add_option("-o,--output", c.surface_args.output, "Output surface (.vtu or .msh)")->required();
+  c.surface_cmd->add_option("-o,--output", c.surface_args.output, "Output surface (.vtu, .msh, .stl, .obj, .off, .ply)")
+      ->required();
   c.surface_cmd->add_option("--size", c.surface_args.options.resample.size, "Spacing h " + size_help())
       ->check(positive());
   c.surface_cmd->add_option("--feature-angle", c.surface_args.options.feature_angle, angle_help())

@@ -162,6 +162,27 @@ TEST(SurfaceIO, EveryFormatReadsTheCube) {
   }
 }
 
+// Our surface writers, read back by our readers: the same points (STL's 32-bit floats hold the cube's exactly) and
+// the same triangles; the sphere's points, not exact in floats, within float precision.
+TEST(SurfaceIO, EveryWrittenFormatReadsBack) {
+  const fs::path d = temp_dir();
+  for (const Surface& s : {cube_surface(), fixtures::icosphere(2)}) {
+    for (const char* ext : {".stl", ".obj", ".off", ".ply"}) {
+      SCOPED_TRACE(ext);
+      const std::string path = (d / (std::string("written") + ext)).string();
+      write_surface(s, path);
+      const Surface back = read_surface(path);
+      ASSERT_EQ(back.triangles.size(), s.triangles.size());
+      ASSERT_EQ(back.points.size(), s.points.size());
+      const double tolerance = std::string(ext) == ".stl" ? 1e-7 : 0.0;
+      for (std::size_t t = 0; t < s.triangles.size(); ++t)
+        for (int k = 0; k < 3; ++k)
+          for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(back.points[back.triangles[t][k]][c], s.points[s.triangles[t][k]][c], tolerance);
+    }
+  }
+}
+
 TEST(SurfaceIO, FormatIsDetectedByContent) {
   const fs::path d = temp_dir();
   write_text(d / "really_an_obj.stl", as_obj(cube_surface()));

@@ -50,7 +50,8 @@ struct WriteOptions {
   std::vector<PointArray> point_data;        // .vtu only
 };
 
-// A surface with per-vertex and per-triangle arrays, as .vtu (triangles; for inspection in ParaView) or .msh.
+// A surface with per-vertex and per-triangle arrays, as .vtu (triangles; for inspection in ParaView) or .msh; or
+// the triangles alone as .stl (binary, 32-bit floats), .obj, .off or .ply (binary, doubles).
 struct CellArray {
   std::string name;
   std::vector<double> values;  // one per triangle

@@ -12,6 +12,8 @@ std::vector<double> read_vtu_point_array(const std::string& path, const std::str
 bool write_vtu(const MixedMesh& mesh, const std::string& path, const WriteOptions& options);
 bool write_surface_vtu(const Surface& s, const std::string& path, const std::vector<PointArray>& point_data,
                        const std::vector<CellArray>& cell_data);
+// A surface as .stl (binary), .obj, .off or .ply (binary), by `extension`.
+bool write_soup(const Surface& s, const std::string& path, const std::string& extension);
 bool write_msh(const MixedMesh& mesh, const std::string& path, const WriteOptions& options);
 bool write_msh22(const MixedMesh& mesh, const std::string& path, const WriteOptions& options);
 

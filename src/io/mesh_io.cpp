@@ -109,8 +109,13 @@ void write_surface(const Surface& surface, const std::string& path, const std::v
     write_mesh(m, path);
     return;
   }
+  if (ext == ".stl" || ext == ".obj" || ext == ".off" || ext == ".ply") {
+    write_atomically(path, [&](const std::string& tmp) { return detail::write_soup(surface, tmp, ext); });
+    return;
+  }
   if (ext != ".vtu")
-    throw Error(ExitCode::usage, path + ": unknown surface output format '" + ext + "' (use .vtu or .msh)");
+    throw Error(ExitCode::usage,
+                path + ": unknown surface output format '" + ext + "' (use .vtu, .msh, .stl, .obj, .off or .ply)");
   write_atomically(
       path, [&](const std::string& tmp) { return detail::write_surface_vtu(surface, tmp, point_data, cell_data); });
 }
