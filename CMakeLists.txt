@@ -127,6 +127,7 @@ add_library(hexdom_io
   src/io/vtk_io.cpp
   src/io/vtk_read.cpp
   src/io/write_msh.cpp
+  src/io/write_inp.cpp
   src/io/write_msh22.cpp
   src/io/write_soup.cpp
   src/pipeline_files.cpp

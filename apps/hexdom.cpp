@@ -235,7 +235,7 @@ void add_optimize_option(CLI::App* sub, hexdom::OptimizeOptions& o) {
 }
 
 int run_recombine(const Global& g, const std::string& input, const MeshArgs& a) {
-  require_extension(a.output, {".vtu", ".msh"});
+  require_extension(a.output, {".vtu", ".msh", ".inp"});
   Outputs outputs{&a.output, &a.report};
   ProgressPrinter printer(g);
   hexdom::RecombineRunOptions options{a.options.recombine, a.options.optimize};
@@ -304,7 +304,7 @@ int run_mesh(const Global& g, const std::string& input, MeshArgs& a) {
   const hexdom::SizeOptions& s = a.options.sizing;
   if (s.size_min > 0 && s.size_max > 0 && s.size_min > s.size_max)
     throw Error(ExitCode::usage, "--size-min is larger than --size-max");
-  require_extension(a.output, {".vtu", ".msh"});
+  require_extension(a.output, {".vtu", ".msh", ".inp"});
   Outputs outputs{&a.output, &a.report, &a.picture.png, &a.picture.order_png};
   if (!a.size_field.empty()) a.options.sizing.user = hexdom::read_size_field(a.size_field);
   ProgressPrinter printer(g);
@@ -406,7 +406,7 @@ void add_check_and_stats(CLI::App& app, Commands& c) {
 void add_mesh(CLI::App& app, Commands& c) {
   c.mesh = app.add_subcommand("mesh", "Surface in, volume mesh out (the whole pipeline)");
   c.mesh->add_option("input", c.input, "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh)")->required();
-  c.mesh->add_option("-o,--output", c.mesh_args.output, "Output mesh (.vtu or .msh)")->required();
+  c.mesh->add_option("-o,--output", c.mesh_args.output, "Output mesh (.vtu, .msh or Abaqus .inp)")->required();
   c.mesh
       ->add_option_function<std::string>(
           "--size", [&c](const std::string& text) { set_size(text, c.mesh_args.options); },
@@ -545,7 +545,7 @@ void add_field(CLI::App& app, Commands& c) {
 void add_recombine(CLI::App& app, Commands& c) {
   c.recombine = app.add_subcommand("recombine", "Recombine a tetrahedral mesh into a hex-dominant one");
   c.recombine->add_option("input", c.input, "Tetrahedral mesh (.msh 2.2/4.1, .vtu), made by anyone")->required();
-  c.recombine->add_option("-o,--output", c.mesh_args.output, "Output mesh (.vtu or .msh)")->required();
+  c.recombine->add_option("-o,--output", c.mesh_args.output, "Output mesh (.vtu, .msh or Abaqus .inp)")->required();
   c.recombine->add_flag("--binary", c.mesh_args.binary, "Binary .msh instead of ASCII");
   c.recombine->add_option("--msh-version", c.mesh_args.msh_version, "Gmsh format of a .msh output: 4.1 (default) | 2.2")
       ->check(CLI::IsMember({"4.1", "2.2"}));

@@ -13,6 +13,7 @@
 #include <map>
 #include <sstream>
 
+#include "cli_runner.hpp"
 #include "fixtures.hpp"
 #include "hexdom/error.hpp"
 #include "hexdom/io.hpp"
@@ -346,6 +347,43 @@ TEST(MeshIO, MeshioReadsOurFiles) {
     EXPECT_NE(out.find("pyramid 1 positive"), std::string::npos) << name << ": " << out;
     EXPECT_NE(out.find("tetra 1 positive"), std::string::npos) << name << ": " << out;
   }
+}
+
+// Abaqus .inp: every cell type (pyramids too), an element set per region and a surface per patch whose faces carry
+// Abaqus's labels (S1 the base of a hex, prism or pyramid, S2 a tet's face 1-4-2 and a pyramid's 1-5-2: the
+// element library's face tables); meshio, an independent reader, reads the pyramid-free part with the right types
+// and every cell positive.
+TEST(MeshIO, AbaqusInpHasEveryCellAndItsSurfaces) {
+  const fs::path d = temp_dir();
+  MixedMesh m = mixed_sample();
+  m.boundary.push_back({3, {14, 18, 15, -1}, 7});  // the pyramid's side on its first base edge
+  m.boundary.push_back({3, {19, 22, 20, -1}, 7});  // the tet's face 1-4-2
+  const std::string path = (d / "mixed.inp").string();
+  write_mesh(m, path);
+  const std::string text = slurp(path);
+  for (const char* line :
+       {"*ELEMENT, TYPE=C3D5, ELSET=region_0\n1, 15, 16, 17, 18, 19\n",
+        "*ELEMENT, TYPE=C3D6, ELSET=region_0\n2, 9, 10, 11, 12, 13, 14\n",
+        "*ELEMENT, TYPE=C3D4, ELSET=region_1\n3, 20, 21, 22, 23\n",
+        "*ELEMENT, TYPE=C3D8, ELSET=region_2\n4, 1, 2, 3, 4, 5, 6, 7, 8\n",
+        "*SURFACE, TYPE=ELEMENT, NAME=boundary_0\n4, S1\n", "*SURFACE, TYPE=ELEMENT, NAME=boundary_5\n2, S1\n",
+        "*SURFACE, TYPE=ELEMENT, NAME=boundary_7\n1, S2\n3, S2\n"})
+    EXPECT_NE(text.find(line), std::string::npos) << line << "in\n" << text;
+  MixedMesh no_pyramid = m;
+  no_pyramid.cells.erase(no_pyramid.cells.begin() + 2);
+  no_pyramid.boundary.resize(2);
+  const std::string plain = (d / "no_pyramid.inp").string();
+  write_mesh(no_pyramid, plain);
+  const std::string cmd =
+      "/usr/bin/python3 " + std::string(HEXDOM_SOURCE_DIR) + "/tests/meshio_check.py " + plain + " 2>&1";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  char buffer[256];
+  while (std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
+  ASSERT_EQ(::pclose(pipe), 0) << out;
+  for (const char* want : {"hexahedron 1 positive", "wedge 1 positive", "tetra 1 positive"})
+    EXPECT_NE(out.find(want), std::string::npos) << want << ": " << out;
 }
 
 TEST(MeshIO, FailedWriteLeavesNothing) {

@@ -16,6 +16,7 @@ bool write_surface_vtu(const Surface& s, const std::string& path, const std::vec
 bool write_soup(const Surface& s, const std::string& path, const std::string& extension);
 bool write_msh(const MixedMesh& mesh, const std::string& path, const WriteOptions& options);
 bool write_msh22(const MixedMesh& mesh, const std::string& path, const WriteOptions& options);
+bool write_inp(const MixedMesh& mesh, const std::string& path, const WriteOptions& options);
 
 // Gmsh element type of a cell type, and back.
 int gmsh_type(CellType t);

@@ -123,10 +123,12 @@ void write_surface(const Surface& surface, const std::string& path, const std::v
 void write_mesh(const MixedMesh& mesh, const std::string& path, const WriteOptions& options) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  if (ext != ".vtu" && ext != ".msh")
-    throw Error(ExitCode::usage, path + ": unknown output format '" + ext + "' (use .vtu or .msh)");
+  if (ext != ".vtu" && ext != ".msh" && ext != ".inp")
+    throw Error(ExitCode::usage, path + ": unknown output format '" + ext + "' (use .vtu, .msh or .inp)");
   write_atomically(path, [&](const std::string& tmp) {
-    return ext == ".vtu" ? detail::write_vtu(mesh, tmp, options) : detail::write_msh(mesh, tmp, options);
+    return ext == ".vtu"   ? detail::write_vtu(mesh, tmp, options)
+           : ext == ".inp" ? detail::write_inp(mesh, tmp, options)
+                           : detail::write_msh(mesh, tmp, options);
   });
 }
 
