@@ -272,7 +272,8 @@ TEST(Cli, MeshReportFollowsTheSchema) {
   ASSERT_EQ(r.code, 0) << r.err;
   const auto doc = nlohmann::json::parse(slurp(dir / "m.json"));
   EXPECT_EQ(doc["schema"], "hexdom.mesh");
-  EXPECT_EQ(doc["schema_version"], 1);
+  EXPECT_EQ(doc["schema_version"], 2);
+  EXPECT_EQ(doc["hexdom_version"], HEXDOM_VERSION);
   EXPECT_GT(doc["peak_memory_bytes"].get<double>(), 1e6);
   std::size_t histogram = 0, cells = 0;
   for (const auto& [type, bins] : doc["quality_histograms"].items()) {
@@ -281,13 +282,28 @@ TEST(Cli, MeshReportFollowsTheSchema) {
   }
   EXPECT_EQ(histogram, cells);
   EXPECT_EQ(cells, doc["stats"]["cells"].get<std::size_t>());
-  EXPECT_TRUE(doc["timings"].contains("point insertion"));
+  EXPECT_TRUE(doc["timings"].contains("point_insertion"));
   EXPECT_EQ(doc["boundary"]["resampling"], "resampled");  // a cube: every face is a planar patch
   EXPECT_EQ(doc["boundary"]["note"], "");
   EXPECT_GT(doc["recombination"]["conflicting_candidates"].get<std::size_t>(), 0u);
   EXPECT_TRUE(doc["timings"].contains("optimization"));
   EXPECT_LE(doc["optimization"]["moved"].get<std::size_t>(), doc["optimization"]["vertices"].get<std::size_t>());
   EXPECT_GE(doc["optimization"]["worst_after"].get<double>(), doc["optimization"]["worst_before"].get<double>());
+  for (const auto& [stage, seconds] : doc["timings"].items()) EXPECT_EQ(stage.find(' '), std::string::npos) << stage;
+
+  // The report records what a run was asked, enough to run it again: these options differ from a default run's.
+  const CommandResult o = run_hexdom(
+      "mesh -q " + fixtures::data("paper/cube_h0.1.stl") + " -o " + (dir / "o.vtu").string() +
+      " --size 0.2 --seed 7 --level hex --optimize 0 --frame-init nearest --report " + (dir / "o.json").string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto opt = nlohmann::json::parse(slurp(dir / "o.json"))["options"];
+  EXPECT_EQ(opt["seed"], 7);
+  EXPECT_EQ(opt["level"], "hex");
+  EXPECT_EQ(opt["optimize_sweeps"], 0);
+  EXPECT_EQ(opt["frame_init"], "nearest");
+  EXPECT_EQ(opt["surface"], "resample");
+  EXPECT_EQ(doc["options"]["seed"], 0);
+  EXPECT_EQ(doc["options"]["level"], "hex-prism-pyramid");
 }
 
 // A part of which only some patches resample says so on stderr and in the report, and still meshes.

@@ -10,7 +10,7 @@
 
 namespace hexdom {
 
-constexpr int report_schema_version = 1;
+constexpr int report_schema_version = 2;
 
 std::string to_json(const SurfaceReport& report, const std::string& input);
 std::string to_json(const MeshStats& stats, const std::string& input);

@@ -54,7 +54,11 @@ ordered_json stats_json(const MeshStats& s) {
 
 ordered_json timings_json(const Timings& timings) {
   ordered_json j = ordered_json::object();
-  for (const auto& t : timings) j[stage_name(t.stage)] = t.seconds;
+  for (const auto& t : timings) {
+    std::string key = stage_name(t.stage);  // snake_case, as every other key
+    std::replace(key.begin(), key.end(), ' ', '_');
+    j[key] = t.seconds;
+  }
   return j;
 }
 
@@ -92,6 +96,19 @@ ordered_json optimization_json(const OptimizeStats& os) {
                       {"worst_after", os.worst_after}};
 }
 
+// The recombination's and the optimization's options, as `mesh` and `recombine` were given them.
+ordered_json recombine_options_json(const RecombineOptions& r, const OptimizeOptions& o) {
+  constexpr const char* levels[] = {"hex", "hex-prism", "hex-prism-pyramid"};
+  constexpr const char* weights[] = {"quality", "count", "volume"};
+  return {{"level", levels[static_cast<int>(r.level)]},
+          {"weight", weights[static_cast<int>(r.weight)]},
+          {"min_quality", r.min_quality},
+          {"max_warp_degrees", r.max_warp_degrees},
+          {"conformity", r.conformity == Conformity::conforming ? "conforming" : "none"},
+          {"local_search_passes", r.local_search_passes},
+          {"optimize_sweeps", o.sweeps}};
+}
+
 }  // namespace
 
 std::size_t peak_memory() {
@@ -104,6 +121,7 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
   ordered_json j;
   j["schema"] = "hexdom.mesh";
   j["schema_version"] = report_schema_version;
+  j["hexdom_version"] = HEXDOM_VERSION;
   j["input"] = input;
   j["options"] = {{"size", r.size},
                   {"size_min", o.sizing.size_min},
@@ -112,9 +130,14 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
                   {"insertion", insertion_name(o.insertion.mode)},
                   {"exclusion", exclusion_of(o.insertion)},
                   {"smooth_iterations", o.frames.iterations},
-                  {"min_quality", o.recombine.min_quality},
-                  {"max_warp_degrees", o.recombine.max_warp_degrees},
-                  {"conformity", o.recombine.conformity == Conformity::conforming ? "conforming" : "none"}};
+                  {"seed", o.insertion.seed},
+                  {"frame_init", o.frames.init == FrameInit::smoothest ? "smoothest" : "nearest"},
+                  {"surface", o.boundary == BoundaryMode::resample ? "resample" : "keep"},
+                  {"feature_angle", o.feature_angle},
+                  {"gradation", o.sizing.gradation},
+                  {"curvature_angle", o.sizing.curvature_angle},
+                  {"cells_across", o.sizing.cells_across}};
+  j["options"].update(recombine_options_json(o.recombine, o.optimize));
   j["stats"] = stats_json(r.stats);
   // Quality histograms: ten bins of the scaled Jacobian over [0, 1] per cell type (inverted cells in bin 0).
   ordered_json hist = ordered_json::object();
@@ -159,6 +182,7 @@ std::string to_json(const FieldResult& r, const std::string& input, const FieldO
   ordered_json j;
   j["schema"] = "hexdom.field";
   j["schema_version"] = report_schema_version;
+  j["hexdom_version"] = HEXDOM_VERSION;
   j["input"] = input;
   j["options"] = {{"size", r.field.size.empty() ? 0.0 : r.field.size[0]},
                   {"smooth_iterations", o.frames.iterations},
@@ -195,6 +219,7 @@ std::string to_json(const SurfaceResult& run, const std::string& input) {
   ordered_json j;
   j["schema"] = "hexdom.surface";
   j["schema_version"] = report_schema_version;
+  j["hexdom_version"] = HEXDOM_VERSION;
   j["input"] = input;
   j["options"] = {{"size", run.options.size},
                   {"insertion", insertion_name(run.options.mode)},
@@ -289,6 +314,7 @@ std::string to_json(const SurfaceReport& r, const std::string& input) {
   ordered_json j;
   j["schema"] = "hexdom.check";
   j["schema_version"] = report_schema_version;
+  j["hexdom_version"] = HEXDOM_VERSION;
   j["input"] = input;
   j["valid"] = r.valid();
   if (!r.valid()) j["refusal"] = r.refusal;
@@ -319,6 +345,7 @@ std::string to_json(const MeshStats& s, const std::string& input) {
   ordered_json j;
   j["schema"] = "hexdom.stats";
   j["schema_version"] = report_schema_version;
+  j["hexdom_version"] = HEXDOM_VERSION;
   j["input"] = input;
   j.update(stats_json(s));
   return j.dump(2);
@@ -328,11 +355,9 @@ std::string to_json(const RecombineResult& r, const std::string& input, const Re
   ordered_json j;
   j["schema"] = "hexdom.recombine";
   j["schema_version"] = report_schema_version;
+  j["hexdom_version"] = HEXDOM_VERSION;
   j["input"] = input;
-  j["options"] = {{"min_quality", o.recombine.min_quality},
-                  {"max_warp_degrees", o.recombine.max_warp_degrees},
-                  {"conformity", o.recombine.conformity == Conformity::conforming ? "conforming" : "none"},
-                  {"optimize_sweeps", o.optimize.sweeps}};
+  j["options"] = recombine_options_json(o.recombine, o.optimize);
   j["stats"] = stats_json(r.stats);
   j["recombination"] = recombination_json(r.recombination);
   j["optimization"] = optimization_json(r.optimization);
