@@ -436,6 +436,11 @@ void add_mesh(CLI::App& app, Commands& c) {
                      "Sizes from a .msh ($NodeData \"size\") or .vtu (point array \"size\") file, on any mesh or "
                      "points; the smaller of it and --size applies");
   c.mesh->add_option("--feature-angle", c.mesh_args.options.feature_angle, angle_help())->check(range(0.0, 180.0));
+  c.mesh
+      ->add_option("--max-cells", c.mesh_args.options.max_cells,
+                   "Refuse, before any work, a size estimated to make more cells (volume / h^3; default " +
+                       shown(hexdom::defaults::max_cells) + ")")
+      ->check(range(1.0, 1e12));
   c.mesh->add_flag("--binary", c.mesh_args.binary, "Binary .msh instead of ASCII");
   c.mesh->add_option("--msh-version", c.mesh_args.msh_version, "Gmsh format of a .msh output: 4.1 (default) | 2.2")
       ->check(CLI::IsMember({"4.1", "2.2"}));

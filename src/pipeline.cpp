@@ -68,8 +68,8 @@ std::unique_ptr<SizeField> size_field_of(const Surface& surface, const FeatureGr
   const bool automatic = o.sizing.curvature_angle > 0 || o.sizing.cells_across > 0;
   if (automatic) m.points = surface.points, m.curvature = vertex_curvature(surface, features);
   if (o.sizing.cells_across > 0) m.narrow = narrow_face_widths(surface, features, o.sizing.gradation);
-  // A global size beyond the part's extent is the extent; one that would make more vertices than any machine
-  // holds is refused before the work starts.
+  // A global size beyond the part's extent is the extent; one that would make more cells than asked for is refused
+  // before the work starts.
   double size = global_size(o.size, o.sizing.fraction, r.surface.box);
   if (size > r.surface.box.diagonal()) {
     char text[160];
@@ -78,12 +78,13 @@ std::unique_ptr<SizeField> size_field_of(const Surface& surface, const FeatureGr
     r.size_note = text;
     size = r.surface.box.diagonal();
   }
-  const double vertices = r.surface.volume / (size * size * size);
-  if (!(vertices <= defaults::max_vertices)) {
-    char text[200];
+  const double cells = r.surface.volume / (size * size * size);
+  if (!(cells <= o.max_cells)) {
+    char text[240];
     std::snprintf(text, sizeof text,
-                  "size %.6g would make about %.3g vertices (volume / h^3), more than the %.3g taken", size, vertices,
-                  defaults::max_vertices);
+                  "size %.6g would make about %.3g cells (volume / h^3), more than --max-cells %.3g: give a larger "
+                  "--size, or a larger --max-cells",
+                  size, cells, o.max_cells);
     throw Error(ExitCode::usage, name + ": " + text);
   }
   auto sizes = std::make_unique<SizeField>(size, o.sizing, r.surface.box, name, automatic ? &m : nullptr);

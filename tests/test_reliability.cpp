@@ -124,6 +124,13 @@ TEST(Reliability, NonFiniteAndAbsurdOptionsAreUsageErrors) {
     EXPECT_LT(r.err.size(), 200u) << option << ": " << r.err;
     EXPECT_FALSE(fs::exists(out)) << option;
   }
+  // The limit on the estimated cells: a size that asks for more is refused with the estimate and how to lift it.
+  const CommandResult capped = run_hexdom("mesh -q " + cube + " -o " + out.string() + " --size 0.05 --max-cells 1000");
+  EXPECT_EQ(capped.code, 2) << capped.err;
+  EXPECT_NE(capped.err.find("about 8e+03 cells"), std::string::npos) << capped.err;
+  EXPECT_NE(capped.err.find("--max-cells"), std::string::npos) << capped.err;
+  EXPECT_EQ(run_hexdom("mesh -q " + cube + " -o " + out.string() + " --size 0.1 --max-cells 2000").code, 0);
+  fs::remove(out);
   // A size beyond the part is its extent, said in a note; the mesh is made.
   const CommandResult big = run_hexdom("mesh " + cube + " -o " + out.string() + " --size 1e300");
   EXPECT_EQ(big.code, 0) << big.err;

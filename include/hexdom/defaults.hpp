@@ -6,8 +6,9 @@ namespace hexdom::defaults {
 
 // Size: the target edge length h is the bounding-box diagonal divided by this when no size is given.
 inline constexpr double size_divisor = 25.0;
-// The most vertices a global size may ask for (the part's volume / h^3); a smaller size is refused before any work.
-inline constexpr double max_vertices = 5e7;
+// The most cells a global size may ask for (estimated as the part's volume / h^3, a hexahedron's count); a smaller
+// size is refused before any work unless --max-cells raises this.
+inline constexpr double max_cells = 2e7;
 
 // Size field: neighbouring sizes differ by at most (gradation - 1) times their distance. Curvature: h <= R * angle
 // (degrees) on curved regions; thickness: h <= t / cells_across. 0 switches a source off. Neither automatic source

@@ -67,6 +67,7 @@ struct MeshOptions {
   // input's triangles are the boundary.
   BoundaryMode boundary = BoundaryMode::resample;
   double feature_angle = defaults::feature_angle;  // degrees
+  double max_cells = defaults::max_cells;          // a global size estimated to make more cells is refused
   FrameFieldOptions frames;                        // its size is set from `size`
   InsertionOptions insertion;
   RecombineOptions recombine;
