@@ -37,6 +37,7 @@ void expect_answer(const FuzzCase& c) {
   if (r.code == 0) return;
   EXPECT_EQ(lines(r.err), 1) << c.file << ": " << r.err;
   EXPECT_EQ(r.err.rfind("hexdom: " + path + ": ", 0), 0u) << c.file << ": " << r.err;
+  if (!writes) return;  // check and stats have no output to leave behind
   EXPECT_FALSE(fs::exists(out)) << c.file;
   // No temporary left beside the output either.
   for (const auto& e : fs::directory_iterator(out.parent_path()))

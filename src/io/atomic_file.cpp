@@ -61,7 +61,8 @@ struct Pending {
   std::string temporary, target;
   std::size_t slot;
 };
-std::vector<Pending>* batch = nullptr;  // the live OutputBatch's writes, waiting for their rename
+bool batching = false;         // an OutputBatch lives
+std::vector<Pending> pending;  // its writes, waiting for their rename
 
 void remove_file(const std::string& path, std::size_t slot) {
   std::error_code ec;
@@ -132,8 +133,8 @@ void write_atomically(const std::string& path, const std::function<bool(const st
     remove_file(tmp, slot);
     fail(path, why);
   }
-  if (batch) {
-    batch->push_back({tmp, path, slot});
+  if (batching) {
+    pending.push_back({tmp, path, slot});
     return;
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
@@ -145,30 +146,29 @@ void write_atomically(const std::string& path, const std::function<bool(const st
 }
 
 OutputBatch::OutputBatch() {
-  if (batch) throw Error(ExitCode::internal, "output batches do not nest");
-  batch = new std::vector<Pending>();
+  if (batching) throw Error(ExitCode::internal, "output batches do not nest");
+  batching = true;
 }
 
 OutputBatch::~OutputBatch() {
-  if (!batch) return;
-  for (const Pending& p : *batch) remove_file(p.temporary, p.slot);
-  delete batch;
-  batch = nullptr;
+  for (const Pending& p : pending) remove_file(p.temporary, p.slot);
+  pending.clear();
+  batching = false;
 }
 
 void OutputBatch::commit() {
-  std::vector<Pending> pending = std::move(*batch);
-  delete batch;
-  batch = nullptr;
+  batching = false;
   for (std::size_t i = 0; i < pending.size(); ++i) {
     if (std::rename(pending[i].temporary.c_str(), pending[i].target.c_str()) == 0) {
       forget(pending[i].slot);
       continue;
     }
-    const std::string why = std::strerror(errno);
+    const std::string why = std::strerror(errno), target = pending[i].target;
     for (std::size_t j = i; j < pending.size(); ++j) remove_file(pending[j].temporary, pending[j].slot);
-    fail(pending[i].target, why);
+    pending.clear();
+    fail(target, why);
   }
+  pending.clear();
 }
 
 }  // namespace hexdom

@@ -18,6 +18,9 @@ bool write_msh(const MixedMesh& mesh, const std::string& path, const WriteOption
 bool write_msh22(const MixedMesh& mesh, const std::string& path, const WriteOptions& options);
 bool write_inp(const MixedMesh& mesh, const std::string& path, const WriteOptions& options);
 
+// A double in text that reads back to the same double (17 significant digits), for the ASCII writers.
+std::string exact_number(double v);
+
 // Gmsh element type of a cell type, and back.
 int gmsh_type(CellType t);
 

@@ -24,9 +24,7 @@ class MshWriter {
       out_.write(reinterpret_cast<const char*>(&v), sizeof v);
     } else {
       if constexpr (std::is_floating_point_v<T>) {
-        char buffer[32];
-        std::snprintf(buffer, sizeof buffer, "%.17g", v);
-        out_ << buffer;
+        out_ << exact_number(v);
       } else {
         out_ << v;
       }

@@ -49,12 +49,6 @@ FaceKey key_of(std::vector<int> v) {
   return k;
 }
 
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  return text;
-}
-
 }  // namespace
 
 bool write_inp(const MixedMesh& mesh, const std::string& path, const WriteOptions&) {
@@ -62,8 +56,8 @@ bool write_inp(const MixedMesh& mesh, const std::string& path, const WriteOption
   if (!out) return false;
   out << "*HEADING\nhexdom mesh: " << mesh.points.size() << " nodes, " << mesh.cells.size() << " elements\n*NODE\n";
   for (std::size_t i = 0; i < mesh.points.size(); ++i)
-    out << i + 1 << ", " << number(mesh.points[i][0]) << ", " << number(mesh.points[i][1]) << ", "
-        << number(mesh.points[i][2]) << "\n";
+    out << i + 1 << ", " << exact_number(mesh.points[i][0]) << ", " << exact_number(mesh.points[i][1]) << ", "
+        << exact_number(mesh.points[i][2]) << "\n";
   // Elements by (region, type), numbered in that order: one *ELEMENT block each, its ELSET the region's.
   std::map<std::pair<int, int>, std::vector<std::size_t>> blocks;
   for (std::size_t c = 0; c < mesh.cells.size(); ++c)

@@ -17,12 +17,6 @@ void put(std::string& out, T v) {
   out.append(reinterpret_cast<const char*>(&v), sizeof v);
 }
 
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  return text;
-}
-
 std::string stl(const Surface& s) {
   std::string out(80, '\0');
   std::memcpy(out.data(), "binary STL written by hexdom", 28);
@@ -40,7 +34,8 @@ std::string stl(const Surface& s) {
 std::string obj(const Surface& s) {
   std::ostringstream o;
   o << "# written by hexdom\n";
-  for (const Point& p : s.points) o << "v " << number(p[0]) << ' ' << number(p[1]) << ' ' << number(p[2]) << '\n';
+  for (const Point& p : s.points)
+    o << "v " << exact_number(p[0]) << ' ' << exact_number(p[1]) << ' ' << exact_number(p[2]) << '\n';
   for (const Triangle& t : s.triangles) o << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
   return o.str();
 }
@@ -48,7 +43,8 @@ std::string obj(const Surface& s) {
 std::string off(const Surface& s) {
   std::ostringstream o;
   o << "OFF\n" << s.points.size() << ' ' << s.triangles.size() << " 0\n";
-  for (const Point& p : s.points) o << number(p[0]) << ' ' << number(p[1]) << ' ' << number(p[2]) << '\n';
+  for (const Point& p : s.points)
+    o << exact_number(p[0]) << ' ' << exact_number(p[1]) << ' ' << exact_number(p[2]) << '\n';
   for (const Triangle& t : s.triangles) o << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
   return o.str();
 }
@@ -69,6 +65,12 @@ std::string ply(const Surface& s) {
 }
 
 }  // namespace
+
+std::string exact_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
 
 bool write_soup(const Surface& s, const std::string& path, const std::string& extension) {
   const std::string bytes = extension == ".stl"   ? stl(s)
