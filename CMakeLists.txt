@@ -79,6 +79,7 @@ add_library(hexdom_core
   src/sizing/narrow_faces.cpp
   src/sizing/size_field.cpp
   src/resample/boundary_resample.cpp
+  src/resample/remesh_patches.cpp
   src/resample/resample_accept.cpp
   src/resample/resample_curves.cpp
   src/resample/resample_patch.cpp

@@ -292,7 +292,7 @@ int run_surface(const Global& g, const std::string& input, const SurfaceArgs& a)
   // The report is written either way: a batch job wants to know why a boundary was not resampled.
   if (!a.report.empty()) write_report(a.report, hexdom::to_json(run, input));
   outputs.commit();
-  if (!run.result.resampled)
+  if (!run.result.resampled && !run.result.remeshed)
     throw Error(ExitCode::meshing_failed, input + ": cannot resample the boundary: " + run.result.why_not);
   print_notes(input, hexdom::notes(run));
   if (!g.quiet) std::cout << hexdom::summary(run, a.output);
@@ -470,12 +470,14 @@ void add_mesh(CLI::App& app, Commands& c) {
       ->check(CLI::NonNegativeNumber);
   add_frame_init_option(c.mesh, c.mesh_args.options.frames);
   const std::map<std::string, hexdom::BoundaryMode> boundary_modes{{"resample", hexdom::BoundaryMode::resample},
+                                                                   {"remesh", hexdom::BoundaryMode::remesh},
                                                                    {"keep", hexdom::BoundaryMode::keep}};
   c.mesh
       ->add_option("--surface", c.mesh_args.options.boundary,
                    "resample (default): new boundary points along the cross field, patch by patch; a patch that "
                    "cannot be resampled keeps its input triangles, and past half the area the whole input is kept, "
-                   "saying why; keep: the input triangles are the boundary")
+                   "saying why; remesh: the same, but what cannot be resampled is remeshed isotropically at h "
+                   "(CGAL); keep: the input triangles are the boundary")
       ->transform(CLI::CheckedTransformer(boundary_modes));
 }
 
@@ -489,6 +491,8 @@ void add_surface(CLI::App& app, Commands& c) {
   c.surface_cmd->add_option("--feature-angle", c.surface_args.options.feature_angle, angle_help())
       ->check(range(0.0, 180.0));
   c.surface_cmd->add_option("--report", c.surface_args.report, "Write a JSON report (docs/report-schema.md)");
+  c.surface_cmd->add_flag("--remesh", c.surface_args.options.resample.remesh_kept,
+                          "Remesh isotropically at h (CGAL) what cannot be resampled, instead of keeping it");
   c.surface_cmd->add_option(
       "--seed", c.surface_args.options.resample.seed,
       "Ties in the insertion queue broken by a hash of this seed instead of by age (0, the default)");

@@ -200,6 +200,10 @@ const char* boundary_outcome_name(BoundaryOutcome b) {
   switch (b) {
     case BoundaryOutcome::resampled:
       return "resampled";
+    case BoundaryOutcome::partly_remeshed:
+      return "partly remeshed";
+    case BoundaryOutcome::remeshed:
+      return "remeshed";
     case BoundaryOutcome::partly_resampled:
       return "partly resampled";
     case BoundaryOutcome::kept:
@@ -242,20 +246,22 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   clock.lap(Stage::cross_field);
   Surface resampled;
   const Surface* boundary = &surface;
-  if (options.boundary == BoundaryMode::resample) {
+  if (options.boundary != BoundaryMode::keep) {
     say("resampling the boundary");
     ResampleOptions ro;
     ro.size = r.size;
     ro.mode = options.insertion.mode;
     ro.seed = options.insertion.seed;
     ro.size_at = size_at;
+    ro.remesh_kept = options.boundary == BoundaryMode::remesh;
     ResampledBoundary b = resample_boundary(surface, features, cross, ro);
-    r.boundary = !b.resampled     ? BoundaryOutcome::kept
+    r.boundary = b.remeshed       ? (b.resampled ? BoundaryOutcome::partly_remeshed : BoundaryOutcome::remeshed)
+                 : !b.resampled   ? BoundaryOutcome::kept
                  : b.kept_patches ? BoundaryOutcome::partly_resampled
                                   : BoundaryOutcome::resampled;
     r.resample_note = b.why_not;
-    if (b.resampled) {
-      if (b.kept_patches) say("boundary partly resampled: " + b.why_not);
+    if (b.resampled || b.remeshed) {
+      if (b.kept_patches) say(std::string("boundary ") + boundary_outcome_name(r.boundary) + ": " + b.why_not);
       if (b.min_step < 0.99) say(spacing_note(b));
       resampled = std::move(b.surface);
       boundary = &resampled;

@@ -46,7 +46,7 @@ SurfaceResult surface_file(const std::string& input, const std::string& output, 
   SurfaceResult run =
       read_then([&] { return read_surface(input); }, [&](const Surface& s) { return resample(s, options, input); });
   const ResampledBoundary& r = run.result;
-  if (!r.resampled) return run;
+  if (!r.resampled && !r.remeshed) return run;
   std::vector<PointArray> pd{{"smoothness", 1, r.smoothness}, {"order", 1, {}}};
   for (int k : r.order) pd[1].values.push_back(k);
   std::vector<CellArray> cd{{"patch", {}}};

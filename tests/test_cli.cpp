@@ -306,17 +306,18 @@ TEST(Cli, MeshReportFollowsTheSchema) {
   EXPECT_EQ(doc["options"]["level"], "hex-prism-pyramid");
 }
 
-// A part of which only some patches resample says so on stderr and in the report, and still meshes.
+// A part of which only some patches resample says so on stderr and in the report (the others remeshed), and still
+// meshes.
 TEST(Cli, PartlyResampledBoundaryIsReported) {
   const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_partly_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const CommandResult r = run_hexdom("mesh -q " + fixtures::data("real/joint.off") + " -o " + (dir / "m.vtu").string() +
-                                     " --report " + (dir / "m.json").string());
+                                     " --report " + (dir / "m.json").string() + " --surface remesh");
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("boundary partly kept: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("boundary partly remeshed: "), std::string::npos) << r.err;
   const auto doc = nlohmann::json::parse(slurp(dir / "m.json"));
-  EXPECT_EQ(doc["boundary"]["resampling"], "partly resampled");
-  EXPECT_NE(doc["boundary"]["note"].get<std::string>().find("keep their input"), std::string::npos);
+  EXPECT_EQ(doc["boundary"]["resampling"], "partly remeshed");
+  EXPECT_NE(doc["boundary"]["note"].get<std::string>().find("are remeshed at"), std::string::npos);
   // The input's volume and the mesh's change from it (joint: within the resampling's 0.5 % bound, and not zero).
   const double change = doc["boundary"]["volume_change"].get<double>();
   EXPECT_LT(std::fabs(change), 0.005);
@@ -326,12 +327,14 @@ TEST(Cli, PartlyResampledBoundaryIsReported) {
   EXPECT_EQ(doc["stats"]["conformity"]["conforming"], true);
   EXPECT_EQ(doc["stats"]["validity"]["valid"], true);
   const CommandResult s = run_hexdom("surface " + fixtures::data("real/joint.off") + " -o " + (dir / "s.vtu").string() +
-                                     " --report " + (dir / "s.json").string());
+                                     " --report " + (dir / "s.json").string() + " --remesh");
   ASSERT_EQ(s.code, 0) << s.err;
   const auto surface = nlohmann::json::parse(slurp(dir / "s.json"));
   EXPECT_EQ(surface["resampled"], true);
   EXPECT_GT(surface["kept_patches"].get<int>(), 0);
   EXPECT_LE(surface["kept_area"].get<double>(), 0.5);
+  EXPECT_EQ(surface["remeshed"], true);
+  EXPECT_GT(surface["remesh_size"].get<double>(), 0.0);
   fs::remove_all(dir);
 }
 

@@ -66,6 +66,8 @@ TEST(Report, StageNamesAreDistinct) {
 // The boundary outcome's names are the report's words.
 TEST(Report, BoundaryOutcomeNames) {
   EXPECT_STREQ(boundary_outcome_name(BoundaryOutcome::resampled), "resampled");
+  EXPECT_STREQ(boundary_outcome_name(BoundaryOutcome::partly_remeshed), "partly remeshed");
+  EXPECT_STREQ(boundary_outcome_name(BoundaryOutcome::remeshed), "remeshed");
   EXPECT_STREQ(boundary_outcome_name(BoundaryOutcome::partly_resampled), "partly resampled");
   EXPECT_STREQ(boundary_outcome_name(BoundaryOutcome::kept), "kept");
 }

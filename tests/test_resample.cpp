@@ -19,11 +19,12 @@ using namespace hexdom;
 
 namespace {
 
-ResampledBoundary resample(const Surface& s, double h) {
+ResampledBoundary resample(const Surface& s, double h, bool remesh_kept = false) {
   const FeatureGraph f = detect_features(s);
   const SurfaceCrossField c = solve_cross_field(s, f);
   ResampleOptions o;
   o.size = h;
+  o.remesh_kept = remesh_kept;
   return resample_boundary(s, f, c, o);
 }
 
@@ -407,7 +408,7 @@ TEST(BoundaryResample, PatchesThatCannotBeResampledKeepTheirInput) {
     Surface copy = input;
     before = check_surface(copy);
   }
-  const ResampledBoundary r = resample(input, default_size(input));
+  const ResampledBoundary r = resample(input, default_size(input), false);
   ASSERT_TRUE(r.resampled) << r.why_not;
   EXPECT_GT(r.kept_patches, 0u);
   EXPECT_GT(r.kept_area, 0.0);
@@ -441,11 +442,48 @@ TEST(BoundaryResample, PatchesThatCannotBeResampledKeepTheirInput) {
 // When most of the area would keep its input, the input is kept whole, saying how much could be resampled.
 TEST(BoundaryResample, MostlyKeptBoundaryKeepsTheWholeInput) {
   const Surface input = read_valid_surface(fixtures::data("real/cheese.off"));
-  const ResampledBoundary r = resample(input, default_size(input));
+  const ResampledBoundary r = resample(input, default_size(input), false);
   EXPECT_FALSE(r.resampled);
   EXPECT_GT(r.kept_area, 0.5);
   EXPECT_NE(r.why_not.find("of the area could be resampled"), std::string::npos) << r.why_not;
   EXPECT_EQ(r.surface.triangles.size(), input.triangles.size());
 }
+
+// What the resampling cannot map is remeshed isotropically at h: a valid solid of the input's genus, its volume
+// within 70 % of the tolerance, every vertex on the input, no corner under 5 degrees, and no triangle of the input left
+// where it was remeshed. `whole`: nothing could be resampled along the field (pinion), else some patches were
+// (joint: the rest remeshed).
+void expect_remeshed(const char* file, bool whole) {
+  const Surface input = read_valid_surface(fixtures::data(file));
+  const double h = default_size(input);
+  const ResampledBoundary r = resample(input, h, true);
+  ASSERT_TRUE(r.remeshed) << r.why_not;
+  EXPECT_EQ(r.resampled, !whole) << r.why_not;
+  EXPECT_GE(r.remesh_size, h / 8);
+  Surface in = input, out = r.surface;
+  const SurfaceReport before = check_surface(in), after = check_surface(out);
+  ASSERT_TRUE(after.valid()) << after.refusal;
+  EXPECT_EQ(after.flipped_triangles, 0u);
+  EXPECT_EQ(after.genus, before.genus);
+  EXPECT_NEAR(after.volume, before.volume, 0.0035 * before.volume);
+  EXPECT_GE(after.min_angle, 5.0);
+  EXPECT_LE(one_sided(r.surface, input), 1e-9 * h);
+  std::set<std::array<Point, 3>> kept;
+  for (const Triangle& t : input.triangles) {
+    std::array<Point, 3> k{input.points[t[0]], input.points[t[1]], input.points[t[2]]};
+    std::sort(k.begin(), k.end());
+    kept.insert(k);
+  }
+  std::size_t same = 0;
+  for (const Triangle& t : r.surface.triangles) {
+    std::array<Point, 3> k{r.surface.points[t[0]], r.surface.points[t[1]], r.surface.points[t[2]]};
+    std::sort(k.begin(), k.end());
+    same += kept.count(k);
+  }
+  EXPECT_LT(same, r.surface.triangles.size() / 20) << same << " input triangles left";
+}
+
+TEST(BoundaryResample, UnmappablePartIsRemeshedWhole) { expect_remeshed("real/pinion.off", true); }
+TEST(BoundaryResample, PatchesThatCannotBeResampledAreRemeshed) { expect_remeshed("real/joint.off", false); }
 
 }  // namespace

@@ -29,13 +29,20 @@ struct ResampleOptions {
   double max_volume_change = 0.005;  // relative: a resampled boundary enclosing more or less than this is refused
   double max_deviation = 0.2;        // input vertices farther than this * h from the new faces become points too
   double max_kept_area = 0.5;  // patches that cannot be resampled keep their input; past this share of the area, all do
+  // When set, what is kept is then remeshed isotropically at h (halved while the volume moves too much, three times at
+  // most, docs/algorithms.md); unset, it stays at the input's resolution.
+  bool remesh_kept = false;
 };
 
 struct ResampledBoundary {
-  bool resampled = false;        // false: nothing could be resampled; `surface` is then the input
+  bool resampled = false;        // false: nothing could be resampled; `surface` is then the input (or remeshed)
   std::string why_not;           // why not, naming the patch; when resampled, which patches kept their input and why
   std::size_t kept_patches = 0;  // patches that kept their input triangles (not a disk, an invalid triangulation...)
   double kept_area = 0;          // their share of the surface's area
+  // Of those, remeshed isotropically (remesh_kept): then no triangle keeps its input, and `surface` differs from the
+  // input even when `resampled` is false.
+  bool remeshed = false;
+  double remesh_size = 0;                // the edge length it was remeshed at
   std::size_t added_input_vertices = 0;  // input vertices made points (max_deviation)
   double min_step = 1;         // the smallest step taken on a bending curve or a curved patch, in units of h (1: none)
   Point min_step_at{0, 0, 0};  // where it was taken

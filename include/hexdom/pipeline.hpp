@@ -56,9 +56,15 @@ double total_seconds(const Timings& timings);
 using Progress = std::function<void(const std::string& message, double fraction)>;
 
 // ---- hexdom mesh: a closed surface in, a hex-dominant volume mesh out ----
-enum class BoundaryMode { resample, keep };
-enum class BoundaryOutcome { resampled, partly_resampled, kept };
-const char* boundary_outcome_name(BoundaryOutcome b);  // "resampled", "partly resampled", "kept"
+// resample: along the cross field, what cannot be resampled kept as it is; remesh: the same, what cannot be resampled
+// remeshed isotropically at h (ResampleOptions::remesh_kept); keep: the input as it is.
+enum class BoundaryMode { resample, remesh, keep };
+// resampled: along the cross field; partly remeshed: where that failed, remeshed isotropically at h; remeshed:
+// remeshed whole; partly resampled: the patches that failed keep their input (remeshing off or failed); kept: the
+// input as it is.
+enum class BoundaryOutcome { resampled, partly_remeshed, remeshed, partly_resampled, kept };
+// "resampled", "partly remeshed", "remeshed", "partly resampled", "kept"
+const char* boundary_outcome_name(BoundaryOutcome b);
 
 struct MeshOptions {
   double size = 0.0;   // target edge length h; 0: sizing.fraction of the bounding-box diagonal

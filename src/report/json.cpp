@@ -132,7 +132,9 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
                   {"smooth_iterations", o.frames.iterations},
                   {"seed", o.insertion.seed},
                   {"frame_init", o.frames.init == FrameInit::smoothest ? "smoothest" : "nearest"},
-                  {"surface", o.boundary == BoundaryMode::resample ? "resample" : "keep"},
+                  {"surface", o.boundary == BoundaryMode::resample ? "resample"
+                              : o.boundary == BoundaryMode::remesh ? "remesh"
+                                                                   : "keep"},
                   {"feature_angle", o.feature_angle},
                   {"gradation", o.sizing.gradation},
                   {"curvature_angle", o.sizing.curvature_angle},
@@ -230,6 +232,8 @@ std::string to_json(const SurfaceResult& run, const std::string& input) {
   if (!r.why_not.empty()) j["why_not"] = r.why_not;
   j["kept_patches"] = r.kept_patches;
   j["kept_area"] = r.kept_area;
+  j["remeshed"] = r.remeshed;
+  if (r.remeshed) j["remesh_size"] = r.remesh_size;
   j["min_step_h"] = r.min_step;
   j["added_input_vertices"] = r.added_input_vertices;
   j["points"] = {{"curves", r.curve_points}, {"patches", r.patch_points}, {"seams", r.seams}};

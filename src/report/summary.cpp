@@ -145,14 +145,18 @@ std::vector<std::string> notes(const MeshResult& r) {
   for (const std::string& repair : r.surface.repairs) out.push_back("repaired: " + repair);
   if (!r.size_note.empty()) out.push_back(r.size_note);
   if (!r.resample_note.empty())
-    out.push_back(std::string("boundary ") + (r.boundary == BoundaryOutcome::kept ? "kept" : "partly kept") + ": " +
-                  r.resample_note);
+    out.push_back(std::string("boundary ") + boundary_outcome_name(r.boundary) + ": " + r.resample_note);
   return out;
 }
 
 std::vector<std::string> notes(const SurfaceResult& run) {
   std::vector<std::string> out;
-  if (!run.result.why_not.empty()) out.push_back("boundary partly kept: " + run.result.why_not);
+  const ResampledBoundary& b = run.result;
+  if (!b.why_not.empty())
+    out.push_back(
+        std::string("boundary ") +
+        (b.remeshed ? (b.resampled ? "partly remeshed" : "remeshed") : (b.resampled ? "partly kept" : "kept")) + ": " +
+        b.why_not);
   if (run.result.min_step < 0.99) out.push_back(spacing_note(run.result));
   return out;
 }

@@ -7,8 +7,11 @@
 
 #include "core/nearest.hpp"
 #include "hexdom/error.hpp"
+#include "hexdom/inside.hpp"
+#include "hexdom/validate.hpp"
 #include "resample/attempt.hpp"
 #include "resample/patch_cuts.hpp"
+#include "resample/remesh_patches.hpp"
 
 namespace hexdom {
 
@@ -39,6 +42,122 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
   return std::move(a.out);
 }
 
+// The smallest corner a remeshed boundary may have (degrees) unless the input has a smaller one.
+constexpr double min_remeshed_angle = 5.0;
+// The share of the volume tolerance the remeshing itself may use: the mesh's boundary quads bulge on it.
+constexpr double remesh_volume_share = 0.7;
+
+// How far the input's vertices are from the surface `r`: a feature cut off shows there.
+double farthest_input_vertex(const Surface& input, const Surface& r) {
+  const InsideTest on(r);
+  double worst = 0;
+  for (const Point& p : input.points) worst = std::max(worst, on.distance(p));
+  return worst;
+}
+
+// V - E + F of a closed triangulated surface (3 F = 2 E).
+long euler_characteristic(const Surface& s) {
+  return static_cast<long>(s.points.size()) - static_cast<long>(s.triangles.size()) / 2;
+}
+
+// What keeps its input, some patches or the whole surface, remeshed isotropically: an input kept at its own
+// resolution meets the volume points at h in slivers. Refused as a resampling is (topology, validity, volume: the
+// remeshing itself may use part of the tolerance only); the volume moving
+// too much halves the size, three times at most, before what was kept stays as it was.
+void remesh_kept(const Surface& s, const FeatureGraph& features, const FeatureGraph& cut, const std::vector<char>& keep,
+                 const ResampleOptions& o, ResampledBoundary& out) {
+  resampling::RemeshRequest request;
+  request.input = &s;
+  request.input_patch = features.patch;
+  const Surface base = out.resampled ? out.surface : s;
+  if (out.resampled) {
+    std::vector<int> original(cut.patch_count, 0);  // the seams and charts are not features: across them it flips
+    for (std::size_t t = 0; t < s.triangles.size(); ++t) original[cut.patch[t]] = features.patch[t];
+    for (int p : base.patch) request.selected.push_back(keep[p]), request.patch.push_back(original[p]);
+  } else {
+    request.selected.assign(s.triangles.size(), 1);
+    request.patch = features.patch;
+  }
+  const double volume_in = resampling::enclosed_volume(s), volume_base = resampling::enclosed_volume(base);
+  Surface input_copy = s;
+  // Corners the remeshing cannot open (feature curves meeting at a few degrees on a scan) leave needles as thin as
+  // they are: worse than the input's own, which would then mesh better as it is.
+  const double angle_floor = std::min(min_remeshed_angle, check_surface(input_copy).min_angle);
+  std::string why;
+  char text[400];
+  // Halved more than once, a remeshing may not make more than twice the triangles it replaces: finer than the input,
+  // it is no better than the input (cheese's holes would take half a million triangles).
+  double selected_area = 0;
+  std::size_t selected_triangles = 0;
+  for (std::size_t t = 0; t < base.triangles.size(); ++t)
+    if (request.selected[t]) selected_area += triangle_area(base, t), ++selected_triangles;
+  for (int halvings = 0; halvings <= 3; ++halvings) {
+    request.target = o.size / (1 << halvings);
+    const double estimate = selected_area / (std::sqrt(3.0) / 4 * request.target * request.target);
+    if (halvings > 1 && estimate > 2.0 * static_cast<double>(selected_triangles)) {
+      std::snprintf(text, sizeof text, "%s%sat %.3g it would make %.0f triangles for %zu", why.c_str(),
+                    why.empty() ? "" : "; ", request.target, estimate, selected_triangles);
+      why = text;
+      break;
+    }
+    Surface r;
+    try {
+      r = resampling::remesh_patches(base, request);
+    } catch (const Error& e) {
+      if (e.code() != ExitCode::meshing_failed) throw;
+      why = e.what();
+      break;
+    }
+    Surface check = r;
+    const SurfaceReport report = check_surface(check);
+    const double change = (report.volume - volume_in) / volume_in;
+    const double own_change = (report.volume - volume_base) / volume_in;
+    if (!report.valid() || report.flipped_triangles != 0) {
+      why = "the remeshed boundary is not a valid solid (" +
+            (report.valid() ? std::to_string(report.flipped_triangles) + " triangles the wrong way" : report.refusal) +
+            ")";
+      continue;
+    } else if (report.min_angle < angle_floor) {
+      std::snprintf(text, sizeof text, "remeshed at %.3g a triangle has a corner of %.2g degrees", request.target,
+                    report.min_angle);
+      why = text;
+    } else if (const double stray = farthest_input_vertex(s, r) / o.size; stray > o.max_deviation) {
+      std::snprintf(text, sizeof text, "remeshed at %.3g an input vertex is %.2g h from it", request.target, stray);
+      why = text;
+      continue;
+    } else if (euler_characteristic(r) != euler_characteristic(s)) {
+      why = "the remeshed boundary changed the topology";
+    } else if (!(std::fabs(change) <= o.max_volume_change &&
+                 std::fabs(own_change) <= remesh_volume_share * o.max_volume_change)) {
+      std::snprintf(text, sizeof text, "remeshed at %.3g the volume changes by %+.2f %%", request.target, 100 * change);
+      why = text;
+      continue;
+    } else {
+      // The labels of the resampled points carried over (`hexdom surface` writes them); remeshed points have none.
+      std::map<Point, std::pair<double, int>> label;
+      for (std::size_t v = 0; v < out.smoothness.size() && v < base.points.size(); ++v)
+        label.emplace(base.points[v], std::make_pair(out.smoothness[v], out.order[v]));
+      out.smoothness.assign(r.points.size(), 0.0);
+      out.order.assign(r.points.size(), -1);
+      for (std::size_t v = 0; v < r.points.size(); ++v)
+        if (const auto it = label.find(r.points[v]); it != label.end())
+          out.smoothness[v] = it->second.first, out.order[v] = it->second.second;
+      std::snprintf(text, sizeof text, "remeshed at %.3g", request.target);
+      const std::string kept = "keep their input triangles";
+      if (const auto at = out.why_not.find(kept); at != std::string::npos)
+        out.why_not.replace(at, kept.size(), std::string("are ") + text);
+      else
+        out.why_not = text + std::string(": ") + out.why_not;
+      out.surface = std::move(r);
+      out.remeshed = true;
+      out.remesh_size = request.target;
+      return;
+    }
+    break;
+  }
+  out.why_not += "; not remeshed: " + why;
+}
+
 }  // namespace
 
 // Patches the resampling cannot handle keep their input triangles (and the curves around them their input vertices);
@@ -48,13 +167,14 @@ ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& featur
                                     const ResampleOptions& o) {
   FeatureGraph f = features;
   ResampledBoundary out;
+  std::vector<char> keep;
   try {
     std::size_t seams = add_seams(s, f) + add_charts(s, f, o.size);
     const int nt = static_cast<int>(s.triangles.size());
     std::vector<double> tri_area(nt);
     double total_area = 0;
     for (int t = 0; t < nt; ++t) total_area += tri_area[t] = triangle_area(s, t);
-    std::vector<char> keep(f.patch_count, 0);
+    keep.assign(f.patch_count, 0);
     auto kept_share = [&] {
       double kept = 0;
       for (int t = 0; t < nt; ++t) kept += keep[f.patch[t]] ? tri_area[t] : 0.0;
@@ -134,6 +254,7 @@ ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& featur
     out.surface = s;
     out.why_not = e.what();
   }
+  if (o.remesh_kept && (!out.resampled || out.kept_patches > 0)) remesh_kept(s, features, f, keep, o, out);
   return out;
 }
 

@@ -76,13 +76,7 @@ void accept_attempt(Attempt& a) {
                          ")");
   }
   // Chords at spacing h cut into curved parts (gear teeth, small fillets): past the tolerance the input is better.
-  // About the part's centre: about the origin, a part far from it loses its volume to cancellation.
-  BoundingBox box;
-  for (const Point& q : s.points) box.add(q);
-  const Point c = 0.5 * (box.min + box.max);
-  double volume_in = 0;
-  for (const Triangle& t : s.triangles)
-    volume_in += det3(s.points[t[0]] - c, s.points[t[1]] - c, s.points[t[2]] - c) / 6;
+  const double volume_in = enclosed_volume(s);
   const double change = (report.volume - volume_in) / volume_in;
   if (!(std::fabs(change) <= a.o.max_volume_change)) {
     char text[160];

@@ -86,7 +86,7 @@ ResampleMeasures measure_resampling(const Surface& input, const ResampledBoundar
   m.min_angle = report.min_angle;
   m.genus = report.genus;
   m.input_pairing = quad_pairing_ratio(input);
-  if (!r.resampled) {  // the input itself: no distance, the same pairing
+  if (!r.resampled && !r.remeshed) {  // the input itself: no distance, the same pairing
     m.pairing = m.input_pairing;
     return m;
   }
