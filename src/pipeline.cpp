@@ -20,6 +20,12 @@
 
 namespace hexdom {
 
+BoundaryOutcome boundary_outcome(const ResampledBoundary& b) {
+  if (b.remeshed) return b.resampled ? BoundaryOutcome::partly_remeshed : BoundaryOutcome::remeshed;
+  if (!b.resampled) return BoundaryOutcome::kept;
+  return b.kept_patches ? BoundaryOutcome::partly_resampled : BoundaryOutcome::resampled;
+}
+
 namespace {
 
 class Stopwatch {
@@ -255,10 +261,7 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
     ro.size_at = size_at;
     ro.remesh_kept = options.boundary == BoundaryMode::remesh;
     ResampledBoundary b = resample_boundary(surface, features, cross, ro);
-    r.boundary = b.remeshed       ? (b.resampled ? BoundaryOutcome::partly_remeshed : BoundaryOutcome::remeshed)
-                 : !b.resampled   ? BoundaryOutcome::kept
-                 : b.kept_patches ? BoundaryOutcome::partly_resampled
-                                  : BoundaryOutcome::resampled;
+    r.boundary = boundary_outcome(b);
     r.resample_note = b.why_not;
     if (b.resampled || b.remeshed) {
       if (b.kept_patches) say(std::string("boundary ") + boundary_outcome_name(r.boundary) + ": " + b.why_not);

@@ -334,7 +334,8 @@ TEST(Cli, PartlyResampledBoundaryIsReported) {
   EXPECT_GT(surface["kept_patches"].get<int>(), 0);
   EXPECT_LE(surface["kept_area"].get<double>(), 0.5);
   EXPECT_EQ(surface["remeshed"], true);
-  EXPECT_GT(surface["remesh_size"].get<double>(), 0.0);
+  EXPECT_LT(surface["distance"]["new_to_input_h"].get<double>(), 1e-6);
+  EXPECT_LT(surface["distance"]["input_to_new_h"].get<double>(), 0.2);
   fs::remove_all(dir);
 }
 

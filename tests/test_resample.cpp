@@ -459,7 +459,14 @@ void expect_remeshed(const char* file, bool whole) {
   const ResampledBoundary r = resample(input, h, true);
   ASSERT_TRUE(r.remeshed) << r.why_not;
   EXPECT_EQ(r.resampled, !whole) << r.why_not;
-  EXPECT_GE(r.remesh_size, h / 8);
+  // The remeshing made edges of the size it reports (CGAL keeps them within 4/5 .. 4/3 of the target; the median
+  // well inside, the features' short segments aside).
+  std::vector<double> edges;
+  for (const Triangle& t : r.surface.triangles)
+    for (int k = 0; k < 3; ++k) edges.push_back(norm(r.surface.points[t[k]] - r.surface.points[t[(k + 1) % 3]]));
+  std::nth_element(edges.begin(), edges.begin() + edges.size() / 2, edges.end());
+  EXPECT_GT(edges[edges.size() / 2], 0.6 * r.remesh_size);
+  EXPECT_LT(edges[edges.size() / 2], 1.4 * r.remesh_size);
   Surface in = input, out = r.surface;
   const SurfaceReport before = check_surface(in), after = check_surface(out);
   ASSERT_TRUE(after.valid()) << after.refusal;

@@ -18,6 +18,9 @@ class InsideTest {
 
   bool inside(const Point& p) const;      // strictly inside the solid (on the boundary counts as outside)
   double distance(const Point& p) const;  // to the nearest point of the surface
+  // The largest distance from `points` to the surface (a lower bound of the Hausdorff distance that sees a vertex
+  // straying); 0 for none.
+  double farthest(const std::vector<Point>& points) const;
 
   // The thinnest wall: from every vertex, the distance along the inward vertex normal to the first face hit (the
   // faces around it and around its neighbours skipped: a sliver's far corner is no wall); the smallest, and the

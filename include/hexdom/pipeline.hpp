@@ -65,6 +65,7 @@ enum class BoundaryMode { resample, remesh, keep };
 enum class BoundaryOutcome { resampled, partly_remeshed, remeshed, partly_resampled, kept };
 // "resampled", "partly remeshed", "remeshed", "partly resampled", "kept"
 const char* boundary_outcome_name(BoundaryOutcome b);
+BoundaryOutcome boundary_outcome(const ResampledBoundary& b);
 
 struct MeshOptions {
   double size = 0.0;   // target edge length h; 0: sizing.fraction of the bounding-box diagonal

@@ -97,4 +97,10 @@ double InsideTest::distance(const Point& p) const {
   return std::sqrt(CGAL::to_double(impl_->tree.squared_distance(KPoint(p[0], p[1], p[2]))));
 }
 
+double InsideTest::farthest(const std::vector<Point>& points) const {
+  double worst = 0;
+  for (const Point& p : points) worst = std::max(worst, distance(p));
+  return worst;
+}
+
 }  // namespace hexdom

@@ -151,12 +151,13 @@ std::vector<std::string> notes(const MeshResult& r) {
 
 std::vector<std::string> notes(const SurfaceResult& run) {
   std::vector<std::string> out;
-  const ResampledBoundary& b = run.result;
-  if (!b.why_not.empty())
-    out.push_back(
-        std::string("boundary ") +
-        (b.remeshed ? (b.resampled ? "partly remeshed" : "remeshed") : (b.resampled ? "partly kept" : "kept")) + ": " +
-        b.why_not);
+  if (!run.result.why_not.empty()) {
+    const BoundaryOutcome b = boundary_outcome(run.result);
+    // `hexdom surface` reports a resampling that kept some patches, and one that was refused, as kept
+    const bool partly = b == BoundaryOutcome::partly_resampled || b == BoundaryOutcome::resampled;
+    const char* name = partly ? "partly kept" : boundary_outcome_name(b);
+    out.push_back(std::string("boundary ") + name + ": " + run.result.why_not);
+  }
   if (run.result.min_step < 0.99) out.push_back(spacing_note(run.result));
   return out;
 }

@@ -47,19 +47,6 @@ constexpr double min_remeshed_angle = 5.0;
 // The share of the volume tolerance the remeshing itself may use: the mesh's boundary quads bulge on it.
 constexpr double remesh_volume_share = 0.7;
 
-// How far the input's vertices are from the surface `r`: a feature cut off shows there.
-double farthest_input_vertex(const Surface& input, const Surface& r) {
-  const InsideTest on(r);
-  double worst = 0;
-  for (const Point& p : input.points) worst = std::max(worst, on.distance(p));
-  return worst;
-}
-
-// V - E + F of a closed triangulated surface (3 F = 2 E).
-long euler_characteristic(const Surface& s) {
-  return static_cast<long>(s.points.size()) - static_cast<long>(s.triangles.size()) / 2;
-}
-
 // What keeps its input, some patches or the whole surface, remeshed isotropically: an input kept at its own
 // resolution meets the volume points at h in slivers. Refused as a resampling is (topology, validity, volume: the
 // remeshing itself may use part of the tolerance only); the volume moving
@@ -69,7 +56,9 @@ void remesh_kept(const Surface& s, const FeatureGraph& features, const FeatureGr
   resampling::RemeshRequest request;
   request.input = &s;
   request.input_patch = features.patch;
-  const Surface base = out.resampled ? out.surface : s;
+  // What was tried: the resampled patches with the kept ones, or the input (out.surface either way). Replaced only
+  // once a remeshing is accepted, after which `base` is not used.
+  const Surface& base = out.surface;
   if (out.resampled) {
     std::vector<int> original(cut.patch_count, 0);  // the seams and charts are not features: across them it flips
     for (std::size_t t = 0; t < s.triangles.size(); ++t) original[cut.patch[t]] = features.patch[t];
@@ -80,9 +69,13 @@ void remesh_kept(const Surface& s, const FeatureGraph& features, const FeatureGr
   }
   const double volume_in = resampling::enclosed_volume(s), volume_base = resampling::enclosed_volume(base);
   Surface input_copy = s;
+  const SurfaceReport input_report = check_surface(input_copy);
+  auto euler = [](const SurfaceReport& x) {
+    return static_cast<long>(x.vertices) - static_cast<long>(x.edges) + static_cast<long>(x.triangles);
+  };
   // Corners the remeshing cannot open (feature curves meeting at a few degrees on a scan) leave needles as thin as
   // they are: worse than the input's own, which would then mesh better as it is.
-  const double angle_floor = std::min(min_remeshed_angle, check_surface(input_copy).min_angle);
+  const double angle_floor = std::min(min_remeshed_angle, input_report.min_angle);
   std::string why;
   char text[400];
   // Halved more than once, a remeshing may not make more than twice the triangles it replaces: finer than the input,
@@ -121,11 +114,12 @@ void remesh_kept(const Surface& s, const FeatureGraph& features, const FeatureGr
       std::snprintf(text, sizeof text, "remeshed at %.3g a triangle has a corner of %.2g degrees", request.target,
                     report.min_angle);
       why = text;
-    } else if (const double stray = farthest_input_vertex(s, r) / o.size; stray > o.max_deviation) {
+    } else if (const double stray = InsideTest(r).farthest(s.points) / o.size; stray > o.max_deviation) {
+      // a feature cut off shows here
       std::snprintf(text, sizeof text, "remeshed at %.3g an input vertex is %.2g h from it", request.target, stray);
       why = text;
       continue;
-    } else if (euler_characteristic(r) != euler_characteristic(s)) {
+    } else if (euler(report) != euler(input_report)) {
       why = "the remeshed boundary changed the topology";
     } else if (!(std::fabs(change) <= o.max_volume_change &&
                  std::fabs(own_change) <= remesh_volume_share * o.max_volume_change)) {

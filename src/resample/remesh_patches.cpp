@@ -36,8 +36,8 @@ Mesh surface_mesh(const Surface& s) {
   return m;
 }
 
-// A vertex the remeshing must not move: a corner of the feature curves (not two feature edges, or two turning
-// sharply), or a vertex of a triangle that stays.
+// The corners of the feature curves, which the remeshing must not move: not two feature edges at a vertex, or two
+// turning sharply.
 void fix_corners(const Mesh& m, Mesh::Property_map<EdgeIndex, bool> feature,
                  Mesh::Property_map<VertexIndex, bool> fixed) {
   const double turn = std::cos(defaults::corner_angle * M_PI / 180.0);

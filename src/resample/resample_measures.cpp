@@ -93,8 +93,8 @@ ResampleMeasures measure_resampling(const Surface& input, const ResampledBoundar
   // Vertex-to-surface distances both ways (AABB trees): a lower bound of the Hausdorff distance that sees a vertex
   // of either surface straying from the other.
   const InsideTest on_new(r.surface), on_old(input);
-  for (const auto& p : input.points) m.input_to_new = std::max(m.input_to_new, on_new.distance(p) / h);
-  for (const auto& p : r.surface.points) m.new_to_input = std::max(m.new_to_input, on_old.distance(p) / h);
+  m.input_to_new = on_new.farthest(input.points) / h;
+  m.new_to_input = on_old.farthest(r.surface.points) / h;
   m.pairing = quad_pairing_ratio(r.surface);
   return m;
 }
