@@ -103,6 +103,7 @@ add_library(hexdom_core
   src/recombine/recombine.cpp
   src/recombine/select.cpp
   src/optimize/optimize.cpp
+  src/optimize/tet_flips.cpp
   src/report/json.cpp
   src/report/summary.cpp
   src/pipeline.cpp

@@ -474,10 +474,11 @@ void add_mesh(CLI::App& app, Commands& c) {
                                                                    {"keep", hexdom::BoundaryMode::keep}};
   c.mesh
       ->add_option("--surface", c.mesh_args.options.boundary,
-                   "resample (default): new boundary points along the cross field, patch by patch; a patch that "
-                   "cannot be resampled keeps its input triangles, and past half the area the whole input is kept, "
-                   "saying why; remesh: the same, but what cannot be resampled is remeshed isotropically at h "
-                   "(CGAL); keep: the input triangles are the boundary")
+                   "remesh (default): new boundary points along the cross field, patch by patch, and what cannot be "
+                   "resampled remeshed isotropically at h (CGAL), saying why; what cannot be remeshed either keeps "
+                   "its input triangles; resample: no remeshing (a patch that cannot be resampled keeps its input "
+                   "triangles, and past half the area the whole input is kept); keep: the input triangles are the "
+                   "boundary")
       ->transform(CLI::CheckedTransformer(boundary_modes));
 }
 

@@ -52,10 +52,11 @@ Surface validated(const Surface& surface, SurfaceReport& report, double feature_
 }
 
 // The optimization after a recombination, held to the limits that recombination used.
-OptimizeStats optimize_recombined(MixedMesh& mesh, OptimizeOptions optimize, const RecombineOptions& recombined) {
+OptimizeStats optimize_recombined(MixedMesh& mesh, OptimizeOptions optimize, const RecombineOptions& recombined,
+                                  const Surface* onto = nullptr) {
   optimize.max_warp_degrees = recombined.max_warp_degrees;
   optimize.min_quality = recombined.min_quality;
-  return optimize_vertices(mesh, optimize);
+  return optimize_mesh(mesh, optimize, onto);
 }
 
 // A stage's fractions, passed on with the stage's message.
@@ -326,7 +327,7 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   clock.lap(Stage::recombine);
   // Labelled before the optimization moves points: labels are found by coordinates, and kept by index after.
   label_points(r, *boundary, boundary_smoothness, inserted);
-  r.optimization = optimize_recombined(r.mesh, options.optimize, options.recombine);
+  r.optimization = optimize_recombined(r.mesh, options.optimize, options.recombine, &surface);
   clock.lap(Stage::optimization);
   r.stats = compute_stats(r.mesh);
   clock.lap(Stage::statistics);

@@ -301,7 +301,7 @@ TEST(Cli, MeshReportFollowsTheSchema) {
   EXPECT_EQ(opt["level"], "hex");
   EXPECT_EQ(opt["optimize_sweeps"], 0);
   EXPECT_EQ(opt["frame_init"], "nearest");
-  EXPECT_EQ(opt["surface"], "resample");
+  EXPECT_EQ(opt["surface"], "remesh");
   EXPECT_EQ(doc["options"]["seed"], 0);
   EXPECT_EQ(doc["options"]["level"], "hex-prism-pyramid");
 }

@@ -9,6 +9,7 @@
 #include "hexdom/optimize.hpp"
 #include "hexdom/pipeline.hpp"
 #include "hexdom/quality.hpp"
+#include "hexdom/recombine.hpp"
 #include "invariants.hpp"
 #include "lattice.hpp"
 #include "pipeline_runs.hpp"
@@ -44,11 +45,25 @@ TEST(Optimize, RaisesPoorCellsAndKeepsWhatTheRecombinationGuaranteed) {
   EXPECT_LT(poor1, poor0 / 2);
   EXPECT_GT(st.moved, 0u);
   EXPECT_GE(st.worst_after, st.worst_before);
-  // Same cells, same boundary faces; boundary vertices where they were.
+  // Same cells, same boundary faces; boundary vertices on the box's faces, those of its edges and corners where they
+  // were, and some boundary vertices slid.
   ASSERT_EQ(m.cells.size(), before.cells.size());
   for (std::size_t i = 0; i < m.cells.size(); ++i) EXPECT_EQ(m.cells[i].v, before.cells[i].v);
+  std::size_t slid = 0;
   for (const BoundaryFace& f : m.boundary)
-    for (int k = 0; k < f.size; ++k) EXPECT_EQ(m.points[f.v[k]], before.points[f.v[k]]);
+    for (int k = 0; k < f.size; ++k) {
+      const Point &now = m.points[f.v[k]], &was = before.points[f.v[k]];
+      int on_sides = 0, kept = 0;
+      for (int c = 0; c < 3; ++c) {
+        const bool on_side = was[c] == 0.0 || was[c] == 7.0;
+        on_sides += on_side;
+        kept += on_side && now[c] == was[c];
+      }
+      EXPECT_EQ(kept, on_sides) << "a boundary vertex left its face";
+      if (on_sides > 1) EXPECT_EQ(now, was) << "a vertex of the box's edges moved";
+      slid += now != was;
+    }
+  EXPECT_GT(slid, 0u);
   const MeshStats s1 = lattice::expect_valid_recombination(m, tets);
   EXPECT_NEAR(s1.volume, s0.volume, 1e-12 * s0.volume);
   EXPECT_EQ(s1.hex_ratio_number, s0.hex_ratio_number);
@@ -63,11 +78,70 @@ TEST(Optimize, RaisesPoorCellsAndKeepsWhatTheRecombinationGuaranteed) {
     solids_changed += v1 != v0;
   }
   EXPECT_GT(solids_changed, 0u);
-  // The boundary is found from the cells: without its list, the same vertices move, the same way.
+  // The boundary is found from the cells: without its list (so no patches), no boundary vertex moves.
   MixedMesh unlisted = before;
   unlisted.boundary.clear();
   optimize_vertices(unlisted);
-  EXPECT_EQ(unlisted.points, m.points);
+  for (const BoundaryFace& f : m.boundary)
+    for (int k = 0; k < f.size; ++k) EXPECT_EQ(unlisted.points[f.v[k]], before.points[f.v[k]]);
+}
+
+// The boundary faces of a mesh as sorted vertex keys, sorted.
+std::vector<std::array<int, 4>> boundary_keys(const MixedMesh& m) {
+  std::vector<std::array<int, 4>> keys;
+  for (const Cell& c : m.cells) {
+    const CellTopology& t = topology(c.type);
+    for (int f = 0; f < t.faces; ++f) {
+      std::array<int, 4> key{-1, -1, -1, -1};
+      for (int k = 0; k < t.face[f].size; ++k) key[k] = c.v[t.face[f].v[k]];
+      std::sort(key.begin(), key.begin() + t.face[f].size);
+      keys.push_back(key);
+    }
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<std::array<int, 4>> once;
+  for (std::size_t i = 0; i < keys.size();) {
+    std::size_t j = i;
+    while (j < keys.size() && keys[j] == keys[i]) ++j;
+    if (j - i == 1) once.push_back(keys[i]);
+    i = j;
+  }
+  return once;
+}
+
+TEST(Optimize, FlipsRaiseTheWorstTetsAndKeepTheBoundaryAndTheVolume) {
+  // TetGen's Delaunay tets of a jittered lattice: slivers among them, and pyramids' and hexes' walls kept out of it.
+  const TetMesh tets = lattice::jittered(7, 0.3, 5);
+  MixedMesh m = to_mixed_mesh(tets);
+  const MixedMesh before = m;
+  const std::size_t flips = flip_tets(m, 0.3);
+  const std::size_t poor0 = cells_below(before, 0.1), poor1 = cells_below(m, 0.1);
+  const double w0 = worst_of(before, CellType::tet), w1 = worst_of(m, CellType::tet);
+  std::printf("%zu tets -> %zu, %zu flips; below 0.1 %zu -> %zu, worst %.4f -> %.4f\n", before.cells.size(),
+              m.cells.size(), flips, poor0, poor1, w0, w1);
+  ASSERT_GT(poor0, 0u) << "the case must have slivers to be a test";
+  EXPECT_GT(flips, 0u);
+  EXPECT_LT(poor1, poor0 / 2);
+  EXPECT_GE(w1, w0);
+  EXPECT_EQ(m.points, before.points);
+  EXPECT_EQ(boundary_keys(m), boundary_keys(before));
+  const MeshStats s0 = compute_stats(before), s1 = compute_stats(m);
+  EXPECT_TRUE(s1.valid());
+  EXPECT_TRUE(s1.conforming());
+  EXPECT_NEAR(s1.volume, s0.volume, 1e-12 * s0.volume);
+  // In a recombined mesh only tetrahedra change: the hexahedra, prisms and pyramids stay, node for node.
+  MixedMesh mixed = recombine(tets);
+  const MixedMesh mixed0 = mixed;
+  flip_tets(mixed, 0.3);
+  std::vector<Cell> others0, others1;
+  for (const Cell& c : mixed0.cells)
+    if (c.type != CellType::tet) others0.push_back(c);
+  for (const Cell& c : mixed.cells)
+    if (c.type != CellType::tet) others1.push_back(c);
+  ASSERT_EQ(others1.size(), others0.size());
+  for (std::size_t i = 0; i < others0.size(); ++i) EXPECT_EQ(others1[i].v, others0[i].v);
+  EXPECT_EQ(boundary_keys(mixed), boundary_keys(mixed0));
+  EXPECT_TRUE(compute_stats(mixed).conforming());
 }
 
 TEST(Optimize, NoSweepsLeavesTheMeshAsItIs) {
@@ -90,14 +164,20 @@ TEST(Optimize, ThePipelineRaisesThePaperCasesPoorCells) {
   std::printf(
       "cube + half-sphere, h = 0.08: %zu cells below 0.1 without, %zu with; below 0.2 %zu, %zu (%zu vertices moved)\n",
       poor0, poor1, cells_below(without.mesh, 0.2), cells_below(with.mesh, 0.2), with.optimization.moved);
-  EXPECT_EQ(with.stats.cells, without.stats.cells);
-  EXPECT_EQ(with.stats.hex_ratio_number, without.stats.hex_ratio_number);
+  // The flips change tetrahedra only; the other cells are the recombination's.
+  for (CellType t : {CellType::hex, CellType::prism, CellType::pyramid})
+    EXPECT_EQ(with.stats.by_type[static_cast<int>(t)].count, without.stats.by_type[static_cast<int>(t)].count);
+  EXPECT_GT(with.optimization.flips, 0u);
   EXPECT_NEAR(with.stats.hex_ratio_volume, without.stats.hex_ratio_volume,
               OptimizeOptions{}.volume_tolerance * without.stats.hex_ratio_volume);
   EXPECT_LT(poor1, poor0 / 2);
   EXPECT_TRUE(with.stats.valid());
   EXPECT_TRUE(with.stats.conforming());
-  EXPECT_NEAR(with.stats.volume, without.stats.volume, 1e-9 * without.stats.volume);
+  // Boundary vertices slid on the input: the volume no further from the input's than before, or 0.01 % of it.
+  const double input = with.surface.volume;
+  EXPECT_LE(std::fabs(with.stats.volume - input),
+            std::max(std::fabs(without.stats.volume - input), 1e-4 * input) * (1 + 1e-9));
+  EXPECT_NEAR(with.stats.boundary_volume, with.stats.volume, 1e-9 * with.stats.volume);
   lattice::expect_cells_within_limits(with.mesh);
   // Each point keeps its insertion order and smoothness (the paper's Fig. 5(d)) though it moved.
   ASSERT_EQ(with.point_order.size(), without.point_order.size());

@@ -1,19 +1,23 @@
-// Mesh improvement after the recombination, as Gmsh and TetGen users expect of a mesher: the vertices inside the
-// domain are moved to raise the scaled Jacobian of the worst cells around them.
+// Mesh improvement after the recombination, as Gmsh and TetGen users expect of a mesher: the tetrahedra flipped and
+// the vertices moved to raise the scaled Jacobian of the worst cells around them.
 //
-// The boundary stays where it is (its vertices, found from the cells, do not move), so the cells still tile the same
-// volume. Only a vertex with a cell below `below` moves: in practice those of the tetrahedral regions, the apexes of
-// pyramids and the corners of the cells that meet them — TetGen's slivers, and the closing cells of the conformity
-// step, which are accepted from a scaled Jacobian of 0.02. A move never lowers the worst cell around the vertex, never
-// folds a quad face through it past `max_warp_degrees` (or past its present fold, if more), never takes a hexahedron or
-// prism below `min_quality` or changes one's volume by more than `volume_tolerance` (so the hex ratio by volume stays
-// the recombination's, to that share of itself), and keeps every hexahedron valid inside (its Jacobian's Bernstein
-// bound positive): what the recombination guaranteed still holds.
+// A vertex inside the domain moves freely; one on the boundary slides on it (each trial put back on the input
+// surface, or on the mesh's own boundary when there is none), and only where the boundary is smooth: every boundary
+// face at it of one patch and within 30 degrees of their mean direction, so the vertices of feature curves and corners
+// stay; the boundary faces never turn further than that, and the volume enclosed never strays further from the
+// surface's than it started (or 0.01 % of it). Only a vertex with a cell below `below` moves: in practice those of the
+// tetrahedral regions, the apexes of pyramids and the corners of the cells that meet them — TetGen's slivers, and the
+// closing cells of the conformity step, which are accepted from a scaled Jacobian of 0.02. A move never lowers the
+// worst cell around the vertex, never folds a quad face through it past `max_warp_degrees` (or past its present fold,
+// if more), never takes a hexahedron or prism below `min_quality` or changes one's volume by more than
+// `volume_tolerance` (so the hex ratio by volume stays the recombination's, to that share of itself), and keeps every
+// hexahedron valid inside (its Jacobian's Bernstein bound positive): what the recombination guaranteed still holds.
 #pragma once
 #include <cstddef>
 
 #include "hexdom/defaults.hpp"
 #include "hexdom/mixed_mesh.hpp"
+#include "hexdom/surface.hpp"
 
 namespace hexdom {
 
@@ -30,12 +34,25 @@ struct OptimizeStats {
   std::size_t moved = 0;      // of those, moved at least once
   double worst_before = 1.0;  // the mesh's worst scaled Jacobian, before and after
   double worst_after = 1.0;
+  std::size_t flips = 0;  // tetrahedra flipped (flip_tets), both rounds
   double seconds = 0.0;
 };
 
-// A pattern search per vertex (the six axis directions, the step halved from a quarter of its mean edge down to
-// 1 %), a move kept when the sum of 1/q over its cells goes down within the limits above. Sequential, in vertex
-// order: the same mesh whatever the thread count.
-OptimizeStats optimize_vertices(MixedMesh& mesh, const OptimizeOptions& options = {});
+// A pattern search per vertex (the six axis directions, or four in the tangent plane for a sliding one, the step
+// halved from a quarter of its mean edge down to 1 %), a move kept when the sum of 1/q over its cells goes down within
+// the limits above. `onto`: the surface the boundary vertices slide on (its enclosed volume the one aimed at); none:
+// the mesh's own boundary. Sequential, in vertex order: the same mesh whatever the thread count.
+OptimizeStats optimize_vertices(MixedMesh& mesh, const OptimizeOptions& options = {}, const Surface* onto = nullptr);
+
+// Flips of the tetrahedra below `below`: edge removal (the n tets around an inside edge replaced by 2n - 4, n = 3 to
+// 7, the ring's best triangulation; n = 3 is the 3-2 flip, n = 4 the 4-4) and the 2-3 flip of a face, each kept when it
+// raises the worst of the tets it replaces. Only tetrahedra of one region are flipped, so the boundary, the other
+// cells and the faces they share with the tets stay as they are, and the volume is the same. Sequential: the same
+// mesh whatever the thread count. Returns the flips made.
+std::size_t flip_tets(MixedMesh& mesh, double below);
+
+// The optimization of `hexdom mesh` and `hexdom recombine`: flips, vertex moves, flips again (a move opens flips and a
+// flip frees vertices). `options.sweeps` 0: nothing.
+OptimizeStats optimize_mesh(MixedMesh& mesh, const OptimizeOptions& options = {}, const Surface* onto = nullptr);
 
 }  // namespace hexdom

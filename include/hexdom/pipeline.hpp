@@ -70,9 +70,9 @@ BoundaryOutcome boundary_outcome(const ResampledBoundary& b);
 struct MeshOptions {
   double size = 0.0;   // target edge length h; 0: sizing.fraction of the bounding-box diagonal
   SizeOptions sizing;  // the rest of the size field: a fraction of the diagonal, clipping, gradation, a user field
-  // resample: the boundary resampled along the cross field (where that fails, the input's triangles); keep: the
-  // input's triangles are the boundary.
-  BoundaryMode boundary = BoundaryMode::resample;
+  // remesh: the boundary resampled along the cross field, what cannot be remeshed at h (where that fails too, the
+  // input's triangles); resample: without the remeshing; keep: the input's triangles are the boundary.
+  BoundaryMode boundary = BoundaryMode::remesh;
   double feature_angle = defaults::feature_angle;  // degrees
   double max_cells = defaults::max_cells;          // a global size estimated to make more cells is refused
   FrameFieldOptions frames;                        // its size is set from `size`

@@ -1,5 +1,9 @@
 #include "core/nearest.hpp"
 
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Fuzzy_sphere.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Search_traits_adapter.h>
@@ -7,6 +11,10 @@
 #include <CGAL/property_map.h>
 
 #include <boost/iterator/counting_iterator.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
 
 namespace hexdom {
 
@@ -45,6 +53,61 @@ int NearestPoints::nearest(const Point& p) const {
   for (const auto& [index, d] : search)
     if (d < best_d || (d == best_d && index < best)) best = index, best_d = d;
   return static_cast<int>(best);
+}
+
+std::vector<int> NearestPoints::within(const Point& p, double radius) const {
+  PointMap map = CGAL::make_property_map(impl_->points);
+  std::vector<std::size_t> found;
+  impl_->tree->search(std::back_inserter(found),
+                      CGAL::Fuzzy_sphere<Traits>(KPoint(p[0], p[1], p[2]), radius, 0.0, Traits(map)));
+  std::vector<int> out(found.begin(), found.end());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+double distance_to_triangle(const Point& p, const Point& a, const Point& b, const Point& c) {
+  const Kernel::Triangle_3 t(KPoint(a[0], a[1], a[2]), KPoint(b[0], b[1], b[2]), KPoint(c[0], c[1], c[2]));
+  const KPoint q(p[0], p[1], p[2]);
+  if (!t.is_degenerate()) return std::sqrt(CGAL::squared_distance(q, t));
+  // Flat to a segment or a point: the nearest of its edges.
+  double d = HUGE_VAL;
+  for (const auto& [x, y] : {std::pair{t[0], t[1]}, std::pair{t[1], t[2]}, std::pair{t[2], t[0]}})
+    d = std::min(d, x == y ? std::sqrt(CGAL::squared_distance(q, x))
+                           : std::sqrt(CGAL::squared_distance(q, Kernel::Segment_3(x, y))));
+  return d;
+}
+
+namespace {
+using KTriangle = Kernel::Triangle_3;
+using TriangleTree = CGAL::AABB_tree<
+    CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, std::vector<KTriangle>::const_iterator>>>;
+}  // namespace
+
+struct NearestOnTriangles::Impl {
+  std::vector<KTriangle> triangles;
+  TriangleTree tree;
+};
+
+NearestOnTriangles::NearestOnTriangles(const std::vector<Point>& points, const std::vector<Triangle>& triangles)
+    : impl_(std::make_unique<Impl>()) {
+  auto at = [&](int v) { return KPoint(points[v][0], points[v][1], points[v][2]); };
+  impl_->triangles.reserve(triangles.size());
+  for (const Triangle& t : triangles) {
+    // A degenerate triangle has no closest point of its own (its edges' neighbours serve).
+    KTriangle k(at(t[0]), at(t[1]), at(t[2]));
+    if (!k.is_degenerate()) impl_->triangles.push_back(k);
+  }
+  impl_->tree.insert(impl_->triangles.cbegin(), impl_->triangles.cend());
+  impl_->tree.build();
+  impl_->tree.accelerate_distance_queries();
+}
+
+NearestOnTriangles::~NearestOnTriangles() = default;
+
+Point NearestOnTriangles::closest(const Point& p) const {
+  if (impl_->triangles.empty()) return p;
+  const KPoint c = impl_->tree.closest_point(KPoint(p[0], p[1], p[2]));
+  return {c.x(), c.y(), c.z()};
 }
 
 }  // namespace hexdom

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
+#include <memory>
 
 #include "core/faces.hpp"
+#include "core/nearest.hpp"
 #include "core/topology.hpp"
 #include "hexdom/quality.hpp"
 #include "hexdom/tet_mesh.hpp"
@@ -13,35 +16,83 @@ namespace hexdom {
 
 namespace {
 
-// The cells around each vertex, flat (CSR).
-struct CellsAround {
-  explicit CellsAround(const MixedMesh& m) {
-    group_by_vertex(
-        m.points.size(),
-        [&](auto&& emit) {
-          for (std::size_t i = 0; i < m.cells.size(); ++i)
-            for (int k = 0; k < node_count(m.cells[i].type); ++k) emit(m.cells[i].v[k], static_cast<int>(i));
-        },
-        off, at);
+// Entries per vertex, flat (CSR): the cells around each vertex, or its boundary faces.
+struct AroundVertex {
+  template <class Each>
+  AroundVertex(std::size_t vertices, const Each& each) {
+    group_by_vertex(vertices, each, off, at);
   }
   std::size_t size(std::size_t v) const { return off[v + 1] - off[v]; }
   std::vector<std::size_t> off;
   std::vector<int> at;
 };
 
-// Movable: inside — on no face that only one cell has (found from the cells, not taken from `m.boundary`, so that
-// a mesh whose boundary list is missing cannot have its boundary moved; a hanging quad's vertices stay too).
-std::vector<char> movable_vertices(const MixedMesh& m) {
-  std::vector<char> movable(m.points.size(), 1);
-  const FaceMatching faces = match_faces(m.cells);
-  for (const auto* list : {&faces.boundary, &faces.hanging_quads})
-    for (const CellFace& f : *list)
-      for (int k = 0; k < f.size; ++k) movable[f.nodes[k]] = 0;
-  return movable;
+AroundVertex cells_around(const MixedMesh& m) {
+  return AroundVertex(m.points.size(), [&](auto&& emit) {
+    for (std::size_t i = 0; i < m.cells.size(); ++i)
+      for (int k = 0; k < node_count(m.cells[i].type); ++k) emit(m.cells[i].v[k], static_cast<int>(i));
+  });
+}
+
+enum class Mobility : char { fixed, inside, on_surface };
+
+// The un-normalised normal of a boundary face (a quad's from its diagonals).
+Vec3 face_normal(const std::vector<Point>& p, const CellFace& f) {
+  if (f.size == 3) return cross(p[f.nodes[1]] - p[f.nodes[0]], p[f.nodes[2]] - p[f.nodes[0]]);
+  return cross(p[f.nodes[2]] - p[f.nodes[0]], p[f.nodes[3]] - p[f.nodes[1]]);
+}
+
+Vec3 unit(const Vec3& v) {
+  const double l = norm(v);
+  return l > 0 ? (1.0 / l) * v : Vec3{0, 0, 0};
+}
+
+// The quality under which a cell counts as poor (what `hexdom stats` and the docs' tables count): a sliding vertex's
+// move may not add one. On a boundary kept at its input's resolution the sum of 1/q falls by many cells rising a
+// little while others fall under it (TR12J: 10.9 -> 14.7 % of the cells below 0.1 without this rule).
+constexpr double poor_quality = 0.1;
+
+// Boundary faces further apart than this in direction are a feature: their vertex does not slide.
+constexpr double smooth_degrees = 30.0;
+
+// What each vertex may do. Inside: on no face that only one cell has (found from the cells, not from `m.boundary`,
+// so a mesh whose boundary list is missing cannot have its boundary moved). On the surface: every boundary face at it
+// listed in `m.boundary` with one patch, within `smooth_degrees` of their mean direction, no hanging quad at it —
+// a vertex of a feature curve or corner stays.
+std::vector<Mobility> mobility(const MixedMesh& m, const FaceMatching& faces, const AroundVertex& boundary_at) {
+  std::vector<Mobility> mob(m.points.size(), Mobility::inside);
+  std::map<std::array<int, 4>, int> patch_of;
+  for (const BoundaryFace& f : m.boundary) {
+    std::array<int, 4> key = f.v;
+    std::sort(key.begin(), key.begin() + (f.size == 4 ? 4 : 3));
+    patch_of.emplace(key, f.patch);
+  }
+  for (const CellFace& f : faces.boundary)
+    for (int k = 0; k < f.size; ++k) mob[f.nodes[k]] = Mobility::on_surface;
+  for (const CellFace& f : faces.hanging_quads)
+    for (int k = 0; k < f.size; ++k) mob[f.nodes[k]] = Mobility::fixed;
+  const double cos_smooth = std::cos(smooth_degrees * pi / 180.0);
+  for (std::size_t v = 0; v < m.points.size(); ++v) {
+    if (mob[v] != Mobility::on_surface) continue;
+    Vec3 mean{0, 0, 0};
+    int patch = -1;
+    bool one_patch = true;
+    for (std::size_t k = boundary_at.off[v]; k < boundary_at.off[v + 1]; ++k) {
+      const CellFace& f = faces.boundary[boundary_at.at[k]];
+      const auto it = patch_of.find(f.key);
+      one_patch = one_patch && it != patch_of.end() && (patch < 0 || it->second == patch);
+      if (it != patch_of.end()) patch = it->second;
+      mean = mean + unit(face_normal(m.points, f));
+    }
+    for (std::size_t k = boundary_at.off[v]; k < boundary_at.off[v + 1] && one_patch; ++k)
+      one_patch = dot(unit(face_normal(m.points, faces.boundary[boundary_at.at[k]])), unit(mean)) >= cos_smooth;
+    if (!one_patch) mob[v] = Mobility::fixed;
+  }
+  return mob;
 }
 
 // The mean length of the edges from v to the other vertices of its cells.
-double mean_edge_length(const MixedMesh& mesh, const CellsAround& around, std::size_t v) {
+double mean_edge_length(const MixedMesh& mesh, const AroundVertex& around, std::size_t v) {
   double length = 0;
   int edges = 0;
   for (std::size_t k = around.off[v]; k < around.off[v + 1]; ++k) {
@@ -59,121 +110,300 @@ double worst_cell(const MixedMesh& mesh) {
   return worst;
 }
 
-}  // namespace
+double mesh_volume(const MixedMesh& mesh) {
+  double v = 0;
+  for (const Cell& c : mesh.cells) v += cell_volume(mesh, c);
+  return v;
+}
 
-OptimizeStats optimize_vertices(MixedMesh& mesh, const OptimizeOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
-  OptimizeStats stats;
-  stats.worst_before = stats.worst_after = worst_cell(mesh);
-  if (options.sweeps <= 0 || mesh.cells.empty()) return stats;
-  const std::vector<char> movable = movable_vertices(mesh);
-  const CellsAround around(mesh);
-  std::vector<Point>& p = mesh.points;
-  // Each hexahedron and prism keeps its volume to `volume_tolerance`, over all the moves: the hex ratio by volume
-  // stays the recombination's (to that share of itself) instead of following hexes that grow into the tets around
-  // them (unbounded, refined_elephant's went from 16.7 to 21.6 %).
-  std::vector<double> volume0(mesh.cells.size(), 0.0);
-  for (std::size_t i = 0; i < mesh.cells.size(); ++i)
-    if (mesh.cells[i].type == CellType::hex || mesh.cells[i].type == CellType::prism)
-      volume0[i] = cell_volume(mesh, mesh.cells[i]);
+// Integral of x·n over the surface / 3 (the divergence theorem): what a closed, outward surface encloses.
+double enclosed_volume(const Surface& s) {
+  double v = 0;
+  for (const Triangle& t : s.triangles)
+    v += det3(s.points[t[0]] - Point{0, 0, 0}, s.points[t[1]] - Point{0, 0, 0}, s.points[t[2]] - Point{0, 0, 0});
+  return v / 6.0;
+}
 
-  // A vertex's cells, judged: the worst scaled Jacobian, the sum of 1/q (a barrier that grows without bound as a cell
-  // flattens and weighs the worst cells most: the worst alone, maximised, pulled the good cells down to it), and the
-  // worst of its hexahedra and prisms. Invalid when a cell is not positive, a hexahedron or prism is off its volume
-  // by more than the tolerance, or, for a trial, its worst is below `stop_below` (it loses anyway).
+// The pattern search of optimize_vertices, its state and its limits.
+class VertexMover {
+ public:
+  VertexMover(MixedMesh& mesh, const OptimizeOptions& options, const Surface* onto)
+      : mesh_(mesh),
+        o_(options),
+        p_(mesh.points),
+        faces_(match_faces(mesh.cells)),
+        around_(cells_around(mesh)),
+        boundary_at_(mesh.points.size(),
+                     [&](auto&& emit) {
+                       for (int i = 0; i < static_cast<int>(faces_.boundary.size()); ++i)
+                         for (int k = 0; k < faces_.boundary[i].size; ++k) emit(faces_.boundary[i].nodes[k], i);
+                     }),
+        mobility_(mobility(mesh, faces_, boundary_at_)) {
+    // Each hexahedron and prism keeps its volume to `volume_tolerance`, over all the moves: the hex ratio by volume
+    // stays the recombination's (to that share of itself) instead of following hexes that grow into the tets around
+    // them (unbounded, refined_elephant's went from 16.7 to 21.6 %).
+    volume0_.assign(mesh.cells.size(), 0.0);
+    for (std::size_t i = 0; i < mesh.cells.size(); ++i)
+      if (mesh.cells[i].type == CellType::hex || mesh.cells[i].type == CellType::prism)
+        volume0_[i] = cell_volume(mesh, mesh.cells[i]);
+    if (std::count(mobility_.begin(), mobility_.end(), Mobility::on_surface) == 0) return;
+    // A sliding vertex lands on `onto` (the input surface), else on the mesh's boundary as it is now. The volume
+    // enclosed never strays further from the one aimed at than it started, or 0.01 % of it.
+    volume_ = mesh_volume(mesh);
+    if (onto) {
+      surface_ = std::make_unique<NearestOnTriangles>(onto->points, onto->triangles);
+      target_volume_ = enclosed_volume(*onto);
+    } else {
+      std::vector<Triangle> own;
+      for (const CellFace& f : faces_.boundary) {
+        own.push_back({f.nodes[0], f.nodes[1], f.nodes[2]});
+        if (f.size == 4) own.push_back({f.nodes[0], f.nodes[2], f.nodes[3]});
+      }
+      surface_ = std::make_unique<NearestOnTriangles>(p_, own);
+      target_volume_ = volume_;
+      for (const Triangle& t : own)
+        for (int v : t) reference_.push_back(p_[v]);
+    }
+    if (onto) reference_ = onto->points;
+    references_ = std::make_unique<NearestPoints>(reference_);
+    volume_slack_ = std::max(std::fabs(volume_ - target_volume_), 1e-4 * std::fabs(target_volume_));
+  }
+
+  void sweeps(std::vector<char>& seen, std::vector<char>& moved) {
+    // Searched again only when a vertex of its cells (or itself) moved since its last search: the search depends on
+    // nothing else, so one that found no move would find none again — the same mesh, fewer searches.
+    std::vector<char> stale(p_.size(), 1);
+    for (int sweep = 0; sweep < o_.sweeps; ++sweep) {
+      std::size_t moved_now = 0;
+      for (std::size_t v = 0; v < p_.size(); ++v) {
+        if (mobility_[v] == Mobility::fixed || around_.size(v) == 0 || !stale[v]) continue;
+        if (mobility_[v] == Mobility::on_surface && !surface_) continue;
+        stale[v] = 0;
+        switch (search(v)) {
+          case Outcome::not_poor:
+            continue;
+          case Outcome::stayed:
+            seen[v] = 1;
+            continue;
+          case Outcome::moved:
+            break;
+        }
+        seen[v] = moved[v] = 1, ++moved_now;
+        for (std::size_t k = around_.off[v]; k < around_.off[v + 1]; ++k) {
+          const Cell& c = mesh_.cells[around_.at[k]];
+          for (int j = 0; j < node_count(c.type); ++j) stale[c.v[j]] = 1;
+        }
+      }
+      if (moved_now == 0) return;
+    }
+  }
+
+ private:
+  enum class Outcome { not_poor, stayed, moved };
+
+  // A vertex's cells, judged: the worst scaled Jacobian, the sum of 1/q (a barrier that grows without bound as a
+  // cell flattens and weighs the worst cells most: the worst alone, maximised, pulled the good cells down to it), and
+  // the worst of its hexahedra and prisms. Invalid when a cell is not positive, a hexahedron or prism is off its
+  // volume by more than the tolerance, or, for a trial, its worst is below `stop_below` (it loses anyway).
   struct Score {
     double worst = HUGE_VAL, energy = 0, solid_worst = HUGE_VAL;
+    int poor = 0;  // cells below poor_quality
     bool valid = true;
   };
-  auto judge = [&](std::size_t v, double stop_below) {
+  Score judge(std::size_t v, double stop_below) const {
     Score s;
-    for (std::size_t k = around.off[v]; k < around.off[v + 1]; ++k) {
-      const int i = around.at[k];
-      const Cell& c = mesh.cells[i];
-      const double q = scaled_jacobian(mesh, c);
+    for (std::size_t k = around_.off[v]; k < around_.off[v + 1]; ++k) {
+      const int i = around_.at[k];
+      const Cell& c = mesh_.cells[i];
+      const double q = scaled_jacobian(mesh_, c);
       s.worst = std::min(s.worst, q);
       if (q <= 0 || s.worst < stop_below ||
-          (volume0[i] > 0 && std::fabs(cell_volume(mesh, c) - volume0[i]) > options.volume_tolerance * volume0[i])) {
+          (volume0_[i] > 0 && std::fabs(cell_volume(mesh_, c) - volume0_[i]) > o_.volume_tolerance * volume0_[i])) {
         s.valid = false;
         return s;
       }
       s.energy += 1.0 / q;
+      s.poor += q < poor_quality;
       if (c.type == CellType::hex || c.type == CellType::prism) s.solid_worst = std::min(s.solid_worst, q);
     }
     return s;
-  };
-  // Asked only of a trial that wins on the score: the largest fold of a quad face through v (the limit, or the
-  // fold now if more), and every hexahedron around v positive inside, not only at its corners.
-  auto fold_at = [&](std::size_t v) {
+  }
+
+  // The largest fold of a quad face through v (its limit is the larger of the option and the fold now).
+  double fold_at(std::size_t v) const {
     double fold = 0;
     const int x = static_cast<int>(v);
-    for (std::size_t k = around.off[v]; k < around.off[v + 1]; ++k) {
-      const Cell& c = mesh.cells[around.at[k]];
+    for (std::size_t k = around_.off[v]; k < around_.off[v + 1]; ++k) {
+      const Cell& c = mesh_.cells[around_.at[k]];
       const CellTopology& t = topology(c.type);
       for (int f = 0; f < t.faces; ++f) {
         if (t.face[f].size != 4) continue;
         const int a = c.v[t.face[f].v[0]], b = c.v[t.face[f].v[1]], d = c.v[t.face[f].v[2]], e = c.v[t.face[f].v[3]];
-        if (a == x || b == x || d == x || e == x) fold = std::max(fold, quad_fold_degrees(p, a, b, d, e));
+        if (a == x || b == x || d == x || e == x) fold = std::max(fold, quad_fold_degrees(p_, a, b, d, e));
       }
     }
     return fold;
-  };
-  auto hexes_valid_at = [&](std::size_t v) {
-    for (std::size_t k = around.off[v]; k < around.off[v + 1]; ++k) {
-      const Cell& c = mesh.cells[around.at[k]];
-      if (c.type == CellType::hex && !(hex_jacobian_lower_bound(p, c.v.data()) > 0)) return false;
+  }
+
+  // Every hexahedron around v positive inside, not only at its corners.
+  bool hexes_valid_at(std::size_t v) const {
+    for (std::size_t k = around_.off[v]; k < around_.off[v + 1]; ++k) {
+      const Cell& c = mesh_.cells[around_.at[k]];
+      if (c.type == CellType::hex && !(hex_jacobian_lower_bound(p_, c.v.data()) > 0)) return false;
     }
     return true;
-  };
-
-  std::vector<char> moved(p.size(), 0), seen(p.size(), 0);
-  // Searched again only when a vertex of its cells (or itself) moved since its last search: the search depends on
-  // nothing else, so one that found no move would find none again — the same mesh, fewer searches.
-  std::vector<char> stale(p.size(), 1);
-  for (int sweep = 0; sweep < options.sweeps; ++sweep) {
-    std::size_t moved_now = 0;
-    for (std::size_t v = 0; v < p.size(); ++v) {
-      if (!movable[v] || around.size(v) == 0 || !stale[v]) continue;
-      stale[v] = 0;
-      Score best = judge(v, -HUGE_VAL);
-      if (!best.valid || !(best.worst < options.below)) continue;
-      seen[v] = 1;
-      const double fold_limit = std::max(options.max_warp_degrees, fold_at(v));
-      // Hexahedra and prisms stay above the recombination's floor (or no worse, if one already is below it).
-      const double solid_limit = std::min(options.min_quality, best.solid_worst);
-      const double length = mean_edge_length(mesh, around, v);  // sets the steps
-      bool any = false;
-      for (double step = 0.25 * length; step > 0.01 * length; step *= 0.5) {
-        bool better = true;
-        for (int moves = 0; better && moves < 16; ++moves) {
-          better = false;
-          for (int axis = 0; axis < 3; ++axis)
-            for (double sign : {-1.0, 1.0}) {
-              const Point here = p[v];
-              p[v][axis] += sign * step;
-              const Score t = judge(v, best.worst);
-              // Better: the sum of 1/q down, the worst not down, the limits kept.
-              if (t.valid && t.energy < best.energy && t.solid_worst >= solid_limit && fold_at(v) <= fold_limit &&
-                  hexes_valid_at(v)) {
-                best = t, better = any = true;
-              } else {
-                p[v] = here;
-              }
-            }
-        }
-      }
-      if (!any) continue;
-      moved[v] = 1, ++moved_now;
-      for (std::size_t k = around.off[v]; k < around.off[v + 1]; ++k) {
-        const Cell& c = mesh.cells[around.at[k]];
-        for (int j = 0; j < node_count(c.type); ++j) stale[c.v[j]] = 1;
-      }
-    }
-    if (moved_now == 0) break;
   }
+
+  double volume_around(std::size_t v) const {
+    double sum = 0;
+    for (std::size_t k = around_.off[v]; k < around_.off[v + 1]; ++k)
+      sum += cell_volume(mesh_, mesh_.cells[around_.at[k]]);
+    return sum;
+  }
+
+  // For a sliding vertex: its boundary faces still face within `smooth_degrees` of where its surface faced, or no
+  // further from it than they did (a move never folds the surface), and the volume within its slack.
+  bool surface_kept(std::size_t v, const Vec3& normal, double cos_limit, double volume_before) const {
+    for (std::size_t k = boundary_at_.off[v]; k < boundary_at_.off[v + 1]; ++k)
+      if (dot(unit(face_normal(p_, faces_.boundary[boundary_at_.at[k]])), normal) < cos_limit) return false;
+    const double after = volume_ + volume_around(v) - volume_before;
+    return std::fabs(after - target_volume_) <= volume_slack_;
+  }
+
+  // The distance from x to the boundary faces at v (a quad as two triangles).
+  double star_distance(std::size_t v, const Point& x) const {
+    double d = HUGE_VAL;
+    for (std::size_t k = boundary_at_.off[v]; k < boundary_at_.off[v + 1]; ++k) {
+      const CellFace& f = faces_.boundary[boundary_at_.at[k]];
+      d = std::min(d, distance_to_triangle(x, p_[f.nodes[0]], p_[f.nodes[1]], p_[f.nodes[2]]));
+      if (f.size == 4) d = std::min(d, distance_to_triangle(x, p_[f.nodes[0]], p_[f.nodes[2]], p_[f.nodes[3]]));
+    }
+    return d;
+  }
+
+  // The surface's vertices near v, with their distances to its faces now: a move must not leave one further from the
+  // boundary than it is, or than `tolerance` — the boundary stays within the resampling's distance of the input both
+  // ways (the faces elsewhere do not move, so no vertex's distance to the whole boundary can grow past that).
+  struct Near {
+    std::vector<int> points;
+    std::vector<double> distance;
+    double tolerance = 0;
+  };
+  Near near_surface(std::size_t v, double length) const {
+    Near n;
+    double reach = 0;
+    for (std::size_t k = boundary_at_.off[v]; k < boundary_at_.off[v + 1]; ++k) {
+      const CellFace& f = faces_.boundary[boundary_at_.at[k]];
+      for (int j = 0; j < f.size; ++j) reach = std::max(reach, norm(p_[f.nodes[j]] - p_[v]));
+    }
+    n.points = references_->within(p_[v], reach + 0.5 * length);
+    for (int r : n.points) n.distance.push_back(star_distance(v, reference_[r]));
+    n.tolerance = 0.1 * length;
+    return n;
+  }
+  bool stays_near(std::size_t v, const Near& n) const {
+    for (std::size_t i = 0; i < n.points.size(); ++i)
+      if (star_distance(v, reference_[n.points[i]]) > std::max(n.distance[i], n.tolerance)) return false;
+    return true;
+  }
+
+  Outcome search(std::size_t v);
+
+  MixedMesh& mesh_;
+  const OptimizeOptions& o_;
+  std::vector<Point>& p_;
+  const FaceMatching faces_;
+  const AroundVertex around_;
+  const AroundVertex boundary_at_;
+  const std::vector<Mobility> mobility_;
+  std::vector<double> volume0_;
+  std::unique_ptr<NearestOnTriangles> surface_;
+  std::vector<Point> reference_;  // the surface's vertices, which the boundary must stay near
+  std::unique_ptr<NearestPoints> references_;
+  double volume_ = 0, target_volume_ = 0, volume_slack_ = 0;
+};
+
+// A pattern search from v: inside, along the three axes; on the surface, along two directions of its tangent plane,
+// each trial put back on the surface.
+VertexMover::Outcome VertexMover::search(std::size_t v) {
+  Score best = judge(v, -HUGE_VAL);
+  if (!best.valid || !(best.worst < o_.below)) return Outcome::not_poor;
+  const double fold_limit = std::max(o_.max_warp_degrees, fold_at(v));
+  // Hexahedra and prisms stay above the recombination's floor (or no worse, if one already is below it).
+  const double solid_limit = std::min(o_.min_quality, best.solid_worst);
+  const double length = mean_edge_length(mesh_, around_, v);  // sets the steps
+  const bool sliding = mobility_[v] == Mobility::on_surface;
+  std::array<Vec3, 3> axes{Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
+  Vec3 normal{0, 0, 0};
+  Near near;
+  double cos_limit = std::cos(smooth_degrees * pi / 180.0);
+  if (sliding) {
+    for (std::size_t k = boundary_at_.off[v]; k < boundary_at_.off[v + 1]; ++k)
+      normal = normal + unit(face_normal(p_, faces_.boundary[boundary_at_.at[k]]));
+    normal = unit(normal);
+    for (std::size_t k = boundary_at_.off[v]; k < boundary_at_.off[v + 1]; ++k)
+      cos_limit = std::min(cos_limit, dot(unit(face_normal(p_, faces_.boundary[boundary_at_.at[k]])), normal));
+    const int least = std::fabs(normal[0]) <= std::fabs(normal[1]) && std::fabs(normal[0]) <= std::fabs(normal[2])
+                          ? 0
+                          : (std::fabs(normal[1]) <= std::fabs(normal[2]) ? 1 : 2);
+    axes[0] = unit(cross(normal, axes[least]));
+    axes[1] = cross(normal, axes[0]);
+    near = near_surface(v, length);
+  }
+  const int directions = sliding ? 2 : 3;
+  bool any = false;
+  for (double step = 0.25 * length; step > 0.01 * length; step *= 0.5) {
+    bool better = true;
+    for (int moves = 0; better && moves < 16; ++moves) {
+      better = false;
+      for (int axis = 0; axis < directions; ++axis)
+        for (double sign : {-1.0, 1.0}) {
+          const Point here = p_[v];
+          const double volume_before = sliding ? volume_around(v) : 0.0;
+          Point there = here + (sign * step) * axes[axis];
+          p_[v] = sliding ? surface_->closest(there) : there;
+          const Score t = judge(v, best.worst);
+          // Better: the sum of 1/q down, the worst not down, the limits kept.
+          if (t.valid && t.energy < best.energy && t.solid_worst >= solid_limit && fold_at(v) <= fold_limit &&
+              hexes_valid_at(v) &&
+              (!sliding ||
+               (t.poor <= best.poor && surface_kept(v, normal, cos_limit, volume_before) && stays_near(v, near)))) {
+            if (sliding) volume_ += volume_around(v) - volume_before;
+            best = t, better = any = true;
+          } else {
+            p_[v] = here;
+          }
+        }
+    }
+  }
+  return any ? Outcome::moved : Outcome::stayed;
+}
+
+}  // namespace
+
+OptimizeStats optimize_vertices(MixedMesh& mesh, const OptimizeOptions& options, const Surface* onto) {
+  const auto t0 = std::chrono::steady_clock::now();
+  OptimizeStats stats;
+  stats.worst_before = stats.worst_after = worst_cell(mesh);
+  if (options.sweeps <= 0 || mesh.cells.empty()) return stats;
+  std::vector<char> moved(mesh.points.size(), 0), seen(mesh.points.size(), 0);
+  VertexMover(mesh, options, onto).sweeps(seen, moved);
   stats.worst_after = worst_cell(mesh);
   stats.moved = static_cast<std::size_t>(std::count(moved.begin(), moved.end(), 1));
   stats.vertices = static_cast<std::size_t>(std::count(seen.begin(), seen.end(), 1));
+  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return stats;
+}
+
+OptimizeStats optimize_mesh(MixedMesh& mesh, const OptimizeOptions& options, const Surface* onto) {
+  if (options.sweeps <= 0) return optimize_vertices(mesh, options, onto);
+  const auto t0 = std::chrono::steady_clock::now();
+  const double worst = worst_cell(mesh);
+  const std::size_t flips = flip_tets(mesh, options.below);
+  OptimizeStats stats = optimize_vertices(mesh, options, onto);
+  stats.flips = flips + flip_tets(mesh, options.below);
+  stats.worst_before = worst;
+  stats.worst_after = worst_cell(mesh);
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return stats;
 }

@@ -92,6 +92,7 @@ ordered_json recombination_json(const RecombineStats& rs) {
 ordered_json optimization_json(const OptimizeStats& os) {
   return ordered_json{{"vertices", os.vertices},
                       {"moved", os.moved},
+                      {"flips", os.flips},
                       {"worst_before", os.worst_before},
                       {"worst_after", os.worst_after}};
 }

@@ -59,8 +59,8 @@ void recombination_lines(std::ostream& o, const RecombineStats& s, const Optimiz
     << " pyramids on boundary quads, " << s.octahedron_pyramids << " octahedra made two\n"
     << "recombination time: candidates " << s.seconds_candidates << " s, conflicts " << s.seconds_conflicts
     << " s, selection " << s.seconds_selection << " s, conformity " << s.seconds_conformity << " s\n";
-  if (opt.vertices > 0)
-    o << "optimization: " << opt.moved << " of " << opt.vertices
+  if (opt.vertices > 0 || opt.flips > 0)
+    o << "optimization: " << opt.flips << " tetrahedron flips, " << opt.moved << " of " << opt.vertices
       << " vertices near poor cells moved; worst scaled Jacobian " << opt.worst_before << " -> " << opt.worst_after
       << "\n";
   o << "time:";

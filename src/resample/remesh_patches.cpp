@@ -58,9 +58,10 @@ void fix_corners(const Mesh& m, Mesh::Property_map<EdgeIndex, bool> feature,
 
 // Every vertex that moved put back exactly on the input: on the nearest input feature edge when it is on a feature,
 // else on the nearest input triangle. The remeshing's own projection leaves the vertices of its last collapses and
-// those sliding along a constraint on the chords between them.
-void project_onto_input(const Surface& s, const std::vector<int>& patch, Mesh& m,
-                        Mesh::Property_map<EdgeIndex, bool> feature, Mesh::Property_map<VertexIndex, bool> fixed) {
+// those sliding along a constraint on the chords between them; and a constrained vertex is not always where it was
+// (the repair of the needles collapses onto either end), so a vertex is judged by where it is, not by its flag.
+void project_onto_input(const Surface& s, const std::vector<int>& patch, const Surface& base, Mesh& m,
+                        Mesh::Property_map<EdgeIndex, bool> feature) {
   using Tri = Kernel::Triangle_3;
   using Seg = Kernel::Segment_3;
   std::vector<Tri> tris;
@@ -85,7 +86,10 @@ void project_onto_input(const Surface& s, const std::vector<int>& patch, Mesh& m
   SegTree on_segments(segs.begin(), segs.end());
   if (!segs.empty()) on_segments.accelerate_distance_queries();
   for (VertexIndex v : m.vertices()) {
-    if (fixed[v]) continue;
+    const auto& x = m.point(v);
+    if (v.idx() < base.points.size() && x.x() == base.points[v.idx()][0] && x.y() == base.points[v.idx()][1] &&
+        x.z() == base.points[v.idx()][2])
+      continue;
     bool on_feature = false;
     for (auto h : CGAL::halfedges_around_target(m.halfedge(v), m)) on_feature |= feature[m.edge(h)];
     m.point(v) =
@@ -141,7 +145,7 @@ Surface remesh_patches(const Surface& s, const RemeshRequest& request) {
   PMP::experimental::remove_almost_degenerate_faces(
       remeshed, m, std::cos(160.0 * M_PI / 180.0), 4.0, 0.5 * request.target,
       CGAL::parameters::edge_is_constrained_map(feature).vertex_is_constrained_map(fixed));
-  project_onto_input(*request.input, request.input_patch, m, feature, fixed);
+  project_onto_input(*request.input, request.input_patch, s, m, feature);
   m.collect_garbage();
   Surface out;
   out.points.reserve(m.number_of_vertices());
