@@ -12,6 +12,7 @@
 #include "fixtures.hpp"
 #include "hexdom/io.hpp"
 #include "hexdom/pipeline.hpp"
+#include "hexdom/stats.hpp"
 
 namespace {
 
@@ -101,7 +102,13 @@ TEST(Reliability, NearlyTouchingCubesAreMeshedOrRefusedByName) {
   const fs::path out = fs::temp_directory_path() / ("hexdom_gap_" + std::to_string(::getpid()) + ".vtu");
   const CommandResult r = run_hexdom("mesh -q " + path + " -o " + out.string());
   if (r.code == 0) {
-    EXPECT_EQ(run_hexdom("stats " + out.string()).code, 0);
+    // Meshed: a mesh a solver takes, filling both cubes (not one of them, not the gap twice).
+    hexdom::SurfaceReport input;
+    hexdom::read_valid_surface(path, &input);
+    const hexdom::MeshStats s = hexdom::compute_stats(hexdom::read_mesh(out.string()));
+    EXPECT_TRUE(s.valid());
+    EXPECT_TRUE(s.conforming());
+    EXPECT_NEAR(s.volume, input.volume, 5e-3 * input.volume);
     fs::remove(out);
     return;
   }

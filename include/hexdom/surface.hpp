@@ -1,4 +1,4 @@
-// A closed triangulated surface: the input of the whole pipeline. Plain data, no algorithms.
+// A closed triangulated surface: the input of the whole pipeline. Plain data, and its measures.
 #pragma once
 #include <array>
 #include <string>
@@ -23,5 +23,16 @@ inline Vec3 area_normal(const Surface& s, const Triangle& x) {
 }
 
 inline double triangle_area(const Surface& s, int t) { return 0.5 * norm(area_normal(s, s.triangles[t])); }
+
+// The volume a closed, outward surface encloses, about the centre of its bounding box: about the origin, a part far
+// from it loses its volume to cancellation.
+inline double enclosed_volume(const Surface& s) {
+  BoundingBox box;
+  for (const Point& q : s.points) box.add(q);
+  const Point c = 0.5 * (box.min + box.max);
+  double volume = 0;
+  for (const Triangle& t : s.triangles) volume += det3(s.points[t[0]] - c, s.points[t[1]] - c, s.points[t[2]] - c) / 6;
+  return volume;
+}
 
 }  // namespace hexdom

@@ -47,6 +47,21 @@ Vec3 unit(const Vec3& v) {
   return l > 0 ? (1.0 / l) * v : Vec3{0, 0, 0};
 }
 
+// Where the boundary faces at v look: their mean direction, and the least cosine of one of them to it.
+struct Facing {
+  Vec3 normal{0, 0, 0};
+  double least_cos = 1.0;
+};
+Facing facing(const std::vector<Point>& p, const FaceMatching& faces, const AroundVertex& boundary_at, std::size_t v) {
+  Facing f;
+  for (std::size_t k = boundary_at.off[v]; k < boundary_at.off[v + 1]; ++k)
+    f.normal = f.normal + unit(face_normal(p, faces.boundary[boundary_at.at[k]]));
+  f.normal = unit(f.normal);
+  for (std::size_t k = boundary_at.off[v]; k < boundary_at.off[v + 1]; ++k)
+    f.least_cos = std::min(f.least_cos, dot(unit(face_normal(p, faces.boundary[boundary_at.at[k]])), f.normal));
+  return f;
+}
+
 // The quality under which a cell counts as poor (what `hexdom stats` and the docs' tables count): a sliding vertex's
 // move may not add one. On a boundary kept at its input's resolution the sum of 1/q falls by many cells rising a
 // little while others fall under it (TR12J: 10.9 -> 14.7 % of the cells below 0.1 without this rule).
@@ -74,19 +89,14 @@ std::vector<Mobility> mobility(const MixedMesh& m, const FaceMatching& faces, co
   const double cos_smooth = std::cos(smooth_degrees * pi / 180.0);
   for (std::size_t v = 0; v < m.points.size(); ++v) {
     if (mob[v] != Mobility::on_surface) continue;
-    Vec3 mean{0, 0, 0};
     int patch = -1;
     bool one_patch = true;
     for (std::size_t k = boundary_at.off[v]; k < boundary_at.off[v + 1]; ++k) {
-      const CellFace& f = faces.boundary[boundary_at.at[k]];
-      const auto it = patch_of.find(f.key);
+      const auto it = patch_of.find(faces.boundary[boundary_at.at[k]].key);
       one_patch = one_patch && it != patch_of.end() && (patch < 0 || it->second == patch);
       if (it != patch_of.end()) patch = it->second;
-      mean = mean + unit(face_normal(m.points, f));
     }
-    for (std::size_t k = boundary_at.off[v]; k < boundary_at.off[v + 1] && one_patch; ++k)
-      one_patch = dot(unit(face_normal(m.points, faces.boundary[boundary_at.at[k]])), unit(mean)) >= cos_smooth;
-    if (!one_patch) mob[v] = Mobility::fixed;
+    if (!one_patch || facing(m.points, faces, boundary_at, v).least_cos < cos_smooth) mob[v] = Mobility::fixed;
   }
   return mob;
 }
@@ -114,14 +124,6 @@ double mesh_volume(const MixedMesh& mesh) {
   double v = 0;
   for (const Cell& c : mesh.cells) v += cell_volume(mesh, c);
   return v;
-}
-
-// Integral of x·n over the surface / 3 (the divergence theorem): what a closed, outward surface encloses.
-double enclosed_volume(const Surface& s) {
-  double v = 0;
-  for (const Triangle& t : s.triangles)
-    v += det3(s.points[t[0]] - Point{0, 0, 0}, s.points[t[1]] - Point{0, 0, 0}, s.points[t[2]] - Point{0, 0, 0});
-  return v / 6.0;
 }
 
 // The pattern search of optimize_vertices, its state and its limits.
@@ -153,6 +155,7 @@ class VertexMover {
     if (onto) {
       surface_ = std::make_unique<NearestOnTriangles>(onto->points, onto->triangles);
       target_volume_ = enclosed_volume(*onto);
+      reference_ = onto->points;
     } else {
       std::vector<Triangle> own;
       for (const CellFace& f : faces_.boundary) {
@@ -161,10 +164,9 @@ class VertexMover {
       }
       surface_ = std::make_unique<NearestOnTriangles>(p_, own);
       target_volume_ = volume_;
-      for (const Triangle& t : own)
-        for (int v : t) reference_.push_back(p_[v]);
+      for (std::size_t v = 0; v < p_.size(); ++v)
+        if (boundary_at_.size(v) > 0) reference_.push_back(p_[v]);
     }
-    if (onto) reference_ = onto->points;
     references_ = std::make_unique<NearestPoints>(reference_);
     volume_slack_ = std::max(std::fabs(volume_ - target_volume_), 1e-4 * std::fabs(target_volume_));
   }
@@ -177,7 +179,6 @@ class VertexMover {
       std::size_t moved_now = 0;
       for (std::size_t v = 0; v < p_.size(); ++v) {
         if (mobility_[v] == Mobility::fixed || around_.size(v) == 0 || !stale[v]) continue;
-        if (mobility_[v] == Mobility::on_surface && !surface_) continue;
         stale[v] = 0;
         switch (search(v)) {
           case Outcome::not_poor:
@@ -262,12 +263,11 @@ class VertexMover {
   }
 
   // For a sliding vertex: its boundary faces still face within `smooth_degrees` of where its surface faced, or no
-  // further from it than they did (a move never folds the surface), and the volume within its slack.
-  bool surface_kept(std::size_t v, const Vec3& normal, double cos_limit, double volume_before) const {
+  // further from it than they did (a move never folds the surface).
+  bool faces_kept(std::size_t v, const Vec3& normal, double cos_limit) const {
     for (std::size_t k = boundary_at_.off[v]; k < boundary_at_.off[v + 1]; ++k)
       if (dot(unit(face_normal(p_, faces_.boundary[boundary_at_.at[k]])), normal) < cos_limit) return false;
-    const double after = volume_ + volume_around(v) - volume_before;
-    return std::fabs(after - target_volume_) <= volume_slack_;
+    return true;
   }
 
   // The distance from x to the boundary faces at v (a quad as two triangles).
@@ -336,13 +336,12 @@ VertexMover::Outcome VertexMover::search(std::size_t v) {
   std::array<Vec3, 3> axes{Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
   Vec3 normal{0, 0, 0};
   Near near;
-  double cos_limit = std::cos(smooth_degrees * pi / 180.0);
+  double cos_limit = 0, volume_here = 0;
   if (sliding) {
-    for (std::size_t k = boundary_at_.off[v]; k < boundary_at_.off[v + 1]; ++k)
-      normal = normal + unit(face_normal(p_, faces_.boundary[boundary_at_.at[k]]));
-    normal = unit(normal);
-    for (std::size_t k = boundary_at_.off[v]; k < boundary_at_.off[v + 1]; ++k)
-      cos_limit = std::min(cos_limit, dot(unit(face_normal(p_, faces_.boundary[boundary_at_.at[k]])), normal));
+    const Facing f = facing(p_, faces_, boundary_at_, v);
+    normal = f.normal;
+    cos_limit = std::min(std::cos(smooth_degrees * pi / 180.0), f.least_cos);
+    volume_here = volume_around(v);
     const int least = std::fabs(normal[0]) <= std::fabs(normal[1]) && std::fabs(normal[0]) <= std::fabs(normal[2])
                           ? 0
                           : (std::fabs(normal[1]) <= std::fabs(normal[2]) ? 1 : 2);
@@ -350,6 +349,13 @@ VertexMover::Outcome VertexMover::search(std::size_t v) {
     axes[1] = cross(normal, axes[0]);
     near = near_surface(v, length);
   }
+  // The slide's own rules, asked of a trial that wins on the score; `volume_there` set when the faces are kept.
+  double volume_there = 0;
+  auto slide_kept = [&](const Score& t) {
+    if (t.poor > best.poor || !faces_kept(v, normal, cos_limit) || !stays_near(v, near)) return false;
+    volume_there = volume_around(v);
+    return std::fabs(volume_ + volume_there - volume_here - target_volume_) <= volume_slack_;
+  };
   const int directions = sliding ? 2 : 3;
   bool any = false;
   for (double step = 0.25 * length; step > 0.01 * length; step *= 0.5) {
@@ -359,16 +365,13 @@ VertexMover::Outcome VertexMover::search(std::size_t v) {
       for (int axis = 0; axis < directions; ++axis)
         for (double sign : {-1.0, 1.0}) {
           const Point here = p_[v];
-          const double volume_before = sliding ? volume_around(v) : 0.0;
           Point there = here + (sign * step) * axes[axis];
           p_[v] = sliding ? surface_->closest(there) : there;
           const Score t = judge(v, best.worst);
           // Better: the sum of 1/q down, the worst not down, the limits kept.
           if (t.valid && t.energy < best.energy && t.solid_worst >= solid_limit && fold_at(v) <= fold_limit &&
-              hexes_valid_at(v) &&
-              (!sliding ||
-               (t.poor <= best.poor && surface_kept(v, normal, cos_limit, volume_before) && stays_near(v, near)))) {
-            if (sliding) volume_ += volume_around(v) - volume_before;
+              hexes_valid_at(v) && (!sliding || slide_kept(t))) {
+            if (sliding) volume_ += volume_there - volume_here, volume_here = volume_there;
             best = t, better = any = true;
           } else {
             p_[v] = here;
@@ -381,13 +384,18 @@ VertexMover::Outcome VertexMover::search(std::size_t v) {
 
 }  // namespace
 
-OptimizeStats optimize_vertices(MixedMesh& mesh, const OptimizeOptions& options, const Surface* onto) {
+namespace {
+
+// The rounds asked for, timed, with the mesh's worst cell before and after; `flips`: the flip rounds around the moves.
+OptimizeStats optimize(MixedMesh& mesh, const OptimizeOptions& options, const Surface* onto, bool flips) {
   const auto t0 = std::chrono::steady_clock::now();
   OptimizeStats stats;
   stats.worst_before = stats.worst_after = worst_cell(mesh);
   if (options.sweeps <= 0 || mesh.cells.empty()) return stats;
+  if (flips) stats.flips = flip_tets(mesh, options.below);
   std::vector<char> moved(mesh.points.size(), 0), seen(mesh.points.size(), 0);
   VertexMover(mesh, options, onto).sweeps(seen, moved);
+  if (flips) stats.flips += flip_tets(mesh, options.below);
   stats.worst_after = worst_cell(mesh);
   stats.moved = static_cast<std::size_t>(std::count(moved.begin(), moved.end(), 1));
   stats.vertices = static_cast<std::size_t>(std::count(seen.begin(), seen.end(), 1));
@@ -395,17 +403,14 @@ OptimizeStats optimize_vertices(MixedMesh& mesh, const OptimizeOptions& options,
   return stats;
 }
 
+}  // namespace
+
+OptimizeStats optimize_vertices(MixedMesh& mesh, const OptimizeOptions& options, const Surface* onto) {
+  return optimize(mesh, options, onto, false);
+}
+
 OptimizeStats optimize_mesh(MixedMesh& mesh, const OptimizeOptions& options, const Surface* onto) {
-  if (options.sweeps <= 0) return optimize_vertices(mesh, options, onto);
-  const auto t0 = std::chrono::steady_clock::now();
-  const double worst = worst_cell(mesh);
-  const std::size_t flips = flip_tets(mesh, options.below);
-  OptimizeStats stats = optimize_vertices(mesh, options, onto);
-  stats.flips = flips + flip_tets(mesh, options.below);
-  stats.worst_before = worst;
-  stats.worst_after = worst_cell(mesh);
-  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return stats;
+  return optimize(mesh, options, onto, true);
 }
 
 }  // namespace hexdom

@@ -93,17 +93,6 @@ struct Attempt {
   }
 };
 
-// The volume a closed surface encloses, about the centre of its bounding box: about the origin, a part far from it
-// loses its volume to cancellation.
-inline double enclosed_volume(const Surface& s) {
-  BoundingBox box;
-  for (const Point& q : s.points) box.add(q);
-  const Point c = 0.5 * (box.min + box.max);
-  double volume = 0;
-  for (const Triangle& t : s.triangles) volume += det3(s.points[t[0]] - c, s.points[t[1]] - c, s.points[t[2]] - c) / 6;
-  return volume;
-}
-
 void sample_curves(Attempt& a);
 void keep_patch(Attempt& a, int p, const std::vector<int>& tris);
 void resample_patch(Attempt& a, int p, const std::vector<int>& tris);

@@ -67,7 +67,7 @@ void remesh_kept(const Surface& s, const FeatureGraph& features, const FeatureGr
     request.selected.assign(s.triangles.size(), 1);
     request.patch = features.patch;
   }
-  const double volume_in = resampling::enclosed_volume(s), volume_base = resampling::enclosed_volume(base);
+  const double volume_in = enclosed_volume(s), volume_base = enclosed_volume(base);
   Surface input_copy = s;
   const SurfaceReport input_report = check_surface(input_copy);
   auto euler = [](const SurfaceReport& x) {

@@ -3,7 +3,6 @@
 #include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
@@ -13,6 +12,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/nearest.hpp"
 #include "hexdom/defaults.hpp"
 #include "hexdom/error.hpp"
 
@@ -62,27 +62,21 @@ void fix_corners(const Mesh& m, Mesh::Property_map<EdgeIndex, bool> feature,
 // (the repair of the needles collapses onto either end), so a vertex is judged by where it is, not by its flag.
 void project_onto_input(const Surface& s, const std::vector<int>& patch, const Surface& base, Mesh& m,
                         Mesh::Property_map<EdgeIndex, bool> feature) {
-  using Tri = Kernel::Triangle_3;
   using Seg = Kernel::Segment_3;
-  std::vector<Tri> tris;
   std::vector<Seg> segs;
   auto at = [&](int v) { return Kernel::Point_3(s.points[v][0], s.points[v][1], s.points[v][2]); };
   std::map<std::array<int, 2>, int> first_patch;
   for (std::size_t t = 0; t < s.triangles.size(); ++t) {
     const Triangle& x = s.triangles[t];
-    tris.emplace_back(at(x[0]), at(x[1]), at(x[2]));
     for (int k = 0; k < 3; ++k) {
       const std::array<int, 2> e{std::min(x[k], x[(k + 1) % 3]), std::max(x[k], x[(k + 1) % 3])};
       const auto [it, fresh] = first_patch.emplace(e, patch[t]);
       if (!fresh && it->second != patch[t]) segs.emplace_back(at(e[0]), at(e[1]));
     }
   }
-  using TriTree = CGAL::AABB_tree<
-      CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, std::vector<Tri>::const_iterator>>>;
   using SegTree = CGAL::AABB_tree<
       CGAL::AABB_traits<Kernel, CGAL::AABB_segment_primitive<Kernel, std::vector<Seg>::const_iterator>>>;
-  TriTree on_triangles(tris.begin(), tris.end());
-  on_triangles.accelerate_distance_queries();
+  const NearestOnTriangles on_triangles(s.points, s.triangles);
   SegTree on_segments(segs.begin(), segs.end());
   if (!segs.empty()) on_segments.accelerate_distance_queries();
   for (VertexIndex v : m.vertices()) {
@@ -92,8 +86,12 @@ void project_onto_input(const Surface& s, const std::vector<int>& patch, const S
       continue;
     bool on_feature = false;
     for (auto h : CGAL::halfedges_around_target(m.halfedge(v), m)) on_feature |= feature[m.edge(h)];
-    m.point(v) =
-        on_feature && !segs.empty() ? on_segments.closest_point(m.point(v)) : on_triangles.closest_point(m.point(v));
+    if (on_feature && !segs.empty()) {
+      m.point(v) = on_segments.closest_point(x);
+    } else {
+      const Point c = on_triangles.closest({x.x(), x.y(), x.z()});
+      m.point(v) = Kernel::Point_3(c[0], c[1], c[2]);
+    }
   }
 }
 
