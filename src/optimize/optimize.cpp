@@ -63,8 +63,8 @@ Facing facing(const std::vector<Point>& p, const FaceMatching& faces, const Arou
 }
 
 // The quality under which a cell counts as poor (what `hexdom stats` and the docs' tables count): a sliding vertex's
-// move may not add one. On a boundary kept at its input's resolution the sum of 1/q falls by many cells rising a
-// little while others fall under it (TR12J: 10.9 -> 14.7 % of the cells below 0.1 without this rule).
+// move may not add one. On a boundary kept at its input's resolution the sum of 1/q can fall by many cells rising a
+// little while one falls under 0.1 (TR12J: 14.7 % of the cells below 0.1 without this rule, 13.9 % with it).
 constexpr double poor_quality = 0.1;
 
 // Boundary faces further apart than this in direction are a feature: their vertex does not slide.
