@@ -37,6 +37,10 @@ set(HEXDOM_VTK_PICTURE_MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOImage
   VTK::InteractionStyle)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOImage FiltersExtraction FiltersGeometry FiltersVerdict
   RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType InteractionStyle)
+# OpenCASCADE: the CAD readers (hexdom_cad).
+find_package(OpenCASCADE REQUIRED CONFIG)
+set(HEXDOM_OCCT_LIBRARIES TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKShHealing TKMesh
+  TKBO TKXSBase TKSTEPBase TKSTEP TKIGES)
 find_package(X11 REQUIRED)  # the pictures check the display before VTK's X window would abort on a bad one
 
 # TetGen ships neither a CMake nor a pkg-config file.
@@ -66,6 +70,7 @@ endfunction()
 # hexdom_core: every stage and the in-memory API (hexdom/pipeline.hpp); no file formats, no VTK, no X11.
 add_library(hexdom_core
   src/core/faces.cpp
+  src/core/groups.cpp
   src/core/inside.cpp
   src/core/mixed_mesh.cpp
   src/core/nearest.cpp
@@ -86,6 +91,7 @@ add_library(hexdom_core
   src/resample/patch_charts.cpp
   src/resample/patch_cuts.cpp
   src/resample/patch_map.cpp
+  src/resample/onto_geometry.cpp
   src/resample/patch_triangulation.cpp
   src/resample/resample_measures.cpp
   src/field/frame.cpp
@@ -103,6 +109,7 @@ add_library(hexdom_core
   src/recombine/recombine.cpp
   src/recombine/select.cpp
   src/optimize/optimize.cpp
+  src/optimize/snap_boundary.cpp
   src/optimize/tet_flips.cpp
   src/report/json.cpp
   src/report/summary.cpp
@@ -113,6 +120,18 @@ target_compile_definitions(hexdom_core PUBLIC HEXDOM_VERSION="${PROJECT_VERSION}
 target_link_libraries(hexdom_core
   PUBLIC TBB::tbb
   PRIVATE CGAL::CGAL CGAL::TBB_support Eigen3::Eigen nlohmann_json::nlohmann_json hexdom::tetgen)
+
+# hexdom_cad: STEP, IGES and BREP through OpenCASCADE, triangulated, with the model for exact projection.
+add_library(hexdom_cad
+  src/cad/exact_geometry.cpp
+  src/cad/heal_model.cpp
+  src/cad/read_cad.cpp
+  src/cad/read_model.cpp
+  src/cad/triangulate.cpp
+)
+hexdom_library_settings(hexdom_cad)
+target_include_directories(hexdom_cad SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_link_libraries(hexdom_cad PUBLIC hexdom_core PRIVATE ${HEXDOM_OCCT_LIBRARIES})
 
 # hexdom_io: the readers and writers, and the commands on files (hexdom/pipeline_files.hpp).
 add_library(hexdom_io
@@ -135,7 +154,7 @@ add_library(hexdom_io
   src/pipeline_files.cpp
 )
 hexdom_library_settings(hexdom_io)
-target_link_libraries(hexdom_io PUBLIC hexdom_core PRIVATE ${HEXDOM_VTK_IO_MODULES})
+target_link_libraries(hexdom_io PUBLIC hexdom_core PRIVATE hexdom_cad ${HEXDOM_VTK_IO_MODULES})
 vtk_module_autoinit(TARGETS hexdom_io MODULES ${HEXDOM_VTK_IO_MODULES})
 
 # hexdom_picture: cut views rendered by VTK, headless through Xvfb.

@@ -192,6 +192,23 @@ void set_size(const std::string& text, hexdom::MeshOptions& o) {
     o.size = v;
 }
 
+// `--group NAME=ID,ID,...`: the boundary groups with these ids merged into one named NAME.
+void add_group(const std::string& text, hexdom::MeshOptions& o) {
+  const auto refuse = [&] {
+    throw CLI::ValidationError("--group", "'" + text + "': expected NAME=ID,ID,... (ids as the output names them)");
+  };
+  const std::size_t eq = text.find('=');
+  if (eq == 0 || eq == std::string::npos || eq + 1 == text.size()) refuse();
+  hexdom::GroupMerge m;
+  m.name = text.substr(0, eq);
+  std::istringstream in(text.substr(eq + 1));
+  for (std::string id; std::getline(in, id, ',');) {
+    if (id.empty() || id.size() > 9 || id.find_first_not_of("0123456789") != std::string::npos) refuse();
+    m.ids.push_back(std::stoi(id));
+  }
+  o.groups.push_back(m);
+}
+
 void write_report(const std::string& path, const std::string& text) {
   hexdom::write_atomically(path, [&](const std::string& tmp) { return hexdom::write_bytes(tmp, text + "\n"); });
 }
@@ -436,6 +453,13 @@ void add_mesh(CLI::App& app, Commands& c) {
                      "Sizes from a .msh ($NodeData \"size\") or .vtu (point array \"size\") file, on any mesh or "
                      "points; the smaller of it and --size applies");
   c.mesh->add_option("--feature-angle", c.mesh_args.options.feature_angle, angle_help())->check(range(0.0, 180.0));
+  c.mesh->add_option_function<std::vector<std::string>>(
+      "--group",
+      [&c](const std::vector<std::string>& v) {
+        for (const std::string& g : v) add_group(g, c.mesh_args.options);
+      },
+      "NAME=ID,ID,...: these boundary groups (CAD faces, the input's physical surfaces, or else the smooth patches; "
+      "ids as the output names them) become one group called NAME; repeatable");
   c.mesh
       ->add_option("--max-cells", c.mesh_args.options.max_cells,
                    "Refuse, before any work, a size estimated to make more cells (volume / h^3; default " +

@@ -51,6 +51,31 @@ Surface validated(const Surface& surface, SurfaceReport& report, double feature_
   return checked_surface(surface, report, check, name);
 }
 
+// Per feature patch, the input's group it lies in (patch borders are feature curves, so each has one); the patch
+// itself when the input has no groups.
+std::vector<int> input_group_of(const Surface& surface, const FeatureGraph& features) {
+  std::vector<int> group(static_cast<std::size_t>(features.patch_count));
+  for (std::size_t p = 0; p < group.size(); ++p) group[p] = static_cast<int>(p);
+  if (!surface.patch.empty())
+    for (std::size_t t = 0; t < surface.triangles.size(); ++t) group[features.patch[t]] = surface.patch[t];
+  return group;
+}
+
+// A CAD model's triangulation replaced by one remeshed isotropically at a share of h and put back on the model,
+// when that is a valid solid (frame.step's thin walls cross: its BRepMesh triangles are kept). Measured on
+// t20_data.step: 49.8 % of the volume in hexahedra from BRepMesh's triangles, 59.3 % from these.
+void even_on_geometry(Surface& surface, FeatureGraph& features, MeshResult& r, const MeshOptions& o) {
+  Surface even = remesh_on_geometry(surface, features, defaults::cad_remesh_share * r.size);
+  const SurfaceReport report = check_surface(even, {});
+  if (!report.valid()) {
+    r.cad_note = "the model's triangulation kept: remeshed at " + std::to_string(defaults::cad_remesh_share) +
+                 " h it is not a valid solid (" + report.refusal + ")";
+    return;
+  }
+  surface = std::move(even);
+  features = detect_features(surface, o.feature_angle);
+}
+
 // The optimization after a recombination, held to the limits that recombination used.
 OptimizeStats optimize_recombined(MixedMesh& mesh, OptimizeOptions optimize, const RecombineOptions& recombined,
                                   const Surface* onto = nullptr) {
@@ -237,11 +262,18 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   Stopwatch clock(r.timings);
 
   say("validating " + name);
-  const Surface surface = validated(input, r.surface, options.feature_angle, name);
+  Surface surface = validated(input, r.surface, options.feature_angle, name);
   clock.lap(Stage::validate);
   FeatureGraph features = detect_features(surface, options.feature_angle);
   const std::unique_ptr<SizeField> sizes = size_field_of(surface, features, options, r, name, say);
   clock.lap(Stage::size_field);  // with the features, which the curvature source needs
+  if (surface.exact && options.boundary != BoundaryMode::keep) even_on_geometry(surface, features, r, options);
+  // The stages number the boundary by feature patch; the optimization and the output by the input's groups (a CAD
+  // model's faces), the output merged as asked.
+  GroupNames patch_names = surface.patch_names;
+  const std::vector<int> group_of = input_group_of(surface, features);
+  const std::vector<int> merged_of = merge_groups(group_of, options.groups, patch_names);
+  surface.patch = features.patch;
   const SizeField& field_sizes = *sizes;
   const std::function<double(const Point&)> size_at =
       field_sizes.uniform() ? std::function<double(const Point&)>{}
@@ -268,6 +300,7 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
       if (b.kept_patches) say(std::string("boundary ") + boundary_outcome_name(r.boundary) + ": " + b.why_not);
       if (b.min_step < 0.99) say(spacing_note(b));
       resampled = std::move(b.surface);
+      if (surface.exact) r.snap_before = snap_to_geometry(resampled, *surface.exact, group_of);
       boundary = &resampled;
       features = detect_features(resampled, options.feature_angle);
       cross = solve_cross_field(resampled, features);
@@ -322,13 +355,19 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   RecombineOptions recombine_options = options.recombine;
   recombine_options.progress = fraction_of(progress, recombining);
   r.mesh = recombine(tets.mesh, recombine_options, &r.recombination);
+  for (BoundaryFace& f : r.mesh.boundary) f.patch = group_of[static_cast<std::size_t>(f.patch)];
   tets.mesh = TetMesh{};
   give_back_freed_memory();  // the recombination's candidates and lists, before the statistics and the writer
   clock.lap(Stage::recombine);
   // Labelled before the optimization moves points: labels are found by coordinates, and kept by index after.
   label_points(r, *boundary, boundary_smoothness, inserted);
   r.optimization = optimize_recombined(r.mesh, options.optimize, options.recombine, &surface);
+  if (surface.exact) r.snap = snap_to_geometry(r.mesh, *surface.exact);
   clock.lap(Stage::optimization);
+  std::map<int, int> merged;
+  for (std::size_t p = 0; p < group_of.size(); ++p) merged[group_of[p]] = merged_of[p];
+  for (BoundaryFace& f : r.mesh.boundary) f.patch = merged.at(f.patch);
+  r.mesh.patch_names = std::move(patch_names);
   r.stats = compute_stats(r.mesh);
   clock.lap(Stage::statistics);
   require_solver_ready(r.stats, options.recombine);

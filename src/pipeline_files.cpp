@@ -58,14 +58,21 @@ SurfaceResult surface_file(const std::string& input, const std::string& output, 
 RecombineResult recombine_file(const std::string& input, const std::string& output, const RecombineRunOptions& options,
                                const WriteOptions& write, const Progress& progress) {
   if (progress) progress("reading " + input, -1.0);
-  RecombineResult r = read_then([&] { return tet_mesh_of(read_mesh(input), input); },
-                                [&](const TetMesh& t) {
-                                  try {
-                                    return recombine_tets(t, options, progress);
-                                  } catch (const Error& e) {
-                                    throw named(input, e);
-                                  }
-                                });
+  GroupNames patch_names, region_names;  // the input's, for the output's groups
+  RecombineResult r = read_then(
+      [&] {
+        const MixedMesh m = read_mesh(input);
+        patch_names = m.patch_names, region_names = m.region_names;
+        return tet_mesh_of(m, input);
+      },
+      [&](const TetMesh& t) {
+        try {
+          return recombine_tets(t, options, progress);
+        } catch (const Error& e) {
+          throw named(input, e);
+        }
+      });
+  r.mesh.patch_names = std::move(patch_names), r.mesh.region_names = std::move(region_names);
   write_mesh(r.mesh, output, write);
   return r;
 }

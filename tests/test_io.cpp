@@ -216,7 +216,6 @@ TEST(SurfaceIO, UnreadableInputsSayWhy) {
   EXPECT_EQ(code_of((d / "garbage.off").string()), ExitCode::unreadable_input);
   EXPECT_EQ(code_of((d / "truncated.msh").string()), ExitCode::unreadable_input);
   EXPECT_EQ(code_of((d / "nan.obj").string()), ExitCode::unreadable_input);
-  EXPECT_EQ(code_of(fixtures::data("real/t20_data.step")), ExitCode::unreadable_input);
 }
 
 // A mesh with one cell of each kind, in several regions, plus boundary faces on two patches.
@@ -334,14 +333,9 @@ TEST(MeshIO, MeshioReadsOurFiles) {
     o.binary = binary;
     if (name.find("22") != std::string::npos) o.msh_version = MshVersion::v22;
     write_mesh(m, (d / name).string(), o);
-    const std::string cmd = "/usr/bin/python3 " + script + " " + (d / name).string() + " 2>&1";
-    FILE* pipe = ::popen(cmd.c_str(), "r");
-    ASSERT_NE(pipe, nullptr);
-    std::string out;
-    char buffer[256];
-    while (std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
-    const int rc = ::pclose(pipe);
-    ASSERT_EQ(rc, 0) << out;
+    const CommandResult c = run_python(script + " " + (d / name).string());
+    const std::string& out = c.out;
+    ASSERT_EQ(c.code, 0) << out;
     EXPECT_NE(out.find("hexahedron 1 positive"), std::string::npos) << name << ": " << out;
     EXPECT_NE(out.find("wedge 1 positive"), std::string::npos) << name << ": " << out;
     EXPECT_NE(out.find("pyramid 1 positive"), std::string::npos) << name << ": " << out;
@@ -374,14 +368,9 @@ TEST(MeshIO, AbaqusInpHasEveryCellAndItsSurfaces) {
   no_pyramid.boundary.resize(2);
   const std::string plain = (d / "no_pyramid.inp").string();
   write_mesh(no_pyramid, plain);
-  const std::string cmd =
-      "/usr/bin/python3 " + std::string(HEXDOM_SOURCE_DIR) + "/tests/meshio_check.py " + plain + " 2>&1";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string out;
-  char buffer[256];
-  while (std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
-  ASSERT_EQ(::pclose(pipe), 0) << out;
+  const CommandResult c = run_python(std::string(HEXDOM_SOURCE_DIR) + "/tests/meshio_check.py " + plain);
+  const std::string& out = c.out;
+  ASSERT_EQ(c.code, 0) << out;
   for (const char* want : {"hexahedron 1 positive", "wedge 1 positive", "tetra 1 positive"})
     EXPECT_NE(out.find(want), std::string::npos) << want << ": " << out;
 }

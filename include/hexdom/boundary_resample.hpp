@@ -46,7 +46,7 @@ struct ResampledBoundary {
   std::size_t added_input_vertices = 0;  // input vertices made points (max_deviation)
   double min_step = 1;         // the smallest step taken on a bending curve or a curved patch, in units of h (1: none)
   Point min_step_at{0, 0, 0};  // where it was taken
-  Surface surface;             // with `patch` per triangle
+  Surface surface;             // with `patch` per triangle: the feature patch it lies in
   std::vector<double> smoothness;  // per vertex (2D cross-field smoothness there)
   std::vector<int> order;          // per vertex: insertion order (curve points first, -1 for them)
   std::size_t curve_points = 0, patch_points = 0;
@@ -78,5 +78,15 @@ std::string spacing_note(const ResampledBoundary& resampled);
 
 ResampledBoundary resample_boundary(const Surface& surface, const FeatureGraph& features,
                                     const SurfaceCrossField& cross, const ResampleOptions& options);
+
+// Every vertex of a surface made from an exact geometry put on it: on the face of its triangles' patch, on the edge
+// two faces share, at the vertex more share (a chord error's move, far under the triangles' size). `group_of`: per
+// patch of the surface, the geometry's face. Returns the largest move.
+double snap_to_geometry(Surface& surface, const ExactGeometry& geometry, const std::vector<int>& group_of);
+
+// A surface remeshed isotropically at `target` edge length (CGAL, the feature curves kept) and, when it has an exact
+// geometry, put back on it; patches and names as the input's. For CAD input: BRepMesh's triangles follow each face's
+// parameter lines, long and thin on curved faces, and the resampling maps such patches into poorer point layouts.
+Surface remesh_on_geometry(const Surface& surface, const FeatureGraph& features, double target);
 
 }  // namespace hexdom

@@ -18,6 +18,13 @@ inline constexpr double curvature_angle = 0.0;
 inline constexpr double cells_across = 0.0;
 inline constexpr double finest_fraction = 0.05;
 
+// CAD input: the model triangulated (BRepMesh) at this chord error, a fraction of the bounding-box diagonal, and
+// this angle between neighbouring normals (radians); then remeshed isotropically at this share of h before the
+// boundary is resampled.
+inline constexpr double cad_deflection = 5e-4;
+inline constexpr double cad_angle = 0.25;
+inline constexpr double cad_remesh_share = 0.5;
+
 // Features: an edge is sharp when its two normals differ by more than this (degrees); a feature curve turning by
 // more than `corner_angle` at a vertex makes a corner there.
 inline constexpr double feature_angle = 35.0;

@@ -19,6 +19,7 @@ struct FeatureGraph {
   std::vector<char> is_corner;   // per vertex
 };
 
+// Edges between two of the surface's patches (when it has them) are feature edges whatever their angle.
 // `angle` in degrees (between adjacent normals); `corner_angle`: a curve turning by more than this at a vertex makes
 // it a corner.
 FeatureGraph detect_features(const Surface& surface, double angle = defaults::feature_angle,

@@ -12,11 +12,12 @@
 
 namespace hexdom {
 
-enum class FileFormat { unknown, stl, obj, off, ply, msh, vtu, step };
+enum class FileFormat { unknown, stl, obj, off, ply, msh, vtu, step, iges, brep };
 FileFormat detect_format(const std::string& path);  // throws if the file cannot be opened
 const char* format_name(FileFormat f);
 
-// Triangles of a surface file (STL, OBJ, OFF, PLY through CGAL; Gmsh .msh 2.2/4.1 ASCII or binary with ours).
+// Triangles of a surface file (STL, OBJ, OFF, PLY; Gmsh .msh 2.2/4.1 ASCII or binary), or of a CAD model (STEP,
+// IGES, BREP: read_cad, its patches the model's faces, the model kept in `exact`).
 // STL vertices are welded on exact coordinates. Quads are split along their shorter diagonal.
 Surface read_surface(const std::string& path);
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hexdom/geometry.hpp"
+#include "hexdom/groups.hpp"
 
 namespace hexdom {
 
@@ -36,6 +37,7 @@ struct MixedMesh {
   std::vector<Point> points;
   std::vector<Cell> cells;
   std::vector<BoundaryFace> boundary;
+  GroupNames patch_names, region_names;  // names of some of the patches and regions
 };
 
 // Topology of the reference cells in Gmsh order: faces listed with outward orientation (counter-clockwise seen from

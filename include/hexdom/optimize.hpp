@@ -55,4 +55,14 @@ std::size_t flip_tets(MixedMesh& mesh, double below);
 // flip frees vertices). `options.sweeps` 0: nothing.
 OptimizeStats optimize_mesh(MixedMesh& mesh, const OptimizeOptions& options = {}, const Surface* onto = nullptr);
 
+struct SnapStats {
+  std::size_t moved = 0;    // boundary vertices moved onto the geometry
+  std::size_t refused = 0;  // left where they were: the move would have spoilt a cell
+  double largest_move = 0, largest_left = 0;
+};
+
+// Every boundary vertex put on `geometry` (the patches of its boundary faces say where: a face, an edge, a vertex),
+// unless that inverts a cell or lowers the worst cell at it by more than 0.01 below 0.1.
+SnapStats snap_to_geometry(MixedMesh& mesh, const ExactGeometry& geometry);
+
 }  // namespace hexdom

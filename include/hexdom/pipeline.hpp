@@ -79,6 +79,8 @@ struct MeshOptions {
   InsertionOptions insertion;
   RecombineOptions recombine;
   OptimizeOptions optimize;
+  // Boundary groups merged and named (--group): ids as the output names them without it.
+  std::vector<GroupMerge> groups;
   // Called with the boundary and the inserted points just before TetGen (benchmarks time TetGen alone on them).
   std::function<void(const Surface& boundary, const std::vector<Point>& interior)> before_tetgen;
 };
@@ -95,6 +97,11 @@ struct MeshResult {
   std::array<double, size_source_count> size_share{};
   std::size_t steiner_points = 0;
   std::size_t inserted_points = 0;
+  // A CAD input: the boundary's largest move onto the model before the volume was meshed, and the mesh's boundary
+  // vertices put on it at the end.
+  double snap_before = 0;
+  SnapStats snap;
+  std::string cad_note;  // why a CAD model's own triangulation was kept instead of one remeshed at h
   BoundaryOutcome boundary = BoundaryOutcome::kept;
   std::string resample_note;        // why the boundary, or some of its patches, kept the input triangles
   std::string size_note;            // the global size clipped to the part's bounding-box diagonal

@@ -1,20 +1,45 @@
 // A closed triangulated surface: the input of the whole pipeline. Plain data, and its measures.
 #pragma once
 #include <array>
+#include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "hexdom/geometry.hpp"
+#include "hexdom/groups.hpp"
 
 namespace hexdom {
 
 using Triangle = std::array<int, 3>;
+
+// What a CAD model was and what reading it did (hexdom check prints it; the reports carry it).
+struct CadInfo {
+  std::string format;  // STEP, IGES, BREP
+  std::string unit;    // the file's length unit (the coordinates are in it), "" when the file gives none
+  std::size_t solids = 0, shells = 0, faces = 0, edges = 0, vertices = 0;
+  std::vector<std::string> healing;  // what healing changed, a line each
+  double volume = 0;                 // the model's own volume (OpenCASCADE's GProp)
+};
+
+// The exact geometry a triangulated surface was made from: its patches are the model's faces.
+class ExactGeometry {
+ public:
+  virtual ~ExactGeometry() = default;
+  // The point nearest p that lies on every listed patch: on that face (one), on an edge the faces share (two), on a
+  // vertex they share (more); p itself when they share nothing.
+  virtual Point project(const Point& p, const std::vector<int>& patches) const = 0;
+  virtual const CadInfo& info() const = 0;
+};
 
 struct Surface {
   std::vector<Point> points;
   std::vector<Triangle> triangles;
   // Per triangle, the patch (CAD face, or physical surface of a .msh) it came from; empty when the file had none.
   std::vector<int> patch;
+  GroupNames patch_names;  // names of some of the patches
+  // The model the triangles approximate (CAD input), none for a triangulated input; shared by copies.
+  std::shared_ptr<const ExactGeometry> exact;
 };
 
 // Twice the area times the unit normal (right-handed in the triangle's vertex order).

@@ -37,6 +37,7 @@ struct SurfaceReport {
   std::size_t flipped_triangles = 0;              // by the orientation repair
   std::vector<int> defective;  // triangles in any defect above (flipped ones included), sorted, as numbered given
 
+  CadInfo cad;                       // a CAD input: what the model was and what healing it did (format empty otherwise)
   std::vector<std::string> repairs;  // what was repaired, one sentence each
   std::string refusal;               // why the surface cannot be meshed; empty when valid
   bool valid() const { return refusal.empty(); }

@@ -77,6 +77,8 @@ MixedMesh from_msh(const msh::Content& c, MeshReadInfo& info) {
     mesh.cells.push_back(cell);
   }
   for (BoundaryFace& f : mesh.boundary) f.patch = f.patch > 0 ? f.patch - 1 : 0;
+  for (const auto& [key, name] : c.physical_names)
+    if (key.first >= 2) (key.first == 3 ? mesh.region_names : mesh.patch_names)[key.second - 1] = name;
   return mesh;
 }
 
@@ -106,6 +108,7 @@ void write_surface(const Surface& surface, const std::string& path, const std::v
       m.boundary.push_back({3,
                             {surface.triangles[t][0], surface.triangles[t][1], surface.triangles[t][2], -1},
                             surface.patch.empty() ? 0 : surface.patch[t]});
+    m.patch_names = surface.patch_names;
     write_mesh(m, path);
     return;
   }

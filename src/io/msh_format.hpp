@@ -34,6 +34,8 @@ struct Content {
   std::vector<int> entity;     // elementary entity tag
   std::vector<int> offset{0};  // element e's corner nodes are corners[offset[e] .. offset[e+1])
   std::vector<int> corners;    // dense node indices
+  // $PhysicalNames: (dimension, physical tag) -> name.
+  std::map<std::pair<int, int>, std::string> physical_names;
   // $NodeData views by name: the first component per dense node index, NaN where the view gives none.
   std::map<std::string, std::vector<double>> node_data;
 };

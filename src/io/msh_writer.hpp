@@ -46,19 +46,31 @@ class MshWriter {
 // Entity and physical tags must be positive: region r is volume r + 1, patch p is surface p + 1.
 inline int tag_of(int id) { return id + 1; }
 
-// The regions of the cells and the patches of the boundary faces.
+// The regions of the cells and the patches of the boundary faces, with their names.
 struct Groups {
   std::set<int> regions, patches;
+  const GroupNames* region_names = nullptr;
+  const GroupNames* patch_names = nullptr;
 };
 inline Groups groups_of(const MixedMesh& mesh) {
   Groups g;
   for (const Cell& c : mesh.cells) g.regions.insert(c.region);
   for (const BoundaryFace& f : mesh.boundary) g.patches.insert(f.patch);
+  g.region_names = &mesh.region_names;
+  g.patch_names = &mesh.patch_names;
   return g;
 }
 
-// $MeshFormat (`version`, and in binary the integer 1 that shows the byte order), then $PhysicalNames:
-// "boundary_<p>" for each patch, "region_<r>" for each region.
+// A group's name as a .msh quoted string holds it: on one line, without quotes.
+inline std::string msh_name(const GroupNames* names, int id, const std::string& prefix) {
+  std::string s = group_name(names ? *names : GroupNames{}, id, prefix);
+  for (char& c : s)
+    if (c == '"' || c == '\n' || c == '\r') c = '_';
+  return s;
+}
+
+// $MeshFormat (`version`, and in binary the integer 1 that shows the byte order), then $PhysicalNames: each
+// patch's and region's name (boundary_<p> and region_<r> for those without one).
 inline void write_preamble(MshWriter& w, const std::string& version, bool binary, const Groups& g) {
   w.text("$MeshFormat\n" + version + (binary ? " 1 8\n" : " 0 8\n"));
   if (binary) {
@@ -66,8 +78,10 @@ inline void write_preamble(MshWriter& w, const std::string& version, bool binary
     w.text("\n");
   }
   std::string s = "$EndMeshFormat\n$PhysicalNames\n" + std::to_string(g.regions.size() + g.patches.size()) + "\n";
-  for (int p : g.patches) s += "2 " + std::to_string(tag_of(p)) + " \"boundary_" + std::to_string(p) + "\"\n";
-  for (int r : g.regions) s += "3 " + std::to_string(tag_of(r)) + " \"region_" + std::to_string(r) + "\"\n";
+  for (int p : g.patches)
+    s += "2 " + std::to_string(tag_of(p)) + " \"" + msh_name(g.patch_names, p, "boundary") + "\"\n";
+  for (int r : g.regions)
+    s += "3 " + std::to_string(tag_of(r)) + " \"" + msh_name(g.region_names, r, "region") + "\"\n";
   w.text(s + "$EndPhysicalNames\n");
 }
 

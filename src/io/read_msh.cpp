@@ -218,6 +218,18 @@ struct Reader {
     }
     in.expect("$EndNodes");
   }
+  // $PhysicalNames: a count, then per name its dimension, its tag and the name in quotes.
+  void physical_names() {
+    const std::size_t n = in.count(in.integer(), 6, "physical name");
+    for (std::size_t k = 0; k < n; ++k) {
+      const long long dim = in.integer(), tag = in.integer();
+      if (dim < 0 || dim > 3 || tag <= 0 || tag > std::numeric_limits<int>::max())
+        in.fail("physical name with dimension " + std::to_string(dim) + " and tag " + std::to_string(tag));
+      out.physical_names[{static_cast<int>(dim), static_cast<int>(tag)}] = in.quoted();
+    }
+    in.expect("$EndPhysicalNames");
+  }
+
   // $NodeData: string tags (the first is the view's name), real tags, integer tags (time step, components, count),
   // then per node its tag and its components; the first component is kept.
   void node_data() {
@@ -369,6 +381,8 @@ Content read(const std::string& path, bool elements) {
       if (r.binary && v41) in.end_line();
       v41 ? r.elements41() : r.elements22();
       elements_seen = true;
+    } else if (section == "$PhysicalNames") {
+      r.physical_names();
     } else if (section == "$NodeData") {
       if (!nodes_seen) in.fail("$NodeData before $Nodes");
       r.node_data();

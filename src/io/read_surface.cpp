@@ -1,9 +1,11 @@
 // Surface readers: ours for STL, OBJ, OFF and PLY (src/io/read_*.cpp) and for Gmsh .msh; format detection.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 
+#include "hexdom/cad.hpp"
 #include "hexdom/error.hpp"
 #include "hexdom/io.hpp"
 #include "msh_format.hpp"
@@ -28,6 +30,8 @@ FileFormat from_extension(const std::string& path) {
   if (ext == ".msh") return FileFormat::msh;
   if (ext == ".vtu") return FileFormat::vtu;
   if (ext == ".step" || ext == ".stp") return FileFormat::step;
+  if (ext == ".iges" || ext == ".igs") return FileFormat::iges;
+  if (ext == ".brep" || ext == ".brp") return FileFormat::brep;
   return FileFormat::unknown;
 }
 
@@ -88,8 +92,11 @@ Surface read_msh_surface(const std::string& path) {
     if (msh::dimension_of(c.type[e]) != 2) continue;
     poly.assign(c.corners.begin() + c.offset[e], c.corners.begin() + c.offset[e + 1]);
     add_polygon(path, s, poly);
-    s.patch.resize(s.triangles.size(), c.physical[e] != 0 ? c.physical[e] : c.entity[e]);
+    // Gmsh's tags are positive, patches count from 0 (the writers add 1 back): a tag survives a run.
+    s.patch.resize(s.triangles.size(), std::max(0, (c.physical[e] != 0 ? c.physical[e] : c.entity[e]) - 1));
   }
+  for (const auto& [key, name] : c.physical_names)
+    if (key.first == 2) s.patch_names[key.second - 1] = name;
   compact_points(s.points, s.triangles);  // a volume mesh's interior nodes, CAD points
   return s;
 }
@@ -112,6 +119,10 @@ const char* format_name(FileFormat f) {
       return "VTK XML (.vtu)";
     case FileFormat::step:
       return "STEP";
+    case FileFormat::iges:
+      return "IGES";
+    case FileFormat::brep:
+      return "BREP";
     default:
       return "unknown";
   }
@@ -133,6 +144,7 @@ FileFormat detect_format(const std::string& path) {
 
   if (starts("$MeshFormat")) return FileFormat::msh;
   if (starts("ISO-10303-21")) return FileFormat::step;
+  if (h.find("CASCADE Topology") != std::string::npos) return FileFormat::brep;
   if (starts("<?xml") || starts("<VTKFile")) return FileFormat::vtu;
   if (starts("ply")) return FileFormat::ply;
   if (starts("OFF") || starts("COFF") || starts("NOFF") || starts("STOFF") || starts("4OFF") || starts("nOFF"))
@@ -165,8 +177,11 @@ Surface read_surface(const std::string& path) {
       s = read_msh_surface(path);
       break;
     case FileFormat::step:
-      throw Error(ExitCode::unreadable_input,
-                  path + ": STEP input needs OpenCASCADE, which this build of hexdom does not include");
+      return read_cad(path, CadFormat::step);
+    case FileFormat::iges:
+      return read_cad(path, CadFormat::iges);
+    case FileFormat::brep:
+      return read_cad(path, CadFormat::brep);
     case FileFormat::vtu:
       throw Error(ExitCode::unreadable_input, path + ": a .vtu file is a volume mesh, not a surface");
     default:

@@ -56,6 +56,14 @@ class Scanner {
     if (start == pos_) fail("unexpected end of file");
     return data_.substr(start, pos_ - start);
   }
+  // A word, or a double-quoted string on one line (its quotes removed), as .msh physical names are written.
+  std::string quoted() {
+    if (peek() != '"') return word();
+    const std::size_t start = ++pos_;
+    while (pos_ < data_.size() && data_[pos_] != '"' && data_[pos_] != '\n') ++pos_;
+    if (pos_ >= data_.size() || data_[pos_] != '"') fail("a quoted name without its closing quote");
+    return data_.substr(start, pos_++ - start);
+  }
   long long integer() {
     skip_space();
     char* end = nullptr;

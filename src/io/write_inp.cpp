@@ -3,6 +3,7 @@
 // (`boundary_<p>`: each boundary face as its cell and the Abaqus face label S1..S6). Every cell type is written,
 // pyramids included.
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -49,6 +50,17 @@ FaceKey key_of(std::vector<int> v) {
   return k;
 }
 
+// A group's name as an Abaqus label: letters, digits and underscores, starting with a letter, at most 80
+// characters; the group's id is appended when the name had to change, so two names cannot become one.
+std::string inp_name(const GroupNames& names, int id, const std::string& prefix) {
+  const std::string given = group_name(names, id, prefix);
+  std::string s = given.substr(0, 70);
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  if (!std::isalpha(static_cast<unsigned char>(s[0]))) s = "g" + s;
+  return s == given ? s : s + "_" + std::to_string(id);
+}
+
 }  // namespace
 
 bool write_inp(const MixedMesh& mesh, const std::string& path, const WriteOptions&) {
@@ -66,7 +78,8 @@ bool write_inp(const MixedMesh& mesh, const std::string& path, const WriteOption
   std::size_t next = 1;
   for (const auto& [key, cells] : blocks) {
     const auto type = static_cast<CellType>(key.second);
-    out << "*ELEMENT, TYPE=" << abaqus_type(type) << ", ELSET=region_" << key.first << "\n";
+    out << "*ELEMENT, TYPE=" << abaqus_type(type) << ", ELSET=" << inp_name(mesh.region_names, key.first, "region")
+        << "\n";
     for (std::size_t c : cells) {
       number_of[c] = next++;
       out << number_of[c];
@@ -89,7 +102,7 @@ bool write_inp(const MixedMesh& mesh, const std::string& path, const WriteOption
   }
   for (auto& [patch, faces] : surfaces) {
     std::sort(faces.begin(), faces.end());
-    out << "*SURFACE, TYPE=ELEMENT, NAME=boundary_" << patch << "\n";
+    out << "*SURFACE, TYPE=ELEMENT, NAME=" << inp_name(mesh.patch_names, patch, "boundary") << "\n";
     for (const auto& [element, label] : faces) out << element << ", S" << label << "\n";
   }
   out.close();

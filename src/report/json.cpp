@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <iterator>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -110,6 +111,27 @@ ordered_json recombine_options_json(const RecombineOptions& r, const OptimizeOpt
           {"optimize_sweeps", o.sweeps}};
 }
 
+// A CAD input's model: format, unit, counts, healing, volume; null for a triangulated input.
+ordered_json cad_json(const CadInfo& c) {
+  if (c.format.empty()) return nullptr;
+  return {{"format", c.format},     {"unit", c.unit},       {"solids", c.solids},
+          {"shells", c.shells},     {"faces", c.faces},     {"edges", c.edges},
+          {"vertices", c.vertices}, {"healing", c.healing}, {"volume", c.volume}};
+}
+
+// The boundary and volume groups as written: id (a .msh physical tag is id + 1), name, how many faces or cells.
+ordered_json groups_json(const MixedMesh& mesh) {
+  std::map<int, std::size_t> faces, cells;
+  for (const BoundaryFace& f : mesh.boundary) faces[f.patch]++;
+  for (const Cell& c : mesh.cells) cells[c.region]++;
+  ordered_json boundary = ordered_json::array(), volume = ordered_json::array();
+  for (const auto& [id, n] : faces)
+    boundary.push_back({{"id", id}, {"name", group_name(mesh.patch_names, id, "boundary")}, {"faces", n}});
+  for (const auto& [id, n] : cells)
+    volume.push_back({{"id", id}, {"name", group_name(mesh.region_names, id, "region")}, {"cells", n}});
+  return {{"boundary", boundary}, {"volume", volume}};
+}
+
 }  // namespace
 
 std::size_t peak_memory() {
@@ -141,7 +163,20 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
                   {"curvature_angle", o.sizing.curvature_angle},
                   {"cells_across", o.sizing.cells_across}};
   j["options"].update(recombine_options_json(o.recombine, o.optimize));
+  ordered_json merges = ordered_json::array();
+  for (const GroupMerge& m : o.groups) merges.push_back({{"name", m.name}, {"ids", m.ids}});
+  j["options"]["groups"] = merges;
   j["stats"] = stats_json(r.stats);
+  j["groups"] = groups_json(r.mesh);
+  j["cad"] = cad_json(r.surface.cad);
+  if (!r.surface.cad.format.empty()) {
+    j["cad"]["note"] = r.cad_note;
+    j["cad"]["boundary_largest_move"] = r.snap_before;
+    j["cad"]["snap"] = {{"moved", r.snap.moved},
+                        {"refused", r.snap.refused},
+                        {"largest_move", r.snap.largest_move},
+                        {"largest_left", r.snap.largest_left}};
+  }
   // Quality histograms: ten bins of the scaled Jacobian over [0, 1] per cell type (inverted cells in bin 0).
   ordered_json hist = ordered_json::object();
   std::array<std::array<std::size_t, 10>, cell_type_count> bins{};
@@ -343,6 +378,7 @@ std::string to_json(const SurfaceReport& r, const std::string& input) {
   if (r.self_intersections > 0)
     j["defects"]["first_intersecting_pair"] = {r.intersecting_pair.first, r.intersecting_pair.second};
   j["repairs"] = r.repairs;
+  j["cad"] = cad_json(r.cad);
   return j.dump(2);
 }
 
@@ -364,6 +400,7 @@ std::string to_json(const RecombineResult& r, const std::string& input, const Re
   j["input"] = input;
   j["options"] = recombine_options_json(o.recombine, o.optimize);
   j["stats"] = stats_json(r.stats);
+  j["groups"] = groups_json(r.mesh);
   j["recombination"] = recombination_json(r.recombination);
   j["optimization"] = optimization_json(r.optimization);
   return with_timings(j, r.timings);

@@ -11,6 +11,14 @@ using report_detail::format;
 
 std::string summary(const SurfaceReport& r) {
   std::ostringstream o;
+  if (!r.cad.format.empty()) {
+    const CadInfo& c = r.cad;
+    o << c.format << " model" << (c.unit.empty() ? "" : " in " + c.unit) << ": " << c.solids << " solid"
+      << (c.solids == 1 ? "" : "s") << ", " << c.shells << " shells, " << c.faces << " faces, " << c.edges << " edges, "
+      << c.vertices << " vertices, volume " << format("%.6g", c.volume) << "\n";
+    for (const std::string& h : c.healing) o << "healed: " << h << "\n";
+    o << "triangulated: ";
+  }
   o << r.vertices << " vertices, " << r.triangles << " triangles, " << r.components << " component"
     << (r.components == 1 ? "" : "s") << ", genus " << r.genus << "\n";
   o << "volume " << format("%.6g", r.volume) << ", area " << format("%.6g", r.area) << ", bounding box ["

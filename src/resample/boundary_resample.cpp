@@ -249,6 +249,12 @@ ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& featur
     out.why_not = e.what();
   }
   if (o.remesh_kept && (!out.resampled || out.kept_patches > 0)) remesh_kept(s, features, f, keep, o, out);
+  // The resampled patches numbered as the features are (the seams and charts cut them, they are not features).
+  if (out.resampled && !out.remeshed) {
+    std::vector<int> original(static_cast<std::size_t>(f.patch_count), 0);
+    for (std::size_t t = 0; t < s.triangles.size(); ++t) original[f.patch[t]] = features.patch[t];
+    for (int& p : out.surface.patch) p = original[p];
+  }
   return out;
 }
 

@@ -8,8 +8,6 @@
 
 namespace hexdom {
 
-namespace {}  // namespace
-
 FeatureGraph detect_features(const Surface& s, double angle, double corner_angle) {
   FeatureGraph g;
   const std::size_t nv = s.points.size(), nt = s.triangles.size();
@@ -18,7 +16,9 @@ FeatureGraph detect_features(const Surface& s, double angle, double corner_angle
   const double cos_limit = std::cos(angle * pi / 180.0);
   UnionFind patches(nt);
   for (const auto& [e, tris] : edge_tris) {
-    bool sharp = tris.size() != 2;
+    // A border between two of the input's patches (CAD faces, physical surfaces) is a curve whatever its angle:
+    // the boundary mesh keeps it, so that each patch's faces stay one group.
+    bool sharp = tris.size() != 2 || (!s.patch.empty() && s.patch[tris[0]] != s.patch[tris[1]]);
     if (!sharp) {
       const Vec3 n1 = normal(tris[0]), n2 = normal(tris[1]);
       const double l = norm(n1) * norm(n2);

@@ -289,6 +289,7 @@ SurfaceReport check_and_repair(Surface& s, const CheckOptions& options) {
 
 SurfaceReport check_surface(Surface& s, const CheckOptions& options) {
   SurfaceReport r = check_and_repair(s, options);
+  if (s.exact) r.cad = s.exact->info();
   std::sort(r.defective.begin(), r.defective.end());
   r.defective.erase(std::unique(r.defective.begin(), r.defective.end()), r.defective.end());
   return r;

@@ -1,0 +1,132 @@
+// The model as the pipeline's ExactGeometry: points put on a face (ShapeAnalysis_Surface's nearest (u, v)), on an
+// edge two faces share, or on a vertex several faces share.
+#include <BRepBndLib.hxx>
+#include <BRep_Tool.hxx>
+#include <Bnd_Box.hxx>
+#include <Geom_Curve.hxx>
+#include <ShapeAnalysis_Curve.hxx>
+#include <ShapeAnalysis_Surface.hxx>
+#include <Standard_Failure.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Edge.hxx>
+#include <TopoDS_Face.hxx>
+#include <TopoDS_Vertex.hxx>
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+
+#include "cad/internal.hpp"
+
+namespace hexdom::cad {
+
+namespace {
+
+gp_Pnt to_occ(const Point& p) { return gp_Pnt(p[0], p[1], p[2]); }
+Point from_occ(const gp_Pnt& p) { return {p.X(), p.Y(), p.Z()}; }
+
+// The indices, in `map`, of the sub-shapes of `kind` in `shape`, sorted.
+std::vector<int> indices_in(const TopoDS_Shape& shape, TopAbs_ShapeEnum kind, const TopTools_IndexedMapOfShape& map) {
+  std::vector<int> ids;
+  for (TopExp_Explorer e(shape, kind); e.More(); e.Next()) ids.push_back(map.FindIndex(e.Current()));
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  return ids;
+}
+
+std::vector<int> common(const std::vector<int>& a, const std::vector<int>& b) {
+  std::vector<int> c;
+  std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(c));
+  return c;
+}
+
+class CadGeometry final : public ExactGeometry {
+ public:
+  explicit CadGeometry(Model m) : m_(std::move(m)) {
+    Bnd_Box box;
+    BRepBndLib::Add(m_.shape, box);
+    precision_ = 1e-9 * std::sqrt(box.SquareExtent());
+    const int nf = m_.faces.Extent(), ne = m_.edges.Extent();
+    surface_.resize(nf + 1), face_edges_.resize(nf + 1), face_vertices_.resize(nf + 1);
+    for (int f = 1; f <= nf; ++f) {
+      const TopoDS_Face& face = TopoDS::Face(m_.faces(f));
+      surface_[f] = new ShapeAnalysis_Surface(BRep_Tool::Surface(face));
+      face_vertices_[f] = indices_in(face, TopAbs_VERTEX, m_.vertices);
+      for (int e : indices_in(face, TopAbs_EDGE, m_.edges))
+        if (!BRep_Tool::Degenerated(TopoDS::Edge(m_.edges(e)))) face_edges_[f].push_back(e);
+    }
+    curve_.resize(ne + 1), range_.resize(ne + 1);
+    for (int e = 1; e <= ne; ++e) {
+      const TopoDS_Edge& edge = TopoDS::Edge(m_.edges(e));
+      if (!BRep_Tool::Degenerated(edge)) curve_[e] = BRep_Tool::Curve(edge, range_[e][0], range_[e][1]);
+    }
+  }
+
+  Point project(const Point& p, const std::vector<int>& patches) const override {
+    std::vector<int> faces;
+    for (int f : patches)
+      if (f >= 1 && f < static_cast<int>(surface_.size())) faces.push_back(f);
+    std::sort(faces.begin(), faces.end());
+    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+    if (faces.empty()) return p;
+    // ShapeAnalysis_Surface caches what it has computed: one caller at a time.
+    const std::lock_guard<std::mutex> lock(mutex_);
+    try {
+      if (faces.size() == 1) {
+        const gp_Pnt2d uv = surface_[faces[0]]->ValueOfUV(to_occ(p), precision_);
+        return from_occ(surface_[faces[0]]->Value(uv));
+      }
+      std::vector<int> vertices = face_vertices_[faces[0]];
+      for (std::size_t k = 1; k < faces.size(); ++k) vertices = common(vertices, face_vertices_[faces[k]]);
+      if (faces.size() > 2 && !vertices.empty()) return nearest_vertex(p, vertices);
+      const std::vector<int> edges = common(face_edges_[faces[0]], face_edges_[faces[1]]);
+      if (!edges.empty()) return nearest_on_edges(p, edges);
+      return vertices.empty() ? p : nearest_vertex(p, vertices);
+    } catch (const Standard_Failure&) {
+      return p;
+    }
+  }
+
+  const CadInfo& info() const override { return m_.info; }
+
+ private:
+  Point nearest_vertex(const Point& p, const std::vector<int>& vertices) const {
+    Point best = p;
+    double d = HUGE_VAL;
+    for (int v : vertices) {
+      const Point q = from_occ(BRep_Tool::Pnt(TopoDS::Vertex(m_.vertices(v))));
+      if (norm(q - p) < d) d = norm(q - p), best = q;
+    }
+    return best;
+  }
+  Point nearest_on_edges(const Point& p, const std::vector<int>& edges) const {
+    Point best = p;
+    double d = HUGE_VAL;
+    ShapeAnalysis_Curve project;
+    for (int e : edges) {
+      if (curve_[e].IsNull()) continue;
+      gp_Pnt on;
+      double t = 0;
+      const double here =
+          project.Project(curve_[e], to_occ(p), precision_, on, t, range_[e][0], range_[e][1], Standard_False);
+      if (here < d) d = here, best = from_occ(on);
+    }
+    return best;
+  }
+
+  Model m_;
+  double precision_ = 0;
+  std::vector<Handle(ShapeAnalysis_Surface)> surface_;  // per face, from 1
+  std::vector<std::vector<int>> face_edges_, face_vertices_;
+  std::vector<Handle(Geom_Curve)> curve_;  // per edge, from 1 (none for a degenerate edge)
+  std::vector<std::array<double, 2>> range_;
+  mutable std::mutex mutex_;
+};
+
+}  // namespace
+
+std::shared_ptr<const ExactGeometry> exact_geometry(Model model) {
+  return std::make_shared<CadGeometry>(std::move(model));
+}
+
+}  // namespace hexdom::cad

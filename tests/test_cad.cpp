@@ -1,0 +1,231 @@
+// CAD input (src/cad): STEP read into its faces, meshed on the model itself, its faces as named boundary groups; bad
+// CAD files refused in one line. The distances to the model are measured with OpenCASCADE's own BRepExtrema, not
+// with the projection hexdom uses.
+#include <gtest/gtest.h>
+#include <BRepAlgoAPI_BuilderAlgo.hxx>
+#include <BRepBuilderAPI_MakeEdge.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakeVertex.hxx>
+#include <BRepExtrema_DistShapeShape.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepTools.hxx>
+#include <STEPControl_Reader.hxx>
+#include <STEPControl_Writer.hxx>
+#include <TopExp.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <gp_Pln.hxx>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "cli_runner.hpp"
+#include "fixtures.hpp"
+#include "hexdom/error.hpp"
+#include "hexdom/io.hpp"
+#include "hexdom/pipeline.hpp"
+#include "lattice.hpp"
+
+using namespace hexdom;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string t20 = fixtures::data("real/t20_data.step");
+
+fs::path temp_dir() {
+  const fs::path d = fs::temp_directory_path() / ("hexdom_cad_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+// The model's faces as OpenCASCADE numbers them (hexdom's patch k is face k).
+TopTools_IndexedMapOfShape faces_of(const std::string& step) {
+  STEPControl_Reader reader;
+  EXPECT_EQ(reader.ReadFile(step.c_str()), IFSelect_RetDone);
+  reader.TransferRoots();
+  TopTools_IndexedMapOfShape faces;
+  TopExp::MapShapes(reader.OneShape(), TopAbs_FACE, faces);
+  return faces;
+}
+
+double distance_to(const TopoDS_Shape& face, const Point& p) {
+  BRepExtrema_DistShapeShape d(BRepBuilderAPI_MakeVertex(gp_Pnt(p[0], p[1], p[2])).Vertex(), face);
+  return d.IsDone() ? d.Value() : HUGE_VAL;
+}
+
+int exit_code_of(const std::function<void()>& read) {
+  try {
+    read();
+  } catch (const Error& e) {
+    return static_cast<int>(e.code());
+  }
+  return 0;
+}
+
+}  // namespace
+
+TEST(Cad, ReadsAStepPartIntoItsFacesOnTheModel) {
+  Surface s = read_surface(t20);
+  ASSERT_TRUE(s.exact);
+  const CadInfo& info = s.exact->info();
+  EXPECT_EQ(info.format, "STEP");
+  EXPECT_EQ(info.unit, "millimetre");
+  EXPECT_EQ(info.solids, 1u);
+  EXPECT_EQ(info.faces, 21u);
+  EXPECT_EQ(info.edges, 48u);
+  EXPECT_EQ(info.vertices, 28u);
+  EXPECT_NEAR(info.volume, 18388.46, 0.1);  // OpenCASCADE's GProp (data/real/SOURCES.md: 18388)
+  const std::set<int> patches(s.patch.begin(), s.patch.end());
+  EXPECT_EQ(patches.size(), 21u);
+  EXPECT_EQ(*patches.begin(), 1);
+  EXPECT_EQ(s.patch_names.at(7), "face_7");
+  const SurfaceReport r = check_surface(s);
+  ASSERT_TRUE(r.valid()) << r.refusal;
+  EXPECT_EQ(r.flipped_triangles, 0u) << "the faces' orientation is the model's";
+  EXPECT_NEAR(r.volume, info.volume, 2e-3 * info.volume);
+  // Every vertex on its face: BRepMesh's nodes are points of the surfaces.
+  const TopTools_IndexedMapOfShape faces = faces_of(t20);
+  const double diagonal = r.box.diagonal();
+  double worst = 0;
+  for (std::size_t t = 0; t < s.triangles.size(); t += 7)
+    worst = std::max(worst, distance_to(faces(s.patch[t]), s.points[s.triangles[t][0]]));
+  EXPECT_LT(worst, 1e-7 * diagonal);
+}
+
+TEST(Cad, MeshesAStepPartOnTheModelWithAGroupPerFace) {
+  const Surface s = read_surface(t20);
+  const MeshResult r = mesh(s, MeshOptions{});
+  EXPECT_TRUE(r.stats.valid() && r.stats.conforming());
+  const double volume = s.exact->info().volume;
+  EXPECT_NEAR(r.stats.volume, volume, 5e-3 * volume);
+  EXPECT_GE(r.stats.hex_ratio_volume, 0.5);  // 59.3 % measured (docs/benchmarks.md); 49.8 % on BRepMesh's triangles
+  std::set<int> groups;
+  for (const BoundaryFace& f : r.mesh.boundary) groups.insert(f.patch);
+  EXPECT_EQ(groups.size(), 21u) << "one boundary group per CAD face";
+  EXPECT_EQ(r.mesh.patch_names.at(21), "face_21");
+  // Every boundary vertex on the model: on the face of one of its boundary faces, within 1e-6 of the diagonal.
+  const TopTools_IndexedMapOfShape faces = faces_of(t20);
+  std::map<int, int> face_of;
+  for (const BoundaryFace& f : r.mesh.boundary)
+    for (int k = 0; k < f.size; ++k) face_of.emplace(f.v[k], f.patch);
+  const double diagonal = r.surface.box.diagonal();
+  double worst = 0;
+  for (const auto& [v, face] : face_of) worst = std::max(worst, distance_to(faces(face), r.mesh.points[v]));
+  EXPECT_LT(worst, 1e-6 * diagonal);
+  EXPECT_EQ(r.snap.refused, 0u);
+}
+
+TEST(Cad, BadCadFilesAreRefusedInOneLine) {
+  const fs::path d = temp_dir();
+  { std::ofstream(d / "empty.step"); }
+  EXPECT_EQ(exit_code_of([&] { read_surface((d / "empty.step").string()); }), 3);
+  // Cut in the middle of its DATA section.
+  {
+    std::ifstream in(t20, std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    std::ofstream(d / "truncated.step", std::ios::binary) << text.substr(0, text.size() / 2);
+  }
+  const int truncated = exit_code_of([&] { read_surface((d / "truncated.step").string()); });
+  EXPECT_TRUE(truncated == 3 || truncated == 4) << truncated;
+  // One square face: an open shell.
+  BRepTools::Write(BRepBuilderAPI_MakeFace(gp_Pln(gp::Origin(), gp::DZ()), 0, 1, 0, 1).Face(),
+                   (d / "open.brep").c_str());
+  EXPECT_EQ(exit_code_of([&] { read_surface((d / "open.brep").string()); }), 4);
+  // An edge alone: no face, no solid.
+  STEPControl_Writer writer;
+  writer.Transfer(BRepBuilderAPI_MakeEdge(gp_Pnt(0, 0, 0), gp_Pnt(1, 0, 0)).Edge(), STEPControl_AsIs);
+  writer.Write((d / "edge.step").c_str());
+  EXPECT_EQ(exit_code_of([&] { read_surface((d / "edge.step").string()); }), 4);
+  // Two boxes sharing a face: refused as not built yet, saying so.
+  BRepAlgoAPI_BuilderAlgo fuse;
+  TopTools_ListOfShape boxes;
+  boxes.Append(BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 1, 1, 1).Shape());
+  boxes.Append(BRepPrimAPI_MakeBox(gp_Pnt(1, 0, 0), 1, 1, 1).Shape());
+  fuse.SetArguments(boxes);
+  fuse.Build();
+  ASSERT_TRUE(fuse.IsDone());
+  STEPControl_Writer two;
+  two.Transfer(fuse.Shape(), STEPControl_AsIs);
+  two.Write((d / "two_boxes.step").c_str());
+  EXPECT_EQ(exit_code_of([&] { read_surface((d / "two_boxes.step").string()); }), 64);
+  // From the command line: one line naming the file, the documented code, nothing written.
+  for (const auto& [file, code] : std::vector<std::pair<std::string, int>>{{"empty.step", 3}, {"open.brep", 4}}) {
+    const fs::path out = d / (file + ".msh");
+    const CommandResult c = run_hexdom("-q mesh " + (d / file).string() + " -o " + out.string());
+    EXPECT_EQ(c.code, code) << c.err;
+    EXPECT_EQ(std::count(c.err.begin(), c.err.end(), '\n'), 1) << c.err;
+    EXPECT_NE(c.err.find(file), std::string::npos) << c.err;
+    EXPECT_TRUE(c.out.empty()) << c.out;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  // A BREP box is read like a STEP one.
+  BRepTools::Write(BRepPrimAPI_MakeBox(2, 1, 1).Shape(), (d / "box.brep").c_str());
+  const Surface box = read_surface((d / "box.brep").string());
+  EXPECT_EQ(box.exact->info().format, "BREP");
+  EXPECT_EQ(box.exact->info().faces, 6u);
+}
+
+// The names of a .msh input's physical surfaces reach every output, --group merges and names groups, and Gmsh's own
+// reader sees them.
+TEST(Groups, PhysicalNamesOfAMshInputSurviveAndMerge) {
+  const fs::path d = temp_dir();
+  Surface box = lattice::grid_box_surface(4, 0.25);
+  box.patch.resize(box.triangles.size());
+  for (std::size_t t = 0; t < box.triangles.size(); ++t) {
+    const Vec3 n = area_normal(box, box.triangles[t]);
+    int axis = 0;
+    for (int k = 1; k < 3; ++k)
+      if (std::fabs(n[k]) > std::fabs(n[axis])) axis = k;
+    box.patch[t] = 1 + 2 * axis + (n[axis] > 0);  // 1..6: -x, +x, -y, +y, -z, +z
+  }
+  box.patch_names = {{1, "inlet"}, {2, "outlet"}, {3, "wall one"}};
+  write_surface(box, (d / "box.msh").string());
+  const Surface in = read_surface((d / "box.msh").string());
+  EXPECT_EQ(in.patch, box.patch) << "a physical tag read back is the patch written";
+  EXPECT_EQ(in.patch_names.at(3), "wall one");
+
+  MeshOptions o;
+  o.size = 0.25;
+  o.groups = {{"walls", {3, 4, 5, 6}}};
+  const MeshResult r = mesh(in, o);
+  ASSERT_TRUE(r.stats.valid() && r.stats.conforming());
+  std::map<int, std::size_t> faces;
+  for (const BoundaryFace& f : r.mesh.boundary) faces[f.patch]++;
+  ASSERT_EQ(faces.size(), 3u);
+  EXPECT_EQ(faces.begin()->first, 1);
+  EXPECT_EQ(faces.rbegin()->first, 3);
+  EXPECT_EQ(faces[3], 4 * faces[1]) << "four sides merged, each as large as an end";
+  EXPECT_EQ(r.mesh.patch_names.at(1), "inlet");
+  EXPECT_EQ(r.mesh.patch_names.at(3), "walls");
+
+  for (const std::string name : {"out.msh", "out22.msh"}) {
+    WriteOptions w;
+    if (name == "out22.msh") w.msh_version = MshVersion::v22;
+    write_mesh(r.mesh, (d / name).string(), w);
+    EXPECT_EQ(read_mesh((d / name).string()).patch_names, r.mesh.patch_names);
+    const CommandResult g = run_python(std::string(HEXDOM_SOURCE_DIR) + "/tests/gmsh_groups.py " + (d / name).string());
+    ASSERT_EQ(g.code, 0) << g.out;
+    const std::string& out = g.out;
+    EXPECT_NE(out.find("2 2 inlet " + std::to_string(faces[1]) + "\n"), std::string::npos) << out;
+    EXPECT_NE(out.find("2 4 walls " + std::to_string(faces[3]) + "\n"), std::string::npos) << out;
+    EXPECT_NE(out.find("3 1 region_0 " + std::to_string(r.mesh.cells.size()) + "\n"), std::string::npos) << out;
+  }
+  write_mesh(r.mesh, (d / "out.inp").string());
+  const std::string inp = slurp(d / "out.inp");
+  EXPECT_NE(inp.find("*SURFACE, TYPE=ELEMENT, NAME=inlet\n"), std::string::npos);
+  EXPECT_NE(inp.find("*SURFACE, TYPE=ELEMENT, NAME=walls\n"), std::string::npos);
+
+  // From the command line, and an id the boundary does not have refused before the work.
+  const CommandResult c = run_hexdom("-q mesh " + (d / "box.msh").string() + " --size 0.25 -o " +
+                                     (d / "cli.msh").string() + " --group walls=3,4,5,6 --group ends=1,2");
+  ASSERT_EQ(c.code, 0) << c.err;
+  EXPECT_EQ(read_mesh((d / "cli.msh").string()).patch_names, (GroupNames{{1, "ends"}, {3, "walls"}}));
+  for (const std::string bad : {"walls=3,9", "walls=", "=3", "walls=3,,4", "walls=3,3", "walls=-1"}) {
+    const CommandResult b =
+        run_hexdom("-q mesh " + (d / "box.msh").string() + " -o " + (d / "bad.msh").string() + " --group " + bad);
+    EXPECT_EQ(b.code, 2) << bad << ": " << b.err;
+    EXPECT_EQ(std::count(b.err.begin(), b.err.end(), '\n'), 1) << b.err;
+    EXPECT_FALSE(fs::exists(d / "bad.msh"));
+  }
+}
