@@ -131,9 +131,11 @@ void flip_caps(Surface& s) {
         if (v != a && v != b) d = v;
       // t = (c, a, b) runs a -> b; its neighbour runs b -> a: (b, a, d) up to rotation. The flip: (c, a, d), (c, d, b).
       const Triangle t1{c, a, d}, t2{c, d, b};
-      const Vec3 n = area_normal(s, x), n1 = area_normal(s, t1), n2 = area_normal(s, t2);
-      if (dot(n1, n2) <= 0 || dot(n1, n) < 0 || dot(n2, n) < 0) continue;
-      if (std::min(norm(n1), norm(n2)) <= norm(n)) continue;
+      // Judged against the neighbour's normal: a cap's own is noise.
+      const Vec3 n = area_normal(s, s.triangles[u]), n1 = area_normal(s, t1), n2 = area_normal(s, t2);
+      const double l1 = norm(n1), l2 = norm(n2), l = norm(n);
+      if (dot(n1, n) < 0.5 * l1 * l || dot(n2, n) < 0.5 * l2 * l) continue;
+      if (std::min(l1, l2) <= norm(area_normal(s, x))) continue;
       s.triangles[t] = t1, s.triangles[u] = t2;
       touched[t] = touched[u] = 1, ++flips;
     }

@@ -14,8 +14,9 @@ double snap_to_geometry(Surface& surface, const ExactGeometry& geometry, const s
       patches[v].push_back(group_of[static_cast<std::size_t>(surface.patch[t])]);
       triangles_at[v].push_back(static_cast<int>(t));
     }
-  // A move may not fold or flatten a triangle: where the triangulation is finer than the model's own edges (two
-  // vertices put on one corner, three on one straight edge), the vertex stays.
+  // A move may not collapse a triangle: where the triangulation is finer than the model's own edges (two vertices
+  // put on one corner, three on one straight edge), the vertex stays. Its normal may turn: CGAL's remeshing leaves
+  // folds on curved faces that the projection undoes (linkrods.step: refusing those moves leaves 257 crossings).
   auto keeps_triangles = [&](std::size_t v, const Point& there) {
     const Point here = surface.points[v];
     std::vector<Vec3> before;
@@ -24,7 +25,7 @@ double snap_to_geometry(Surface& surface, const ExactGeometry& geometry, const s
     bool ok = true;
     for (std::size_t k = 0; k < before.size() && ok; ++k) {
       const Vec3 after = area_normal(surface, surface.triangles[triangles_at[v][k]]);
-      ok = dot(after, before[k]) > 0.5 * norm(before[k]) * norm(after) && norm(after) > 0.1 * norm(before[k]);
+      ok = norm(after) > 1e-6 * norm(before[k]);
     }
     surface.points[v] = here;
     return ok;
