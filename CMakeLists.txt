@@ -117,6 +117,10 @@ add_library(hexdom_core
 )
 hexdom_library_settings(hexdom_core)
 target_compile_definitions(hexdom_core PUBLIC HEXDOM_VERSION="${PROJECT_VERSION}")
+# TetGen's headers carry no version: Debian's package name does (libtet1.5-dev).
+set(HEXDOM_BUILT_WITH "CGAL ${CGAL_VERSION}, TetGen 1.5, Eigen ${Eigen3_VERSION}, oneTBB ${TBB_VERSION}, \
+VTK ${VTK_VERSION}, OpenCASCADE ${OpenCASCADE_VERSION}, nlohmann_json ${nlohmann_json_VERSION}, CLI11 ${CLI11_VERSION}")
+set_source_files_properties(src/report/json.cpp PROPERTIES COMPILE_DEFINITIONS "HEXDOM_BUILT_WITH=\"${HEXDOM_BUILT_WITH}\"")
 target_link_libraries(hexdom_core
   PUBLIC TBB::tbb
   PRIVATE CGAL::CGAL CGAL::TBB_support Eigen3::Eigen nlohmann_json::nlohmann_json hexdom::tetgen)
@@ -170,6 +174,17 @@ vtk_module_autoinit(TARGETS hexdom_picture MODULES ${HEXDOM_VTK_PICTURE_MODULES}
 add_executable(hexdom apps/hexdom.cpp)
 target_compile_options(hexdom PRIVATE ${HEXDOM_WARNINGS})
 target_link_libraries(hexdom PRIVATE hexdom_io hexdom_picture CLI11::CLI11)
+
+# ---- install: the tool, its man page (made from its help), the public headers ----
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/hexdom.1
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/man_page.sh $<TARGET_FILE:hexdom> ${CMAKE_CURRENT_BINARY_DIR}/hexdom.1
+  DEPENDS hexdom ${CMAKE_CURRENT_SOURCE_DIR}/scripts/man_page.sh
+  COMMENT "man page from hexdom --help")
+add_custom_target(hexdom_man ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/hexdom.1)
+include(GNUInstallDirs)
+install(TARGETS hexdom RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hexdom.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(DIRECTORY include/hexdom DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 if(HEXDOM_BUILD_BENCH)
   add_executable(hexdom_bench_recombine bench/recombine_bench.cpp)

@@ -592,8 +592,8 @@ void add_recombine(CLI::App& app, Commands& c) {
 
 int main(int argc, char** argv) {
   hexdom::map_large_buffers_separately();  // peak memory: docs/benchmarks.md
-  CLI::App app{"hexdom: hex-dominant volume meshes from closed surfaces"};
-  app.set_version_flag("--version", std::string("hexdom ") + HEXDOM_VERSION);
+  CLI::App app{"hexdom: hex-dominant volume meshes from closed surfaces and CAD models"};
+  app.set_version_flag("--version", std::string("hexdom ") + HEXDOM_VERSION + "\nbuilt with " + hexdom::built_with());
   app.require_subcommand(1);
   app.fallthrough();
   Global g;

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The readers and a small end-to-end mesh under AddressSanitizer and UndefinedBehaviorSanitizer: builds hexdom and
 # the reader and bad-input tests (tests/test_io.cpp, tests/test_reliability.cpp) in build-asan (-O1), runs them,
-# every bad file of data/bad through `check` and `stats`, and meshes a cube. Any sanitizer report fails the run.
+# every bad file of data/bad through `check` and `stats`, and meshes a cube and a STEP part. Any sanitizer report fails the run.
 # scripts/test.sh calls it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,4 +29,5 @@ for f in data/bad/*.* data/bad/fuzz/*; do
 done
 "$build/hexdom" -q mesh data/paper/cube_h0.1.stl --size 0.1 -o "$tmp/cube.vtu"
 "$build/hexdom" -q stats "$tmp/cube.vtu" >/dev/null
-echo "sanitizers: the reader tests, $(ls data/bad/*.* data/bad/fuzz/* | wc -l) bad files and a cube mesh ran clean"
+"$build/hexdom" -q mesh data/real/t20_data.step -o "$tmp/t20.msh"  # the CAD path: OpenCASCADE, remeshing, projection
+echo "sanitizers: the reader tests, $(ls data/bad/*.* data/bad/fuzz/* | wc -l) bad files, a cube and a STEP part ran clean"

@@ -68,8 +68,10 @@ void even_on_geometry(Surface& surface, FeatureGraph& features, MeshResult& r, c
   Surface even = remesh_on_geometry(surface, features, defaults::cad_remesh_share * r.size);
   const SurfaceReport report = check_surface(even, {});
   if (!report.valid()) {
-    r.cad_note = "the model's triangulation kept: remeshed at " + std::to_string(defaults::cad_remesh_share) +
-                 " h it is not a valid solid (" + report.refusal + ")";
+    char share[32];
+    std::snprintf(share, sizeof share, "%.2g", defaults::cad_remesh_share);
+    r.cad_note = std::string("the model's triangulation kept: remeshed at ") + share + " h it is not a valid solid (" +
+                 report.refusal + ")";
     return;
   }
   surface = std::move(even);

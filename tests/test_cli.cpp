@@ -20,7 +20,12 @@ namespace {
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 TEST(Cli, VersionAndHelp) {
-  EXPECT_EQ(run_hexdom("--version").code, 0);
+  const CommandResult version = run_hexdom("--version");
+  EXPECT_EQ(version.code, 0);
+  // The libraries it was built with, each with a version number.
+  for (const char* library :
+       {"CGAL 5.", "TetGen 1.5", "Eigen 3.", "oneTBB 20", "VTK 9.", "OpenCASCADE 7.", "nlohmann_json 3.", "CLI11 2."})
+    EXPECT_NE(version.out.find(library), std::string::npos) << library << " in " << version.out;
   const CommandResult help = run_hexdom("--help");
   EXPECT_EQ(help.code, 0);
   for (const char* sub : {"check", "stats", "mesh", "surface", "field", "recombine", "compare"})

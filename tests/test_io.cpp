@@ -394,13 +394,12 @@ TEST(MeshIO, FailedWriteLeavesNothing) {
   EXPECT_EQ(s, "old");
 }
 
-TEST(MeshIO, GmshTriangulationReadsAsSurfaceWithPatches) {
+// Gmsh's triangulation of a CAD model: one elementary entity per face, no physical group: triangles, no patches
+// (an entity is not a group; docs/file-formats.md). Physical surfaces are patches: Groups.* in test_cad.cpp.
+TEST(MeshIO, GmshTriangulationReadsAsSurfaceWithoutGroups) {
   const Surface s = read_surface(fixtures::data("real/t20_data_gmsh.msh"));
   EXPECT_EQ(s.triangles.size(), 854u);
-  ASSERT_EQ(s.patch.size(), s.triangles.size());
-  std::vector<int> patches = s.patch;
-  std::sort(patches.begin(), patches.end());
-  EXPECT_GT(std::unique(patches.begin(), patches.end()) - patches.begin(), 1);
+  EXPECT_TRUE(s.patch.empty());
 }
 
 }  // namespace

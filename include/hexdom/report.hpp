@@ -12,6 +12,10 @@ namespace hexdom {
 
 constexpr int report_schema_version = 2;
 
+// The libraries hexdom was built with and their versions, one line ("CGAL 5.5.1, TetGen 1.5, ..."): `--version`
+// prints it, every report has it as `built_with`.
+std::string built_with();
+
 std::string to_json(const SurfaceReport& report, const std::string& input);
 std::string to_json(const MeshStats& stats, const std::string& input);
 

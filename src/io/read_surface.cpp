@@ -87,13 +87,19 @@ Surface read_msh_surface(const std::string& path) {
   const msh::Content c = msh::read(path);
   Surface s;
   s.points = c.nodes;
+  // The patches are the physical surfaces, the groups a user named for the solver; a file with none has no patches
+  // (Gmsh's elementary entities, one per CAD face, would make every face border a feature curve: linkrods_gmsh.msh
+  // 40.1 -> 16.4 % of the volume in hexahedra). Elements outside every physical surface share one more patch.
+  int unassigned = 0;
+  for (std::size_t e = 0; e < c.type.size(); ++e)
+    if (msh::dimension_of(c.type[e]) == 2) unassigned = std::max(unassigned, c.physical[e]);
   std::vector<std::size_t> poly;
   for (std::size_t e = 0; e < c.type.size(); ++e) {
     if (msh::dimension_of(c.type[e]) != 2) continue;
     poly.assign(c.corners.begin() + c.offset[e], c.corners.begin() + c.offset[e + 1]);
     add_polygon(path, s, poly);
     // Gmsh's tags are positive, patches count from 0 (the writers add 1 back): a tag survives a run.
-    s.patch.resize(s.triangles.size(), std::max(0, (c.physical[e] != 0 ? c.physical[e] : c.entity[e]) - 1));
+    if (unassigned > 0) s.patch.resize(s.triangles.size(), c.physical[e] > 0 ? c.physical[e] - 1 : unassigned);
   }
   for (const auto& [key, name] : c.physical_names)
     if (key.first == 2) s.patch_names[key.second - 1] = name;

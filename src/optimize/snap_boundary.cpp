@@ -8,28 +8,15 @@
 
 namespace hexdom {
 
-namespace {
-
-// Per vertex, the patches of the faces at it: `faces(emit)` calls emit(vertex, patch) for each corner of each face.
-template <class Faces>
-std::vector<std::vector<int>> patches_at(std::size_t vertices, Faces faces) {
-  std::vector<std::vector<int>> at(vertices);
-  faces([&](int v, int patch) { at[v].push_back(patch); });
-  for (std::vector<int>& p : at) {
+SnapStats snap_to_geometry(MixedMesh& mesh, const ExactGeometry& geometry) {
+  SnapStats s;
+  std::vector<std::vector<int>> patches(mesh.points.size());  // per vertex, the patches of its boundary faces
+  for (const BoundaryFace& f : mesh.boundary)
+    for (int k = 0; k < f.size; ++k) patches[f.v[k]].push_back(f.patch);
+  for (std::vector<int>& p : patches) {
     std::sort(p.begin(), p.end());
     p.erase(std::unique(p.begin(), p.end()), p.end());
   }
-  return at;
-}
-
-}  // namespace
-
-SnapStats snap_to_geometry(MixedMesh& mesh, const ExactGeometry& geometry) {
-  SnapStats s;
-  const std::vector<std::vector<int>> patches = patches_at(mesh.points.size(), [&](auto&& emit) {
-    for (const BoundaryFace& f : mesh.boundary)
-      for (int k = 0; k < f.size; ++k) emit(f.v[k], f.patch);
-  });
   std::vector<std::vector<std::size_t>> cells_at(mesh.points.size());
   for (std::size_t c = 0; c < mesh.cells.size(); ++c)
     for (int k = 0; k < node_count(mesh.cells[c].type); ++k)

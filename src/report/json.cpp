@@ -132,7 +132,21 @@ ordered_json groups_json(const MixedMesh& mesh) {
   return {{"boundary", boundary}, {"volume", volume}};
 }
 
+// What every report starts with: which report, its schema's version, hexdom's version, the libraries it was built
+// with, the input.
+ordered_json head(const char* schema, const std::string& input) {
+  ordered_json j;
+  j["schema"] = schema;
+  j["schema_version"] = report_schema_version;
+  j["hexdom_version"] = HEXDOM_VERSION;
+  j["built_with"] = built_with();
+  j["input"] = input;
+  return j;
+}
+
 }  // namespace
+
+std::string built_with() { return HEXDOM_BUILT_WITH; }
 
 std::size_t peak_memory() {
   rusage ru{};
@@ -141,11 +155,7 @@ std::size_t peak_memory() {
 }
 
 std::string to_json(const MeshResult& r, const std::string& input, const MeshOptions& o) {
-  ordered_json j;
-  j["schema"] = "hexdom.mesh";
-  j["schema_version"] = report_schema_version;
-  j["hexdom_version"] = HEXDOM_VERSION;
-  j["input"] = input;
+  ordered_json j = head("hexdom.mesh", input);
   j["options"] = {{"size", r.size},
                   {"size_min", o.sizing.size_min},
                   {"size_max", o.sizing.size_max},
@@ -217,11 +227,7 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
 
 std::string to_json(const FieldResult& r, const std::string& input, const FieldOptions& o) {
   const FrameFieldStats& s = r.field.stats;
-  ordered_json j;
-  j["schema"] = "hexdom.field";
-  j["schema_version"] = report_schema_version;
-  j["hexdom_version"] = HEXDOM_VERSION;
-  j["input"] = input;
+  ordered_json j = head("hexdom.field", input);
   j["options"] = {{"size", r.field.size.empty() ? 0.0 : r.field.size[0]},
                   {"smooth_iterations", o.frames.iterations},
                   {"estimator", o.frames.estimator == SmoothnessEstimator::paper ? "paper" : "minimal-rotation"},
@@ -254,11 +260,7 @@ std::string to_json(const FieldResult& r, const std::string& input, const FieldO
 
 std::string to_json(const SurfaceResult& run, const std::string& input) {
   const ResampledBoundary& r = run.result;
-  ordered_json j;
-  j["schema"] = "hexdom.surface";
-  j["schema_version"] = report_schema_version;
-  j["hexdom_version"] = HEXDOM_VERSION;
-  j["input"] = input;
+  ordered_json j = head("hexdom.surface", input);
   j["options"] = {{"size", run.options.size},
                   {"insertion", insertion_name(run.options.mode)},
                   {"exclusion", run.options.exclusion},
@@ -351,11 +353,7 @@ std::string comparison_table(const std::vector<ComparisonRow>& rows, TableFormat
 }
 
 std::string to_json(const SurfaceReport& r, const std::string& input) {
-  ordered_json j;
-  j["schema"] = "hexdom.check";
-  j["schema_version"] = report_schema_version;
-  j["hexdom_version"] = HEXDOM_VERSION;
-  j["input"] = input;
+  ordered_json j = head("hexdom.check", input);
   j["valid"] = r.valid();
   if (!r.valid()) j["refusal"] = r.refusal;
   j["vertices"] = r.vertices;
@@ -383,21 +381,13 @@ std::string to_json(const SurfaceReport& r, const std::string& input) {
 }
 
 std::string to_json(const MeshStats& s, const std::string& input) {
-  ordered_json j;
-  j["schema"] = "hexdom.stats";
-  j["schema_version"] = report_schema_version;
-  j["hexdom_version"] = HEXDOM_VERSION;
-  j["input"] = input;
+  ordered_json j = head("hexdom.stats", input);
   j.update(stats_json(s));
   return j.dump(2);
 }
 
 std::string to_json(const RecombineResult& r, const std::string& input, const RecombineRunOptions& o) {
-  ordered_json j;
-  j["schema"] = "hexdom.recombine";
-  j["schema_version"] = report_schema_version;
-  j["hexdom_version"] = HEXDOM_VERSION;
-  j["input"] = input;
+  ordered_json j = head("hexdom.recombine", input);
   j["options"] = recombine_options_json(o.recombine, o.optimize);
   j["stats"] = stats_json(r.stats);
   j["groups"] = groups_json(r.mesh);
