@@ -1,10 +1,14 @@
 // Reports: every result turned into JSON and text in one place (src/report), on results computed in memory.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 
+#include "cli_runner.hpp"
+#include "fixtures.hpp"
 #include "hexdom/pipeline.hpp"
 #include "hexdom/report.hpp"
 #include "lattice.hpp"
@@ -70,6 +74,52 @@ TEST(Report, BoundaryOutcomeNames) {
   EXPECT_STREQ(boundary_outcome_name(BoundaryOutcome::remeshed), "remeshed");
   EXPECT_STREQ(boundary_outcome_name(BoundaryOutcome::partly_resampled), "partly resampled");
   EXPECT_STREQ(boundary_outcome_name(BoundaryOutcome::kept), "kept");
+}
+
+}  // namespace
+
+namespace {
+
+// Every report each command writes validates against its JSON Schema (docs/schemas/), read by an independent
+// validator (Debian's python3-jsonschema); and a report with a field of the wrong type does not.
+TEST(Report, EveryReportMatchesItsSchema) {
+  namespace fs = std::filesystem;
+  const fs::path d = fs::temp_directory_path() / ("hexdom_schema_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  const std::string cube = fixtures::data("paper/cube_h0.1.stl"), step = fixtures::data("real/t20_data.step");
+  const std::string tets = fixtures::data("gmsh/cube_hemisphere_tets.msh"), bad = fixtures::data("bad/man.off");
+  const auto to = [&](const std::string& name) { return (d / name).string(); };
+  const std::vector<std::pair<std::string, std::string>> runs{
+      {"check --json " + cube, "check.json"},
+      {"check --json " + step, "check_step.json"},
+      {"check --json " + bad, "check_bad.json"},
+      {"mesh " + cube + " -o " + to("m.msh") + " --report " + to("mesh.json"), ""},
+      {"mesh " + step + " -o " + to("s.msh") + " --report " + to("mesh_step.json"), ""},
+      {"stats --json " + to("m.msh"), "stats.json"},
+      {"recombine " + tets + " -o " + to("r.msh") + " --report " + to("recombine.json"), ""},
+      {"field " + cube + " -o " + to("f.vtu") + " --report " + to("field.json"), ""},
+      {"surface " + cube + " -o " + to("s.vtu") + " --report " + to("surface.json"), ""},
+      {"compare " + cube + " --format json", "compare.json"}};
+  std::string files;
+  for (const auto& [args, stdout_file] : runs) {
+    const CommandResult r = run_hexdom("-q " + args);
+    EXPECT_TRUE(r.code == 0 || stdout_file == "check_bad.json") << args << ": " << r.err;
+    if (!stdout_file.empty()) std::ofstream(d / stdout_file) << r.out;
+  }
+  for (const auto& entry : fs::directory_iterator(d))
+    if (entry.path().extension() == ".json") files += " " + entry.path().string();
+  const std::string validate =
+      std::string(HEXDOM_SOURCE_DIR) + "/tests/validate_report.py " + HEXDOM_SOURCE_DIR + "/docs/schemas";
+  const CommandResult v = run_python(validate + files);
+  EXPECT_EQ(v.code, 0) << v.out;
+  EXPECT_EQ(std::count(v.out.begin(), v.out.end(), '\n'), 11) << v.out;  // compare's two runs, each validated
+
+  nlohmann::json broken = nlohmann::json::parse(slurp(d / "mesh.json"));
+  broken["stats"]["cells"] = "many";
+  std::ofstream(d / "broken.json") << broken.dump();
+  const CommandResult b = run_python(validate + " " + to("broken.json"));
+  EXPECT_EQ(b.code, 1) << b.out;
+  EXPECT_NE(b.out.find("stats/cells"), std::string::npos) << b.out;
 }
 
 }  // namespace
