@@ -199,6 +199,14 @@ TEST(Groups, PhysicalNamesOfAMshInputSurviveAndMerge) {
   EXPECT_EQ(r.mesh.patch_names.at(1), "inlet");
   EXPECT_EQ(r.mesh.patch_names.at(3), "walls");
 
+  write_mesh(r.mesh, (d / "out.vtu").string());
+  const MixedMesh vtu = read_mesh((d / "out.vtu").string());
+  EXPECT_EQ(vtu.patch_names, (GroupNames{{1, "inlet"}, {2, "outlet"}, {3, "walls"}}));
+  EXPECT_EQ(vtu.boundary.size(), r.mesh.boundary.size());
+  const CommandResult vm = run_python("-c \"import meshio; m = meshio.read('" + (d / "out.vtu").string() +
+                                      "'); print(sorted(set(b.type for b in m.cells)), len(m.cells))\"");
+  EXPECT_EQ(vm.code, 0) << vm.out;
+  EXPECT_NE(vm.out.find("'quad'"), std::string::npos) << vm.out;
   for (const std::string name : {"out.msh", "out22.msh"}) {
     WriteOptions w;
     if (name == "out22.msh") w.msh_version = MshVersion::v22;

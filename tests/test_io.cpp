@@ -284,7 +284,7 @@ TEST(MeshIO, RoundTripsEveryFormat) {
     o.msh_version = version;
     write_mesh(m, (d / name).string(), o);
     const MixedMesh back = read_mesh((d / name).string());
-    expect_same_mesh(m, back, name != "mixed.vtu");
+    expect_same_mesh(m, back, true);
     for (const Cell& c : back.cells) EXPECT_GT(cell_volume(back, c), 0.0);
   }
 }
@@ -299,7 +299,14 @@ TEST(MeshIO, VtkAgreesOnOurVtu) {
   reader->SetFileName(p.c_str());
   reader->Update();
   vtkUnstructuredGrid* g = reader->GetOutput();
-  ASSERT_EQ(g->GetNumberOfCells(), 4);
+  ASSERT_EQ(g->GetNumberOfCells(), 6) << "four cells, then the two boundary faces, triangles first";
+  EXPECT_EQ(g->GetCellType(4), VTK_TRIANGLE);
+  EXPECT_EQ(g->GetCellType(5), VTK_QUAD);
+  // Grouped by type (meshio reads a block per run of one type): the mesh has them hex, prism, pyramid, tet.
+  EXPECT_EQ(g->GetCellType(0), VTK_TETRA);
+  EXPECT_EQ(g->GetCellType(1), VTK_PYRAMID);
+  EXPECT_EQ(g->GetCellType(2), VTK_WEDGE);
+  EXPECT_EQ(g->GetCellType(3), VTK_HEXAHEDRON);
   int checked = 0;
   for (vtkIdType c = 0; c < g->GetNumberOfCells(); ++c) {
     vtkCell* cell = g->GetCell(c);

@@ -8,6 +8,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "hexdom/groups.hpp"
+
 namespace hexdom::detail {
 
 // Runs `work` in a forked child and returns the bytes it returned. An Error it throws is thrown again here, with its
@@ -44,6 +46,28 @@ class Bytes {
     v.resize(n);
     if (n > 0) std::memcpy(static_cast<void*>(v.data()), data.data() + at, n * sizeof(T));
     at += n * sizeof(T);
+  }
+  // Group names: their ids, then each name's length and its characters.
+  void put(const GroupNames& names) {
+    std::vector<int> ids;
+    std::vector<std::size_t> lengths;
+    std::vector<char> text;
+    for (const auto& [id, name] : names) {
+      ids.push_back(id), lengths.push_back(name.size());
+      text.insert(text.end(), name.begin(), name.end());
+    }
+    put(ids), put(lengths), put(text);
+  }
+  void get(GroupNames& names) {
+    std::vector<int> ids;
+    std::vector<std::size_t> lengths;
+    std::vector<char> text;
+    get(ids), get(lengths), get(text);
+    std::size_t from = 0;
+    for (std::size_t k = 0; k < ids.size() && k < lengths.size() && from + lengths[k] <= text.size(); ++k) {
+      names[ids[k]] = std::string(text.data() + from, lengths[k]);
+      from += lengths[k];
+    }
   }
   std::string data;
   std::size_t at = 0;

@@ -15,7 +15,10 @@ namespace hexdom::detail {
 // VTK's wedge is Gmsh's prism with each triangle reversed; the map is its own inverse.
 inline constexpr int prism_to_vtk[6] = {0, 2, 1, 3, 5, 4};
 
-vtkSmartPointer<vtkUnstructuredGrid> to_vtk_grid(const MixedMesh& mesh, const std::vector<PointArray>& point_data);
+// `grouped`: the cells ordered by type (each type's in the mesh's order), as the .vtu writes them so that readers
+// such as meshio see one block per type; else in the mesh's order (the pictures' cell ids).
+vtkSmartPointer<vtkUnstructuredGrid> to_vtk_grid(const MixedMesh& mesh, const std::vector<PointArray>& point_data,
+                                                 bool grouped = false);
 
 // Routes every message of VTK (errors, warnings, its logger) into a buffer instead of the terminal; returns that
 // buffer, which holds what VTK said since it was last cleared.

@@ -5,6 +5,7 @@
 #include <vtkCellType.h>
 #include <vtkCellTypes.h>
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
@@ -140,6 +141,19 @@ int nodes_of(int vtk) {
   }
 }
 
+// The groups' names as our writer puts them in field data: an integer array per group, named as it, holding its
+// id and its dimension (2: boundary, 3: region), meshio's convention for Gmsh's physical names.
+void read_names(vtkUnstructuredGrid* grid, MixedMesh& mesh) {
+  vtkFieldData* fields = grid->GetFieldData();
+  for (int a = 0; a < fields->GetNumberOfArrays(); ++a) {
+    vtkDataArray* array = fields->GetArray(a);
+    if (!array || !array->GetName() || array->GetNumberOfTuples() != 2 || array->GetNumberOfComponents() != 1) continue;
+    const double id = array->GetTuple1(0), dimension = array->GetTuple1(1);
+    if (!(std::fabs(id) < 1e9) || (dimension != 2 && dimension != 3)) continue;
+    (dimension == 2 ? mesh.patch_names : mesh.region_names)[static_cast<int>(id)] = array->GetName();
+  }
+}
+
 MixedMesh read_vtu_here(const std::string& path, MeshReadInfo& info) {
   const vtkSmartPointer<vtkUnstructuredGrid> grid = read_grid(path);
   MixedMesh mesh;
@@ -188,6 +202,7 @@ MixedMesh read_vtu_here(const std::string& path, MeshReadInfo& info) {
       cell.v[k] = static_cast<int>(pts[cell.type == CellType::prism ? prism_to_vtk[k] : k]);
     mesh.cells.push_back(cell);
   }
+  read_names(grid, mesh);
   return mesh;
 }
 
@@ -222,11 +237,13 @@ MixedMesh read_vtu(const std::string& path, MeshReadInfo& info) {
     const MixedMesh m = read_vtu_here(path, i);
     Bytes out;
     out.put(m.points), out.put(m.cells), out.put(m.boundary), out.put(i.trihedra), out.put(i.ignored_elements);
+    out.put(m.patch_names), out.put(m.region_names);
     return out.data;
   });
   MixedMesh m;
   MeshReadInfo i;
   in.get(m.points), in.get(m.cells), in.get(m.boundary), in.get(i.trihedra), in.get(i.ignored_elements);
+  in.get(m.patch_names), in.get(m.region_names);
   info.trihedra += i.trihedra;
   info.ignored_elements += i.ignored_elements;
   return m;
