@@ -126,8 +126,7 @@ TEST(Cad, BadCadFilesAreRefusedInOneLine) {
     std::string text((std::istreambuf_iterator<char>(in)), {});
     std::ofstream(d / "truncated.step", std::ios::binary) << text.substr(0, text.size() / 2);
   }
-  const int truncated = exit_code_of([&] { read_surface((d / "truncated.step").string()); });
-  EXPECT_TRUE(truncated == 3 || truncated == 4) << truncated;
+  EXPECT_EQ(exit_code_of([&] { read_surface((d / "truncated.step").string()); }), 3);
   // One square face: an open shell.
   BRepTools::Write(BRepBuilderAPI_MakeFace(gp_Pln(gp::Origin(), gp::DZ()), 0, 1, 0, 1).Face(),
                    (d / "open.brep").c_str());

@@ -103,7 +103,8 @@ TEST(Report, EveryReportMatchesItsSchema) {
   std::string files;
   for (const auto& [args, stdout_file] : runs) {
     const CommandResult r = run_hexdom("-q " + args);
-    EXPECT_TRUE(r.code == 0 || stdout_file == "check_bad.json") << args << ": " << r.err;
+    // The self-intersecting surface is refused (4), with its report; every other run succeeds.
+    EXPECT_EQ(r.code, stdout_file == "check_bad.json" ? 4 : 0) << args << ": " << r.err;
     if (!stdout_file.empty()) std::ofstream(d / stdout_file) << r.out;
   }
   for (const auto& entry : fs::directory_iterator(d))
