@@ -51,16 +51,6 @@ Surface validated(const Surface& surface, SurfaceReport& report, double feature_
   return checked_surface(surface, report, check, name);
 }
 
-// Per feature patch, the input's group it lies in (patch borders are feature curves, so each has one); the patch
-// itself when the input has no groups.
-std::vector<int> input_group_of(const Surface& surface, const FeatureGraph& features) {
-  std::vector<int> group(static_cast<std::size_t>(features.patch_count));
-  for (std::size_t p = 0; p < group.size(); ++p) group[p] = static_cast<int>(p);
-  if (!surface.patch.empty())
-    for (std::size_t t = 0; t < surface.triangles.size(); ++t) group[features.patch[t]] = surface.patch[t];
-  return group;
-}
-
 // A CAD model's triangulation replaced by one remeshed isotropically at a share of h and put back on the model,
 // when that is a valid solid (frame.step's thin walls cross: its BRepMesh triangles are kept). Measured on
 // t20_data.step: 49.8 % of the volume in hexahedra from BRepMesh's triangles, 59.3 % from these.
@@ -273,7 +263,7 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   // The stages number the boundary by feature patch; the optimization and the output by the input's groups (a CAD
   // model's faces), the output merged as asked.
   GroupNames patch_names = surface.patch_names;
-  const std::vector<int> group_of = input_group_of(surface, features);
+  const std::vector<int> group_of = patch_groups(surface, features);
   const std::vector<int> merged_of = merge_groups(group_of, options.groups, patch_names);
   surface.patch = features.patch;
   const SizeField& field_sizes = *sizes;

@@ -25,4 +25,8 @@ struct FeatureGraph {
 FeatureGraph detect_features(const Surface& surface, double angle = defaults::feature_angle,
                              double corner_angle = defaults::corner_angle);
 
+// Per feature patch, the surface's own patch (group) it lies in — patch borders are feature edges, so each has
+// one; the feature patch itself when the surface has no patches.
+std::vector<int> patch_groups(const Surface& surface, const FeatureGraph& features);
+
 }  // namespace hexdom

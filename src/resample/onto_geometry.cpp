@@ -52,19 +52,12 @@ Surface remesh_on_geometry(const Surface& s, const FeatureGraph& features, doubl
   request.selected.assign(s.triangles.size(), 1);
   request.target = target;
   Surface r = resampling::remesh_patches(s, request);
-  // Back to the input's groups (remeshed by feature patch, whose borders include the groups').
-  std::vector<int> group(static_cast<std::size_t>(features.patch_count));
-  for (std::size_t p = 0; p < group.size(); ++p) group[p] = static_cast<int>(p);
-  if (!s.patch.empty())
-    for (std::size_t t = 0; t < s.triangles.size(); ++t) group[features.patch[t]] = s.patch[t];
+  // Remeshed by feature patch (whose borders include the groups'), put on the model by group, given back the groups.
+  const std::vector<int> group = patch_groups(s, features);
+  if (s.exact) snap_to_geometry(r, *s.exact, group);
   for (int& p : r.patch) p = group[p];
   r.patch_names = s.patch_names;
   r.exact = s.exact;
-  if (r.exact) {
-    std::vector<int> identity(static_cast<std::size_t>(*std::max_element(r.patch.begin(), r.patch.end())) + 1);
-    for (std::size_t p = 0; p < identity.size(); ++p) identity[p] = static_cast<int>(p);
-    snap_to_geometry(r, *r.exact, identity);
-  }
   return r;
 }
 

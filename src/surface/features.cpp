@@ -79,4 +79,12 @@ FeatureGraph detect_features(const Surface& s, double angle, double corner_angle
   return g;
 }
 
+std::vector<int> patch_groups(const Surface& s, const FeatureGraph& features) {
+  std::vector<int> group(static_cast<std::size_t>(features.patch_count));
+  for (std::size_t p = 0; p < group.size(); ++p) group[p] = static_cast<int>(p);
+  if (!s.patch.empty())
+    for (std::size_t t = 0; t < s.triangles.size(); ++t) group[features.patch[t]] = s.patch[t];
+  return group;
+}
+
 }  // namespace hexdom
