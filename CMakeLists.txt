@@ -9,6 +9,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The libraries go into the Python module too (python/), a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(HEXDOM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HEXDOM_BUILD_BENCH "Build the benchmarks in bench/ (never run by ctest)" ON)
@@ -41,7 +43,10 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOImage Fi
 find_package(OpenCASCADE REQUIRED CONFIG)
 set(HEXDOM_OCCT_LIBRARIES TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKShHealing TKMesh
   TKBO TKXSBase TKSTEPBase TKSTEP TKIGES)
-find_package(X11 REQUIRED)  # the pictures check the display before VTK's X window would abort on a bad one
+find_package(X11 REQUIRED)
+# nettle: the SHA-256 of the inputs the reports record.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)  # the pictures check the display before VTK's X window would abort on a bad one
 
 # TetGen ships neither a CMake nor a pkg-config file.
 find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
@@ -113,6 +118,7 @@ add_library(hexdom_core
   src/optimize/tet_flips.cpp
   src/report/json.cpp
   src/report/summary.cpp
+  src/report/tables.cpp
   src/pipeline.cpp
 )
 hexdom_library_settings(hexdom_core)
@@ -149,6 +155,7 @@ add_library(hexdom_io
   src/io/read_stl.cpp
   src/io/read_surface.cpp
   src/io/scanner.cpp
+  src/io/sha256.cpp
   src/io/vtk_io.cpp
   src/io/vtk_read.cpp
   src/io/write_msh.cpp
@@ -158,7 +165,7 @@ add_library(hexdom_io
   src/pipeline_files.cpp
 )
 hexdom_library_settings(hexdom_io)
-target_link_libraries(hexdom_io PUBLIC hexdom_core PRIVATE hexdom_cad ${HEXDOM_VTK_IO_MODULES})
+target_link_libraries(hexdom_io PUBLIC hexdom_core PRIVATE hexdom_cad ${HEXDOM_VTK_IO_MODULES} PkgConfig::NETTLE)
 vtk_module_autoinit(TARGETS hexdom_io MODULES ${HEXDOM_VTK_IO_MODULES})
 
 # hexdom_picture: cut views rendered by VTK, headless through Xvfb.
@@ -170,10 +177,16 @@ hexdom_library_settings(hexdom_picture)
 target_link_libraries(hexdom_picture PUBLIC hexdom_io PRIVATE ${HEXDOM_VTK_PICTURE_MODULES} X11::X11)
 vtk_module_autoinit(TARGETS hexdom_picture MODULES ${HEXDOM_VTK_PICTURE_MODULES})
 
+# hexdom_cli: the subcommands' options, defined once for the tool, its batch mode and the Python module.
+add_library(hexdom_cli src/cli/command_line.cpp src/cli/mesh_command.cpp)
+hexdom_library_settings(hexdom_cli)
+target_link_libraries(hexdom_cli PUBLIC hexdom_io hexdom_picture CLI11::CLI11)
+
 # ---- the command-line tool ----
-add_executable(hexdom apps/hexdom.cpp)
+add_executable(hexdom apps/hexdom.cpp apps/batch.cpp apps/manifest.cpp)
 target_compile_options(hexdom PRIVATE ${HEXDOM_WARNINGS})
-target_link_libraries(hexdom PRIVATE hexdom_io hexdom_picture CLI11::CLI11)
+target_include_directories(hexdom PRIVATE src)
+target_link_libraries(hexdom PRIVATE hexdom_cli nlohmann_json::nlohmann_json)
 
 # ---- install: the tool, its man page (made from its help), the public headers ----
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/hexdom.1
@@ -185,6 +198,37 @@ include(GNUInstallDirs)
 install(TARGETS hexdom RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hexdom.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(DIRECTORY include/hexdom DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# ---- the Python module (python/): on when pybind11 is found, for the interpreter the tests run ----
+# Debian's modules (meshio, numpy, pytest) are /usr/bin/python3's; the module is built for that interpreter.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.6 CONFIG QUIET)
+include(CMakeDependentOption)
+cmake_dependent_option(HEXDOM_BUILD_PYTHON "Build the Python module hexdom" ON "pybind11_FOUND;Python_FOUND" OFF)
+if(HEXDOM_BUILD_PYTHON)
+  pybind11_add_module(hexdom_python NO_EXTRAS python/hexdom_module.cpp)
+  set_target_properties(hexdom_python PROPERTIES OUTPUT_NAME _hexdom LIBRARY_OUTPUT_DIRECTORY
+    ${CMAKE_CURRENT_BINARY_DIR}/python/hexdom)
+  target_compile_options(hexdom_python PRIVATE ${HEXDOM_WARNINGS})
+  target_include_directories(hexdom_python PRIVATE src)
+  target_link_libraries(hexdom_python PRIVATE hexdom_cli)
+  # The package's Python half next to it, so that PYTHONPATH=<build>/python imports the build.
+  add_custom_command(TARGET hexdom_python POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/python/hexdom/__init__.py
+      ${CMAKE_CURRENT_BINARY_DIR}/python/hexdom/__init__.py)
+  # Debian's Python looks in lib/python3/dist-packages under /usr, lib/python3.X/dist-packages under /usr/local.
+  if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+    set(HEXDOM_PYTHON_DIR_DEFAULT lib/python3/dist-packages)
+  else()
+    set(HEXDOM_PYTHON_DIR_DEFAULT lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages)
+  endif()
+  set(HEXDOM_PYTHON_INSTALL_DIR ${HEXDOM_PYTHON_DIR_DEFAULT} CACHE STRING "Where the Python package is installed")
+  install(TARGETS hexdom_python LIBRARY DESTINATION ${HEXDOM_PYTHON_INSTALL_DIR}/hexdom)
+  install(FILES python/hexdom/__init__.py DESTINATION ${HEXDOM_PYTHON_INSTALL_DIR}/hexdom)
+endif()
 
 if(HEXDOM_BUILD_BENCH)
   add_executable(hexdom_bench_recombine bench/recombine_bench.cpp)

@@ -12,6 +12,10 @@ cmake --install build --prefix "$prefix" >/dev/null
 "$prefix/bin/hexdom" --version
 "$prefix/bin/hexdom" -q check data/paper/cube_h0.1.stl
 test -s "$prefix/share/man/man1/hexdom.1" && test -s "$prefix/include/hexdom/pipeline.hpp"
+# The Python package, imported from where it was installed, meshes.
+package=$(dirname "$(dirname "$(find "$prefix" -path '*/hexdom/__init__.py' | head -1)")")
+PYTHONPATH="$package" /usr/bin/python3 -c "import hexdom; print('python: hexdom', hexdom.__version__, 'from', \
+hexdom.__file__); m = hexdom.mesh('data/paper/cube_h0.1.stl', size=0.25); assert m.stats['validity']['valid']"
 rm -rf "$prefix"
 echo "install: ok"
 # The readers, every bad file and a small mesh again under AddressSanitizer and UndefinedBehaviorSanitizer.

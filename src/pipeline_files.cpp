@@ -29,11 +29,15 @@ MeshResult mesh_file(const std::string& input, const std::string& output, const 
   if (progress) progress("reading " + input, -1.0);
   MeshResult r = read_then([&] { return read_surface(input); },
                            [&](const Surface& s) { return mesh(s, options, progress, input); });
+  if (!output.empty()) write_mesh_result(r, output, write);
+  return r;
+}
+
+void write_mesh_result(const MeshResult& r, const std::string& output, const WriteOptions& write) {
   WriteOptions w = write;
   w.point_data.push_back({"order", 1, r.point_order});
   w.point_data.push_back({"smoothness", 1, r.point_smoothness});
   write_mesh(r.mesh, output, w);
-  return r;
 }
 
 FieldResult field_file(const std::string& input, const FieldOptions& options, const Progress& progress) {

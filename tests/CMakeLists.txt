@@ -48,3 +48,13 @@ if(HEXDOM_SANITIZE)
     HEXDOM_EXE="$<TARGET_FILE:hexdom>")
   add_dependencies(hexdom_sanitize_tests hexdom)
 endif()
+# The Python module and the batch tools (tests/python/), with Debian's pytest on the interpreter the module is built
+# for: the module from the build tree, the data from the source tree.
+if(HEXDOM_BUILD_PYTHON)
+  foreach(suite module batch)
+    add_test(NAME Python.${suite}
+      COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
+    set_tests_properties(Python.${suite} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;HEXDOM_EXE=$<TARGET_FILE:hexdom>;HEXDOM_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+  endforeach()
+endif()

@@ -36,6 +36,10 @@ MixedMesh read_mesh(const std::string& path, MeshReadInfo* info = nullptr);
 // or a size that is not positive and finite.
 SizeSamples read_size_field(const std::string& path);
 
+// The SHA-256 of a file's bytes as 64 hexadecimal digits (reports record their input's); throws
+// Error(unreadable_input) when it cannot be read.
+std::string file_sha256(const std::string& path);
+
 // Named per-point arrays for the .vtu writer (e.g. a frame field): `components` values per point.
 struct PointArray {
   std::string name;

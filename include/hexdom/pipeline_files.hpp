@@ -8,10 +8,12 @@
 
 namespace hexdom {
 
-// Reads a surface file, meshes it and writes the mesh (.vtu or .msh, with the points' insertion order and
-// smoothness as point data added to `write`'s).
+// Reads a surface file, meshes it and writes the mesh (write_mesh_result) unless `output` is empty.
 MeshResult mesh_file(const std::string& input, const std::string& output, const MeshOptions& options,
                      const WriteOptions& write = {}, const Progress& progress = {});
+// Writes a mesh run's mesh (.vtu, .msh or .inp), with the points' insertion order and smoothness as point data added
+// to `write`'s.
+void write_mesh_result(const MeshResult& result, const std::string& output, const WriteOptions& write = {});
 
 // The frame field of a surface file, not written (for `hexdom field`, which may draw it first).
 FieldResult field_file(const std::string& input, const FieldOptions& options, const Progress& progress = {});

@@ -31,6 +31,17 @@ std::string to_json(const FieldResult& result, const std::string& input, const F
 // `hexdom surface --report`: options, whether and why not resampled, counts, distances, quad pairing, timings.
 std::string to_json(const SurfaceResult& run, const std::string& input);
 
+// How a report's run was asked for: its arguments as given (hexdom::cli::command_arguments, or the Python module's),
+// the input file's SHA-256 (empty for data given in memory), the files it wrote.
+struct RunRecord {
+  std::vector<std::string> arguments;
+  std::string input_sha256;
+  std::vector<std::string> outputs;
+};
+// `report`, one of the texts above, with `run` after its "input": "input_sha256" (null when empty), "arguments",
+// "outputs".
+std::string with_run_record(const std::string& report, const RunRecord& run);
+
 // `hexdom compare`: the paper's Table 1, one row per run.
 struct ComparisonRow {
   std::string input;
@@ -41,6 +52,23 @@ enum class TableFormat { text, markdown, csv, json };
 std::string comparison_table(const std::vector<ComparisonRow>& rows, TableFormat format);
 // One line per (frontal, smooth) pair of rows: which wins by volume.
 std::string comparison_verdicts(const std::vector<ComparisonRow>& rows);
+
+// `hexdom batch` and `hexdom summary`: a row per part, from its mesh report or from why it failed.
+struct BatchRow {
+  std::string part;    // the input's file name without its extension
+  std::string status;  // "meshed", "up to date" or "failed"
+  std::string error;   // a failed part's one line
+  int exit_code = 0;
+  std::size_t cells = 0;
+  double hex_ratio_number = 0, hex_ratio_volume = 0;
+  double worst_quality = 0;  // the smallest scaled Jacobian of any cell
+  double seconds = 0;        // the run's total (a failed part: its wall time)
+  std::size_t peak_memory = 0;
+};
+// The row of a mesh report's text; throws Error(unreadable_input) naming `path` when it is not one.
+BatchRow batch_row(const std::string& path, const std::string& report, const std::string& status = "meshed");
+// The summary in `format`: text and markdown tables, CSV with a header line, JSON a list of objects.
+std::string batch_summary(const std::vector<BatchRow>& rows, TableFormat format);
 
 // Peak resident memory of this process so far, in bytes.
 std::size_t peak_memory();

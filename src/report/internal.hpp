@@ -2,8 +2,10 @@
 #pragma once
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "hexdom/point_insertion.hpp"
+#include "hexdom/report.hpp"
 
 namespace hexdom::report_detail {
 
@@ -14,5 +16,10 @@ inline std::string format(const char* fmt, double v) {
 }
 
 inline const char* insertion_name(Insertion i) { return i == Insertion::smooth ? "smooth" : "frontal"; }
+
+// A table of strings as text (aligned columns), markdown or CSV: `head` its header, `align` a letter per column, l
+// (left) or r (right). (JSON tables are built by their callers.)
+std::string render_table(const std::vector<std::string>& head, const std::vector<std::vector<std::string>>& rows,
+                         TableFormat format, const std::string& align);
 
 }  // namespace hexdom::report_detail

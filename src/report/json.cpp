@@ -19,6 +19,7 @@ namespace {
 
 using report_detail::format;
 using report_detail::insertion_name;
+using report_detail::render_table;
 
 using nlohmann::ordered_json;
 
@@ -284,7 +285,6 @@ std::string to_json(const SurfaceResult& run, const std::string& input) {
 }
 
 std::string comparison_table(const std::vector<ComparisonRow>& rows, TableFormat f) {
-  std::ostringstream o;
   if (f == TableFormat::json) {
     ordered_json j = ordered_json::array();
     for (const auto& row : rows)
@@ -313,43 +313,22 @@ std::string comparison_table(const std::vector<ComparisonRow>& rows, TableFormat
                                     format("%.3f", q),
                                     format("%.2f", total_seconds(row.result.timings))};
   };
-  if (f == TableFormat::csv) {
-    for (std::size_t k = 0; k < std::size(head); ++k) o << (k ? "," : "") << head[k];
-    o << "\n";
-    for (const auto& row : rows) {
-      const auto c = cells(row);
-      for (std::size_t k = 0; k < c.size(); ++k) o << (k ? "," : "") << c[k];
-      o << "\n";
-    }
-    return o.str();
-  }
-  if (f == TableFormat::markdown) {
-    o << "|";
-    for (const char* h : head) o << " " << h << " |";
-    o << "\n|";
-    for (std::size_t k = 0; k < std::size(head); ++k) o << (k < 3 ? "---|" : "---:|");
-    o << "\n";
-    for (const auto& row : rows) {
-      o << "|";
-      for (const auto& c : cells(row)) o << " " << c << " |";
-      o << "\n";
-    }
-    return o.str();
-  }
-  // Plain text: aligned columns.
-  std::vector<std::vector<std::string>> all{std::vector<std::string>(std::begin(head), std::end(head))};
+  std::vector<std::vector<std::string>> all;
   for (const auto& row : rows) all.push_back(cells(row));
-  std::vector<std::size_t> width(all[0].size(), 0);
-  for (const auto& r : all)
-    for (std::size_t k = 0; k < r.size(); ++k) width[k] = std::max(width[k], r[k].size());
-  for (const auto& r : all) {
-    for (std::size_t k = 0; k < r.size(); ++k) {
-      const std::string pad(width[k] - r[k].size(), ' ');
-      o << (k ? "  " : "") << (k < 3 ? r[k] + pad : pad + r[k]);
-    }
-    o << "\n";
+  return render_table({std::begin(head), std::end(head)}, all, f, "lllrrrrrrrrrrr");
+}
+
+std::string with_run_record(const std::string& report, const RunRecord& run) {
+  const ordered_json in = ordered_json::parse(report);
+  ordered_json out;
+  for (const auto& [key, value] : in.items()) {
+    out[key] = value;
+    if (key != "input") continue;
+    out["input_sha256"] = run.input_sha256.empty() ? ordered_json(nullptr) : ordered_json(run.input_sha256);
+    out["arguments"] = run.arguments;
+    out["outputs"] = run.outputs;
   }
-  return o.str();
+  return out.dump(2);
 }
 
 std::string to_json(const SurfaceReport& r, const std::string& input) {

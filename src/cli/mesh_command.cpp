@@ -1,0 +1,43 @@
+// `hexdom mesh` once its options are parsed, for the tool and the Python module alike.
+#include <filesystem>
+
+#include "cli/checks.hpp"
+#include "cli/command_line.hpp"
+#include "hexdom/atomic_file.hpp"
+#include "hexdom/pipeline_files.hpp"
+
+namespace hexdom::cli {
+
+void write_text(const std::string& path, const std::string& text) {
+  write_atomically(path, [&](const std::string& tmp) { return write_bytes(tmp, text); });
+}
+
+void write_report(const std::string& path, const std::string& report, RunRecord run, const std::string& input_file,
+                  std::initializer_list<const std::string*> outputs) {
+  if (!input_file.empty()) run.input_sha256 = file_sha256(input_file);
+  for (const std::string* o : outputs)
+    if (!o->empty()) run.outputs.push_back(*o);
+  write_text(path, with_run_record(report, run) + "\n");
+}
+
+MeshResult run_mesh_command(const Surface* surface, const std::string& input, MeshArgs& a, const RunRecord& run,
+                            const Progress& progress) {
+  a.prepare();
+  Outputs outputs{&a.output, &a.report, &a.picture.png, &a.picture.order_png};
+  MeshResult r =
+      surface ? mesh(*surface, a.options, progress, input) : mesh_file(input, a.output, a.options, a.write(), progress);
+  if (surface && !a.output.empty()) write_mesh_result(r, a.output, a.write());
+  const std::string title = std::filesystem::path(input).filename().string();
+  if (!a.picture.png.empty())
+    write_picture({{&r.mesh, title, cut_caption(r.stats), {}, {}}}, a.picture.options(), a.picture.png);
+  if (!a.picture.order_png.empty())
+    write_picture({{&r.mesh, title + ": insertion order", cut_caption(r.stats), "order", r.point_order}},
+                  a.picture.options(), a.picture.order_png);
+  if (!a.report.empty())
+    write_report(a.report, to_json(r, input, a.options), run, surface ? "" : input,
+                 {&a.output, &a.report, &a.picture.png, &a.picture.order_png});
+  outputs.commit();
+  return r;
+}
+
+}  // namespace hexdom::cli
