@@ -48,31 +48,50 @@ std::string read_text(const std::string& path) {
   return o.str();
 }
 
-// The mesh options among the batch's own tokens (after `batch`), as given: what every part is meshed with.
-std::vector<std::string> common_mesh_tokens(const CLI::App* batch, const std::vector<std::string>& args) {
+// One option as given: the option it is and its tokens ("--size", "2%"; or "--size=2%"; or a flag alone).
+struct GivenOption {
+  const CLI::Option* option;
+  std::vector<std::string> tokens;
+};
+
+// The mesh options among `tokens`, as given; the batch's own options and the parts (positionals) left out.
+std::vector<GivenOption> mesh_options_in(const CLI::App* batch, const std::vector<std::string>& tokens) {
   const std::set<const CLI::Option*> own{batch->get_option("--manifest"), batch->get_option("--output-dir"),
                                          batch->get_option("--format"), batch->get_option("--jobs")};
-  std::vector<std::string> tokens;
-  std::size_t k = std::find(args.begin(), args.end(), "batch") - args.begin() + 1;
-  for (; k < args.size() && args[k] != "--"; ++k) {
-    const std::string& t = args[k];
+  std::vector<GivenOption> given;
+  for (std::size_t k = 0; k < tokens.size() && tokens[k] != "--"; ++k) {
+    const std::string& t = tokens[k];
     if (t.size() < 2 || t[0] != '-') continue;  // a part
     const std::size_t eq = t.find('=');
     const CLI::Option* opt = batch->get_option_no_throw(t.substr(0, eq));
-    if (!opt) continue;  // CLI11 refused it already
-    const bool takes_value = opt->get_type_size_max() > 0 && eq == std::string::npos;
-    if (!own.count(opt)) {
-      tokens.push_back(t);
-      if (takes_value && k + 1 < args.size()) tokens.push_back(args[k + 1]);
-    }
-    k += takes_value ? 1 : 0;
+    if (!opt) continue;  // CLI11 refused it already, or the part's options are checked when it is planned
+    GivenOption g{opt, {t}};
+    if (opt->get_type_size_max() > 0 && eq == std::string::npos && k + 1 < tokens.size()) g.tokens.push_back(tokens[++k]);
+    if (!own.count(opt)) given.push_back(g);
   }
+  return given;
+}
+
+// A part's arguments after "mesh INPUT -o OUTPUT --report REPORT": the batch's mesh options, those the part gives
+// itself replaced by the part's (--group, repeatable, adds), then the part's.
+std::vector<std::string> part_options(const CLI::App* batch, const std::vector<GivenOption>& common,
+                                      const std::vector<std::string>& own_tokens) {
+  const std::vector<GivenOption> own = mesh_options_in(batch, own_tokens);
+  std::vector<std::string> tokens;
+  for (const GivenOption& g : common) {
+    const bool replaced = std::any_of(own.begin(), own.end(), [&](const GivenOption& o) {
+      return o.option == g.option && g.option != batch->get_option("--group");
+    });
+    if (!replaced) tokens.insert(tokens.end(), g.tokens.begin(), g.tokens.end());
+  }
+  tokens.insert(tokens.end(), own_tokens.begin(), own_tokens.end());
   return tokens;
 }
 
 // The parts, each with its output and report in `dir` and the arguments its child is given; refuses (usage) two
 // parts with the same name and options a mesh run would refuse.
-std::vector<Job> plan_jobs(const hexdom::cli::BatchArgs& b, const std::vector<std::string>& common) {
+std::vector<Job> plan_jobs(const CLI::App* batch, const hexdom::cli::BatchArgs& b,
+                           const std::vector<GivenOption>& common) {
   if (b.parts.empty() == b.manifest.empty())
     throw Error(ExitCode::usage, "batch: give the parts or --manifest, not both and not neither");
   std::vector<hexdom::batch::PartSpec> specs;
@@ -93,8 +112,8 @@ std::vector<Job> plan_jobs(const hexdom::cli::BatchArgs& b, const std::vector<st
     job.report = (fs::path(b.output_dir) / (name + ".json")).string();
     job.log = (fs::path(b.output_dir) / ("." + name + ".log")).string();
     job.arguments = {"mesh", spec.input, "-o", job.output, "--report", job.report};
-    job.arguments.insert(job.arguments.end(), common.begin(), common.end());
-    job.arguments.insert(job.arguments.end(), spec.options.begin(), spec.options.end());
+    const std::vector<std::string> options = part_options(batch, common, spec.options);
+    job.arguments.insert(job.arguments.end(), options.begin(), options.end());
     try {  // the part's own options checked now, not after the other parts
       hexdom::cli::Commands check;
       hexdom::cli::parse_command_options(check, "mesh", {job.arguments.begin() + 2, job.arguments.end()});
@@ -211,7 +230,9 @@ void write_summaries(const std::string& dir, const std::vector<BatchRow>& rows) 
 
 int run_batch(const hexdom::cli::Global& g, hexdom::cli::Commands& c, const std::vector<std::string>& args) {
   const hexdom::cli::BatchArgs& b = c.batch_args;
-  std::vector<Job> jobs = plan_jobs(b, common_mesh_tokens(c.batch, hexdom::cli::command_arguments(args)));
+  const std::vector<std::string> given = hexdom::cli::command_arguments(args);
+  const auto batch_word = std::find(given.begin(), given.end(), "batch");
+  std::vector<Job> jobs = plan_jobs(c.batch, b, mesh_options_in(c.batch, {batch_word + 1, given.end()}));
   std::error_code ec;
   fs::create_directories(b.output_dir, ec);
   if (ec) throw Error(ExitCode::write_failed, b.output_dir + ": cannot make the folder: " + ec.message());

@@ -73,17 +73,20 @@ def test_manifests_give_each_part_its_options(exe, data, tmp_path):
         'part,size,format,groups,options\n'
         'cube_h0.1.stl,0.25,msh,"top=5;sides=0,1,2,3",--seed 3\n'
         'anchor.off,7%,,,\n')
-    r = run(exe, "batch", "--manifest", tmp_path / "parts.csv", "-o", tmp_path / "csv")
+    r = run(exe, "batch", "--manifest", tmp_path / "parts.csv", "-o", tmp_path / "csv", "--size", "0.5", "--seed", "9")
     assert r.returncode == 0, r.stderr
     cube = json.loads((tmp_path / "csv" / "cube_h0.1.json").read_text())
+    # The part's own options win over the batch's.
     assert cube["options"]["size"] == 0.25 and cube["options"]["seed"] == 3
+    anchor = json.loads((tmp_path / "csv" / "anchor.json").read_text())
+    assert anchor["arguments"][-4:] == ["--seed", "9", "--size", "7%"]
     assert [g["name"] for g in cube["options"]["groups"]] == ["top", "sides"]
     assert (tmp_path / "csv" / "cube_h0.1.msh").exists() and (tmp_path / "csv" / "anchor.vtu").exists()
     (tmp_path / "parts.json").write_text(json.dumps(
         [{"part": "cube_h0.1.stl", "size": 0.25, "format": "msh", "groups": ["top=5", "sides=0,1,2,3"],
           "options": ["--seed", "3"]},
          {"part": "anchor.off", "size": "7%"}]))
-    r = run(exe, "batch", "--manifest", tmp_path / "parts.json", "-o", tmp_path / "json")
+    r = run(exe, "batch", "--manifest", tmp_path / "parts.json", "-o", tmp_path / "json", "--size", "0.5", "--seed", "9")
     assert r.returncode == 0, r.stderr
     assert (tmp_path / "json" / "cube_h0.1.msh").read_bytes() == (tmp_path / "csv" / "cube_h0.1.msh").read_bytes()
     # Bad manifests and options: one line, the documented code, before any part is meshed.
