@@ -69,21 +69,28 @@ inline MixedMesh hanging_quad() {
   return m;
 }
 
+// The box [0,x] x [0,y] x [0,z] added to `s` as a CAD program exports it: two outward triangles a face.
+inline void add_box(hexdom::Surface& s, const hexdom::Point& lo, const hexdom::Point& hi) {
+  const int b = static_cast<int>(s.points.size());
+  for (int k = 0; k < 8; ++k) s.points.push_back({k & 1 ? hi[0] : lo[0], k & 2 ? hi[1] : lo[1], k & 4 ? hi[2] : lo[2]});
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    s.triangles.push_back({b + q[0], b + q[1], b + q[2]});
+    s.triangles.push_back({b + q[0], b + q[2], b + q[3]});
+  }
+}
+inline hexdom::Surface box(double x, double y, double z) {
+  hexdom::Surface s;
+  add_box(s, {0, 0, 0}, {x, y, z});
+  return s;
+}
+
 // Two nested cubes, the outer [0,3]^3 and the inner [1,2]^3, both with outward triangles: a solid with a cavity once
 // the inner one is turned inward.
 inline hexdom::Surface nested_cubes() {
   hexdom::Surface s;
-  auto add_cube = [&](double lo, double hi) {
-    const int b = static_cast<int>(s.points.size());
-    for (int k = 0; k < 8; ++k) s.points.push_back({k & 1 ? hi : lo, k & 2 ? hi : lo, k & 4 ? hi : lo});
-    const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-    for (const auto& q : quads) {
-      s.triangles.push_back({b + q[0], b + q[1], b + q[2]});
-      s.triangles.push_back({b + q[0], b + q[2], b + q[3]});
-    }
-  };
-  add_cube(0, 3);
-  add_cube(1, 2);
+  add_box(s, {0, 0, 0}, {3, 3, 3});
+  add_box(s, {1, 1, 1}, {2, 2, 2});
   return s;
 }
 

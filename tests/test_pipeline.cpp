@@ -40,6 +40,19 @@ TEST(Pipeline, ResampledCubeIsAlmostAllHexes) {
   }
 }
 
+// The same from a box of two triangles a face (a CAD export): hexahedra all through.
+TEST(Pipeline, CoarseBoxIsAlmostAllHexes) {
+  MeshOptions o;
+  o.size = 0.25;
+  const MeshResult r = mesh(fixtures::box(2, 1, 1), o);
+  EXPECT_TRUE(r.stats.valid());
+  EXPECT_TRUE(r.stats.conforming());
+  EXPECT_NEAR(r.stats.volume, 2.0, 1e-9);
+  std::printf("box of 12 triangles, h = 0.25: %zu cells, hex ratio %.1f %% / %.1f %%\n", r.stats.cells,
+              100 * r.stats.hex_ratio_number, 100 * r.stats.hex_ratio_volume);
+  EXPECT_GE(r.stats.hex_ratio_volume, 0.95);
+}
+
 // The paper's Fig. 6 case at a size the default suite can afford (3.5 k vertices): valid, conforming, the volume
 // kept, the hex ratio above a floor, and the smooth order ahead of the frontal one with everything else equal.
 TEST(Pipeline, ResampledCubeHemisphere) {

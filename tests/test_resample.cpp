@@ -56,6 +56,22 @@ TEST(BoundaryResample, CubeFacesBecomeGrids) {
   EXPECT_LT(one_sided(cube, s), 1e-12);
 }
 
+// A box as CAD programs export it, two triangles a face: every vertex is a corner, whose cross is a compromise
+// between three faces (diagonal to each); the faces' points still line up with their edges.
+TEST(BoundaryResample, TwoTrianglesAFaceBecomeGrids) {
+  const Surface box = fixtures::box(2, 1, 1);
+  const ResampledBoundary r = resample(box, 0.25);
+  ASSERT_TRUE(r.resampled) << r.why_not;
+  // Edges of 2 take 7 points, edges of 1 three; the four 2 x 1 faces a 7 x 3 grid inside, the two 1 x 1 a 3 x 3.
+  EXPECT_EQ(r.curve_points, 8u + 4u * 7u + 8u * 3u);
+  EXPECT_EQ(r.patch_points, 4u * 21u + 2u * 9u);
+  EXPECT_GE(quad_pairing_ratio(r.surface), 0.99);
+  Surface s = r.surface;
+  const SurfaceReport rep = check_surface(s);
+  EXPECT_TRUE(rep.valid()) << rep.refusal;
+  EXPECT_NEAR(rep.volume, 2.0, 1e-12);
+}
+
 TEST(BoundaryResample, CubeHemisphereKeepsTheRimAndTheShape) {
   const Surface input = read_valid_surface(fixtures::data("paper/cube_hemisphere_h0.05.stl"));
   const double h = 0.08;

@@ -6,15 +6,12 @@
 #include <cmath>
 #include <queue>
 
+#include "core/topology.hpp"
 #include "resample/patch_cuts.hpp"
 
 namespace hexdom {
 
 namespace {
-
-using Edge = std::array<int, 2>;
-
-Edge edge_of(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
 
 // Per triangle side, the triangle across it on the same patch (-1 for none), from the surface's side neighbours. A
 // sharp edge with the same patch on both sides is a crease ending inside the patch: crossed, as the patch's own map

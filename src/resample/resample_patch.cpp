@@ -149,18 +149,36 @@ void lay_points(Attempt& a, const std::vector<int>& tris, const PatchMap& map, c
     if (!a.o.size_at && step < base && step / a.h < a.out.min_step) a.out.min_step = step / a.h, a.out.min_step_at = q;
     return step;
   };
+  // At a corner the vertex's cross is a compromise between its faces (at a box's corner it lies in the plane of the
+  // mean normal, diagonal to every face): there the patch's points line up with one of its sharp edges at the
+  // corner instead. On a coarse input (a box of two triangles a face) every vertex is a corner.
+  std::map<int, int> corner_edge;  // corner vertex -> the other end of a sharp edge of the patch at it (the smallest)
+  for (int t : tris)
+    for (int k = 0; k < 3; ++k) {
+      const int v = s.triangles[t][k];
+      for (int w : {s.triangles[t][(k + 1) % 3], s.triangles[t][(k + 2) % 3]}) {
+        if (!a.f.is_corner[v] || !std::binary_search(a.f.edges.begin(), a.f.edges.end(), edge_of(v, w))) continue;
+        const auto [it, added] = corner_edge.emplace(v, w);
+        if (!added) it->second = std::min(it->second, w);
+      }
+    }
+  // The cross's first direction at input vertex v, in the tangent plane of normal nt: the patch's own triangle's
+  // normal, as at a feature vertex the vertex normal is a compromise between the faces.
+  auto first_direction = [&](int v, const Vec3& nt) {
+    const auto corner = corner_edge.find(v);
+    Vec3 t1 = corner != corner_edge.end() ? s.points[corner->second] - s.points[v] : field.d1[v];
+    t1 = t1 - dot(t1, nt) * nt;
+    if (corner == corner_edge.end() && norm(t1) < 0.3) t1 = field.d2[v] - dot(field.d2[v], nt) * nt;
+    return unit(t1);
+  };
+  auto normal_at = [&](const std::pair<P3, std::vector<Tri3>::const_iterator>& hit) {
+    return unit(area_normal(s, s.triangles[tris[static_cast<std::size_t>(hit.second - tri3.cbegin())]]));
+  };
   while (!queue.empty()) {
     const Point q0 = kept[queue.pop()];
-    const int vtx = a.nearest_vertex.nearest(q0);
     const double step = step_at(q0);
-    // The cross of the nearest input vertex, turned into this patch's tangent plane: at a feature vertex the
-    // vertex normal is a compromise between the faces, the patch's own triangle normal is not.
-    const auto at = tree.closest_point_and_primitive(P3(q0[0], q0[1], q0[2]));
-    const Triangle& tq = s.triangles[tris[static_cast<std::size_t>(at.second - tri3.cbegin())]];
-    const Vec3 nt = unit(area_normal(s, tq));
-    Vec3 t1 = field.d1[vtx] - dot(field.d1[vtx], nt) * nt;
-    if (norm(t1) < 0.3) t1 = field.d2[vtx] - dot(field.d2[vtx], nt) * nt;
-    t1 = unit(t1);
+    const Vec3 nt = normal_at(tree.closest_point_and_primitive(P3(q0[0], q0[1], q0[2])));
+    const Vec3 t1 = first_direction(a.nearest_vertex.nearest(q0), nt);
     const Vec3 d[2] = {t1, cross(nt, t1)};
     for (const Vec3& dir : d)
       for (double sign : {-1.0, 1.0}) {
@@ -170,7 +188,11 @@ void lay_points(Attempt& a, const std::vector<int>& tris, const PatchMap& map, c
         if (norm(q - c) > 0.5 * step) continue;  // walked off the patch
         const double r = a.o.exclusion * step_at(q);
         const int vq = a.nearest_vertex.nearest(q);
-        const Vec3 a1 = field.d1[vq], a2 = field.d2[vq];
+        Vec3 a1 = field.d1[vq], a2 = field.d2[vq];
+        if (corner_edge.count(vq)) {
+          const Vec3 nq = normal_at(hit);
+          a1 = first_direction(vq, nq), a2 = cross(nq, a1);
+        }
         const bool close = near_kept.any(q, 1.5 * r, [&](int i) {
           const Vec3 dq = kept[i] - q;
           return std::fabs(dot(dq, a1)) < r && std::fabs(dot(dq, a2)) < r && norm(dq) < 1.5 * r;
