@@ -131,62 +131,77 @@ target_link_libraries(hexdom_core
   PUBLIC TBB::tbb
   PRIVATE CGAL::CGAL CGAL::TBB_support Eigen3::Eigen nlohmann_json::nlohmann_json hexdom::tetgen)
 
-# hexdom_cad: STEP, IGES and BREP through OpenCASCADE, triangulated, with the model for exact projection.
-add_library(hexdom_cad
-  src/cad/exact_geometry.cpp
-  src/cad/heal_model.cpp
-  src/cad/read_cad.cpp
-  src/cad/read_model.cpp
-  src/cad/triangulate.cpp
-)
-hexdom_library_settings(hexdom_cad)
-target_include_directories(hexdom_cad SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
-target_link_libraries(hexdom_cad PUBLIC hexdom_core PRIVATE ${HEXDOM_OCCT_LIBRARIES})
+# Everything between the user's files and the pipeline: the CAD readers, the readers and writers, the pictures,
+# the command line's options and the tool itself. hexdom_front("") makes them; hexdom_front("_asan") makes them again
+# under AddressSanitizer and UndefinedBehaviorSanitizer, linked to the same hexdom_core (scripts/sanitize.sh).
+function(hexdom_front suffix)
+  # hexdom_cad: STEP, IGES and BREP through OpenCASCADE, triangulated, with the model for exact projection.
+  add_library(hexdom_cad${suffix} ${ARGN}
+    src/cad/exact_geometry.cpp
+    src/cad/heal_model.cpp
+    src/cad/read_cad.cpp
+    src/cad/read_model.cpp
+    src/cad/triangulate.cpp
+  )
+  target_include_directories(hexdom_cad${suffix} SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+  target_link_libraries(hexdom_cad${suffix} PUBLIC hexdom_core PRIVATE ${HEXDOM_OCCT_LIBRARIES})
 
-# hexdom_io: the readers and writers, and the commands on files (hexdom/pipeline_files.hpp).
-add_library(hexdom_io
-  src/io/atomic_file.cpp
-  src/io/contained.cpp
-  src/io/mesh_io.cpp
-  src/io/read_msh.cpp
-  src/io/read_obj.cpp
-  src/io/read_off.cpp
-  src/io/read_ply.cpp
-  src/io/read_stl.cpp
-  src/io/read_surface.cpp
-  src/io/scanner.cpp
-  src/io/sha256.cpp
-  src/io/vtk_io.cpp
-  src/io/vtk_read.cpp
-  src/io/write_msh.cpp
-  src/io/write_inp.cpp
-  src/io/write_msh22.cpp
-  src/io/write_soup.cpp
-  src/pipeline_files.cpp
-)
-hexdom_library_settings(hexdom_io)
-target_link_libraries(hexdom_io PUBLIC hexdom_core PRIVATE hexdom_cad ${HEXDOM_VTK_IO_MODULES} PkgConfig::NETTLE)
-vtk_module_autoinit(TARGETS hexdom_io MODULES ${HEXDOM_VTK_IO_MODULES})
+  # hexdom_io: the readers and writers, and the commands on files (hexdom/pipeline_files.hpp).
+  add_library(hexdom_io${suffix} ${ARGN}
+    src/io/atomic_file.cpp
+    src/io/contained.cpp
+    src/io/mesh_io.cpp
+    src/io/read_msh.cpp
+    src/io/read_obj.cpp
+    src/io/read_off.cpp
+    src/io/read_ply.cpp
+    src/io/read_stl.cpp
+    src/io/read_surface.cpp
+    src/io/scanner.cpp
+    src/io/sha256.cpp
+    src/io/vtk_io.cpp
+    src/io/vtk_read.cpp
+    src/io/write_msh.cpp
+    src/io/write_inp.cpp
+    src/io/write_msh22.cpp
+    src/io/write_soup.cpp
+    src/pipeline_files.cpp
+  )
+  target_link_libraries(hexdom_io${suffix} PUBLIC hexdom_core
+    PRIVATE hexdom_cad${suffix} ${HEXDOM_VTK_IO_MODULES} PkgConfig::NETTLE)
+  vtk_module_autoinit(TARGETS hexdom_io${suffix} MODULES ${HEXDOM_VTK_IO_MODULES})
 
-# hexdom_picture: cut views rendered by VTK, headless through Xvfb.
-add_library(hexdom_picture
-  src/picture/display.cpp
-  src/picture/picture.cpp
-)
-hexdom_library_settings(hexdom_picture)
-target_link_libraries(hexdom_picture PUBLIC hexdom_io PRIVATE ${HEXDOM_VTK_PICTURE_MODULES} X11::X11)
-vtk_module_autoinit(TARGETS hexdom_picture MODULES ${HEXDOM_VTK_PICTURE_MODULES})
+  # hexdom_picture: cut views rendered by VTK, headless through Xvfb.
+  add_library(hexdom_picture${suffix} ${ARGN} src/picture/display.cpp src/picture/picture.cpp)
+  target_link_libraries(hexdom_picture${suffix} PUBLIC hexdom_io${suffix} PRIVATE ${HEXDOM_VTK_PICTURE_MODULES} X11::X11)
+  vtk_module_autoinit(TARGETS hexdom_picture${suffix} MODULES ${HEXDOM_VTK_PICTURE_MODULES})
 
-# hexdom_cli: the subcommands' options, defined once for the tool, its batch mode and the Python module.
-add_library(hexdom_cli src/cli/command_line.cpp src/cli/mesh_command.cpp)
-hexdom_library_settings(hexdom_cli)
-target_link_libraries(hexdom_cli PUBLIC hexdom_io hexdom_picture CLI11::CLI11)
+  # hexdom_cli: the subcommands' options, defined once for the tool, its batch mode and the Python module.
+  add_library(hexdom_cli${suffix} ${ARGN} src/cli/command_line.cpp src/cli/mesh_command.cpp)
+  target_link_libraries(hexdom_cli${suffix} PUBLIC hexdom_io${suffix} hexdom_picture${suffix} CLI11::CLI11)
 
-# ---- the command-line tool ----
-add_executable(hexdom apps/hexdom.cpp apps/batch.cpp apps/manifest.cpp)
-target_compile_options(hexdom PRIVATE ${HEXDOM_WARNINGS})
-target_include_directories(hexdom PRIVATE src)
-target_link_libraries(hexdom PRIVATE hexdom_cli nlohmann_json::nlohmann_json)
+  # The command-line tool.
+  add_executable(hexdom${suffix} ${ARGN} apps/hexdom.cpp apps/batch.cpp apps/manifest.cpp)
+  target_include_directories(hexdom${suffix} PRIVATE src)
+  target_link_libraries(hexdom${suffix} PRIVATE hexdom_cli${suffix} nlohmann_json::nlohmann_json)
+
+  foreach(target cad io picture cli)
+    hexdom_library_settings(hexdom_${target}${suffix})
+  endforeach()
+  target_compile_options(hexdom${suffix} PRIVATE ${HEXDOM_WARNINGS})
+endfunction()
+
+hexdom_front("")
+# The sanitized front, built only when asked for (scripts/sanitize.sh); a build with HEXDOM_SANITIZE on is
+# sanitized whole instead.
+set(HEXDOM_ASAN_FLAGS -O0 -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+if(NOT HEXDOM_SANITIZE AND NOT HEXDOM_FUZZ)
+  hexdom_front("_asan" EXCLUDE_FROM_ALL)
+  foreach(target hexdom_cad_asan hexdom_io_asan hexdom_picture_asan hexdom_cli_asan hexdom_asan)
+    target_compile_options(${target} PRIVATE ${HEXDOM_ASAN_FLAGS})
+    target_link_options(${target} PUBLIC -fsanitize=address,undefined)
+  endforeach()
+endif()
 
 # ---- install: the tool, its man page (made from its help), the public headers ----
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/hexdom.1

@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
-# The readers and a small end-to-end mesh under AddressSanitizer and UndefinedBehaviorSanitizer: builds hexdom and
-# the reader and bad-input tests (tests/test_io.cpp, tests/test_reliability.cpp) in build-asan (-O1), runs them,
-# every bad file of data/bad through `check` and `stats`, and meshes a cube and a STEP part. Any sanitizer report fails the run.
-# scripts/test.sh calls it.
+# The readers and a small end-to-end mesh under AddressSanitizer and UndefinedBehaviorSanitizer: builds, in the
+# release build's folder, the sanitized front (the CAD and file readers and writers, the pictures, the command line:
+# hexdom_asan) on the release build's core, and the reader and bad-input tests (tests/test_io.cpp,
+# tests/test_reliability.cpp); runs them, every bad file of data/bad through `check` and `stats`, and meshes a cube
+# and a STEP part. Any sanitizer report fails the run. The pipeline's stages (hexdom_core) run uninstrumented here:
+# configure with -DHEXDOM_SANITIZE=ON to instrument everything (twice the build). scripts/test.sh calls it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-build=build-asan
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
-  -DHEXDOM_SANITIZE=ON -DHEXDOM_BUILD_BENCH=OFF >/dev/null
-cmake --build "$build" -j"$(nproc)" --target hexdom hexdom_sanitize_tests
+build=build
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$build" -j"$(nproc)" --target hexdom_asan hexdom_sanitize_tests
+exe="$build/hexdom_asan"
 # Leaks are not errors here (library singletons live to the end); memory errors and undefined behaviour are.
 export ASAN_OPTIONS=detect_leaks=0:handle_segv=0:exitcode=99  # handle_segv=0: TetGen runs in a child that may crash (contained)
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=99
@@ -19,15 +21,18 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=99
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for f in data/bad/*.* data/bad/fuzz/*; do
+  # AddressSanitizer's allocator ignores the reader child's address-space limit: a file that asks for 8 GB is
+  # allocated and filled for 40 s before it fails (the release build's tests check the limit).
+  case "$f" in */oom_*) continue ;; esac
   for command in check stats; do
     code=0
-    "$build/hexdom" -q "$command" "$f" >/dev/null 2>"$tmp/err" || code=$?
+    "$exe" -q "$command" "$f" >/dev/null 2>"$tmp/err" || code=$?
     if [ "$code" -eq 99 ] || [ "$code" -gt 128 ] || grep -q "Sanitizer" "$tmp/err"; then
       echo "sanitizer: $command $f failed ($code):"; cat "$tmp/err"; exit 1
     fi
   done
 done
-"$build/hexdom" -q mesh data/paper/cube_h0.1.stl --size 0.1 -o "$tmp/cube.vtu"
-"$build/hexdom" -q stats "$tmp/cube.vtu" >/dev/null
-"$build/hexdom" -q mesh data/real/t20_data.step -o "$tmp/t20.msh"  # the CAD path: OpenCASCADE, remeshing, projection
-echo "sanitizers: the reader tests, $(ls data/bad/*.* data/bad/fuzz/* | wc -l) bad files, a cube and a STEP part ran clean"
+"$exe" -q mesh data/paper/cube_h0.1.stl --size 0.1 -o "$tmp/cube.vtu"
+"$exe" -q stats "$tmp/cube.vtu" >/dev/null
+"$exe" -q mesh data/real/t20_data.step -o "$tmp/t20.msh"  # the CAD path: OpenCASCADE, remeshing, projection
+echo "sanitizers: the reader tests, $(ls data/bad/*.* data/bad/fuzz/* | grep -vc /oom_) bad files, a cube and a STEP part ran clean"

@@ -35,18 +35,26 @@ gtest_discover_tests(hexdom_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} 
 # leaves it out, `ctest -L paper` runs it alone).
 gtest_discover_tests(hexdom_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60
   TEST_FILTER "PaperSize.*" TEST_SUFFIX ".paper" PROPERTIES LABELS paper)
-# The readers' and the bad-input tests alone, for the sanitizer build (scripts/sanitize.sh): fewer files to build
-# with the sanitizers on.
-if(HEXDOM_SANITIZE)
-  add_executable(hexdom_sanitize_tests test_io.cpp test_reliability.cpp)
+# The readers' and the bad-input tests alone under the sanitizers (scripts/sanitize.sh): with the sanitized front
+# (hexdom_io_asan, hexdom_asan) on the release core, or in a build sanitized whole (HEXDOM_SANITIZE).
+if(HEXDOM_SANITIZE OR TARGET hexdom_io_asan)
+  if(HEXDOM_SANITIZE)
+    set(front "")
+  else()
+    set(front _asan)
+  endif()
+  add_executable(hexdom_sanitize_tests EXCLUDE_FROM_ALL test_io.cpp test_reliability.cpp)
   target_include_directories(hexdom_sanitize_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(hexdom_sanitize_tests PRIVATE hexdom_io GTest::gtest GTest::gtest_main ${HEXDOM_VTK_IO_MODULES}
-    VTK::FiltersVerdict)
+  if(NOT HEXDOM_SANITIZE)
+    target_compile_options(hexdom_sanitize_tests PRIVATE ${HEXDOM_ASAN_FLAGS})
+  endif()
+  target_link_libraries(hexdom_sanitize_tests PRIVATE hexdom_io${front} GTest::gtest GTest::gtest_main
+    ${HEXDOM_VTK_IO_MODULES} VTK::FiltersVerdict)
   target_compile_definitions(hexdom_sanitize_tests PRIVATE
     HEXDOM_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     HEXDOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    HEXDOM_EXE="$<TARGET_FILE:hexdom>")
-  add_dependencies(hexdom_sanitize_tests hexdom)
+    HEXDOM_EXE="$<TARGET_FILE:hexdom${front}>")
+  add_dependencies(hexdom_sanitize_tests hexdom${front})
 endif()
 # The Python module and the batch tools (tests/python/), with Debian's pytest on the interpreter the module is built
 # for: the module from the build tree, the data from the source tree.

@@ -76,7 +76,14 @@ TEST(Reliability, MalformedReadersInputIsRefusedInOneLine) {
       {"crash_vtk_reader_compressed_block.vtu", "recombine", 3},
       {"oom_vtk_reader_block_size.vtu", "stats", 3},
   };
-  for (const FuzzCase& c : cases) expect_answer(c);
+  for (const FuzzCase& c : cases) {
+#if defined(__SANITIZE_ADDRESS__)
+    // AddressSanitizer's allocator does not honour the reader child's address-space limit: the 8 GB this file asks
+    // for are allocated and filled (40 s) before failing. The release build checks the limit.
+    if (std::string(c.file).rfind("oom_", 0) == 0) continue;
+#endif
+    expect_answer(c);
+  }
 }
 
 TEST(Reliability, WrongGeometryIsRefusedNotMeshed) {
