@@ -66,7 +66,8 @@ std::vector<GivenOption> mesh_options_in(const CLI::App* batch, const std::vecto
     const CLI::Option* opt = batch->get_option_no_throw(t.substr(0, eq));
     if (!opt) continue;  // CLI11 refused it already, or the part's options are checked when it is planned
     GivenOption g{opt, {t}};
-    if (opt->get_type_size_max() > 0 && eq == std::string::npos && k + 1 < tokens.size()) g.tokens.push_back(tokens[++k]);
+    if (opt->get_type_size_max() > 0 && eq == std::string::npos && k + 1 < tokens.size())
+      g.tokens.push_back(tokens[++k]);
     if (!own.count(opt)) given.push_back(g);
   }
   return given;

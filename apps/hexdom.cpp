@@ -39,15 +39,18 @@ using hexdom::cli::Global;
 using hexdom::cli::MeshArgs;
 using hexdom::cli::SurfaceArgs;
 
-int run_check(const Global& g, const std::string& input, bool json, double feature_angle) {
+int run_check(const Global& g, const std::string& input, const hexdom::cli::Commands& c) {
   hexdom::Surface surface = hexdom::read_surface(input);
   hexdom::CheckOptions options;
-  options.feature_angle = feature_angle;
+  options.feature_angle = c.feature_angle;
   const hexdom::SurfaceReport report = hexdom::check_surface(surface, options);
-  if (json)
-    std::cout << hexdom::to_json(report, input) << "\n";
+  hexdom::MeshEstimate estimate;
+  if (c.estimate && report.valid()) estimate = hexdom::estimate_mesh(report, c.mesh_args.options);
+  const hexdom::MeshEstimate* e = c.estimate && report.valid() ? &estimate : nullptr;
+  if (c.json)
+    std::cout << hexdom::to_json(report, input, e) << "\n";
   else if (!g.quiet)
-    std::cout << hexdom::summary(report);
+    std::cout << hexdom::summary(report, e);
   if (!report.valid()) throw Error(ExitCode::invalid_geometry, input + ": " + report.refusal);
   for (const std::string& repair : report.repairs) std::cerr << "hexdom: " << input << ": repaired: " << repair << "\n";
   return 0;
@@ -263,7 +266,7 @@ int main(int argc, char** argv) {
     threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                     static_cast<std::size_t>(g.threads));
   try {
-    if (c.check->parsed()) return run_check(g, c.input, c.json, c.feature_angle);
+    if (c.check->parsed()) return run_check(g, c.input, c);
     if (c.stats->parsed()) return run_stats(g, c.input, c.json);
     if (c.mesh->parsed()) return run_mesh(g, c.input, c.mesh_args, run);
     if (c.recombine->parsed()) return run_recombine(g, c.input, c.mesh_args, run);

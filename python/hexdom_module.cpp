@@ -245,7 +245,6 @@ PYBIND11_MODULE(_hexdom, m) {
   m.doc() = "hexdom's compiled half; use the hexdom package";
   m.attr("version") = HEXDOM_VERSION;
   m.attr("built_with") = hexdom::built_with();
-  m.attr("default_feature_angle") = hexdom::defaults::feature_angle;
   static py::exception<Error> failure(m, "Failure");
   py::register_exception_translator([](std::exception_ptr p) {
     try {
@@ -283,14 +282,20 @@ PYBIND11_MODULE(_hexdom, m) {
         py::arg("threads"));
   m.def(
       "check",
-      [](const std::string& path, const py::object& points, const py::object& triangles, double feature_angle) {
+      [](const std::string& path, const py::object& points, const py::object& triangles,
+         const std::vector<std::string>& args) {
+        hexdom::cli::Commands c;
+        hexdom::cli::parse_command_options(c, "check", args);
         hexdom::Surface s = read_input(path, points, triangles);
         hexdom::CheckOptions options;
-        options.feature_angle = feature_angle;
+        options.feature_angle = c.feature_angle;
         const hexdom::SurfaceReport report = hexdom::check_surface(s, options);
-        return json_object(hexdom::to_json(report, path.empty() ? "<arrays>" : path));
+        hexdom::MeshEstimate estimate;
+        if (c.estimate && report.valid()) estimate = hexdom::estimate_mesh(report, c.mesh_args.options);
+        return json_object(hexdom::to_json(report, path.empty() ? "<arrays>" : path,
+                                           c.estimate && report.valid() ? &estimate : nullptr));
       },
-      py::arg("path"), py::arg("points"), py::arg("triangles"), py::arg("feature_angle"));
+      py::arg("path"), py::arg("points"), py::arg("triangles"), py::arg("args"));
   m.def(
       "stats",
       [](const std::string& path) {

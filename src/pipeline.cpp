@@ -94,21 +94,20 @@ std::unique_ptr<SizeField> size_field_of(const Surface& surface, const FeatureGr
   if (o.sizing.cells_across > 0) m.narrow = narrow_face_widths(surface, features, o.sizing.gradation);
   // A global size beyond the part's extent is the extent; one that would make more cells than asked for is refused
   // before the work starts.
-  double size = global_size(o.size, o.sizing.fraction, r.surface.box);
-  if (size > r.surface.box.diagonal()) {
+  r.estimate = estimate_mesh(r.surface, o);
+  const double size = r.estimate.size;
+  if (global_size(o.size, o.sizing.fraction, r.surface.box) > size) {
     char text[160];
-    std::snprintf(text, sizeof text, "size %.6g clipped to the bounding-box diagonal %.6g", size,
-                  r.surface.box.diagonal());
+    std::snprintf(text, sizeof text, "size %.6g clipped to the bounding-box diagonal %.6g",
+                  global_size(o.size, o.sizing.fraction, r.surface.box), size);
     r.size_note = text;
-    size = r.surface.box.diagonal();
   }
-  const double cells = r.surface.volume / (size * size * size);
-  if (!(cells <= o.max_cells)) {
-    char text[240];
+  if (!(r.estimate.cubes <= o.max_cells)) {
+    char text[280];
     std::snprintf(text, sizeof text,
-                  "size %.6g would make about %.3g cells (volume / h^3), more than --max-cells %.3g: give a larger "
-                  "--size, or a larger --max-cells",
-                  size, cells, o.max_cells);
+                  "size %.6g would make about %.3g cells (volume / h^3; about %.3g GB), more than --max-cells %.3g: "
+                  "give a larger --size, or a larger --max-cells",
+                  size, r.estimate.cubes, r.estimate.memory_bytes / 1e9, o.max_cells);
     throw Error(ExitCode::usage, name + ": " + text);
   }
   auto sizes = std::make_unique<SizeField>(size, o.sizing, r.surface.box, name, automatic ? &m : nullptr);
@@ -234,6 +233,17 @@ const char* boundary_outcome_name(BoundaryOutcome b) {
       return "kept";
   }
   return "?";
+}
+
+MeshEstimate estimate_mesh(const SurfaceReport& surface, const MeshOptions& o) {
+  MeshEstimate e;
+  e.size = std::min(global_size(o.size, o.sizing.fraction, surface.box), surface.box.diagonal());
+  e.cubes = surface.volume / (e.size * e.size * e.size);
+  e.cells = defaults::estimate_cells_per_cube * e.cubes +
+            defaults::estimate_cells_per_triangle * static_cast<double>(surface.triangles);
+  e.memory_bytes = defaults::estimate_base_bytes + (surface.cad.format.empty() ? 0 : defaults::estimate_cad_bytes) +
+                   defaults::estimate_bytes_per_cell * e.cells;
+  return e;
 }
 
 namespace {

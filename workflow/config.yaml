@@ -5,7 +5,7 @@ format: vtu                   # vtu | msh | inp
 options: ["--size", "5%"]     # hexdom mesh options for every part
 part_options: {}              # per part (by file name without extension): more options, e.g. {lever: ["--size", "3%"]}
 threads_per_part: 2
-mem_mb_per_part: 4000         # what the scheduler reserves per job
+mem_mb_per_part: 4000         # what the scheduler reserves for a part without --size; else hexdom's estimate
 parts:
   - data/paper/cube_h0.1.stl
   - data/real/anchor.off

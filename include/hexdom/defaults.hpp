@@ -9,6 +9,14 @@ inline constexpr double size_divisor = 25.0;
 // The most cells a global size may ask for (estimated as the part's volume / h^3, a hexahedron's count); a smaller
 // size is refused before any work unless --max-cells raises this.
 inline constexpr double max_cells = 2e7;
+// The estimate before a run (estimate_mesh): cells per cube of side h in the volume and per input triangle (a kept
+// boundary brings its triangles' cells), the peak memory as a base (more for OpenCASCADE) plus bytes per cell; fits
+// over the real parts at their default sizes, rounded up (docs/benchmarks.md, "Estimates").
+inline constexpr double estimate_cells_per_cube = 2.0;
+inline constexpr double estimate_cells_per_triangle = 1.0;
+inline constexpr double estimate_base_bytes = 60e6;
+inline constexpr double estimate_cad_bytes = 40e6;
+inline constexpr double estimate_bytes_per_cell = 3e3;
 
 // Size field: neighbouring sizes differ by at most (gradation - 1) times their distance. Curvature: h <= R * angle
 // (degrees) on curved regions; thickness: h <= t / cells_across. 0 switches a source off. Neither automatic source

@@ -85,11 +85,25 @@ struct MeshOptions {
   std::function<void(const Surface& boundary, const std::vector<Point>& interior)> before_tetgen;
 };
 
+// What a mesh run of a validated surface will take, known before it starts: the global h, the volume in cubes of
+// side h (what --max-cells limits), the cells (each cube making some: tetrahedra and pyramids where hexahedra cannot
+// go; and a boundary that keeps the input's triangles, cells along them) and the peak memory. The factors are fits over
+// the real parts (docs/benchmarks.md, "Estimates"); a size field that refines
+// (--size-field, --curvature-angle, --cells-across) makes more than estimated.
+struct MeshEstimate {
+  double size = 0;
+  double cubes = 0;
+  double cells = 0;
+  double memory_bytes = 0;
+};
+MeshEstimate estimate_mesh(const SurfaceReport& surface, const MeshOptions& options);
+
 struct MeshResult {
   MixedMesh mesh;
   MeshStats stats;
   SurfaceReport surface;  // the input's validation
   double size = 0.0;      // the global h actually used
+  MeshEstimate estimate;  // what was expected before the run
   // The size field over the background mesh's nodes: smallest, mean and largest h, and per source (SizeSource) the
   // share of the nodes where it is the smallest (the nodes' sizes may be lower still: the boundary's spacing, the
   // gradation).

@@ -16,7 +16,8 @@ constexpr int report_schema_version = 2;
 // prints it, every report has it as `built_with`.
 std::string built_with();
 
-std::string to_json(const SurfaceReport& report, const std::string& input);
+// `hexdom check --json`; with `estimate`, what meshing it at that size takes (`--size`).
+std::string to_json(const SurfaceReport& report, const std::string& input, const MeshEstimate* estimate = nullptr);
 std::string to_json(const MeshStats& stats, const std::string& input);
 
 // `hexdom mesh --report`: input, options, counts, ratios, quality histograms, conformity, timings, peak memory.
@@ -74,7 +75,7 @@ std::string batch_summary(const std::vector<BatchRow>& rows, TableFormat format)
 std::size_t peak_memory();
 
 // Summaries, several lines each. `verbose` adds each stage's figures (boundary, frame field, TetGen, memory).
-std::string summary(const SurfaceReport& report);
+std::string summary(const SurfaceReport& report, const MeshEstimate* estimate = nullptr);
 std::string summary(const MeshStats& stats);
 std::string summary(const MeshResult& result, const std::string& output, bool verbose = false);
 std::string summary(const RecombineResult& result, const std::string& output, bool verbose = false);

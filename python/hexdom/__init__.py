@@ -185,11 +185,11 @@ def mesh(source, *, progress=None, threads=0, **options):
     return Mesh(_call(_hexdom.mesh, path, points, triangles, _arguments(options), progress, threads))
 
 
-def check(source, feature_angle=None):
-    """Reads and validates a closed surface: the report of ``hexdom check --json`` (``report["valid"]``)."""
+def check(source, **options):
+    """Reads and validates a closed surface: the report of ``hexdom check --json`` as a dict (``report["valid"]``);
+    with ``size=`` also the estimate of meshing it at that size (``report["estimate"]``)."""
     path, points, triangles = _source(source)
-    angle = _hexdom_default_feature_angle if feature_angle is None else float(feature_angle)
-    return _call(_hexdom.check, path, points, triangles, angle)
+    return _call(_hexdom.check, path, points, triangles, _arguments(options))
 
 
 def stats(mesh_or_path):
@@ -218,5 +218,3 @@ def recombine(points, tets, *, progress=None, threads=0, **options):
     a :class:`Mesh`."""
     return Mesh(_call(_hexdom.recombine, points, tets, _arguments(options), progress, threads))
 
-
-_hexdom_default_feature_angle = _hexdom.default_feature_angle

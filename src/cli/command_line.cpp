@@ -119,6 +119,11 @@ void add_check_and_stats(CLI::App& app, Commands& c) {
   c.check->add_option("input", c.input, "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh)")->required(!c.library);
   c.check->add_flag("--json", c.json, "Print a JSON report instead of the summary");
   c.check->add_option("--feature-angle", c.feature_angle, angle_help())->check(range(0.0, 180.0));
+  c.check
+      ->add_option_function<std::string>(
+          "--size", [&c](const std::string& text) { set_size(text, c.mesh_args.options), c.estimate = true; },
+          "Also estimate the cells and the peak memory of meshing it at this h (or a percentage of the diagonal)")
+      ->type_name("H|P%");
 
   c.stats = app.add_subcommand("stats", "Hex ratio, validity, quality and conformity of a mixed mesh");
   c.stats->add_option("mesh", c.input, "Mesh file (.msh 2.2/4.1, .vtu)")->required(!c.library);

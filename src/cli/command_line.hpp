@@ -89,7 +89,8 @@ struct Commands {
   std::string input;
   bool json = false;
   double feature_angle = defaults::feature_angle;
-  MeshArgs mesh_args;  // mesh and recombine
+  bool estimate = false;  // check --size: estimate the mesh (mesh_args.options holds the size)
+  MeshArgs mesh_args;     // mesh and recombine
   SurfaceArgs surface_args;
   CompareArgs compare_args;
   FieldArgs field_args;

@@ -72,6 +72,10 @@ std::string with_timings(ordered_json& j, const Timings& timings) {
   return j.dump(2);
 }
 
+ordered_json estimate_json(const MeshEstimate& e) {
+  return {{"size", e.size}, {"cubes", e.cubes}, {"cells", e.cells}, {"memory_bytes", e.memory_bytes}};
+}
+
 double seconds_per_sweep(const MeshResult& r) {
   return r.frames.sweeps ? seconds_of(r.timings, Stage::smoothing) / r.frames.sweeps : 0.0;
 }
@@ -177,6 +181,7 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
   ordered_json merges = ordered_json::array();
   for (const GroupMerge& m : o.groups) merges.push_back({{"name", m.name}, {"ids", m.ids}});
   j["options"]["groups"] = merges;
+  j["estimate"] = estimate_json(r.estimate);
   j["stats"] = stats_json(r.stats);
   j["groups"] = groups_json(r.mesh);
   j["cad"] = cad_json(r.surface.cad);
@@ -331,7 +336,7 @@ std::string with_run_record(const std::string& report, const RunRecord& run) {
   return out.dump(2);
 }
 
-std::string to_json(const SurfaceReport& r, const std::string& input) {
+std::string to_json(const SurfaceReport& r, const std::string& input, const MeshEstimate* estimate) {
   ordered_json j = head("hexdom.check", input);
   j["valid"] = r.valid();
   if (!r.valid()) j["refusal"] = r.refusal;
@@ -356,6 +361,7 @@ std::string to_json(const SurfaceReport& r, const std::string& input) {
     j["defects"]["first_intersecting_pair"] = {r.intersecting_pair.first, r.intersecting_pair.second};
   j["repairs"] = r.repairs;
   j["cad"] = cad_json(r.cad);
+  if (estimate) j["estimate"] = estimate_json(*estimate);
   return j.dump(2);
 }
 

@@ -9,7 +9,7 @@ namespace hexdom {
 
 using report_detail::format;
 
-std::string summary(const SurfaceReport& r) {
+std::string summary(const SurfaceReport& r, const MeshEstimate* estimate) {
   std::ostringstream o;
   if (!r.cad.format.empty()) {
     const CadInfo& c = r.cad;
@@ -32,6 +32,9 @@ std::string summary(const SurfaceReport& r) {
     << ", mis-oriented edges " << r.misoriented_edges << "\n";
   for (const std::string& repair : r.repairs) o << "repaired: " << repair << "\n";
   o << (r.valid() ? "valid closed solid" : "invalid: " + r.refusal) << "\n";
+  if (estimate && r.valid())
+    o << "meshed at h = " << format("%.4g", estimate->size) << ": about " << format("%.3g", estimate->cells)
+      << " cells and " << format("%.3g", estimate->memory_bytes / 1e6) << " MB at the peak\n";
   return o.str();
 }
 

@@ -39,10 +39,15 @@ def test_five_parts_one_broken_then_resumed(exe, parts, tmp_path):
     assert rows["broken"]["status"] == "failed" and "broken.stl" in rows["broken"]["error"]
     assert all(rows[p]["status"] == "meshed" for p in ("anchor", "cube_h0.1", "hinge", "lever"))
     assert float(rows["cube_h0.1"]["hex % volume"]) >= 95
-    for name in ("anchor", "hinge"):
+    for name in ("anchor", "cube_h0.1", "hinge", "lever"):
         report = json.loads((out / (name + ".json")).read_text())
         assert int(rows[name]["cells"]) == report["stats"]["cells"]
         assert report["arguments"][-2:] == ["--size", "8%"]
+        # The estimate before the run: the memory at least what the run took, the cells within a factor of 10 (it
+        # counts a cell per input triangle, for a boundary that keeps them: the cube resampled at 8 % has 380 for 2 208).
+        estimate = report["estimate"]
+        assert report["peak_memory_bytes"] <= estimate["memory_bytes"], name
+        assert 0.1 <= report["stats"]["cells"] / estimate["cells"] <= 10, name
     listed = json.loads((out / "summary.json").read_text())
     assert [r["part"] for r in listed] == sorted(rows)
     refused = run(exe, "-q", "mesh", parts / "broken.stl", "-o", tmp_path / "x.vtu")
@@ -109,6 +114,12 @@ def test_the_workflow_summary_is_the_batch_summary(exe, data, tmp_path):
     r = subprocess.run(["snakemake", "-s", workflow, "--configfile", tmp_path / "config.json", "--cores", "2",
                         "--directory", tmp_path, "-q"], capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
+    # The jobs' memory comes from hexdom's estimate, not the default.
+    plan = subprocess.run(["snakemake", "-s", workflow, "--configfile", tmp_path / "config.json", "--cores", "2",
+                           "--directory", tmp_path, "--forceall", "--dry-run", "--printshellcmds"],
+                          capture_output=True, text=True)
+    assert plan.returncode == 0, plan.stdout + plan.stderr
+    assert "mem_mb=" in plan.stdout and "mem_mb=4000" not in plan.stdout, plan.stdout
     b = run(exe, "batch", *[data / n for n in names], "-o", tmp_path / "batch", "--size", "8%", "--jobs", "2")
     assert b.returncode == 0, b.stderr
     ours, theirs = summary(tmp_path / "batch" / "summary.csv"), summary(tmp_path / "snake" / "summary.csv")

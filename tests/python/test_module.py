@@ -163,6 +163,10 @@ def test_output_and_report_are_written_as_the_cli_writes_them(data, tmp_path):
 def test_check_stats_surface_field_recombine(exe, data, tmp_path):
     report = hexdom.check(cube())
     assert report["valid"] and report["triangles"] == 6 * 2 * 16 and abs(report["volume"] - 1) < 1e-12
+    assert "estimate" not in report
+    estimate = hexdom.check(cube(), size=0.25)["estimate"]
+    assert estimate["size"] == 0.25 and abs(estimate["cubes"] - 64) < 1e-9
+    assert estimate["cells"] >= estimate["cubes"] and estimate["memory_bytes"] > 0
     points, triangles = cube()
     assert not hexdom.check((points, triangles[:-1]))["valid"]
     s = hexdom.surface(cube(), size=0.25)
