@@ -44,6 +44,9 @@ find_package(OpenCASCADE REQUIRED CONFIG)
 set(HEXDOM_OCCT_LIBRARIES TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKShHealing TKMesh
   TKBO TKXSBase TKSTEPBase TKSTEP TKIGES)
 find_package(X11 REQUIRED)
+# The CGNS library (no CMake or pkg-config file in Debian's libcgns-dev): the .cgns writer.
+find_path(CGNS_INCLUDE_DIR cgnslib.h REQUIRED)
+find_library(CGNS_LIBRARY NAMES cgns REQUIRED)
 # nettle: the SHA-256 of the inputs the reports record.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)  # the pictures check the display before VTK's X window would abort on a bad one
@@ -163,12 +166,14 @@ function(hexdom_front suffix)
     src/io/vtk_read.cpp
     src/io/write_msh.cpp
     src/io/write_inp.cpp
+    src/io/write_cgns.cpp
     src/io/write_msh22.cpp
     src/io/write_soup.cpp
     src/pipeline_files.cpp
   )
   target_link_libraries(hexdom_io${suffix} PUBLIC hexdom_core
-    PRIVATE hexdom_cad${suffix} ${HEXDOM_VTK_IO_MODULES} PkgConfig::NETTLE)
+    PRIVATE hexdom_cad${suffix} ${HEXDOM_VTK_IO_MODULES} PkgConfig::NETTLE ${CGNS_LIBRARY})
+  target_include_directories(hexdom_io${suffix} SYSTEM PRIVATE ${CGNS_INCLUDE_DIR})
   vtk_module_autoinit(TARGETS hexdom_io${suffix} MODULES ${HEXDOM_VTK_IO_MODULES})
 
   # hexdom_picture: cut views rendered by VTK, headless through Xvfb.

@@ -128,7 +128,7 @@ using hexdom::cli::write_report;
 using hexdom::cli::write_text;
 
 int run_recombine(const Global& g, const std::string& input, const MeshArgs& a, const RunRecord& run) {
-  require_extension(a.output, {".vtu", ".msh", ".inp"});
+  require_extension(a.output, hexdom::mesh_output_extensions());
   Outputs outputs{&a.output, &a.report};
   ProgressPrinter printer(g);
   hexdom::RecombineRunOptions options{a.options.recombine, a.options.optimize};

@@ -223,7 +223,7 @@ py::object run_recombine(const PointsArray& points, const IndexArray& tets, cons
   hexdom::RecombineResult r =
       without_gil(threads, [&] { return hexdom::recombine_tets(tet_mesh, options, progress_of(callback)); });
   if (!c.mesh_args.output.empty()) {
-    require_extension(c.mesh_args.output, {".vtu", ".msh", ".inp"});
+    require_extension(c.mesh_args.output, hexdom::mesh_output_extensions());
     hexdom::write_mesh(r.mesh, c.mesh_args.output, c.mesh_args.write());
   }
   auto out = std::make_shared<MeshRun>();
@@ -264,7 +264,7 @@ PYBIND11_MODULE(_hexdom, m) {
       .def("write", [](const MeshRun& r, const std::string& path, const std::vector<std::string>& args) {
         hexdom::cli::Commands c;
         hexdom::cli::parse_command_options(c, "mesh", args);
-        require_extension(path, {".vtu", ".msh", ".inp"});
+        require_extension(path, hexdom::mesh_output_extensions());
         if (r.pipeline)
           hexdom::write_mesh_result(r.result, path, c.mesh_args.write());
         else

@@ -9,7 +9,7 @@ packages=(
   libtet1.5-dev libeigen3-dev libcli11-dev libvtk9-dev
   nlohmann-json3-dev libtbb-dev libgtest-dev
   libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-modeling-data-dev libocct-foundation-dev
-  nettle-dev pybind11-dev python3-dev python3-pytest snakemake
+  nettle-dev pybind11-dev python3-dev python3-pytest snakemake libcgns-dev cgns-convert
   python3-meshio xvfb python3-numpy python3-gmsh python3-jsonschema
 )
 

@@ -18,12 +18,13 @@ add_executable(hexdom_tests
   test_optimize.cpp
   test_reliability.cpp
   test_cad.cpp
+  test_cgns.cpp
 )
 target_include_directories(hexdom_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_include_directories(hexdom_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_include_directories(hexdom_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR} ${CGNS_INCLUDE_DIR})
 # VTK checks our cells on its own, OpenCASCADE measures the distances to the CAD models and writes bad ones.
 target_link_libraries(hexdom_tests PRIVATE hexdom_io hexdom_picture GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
-  ${HEXDOM_VTK_IO_MODULES} VTK::FiltersVerdict ${HEXDOM_OCCT_LIBRARIES} TKPrim)
+  ${HEXDOM_VTK_IO_MODULES} VTK::FiltersVerdict ${HEXDOM_OCCT_LIBRARIES} TKPrim ${CGNS_LIBRARY})
 target_compile_definitions(hexdom_tests PRIVATE
   HEXDOM_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   HEXDOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -30,11 +30,9 @@ inline CommandResult run_hexdom(const std::string& args, const std::string& env 
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
 }
 
-// Runs Debian's Python (which sees meshio and gmsh) on a test script with its arguments: exit code and what it
-// printed, stderr included.
-inline CommandResult run_python(const std::string& args) {
-  const std::string cmd = "/usr/bin/python3 " + args + " 2>&1";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
+// Runs a shell command: exit code and what it printed, stderr included.
+inline CommandResult run_command(const std::string& command) {
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
   if (!pipe) return {-1, "", "popen failed"};
   std::string out;
   char buffer[256];
@@ -42,3 +40,6 @@ inline CommandResult run_python(const std::string& args) {
   const int status = ::pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, ""};
 }
+
+// Runs Debian's Python (which sees meshio and gmsh) on a test script with its arguments.
+inline CommandResult run_python(const std::string& args) { return run_command("/usr/bin/python3 " + args); }

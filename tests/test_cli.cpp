@@ -80,7 +80,7 @@ TEST(Cli, BadFilesGetTheirAnswer) {
 TEST(Cli, UnknownOutputExtensionFailsBeforeTheWork) {
   const CommandResult r = run_hexdom("mesh " + fixtures::data("paper/cube_h0.1.stl") + " -o part.vtk");
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.err, "hexdom: part.vtk: unknown output format '.vtk' (use .vtu, .msh, .inp)\n");
+  EXPECT_EQ(r.err, "hexdom: part.vtk: unknown output format '.vtk' (use .vtu, .msh, .inp, .cgns)\n");
   EXPECT_EQ(r.err.find("reading"), std::string::npos) << "the work started: " << r.err;
   const CommandResult s = run_hexdom("surface " + fixtures::data("paper/cube_h0.1.stl") + " -o part.step");
   EXPECT_EQ(s.code, 2);

@@ -49,6 +49,12 @@ struct PointArray {
 
 enum class MshVersion { v41, v22 };
 
+// The volume mesh formats write_mesh writes, by extension: .vtu, .msh, .inp (Abaqus), .cgns.
+inline const std::vector<std::string>& mesh_output_extensions() {
+  static const std::vector<std::string> extensions{".vtu", ".msh", ".inp", ".cgns"};
+  return extensions;
+}
+
 struct WriteOptions {
   bool binary = false;                       // .msh only: binary instead of ASCII (.vtu is always binary, compressed)
   MshVersion msh_version = MshVersion::v41;  // .msh only: 2.2 for the tools that read no 4.1

@@ -8,6 +8,7 @@
 #include <initializer_list>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "hexdom/atomic_file.hpp"
 #include "hexdom/error.hpp"
@@ -36,11 +37,11 @@ inline CLI::Validator range(double lo, double hi) {
 inline CLI::Validator positive() { return range(std::nextafter(0.0, 1.0), HUGE_VAL); }
 
 // An output's extension, checked before the work starts: a typo fails at once, not after the mesh.
-inline void require_extension(const std::string& path, std::initializer_list<const char*> known) {
+inline void require_extension(const std::string& path, const std::vector<std::string>& known) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   std::string list;
-  for (const char* k : known) {
+  for (const std::string& k : known) {
     if (ext == k) return;
     list += std::string(list.empty() ? "" : ", ") + k;
   }

@@ -206,7 +206,7 @@ void add_mesh(CLI::App& app, Commands& c) {
   c.mesh = app.add_subcommand("mesh", "Surface in, volume mesh out (the whole pipeline)");
   c.mesh->add_option("input", c.input, "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh; STEP, IGES, BREP)")
       ->required(!c.library);
-  c.mesh->add_option("-o,--output", c.mesh_args.output, "Output mesh (.vtu, .msh or Abaqus .inp)")
+  c.mesh->add_option("-o,--output", c.mesh_args.output, "Output mesh (.vtu, .msh, Abaqus .inp or CGNS .cgns)")
       ->required(!c.library);
   c.mesh->add_option("--report", c.mesh_args.report, "Write a JSON report (docs/report-schema.md)");
   add_mesh_options(c.mesh, c.mesh_args);
@@ -289,7 +289,7 @@ void add_recombine(CLI::App& app, Commands& c) {
   c.recombine = app.add_subcommand("recombine", "Recombine a tetrahedral mesh into a hex-dominant one");
   c.recombine->add_option("input", c.input, "Tetrahedral mesh (.msh 2.2/4.1, .vtu), made by anyone")
       ->required(!c.library);
-  c.recombine->add_option("-o,--output", c.mesh_args.output, "Output mesh (.vtu, .msh or Abaqus .inp)")
+  c.recombine->add_option("-o,--output", c.mesh_args.output, "Output mesh (.vtu, .msh, Abaqus .inp or CGNS .cgns)")
       ->required(!c.library);
   c.recombine->add_flag("--binary", c.mesh_args.binary, "Binary .msh instead of ASCII");
   c.recombine->add_option("--msh-version", c.mesh_args.msh_version, "Gmsh format of a .msh output: 4.1 (default) | 2.2")
@@ -358,7 +358,7 @@ void MeshArgs::prepare() {
   const SizeOptions& s = options.sizing;
   if (s.size_min > 0 && s.size_max > 0 && s.size_min > s.size_max)
     throw Error(ExitCode::usage, "--size-min is larger than --size-max");
-  if (!output.empty()) require_extension(output, {".vtu", ".msh", ".inp"});
+  if (!output.empty()) require_extension(output, mesh_output_extensions());
   if (!size_field.empty()) options.sizing.user = read_size_field(size_field);
 }
 

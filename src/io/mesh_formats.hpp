@@ -17,6 +17,7 @@ bool write_soup(const Surface& s, const std::string& path, const std::string& ex
 bool write_msh(const MixedMesh& mesh, const std::string& path, const WriteOptions& options);
 bool write_msh22(const MixedMesh& mesh, const std::string& path, const WriteOptions& options);
 bool write_inp(const MixedMesh& mesh, const std::string& path, const WriteOptions& options);
+bool write_cgns(const MixedMesh& mesh, const std::string& path, const WriteOptions& options);
 
 // A double in text that reads back to the same double (17 significant digits), for the ASCII writers.
 std::string exact_number(double v);

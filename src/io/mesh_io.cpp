@@ -1,4 +1,5 @@
 // read_mesh / write_mesh: dispatch on the format, Gmsh .msh content turned into a MixedMesh.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -126,12 +127,14 @@ void write_surface(const Surface& surface, const std::string& path, const std::v
 void write_mesh(const MixedMesh& mesh, const std::string& path, const WriteOptions& options) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  if (ext != ".vtu" && ext != ".msh" && ext != ".inp")
-    throw Error(ExitCode::usage, path + ": unknown output format '" + ext + "' (use .vtu, .msh or .inp)");
+  const std::vector<std::string>& known = mesh_output_extensions();
+  if (std::find(known.begin(), known.end(), ext) == known.end())
+    throw Error(ExitCode::usage, path + ": unknown output format '" + ext + "' (use .vtu, .msh, .inp or .cgns)");
   write_atomically(path, [&](const std::string& tmp) {
-    return ext == ".vtu"   ? detail::write_vtu(mesh, tmp, options)
-           : ext == ".inp" ? detail::write_inp(mesh, tmp, options)
-                           : detail::write_msh(mesh, tmp, options);
+    return ext == ".vtu"    ? detail::write_vtu(mesh, tmp, options)
+           : ext == ".inp"  ? detail::write_inp(mesh, tmp, options)
+           : ext == ".cgns" ? detail::write_cgns(mesh, tmp, options)
+                            : detail::write_msh(mesh, tmp, options);
   });
 }
 
