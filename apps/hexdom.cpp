@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -75,7 +76,8 @@ int run_stats(const Global& g, const std::string& input, bool json) {
 }
 
 // Progress on stderr, nothing with -q: one line per stage; on a terminal the line of a long stage carries a bar and a
-// percentage, redrawn at most ten times a second, closed when the next stage begins or the printer goes away.
+// percentage, redrawn at most ten times a second, and every line its stage's elapsed time when it closes (the next
+// stage begins or the printer goes away), a bar then drawn full.
 class ProgressPrinter {
  public:
   explicit ProgressPrinter(const Global& g) : quiet_(g.quiet), tty_(isatty(STDERR_FILENO) != 0) {}
@@ -94,7 +96,8 @@ class ProgressPrinter {
     if (fraction < 0) {
       close_line();
       if (tty_)
-        std::cerr << "hexdom: " << message << std::flush, open_ = true, message_ = message;
+        std::cerr << "hexdom: " << message << std::flush, open_ = true, barred_ = false, message_ = message,
+                                                          started_ = std::chrono::steady_clock::now();
       else
         std::cerr << "hexdom: " << message << "\n";
       return;
@@ -103,19 +106,28 @@ class ProgressPrinter {
     const auto now = std::chrono::steady_clock::now();
     if (now - last_ < std::chrono::milliseconds(100)) return;
     last_ = now;
+    draw(fraction);
+  }
+  void draw(double fraction) {
     const int filled = static_cast<int>(20 * std::clamp(fraction, 0.0, 1.0));
-    std::cerr << "\r\033[Khexdom: " << message << " [" << std::string(filled, '#') << std::string(20 - filled, ' ')
+    std::cerr << "\r\033[Khexdom: " << message_ << " [" << std::string(filled, '#') << std::string(20 - filled, ' ')
               << "] " << static_cast<int>(100 * std::clamp(fraction, 0.0, 1.0)) << " %" << std::flush;
+    barred_ = true;
   }
   void close_line() {
-    if (open_) std::cerr << "\n";
+    if (!open_) return;
+    if (barred_) draw(1.0);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    char elapsed[32];
+    std::snprintf(elapsed, sizeof elapsed, "  (%.1f s)", seconds);
+    std::cerr << elapsed << "\n";
     open_ = false;
   }
 
   bool quiet_, tty_;
-  bool open_ = false;
+  bool open_ = false, barred_ = false;
   std::string message_;
-  std::chrono::steady_clock::time_point last_{};
+  std::chrono::steady_clock::time_point last_{}, started_{};
 };
 
 void print_notes(const std::string& input, const std::vector<std::string>& notes) {
