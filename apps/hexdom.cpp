@@ -228,7 +228,7 @@ int run_compare(const Global& g, const CompareArgs& a, const RunRecord& run) {
       title << file_name(row.input) << ", "
             << (row.options.insertion.mode == hexdom::Insertion::smooth ? "smooth" : "frontal")
             << ", h = " << row.result.size;
-      panels.push_back({&row.result.mesh, title.str(), hexdom::cut_caption(row.result.stats), {}, {}});
+      panels.push_back(a.picture.panel(row.result.mesh, title.str(), hexdom::cut_caption(row.result.stats)));
     }
     hexdom::PictureOptions o = a.picture.options();
     o.width *= static_cast<int>(panels.size()) / 2;  // the given width per frontal/smooth pair

@@ -5,6 +5,8 @@
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
 
+#include <algorithm>
+
 #include <array>
 #include <filesystem>
 
@@ -96,6 +98,51 @@ TEST(Picture, MeshCutShowsTheFourColours) {
   const std::size_t hexes = img.by_type[static_cast<int>(hexdom::CellType::hex)];
   for (int t = 0; t < hexdom::cell_type_count - 1; ++t) EXPECT_GT(hexes, img.by_type[t]);
   EXPECT_GT(hexes, painted / 3) << "hexahedra fill most of the cut at about 74 % by volume";
+}
+
+// The pixels of the rows [from, to) of a PNG (counted from the bottom, as VTK does) that are coloured: far from grey.
+std::size_t coloured_pixels(const fs::path& path, int from, int to) {
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* img = reader->GetOutput();
+  int dims[3];
+  img->GetDimensions(dims);
+  const int channels = img->GetNumberOfScalarComponents();
+  const auto* px = static_cast<const unsigned char*>(img->GetScalarPointer());
+  std::size_t n = 0;
+  for (int y = from; y < to; ++y)
+    for (int x = 0; x < dims[0]; ++x) {
+      const unsigned char* c = px + (y * dims[0] + x) * channels;
+      n += std::max({c[0], c[1], c[2]}) - std::min({c[0], c[1], c[2]}) > 40;
+    }
+  return n;
+}
+
+// --picture-color quality: viridis from dark blue to yellow (the hexahedra near 1, yellow), with a colour bar; the
+// caption and the title in strips of their own, where no cell is drawn.
+TEST(Picture, QualityColoursAndTextsBesideTheModel) {
+  const fs::path png = scratch("quality.png"), typed = scratch("typed.png"), mesh = scratch("quality.vtu");
+  const std::string args = "-q mesh " + fixtures::data("paper/cube_hemisphere_h0.05.stl") + " --size 0.1 -o " +
+                           mesh.string() + " --picture-size 640x480 --picture ";
+  CommandResult r = run_hexdom(args + png.string() + " --picture-color quality");
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run_hexdom(args + typed.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Image q = read_png(png), t = read_png(typed);
+  // Viridis has no grey, red or green of the type colours' kind: the hexahedra's grey is gone, yellow (high) is there.
+  EXPECT_LT(q.by_type[static_cast<int>(hexdom::CellType::hex)],
+            t.by_type[static_cast<int>(hexdom::CellType::hex)] / 10);
+  EXPECT_GT(q.by_type[static_cast<int>(hexdom::CellType::tet)], 640u * 480u / 20) << "yellow: scaled Jacobian 1";
+  EXPECT_GT(q.other, 640u * 480u / 200) << "the blues and greens of the poorer cells and the bar";
+  // The strips (a font of 480 / 32 = 15 px, 1.8 of it: 27 rows at the bottom and at the top) hold text only.
+  for (const fs::path& p : {png, typed}) {
+    EXPECT_EQ(coloured_pixels(p, 0, 26), 0u) << p;
+    EXPECT_EQ(coloured_pixels(p, 480 - 26, 480), 0u) << p;
+  }
+  EXPECT_GT(coloured_pixels(png, 26, 480 - 26), 640u * 480u / 10);
+  r = run_hexdom(args + png.string() + " --picture-color rainbow");
+  EXPECT_EQ(r.code, 2) << r.err;
 }
 
 // compare: frontal and smooth side by side, each panel the given width.

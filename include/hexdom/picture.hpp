@@ -25,9 +25,11 @@ struct PicturePanel {
   std::string title;    // drawn at the top (e.g. "smooth insertion")
   std::string caption;  // drawn at the bottom (e.g. cut_caption(stats))
   // Empty: cells coloured by type as in the paper (hexahedra grey, tetrahedra yellow, prisms red, pyramids green)
-  // with a legend. Else a per-point scalar shown with a colour bar (NaN drawn grey).
+  // with a legend. Else a scalar per point (or per cell, `per_cell`) in a perceptually uniform colour map (viridis:
+  // dark blue low, yellow high) with a colour bar, NaN drawn grey.
   std::string scalar_name;
   std::vector<double> scalar;
+  bool per_cell = false;
 };
 
 struct PictureOptions {
@@ -35,13 +37,17 @@ struct PictureOptions {
   CutPlane cut;
 };
 
+// The cells' scaled Jacobians: a picture coloured by quality (--picture-color quality).
+std::vector<double> cell_qualities(const MixedMesh& mesh);
+
 // The paper's caption (its Fig. 6): "N = <number of cells>   H# = <hex ratio by number>   Hvol = <by volume>".
 std::string cut_caption(const MeshStats& stats);
 
 // The paper's colours (RGB in [0, 1]), indexed by CellType; the tests look for them in the picture.
 const std::array<std::array<double, 3>, cell_type_count>& cell_type_colours();
 
-// Renders the panels side by side and writes the PNG atomically. Throws Error(write_failed) with the reason when
+// Renders the panels side by side, each with its title above and its caption below the view of the mesh (never over
+// it), and writes the PNG atomically. Throws Error(write_failed) with the reason when
 // no way to render exists (no display and no Xvfb) or the file cannot be written.
 void write_picture(const std::vector<PicturePanel>& panels, const PictureOptions& options, const std::string& png);
 

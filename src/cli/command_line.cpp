@@ -30,12 +30,17 @@ void add_frame_init_option(CLI::App* sub, hexdom::FrameFieldOptions& o) {
       ->transform(CLI::CheckedTransformer(inits));
 }
 
-void add_picture_options(CLI::App* sub, PictureArgs& p, const std::string& what) {
+void add_picture_options(CLI::App* sub, PictureArgs& p, const std::string& what, bool colours = false) {
   sub->add_option("--picture", p.png, "Write a PNG cut view: " + what);
   sub->add_option("--cut", p.cut, "Normal of the cut plane through the centre: x (default) | y | z | nx,ny,nz");
   sub->add_option("--picture-size", p.size,
                   "Picture size in pixels, WIDTHxHEIGHT (default " + std::to_string(defaults::picture_width) + "x" +
                       std::to_string(defaults::picture_height) + ")");
+  if (colours)
+    sub->add_option("--picture-color", p.color,
+                    "The cells coloured by type (default: the paper's colours, with a legend) or by quality (scaled "
+                    "Jacobian, a perceptually uniform map with a colour bar)")
+        ->check(CLI::IsMember({"type", "quality"}));
 }
 
 // `--size H` (absolute) or `--size P%` (P % of the bounding-box diagonal).
@@ -210,7 +215,7 @@ void add_mesh(CLI::App& app, Commands& c) {
       ->required(!c.library);
   c.mesh->add_option("--report", c.mesh_args.report, "Write a JSON report (docs/report-schema.md)");
   add_mesh_options(c.mesh, c.mesh_args);
-  add_picture_options(c.mesh, c.mesh_args.picture, "cells coloured by type, as the paper's Figs. 6, 8, 9");
+  add_picture_options(c.mesh, c.mesh_args.picture, "cells coloured by type, as the paper's Figs. 6, 8, 9", true);
   c.mesh->add_option("--picture-order", c.mesh_args.picture.order_png,
                      "Write a PNG cut view coloured by insertion order (the paper's Fig. 5(d))");
 }
@@ -258,7 +263,7 @@ void add_compare(CLI::App& app, Commands& c) {
                         "Tie-break seed of the insertion queue (0: by age)");
   add_recombine_options(c.compare, c.compare_args.options.recombine);
   add_optimize_option(c.compare, c.compare_args.options.optimize);
-  add_picture_options(c.compare, c.compare_args.picture, "frontal and smooth side by side");
+  add_picture_options(c.compare, c.compare_args.picture, "frontal and smooth side by side", true);
 }
 
 void add_field(CLI::App& app, Commands& c) {
@@ -331,6 +336,11 @@ constexpr GlobalOption global_options[] = {
     {"-q", false}, {"--quiet", false}, {"-v", false}, {"--verbose", false}, {"--threads", true}};
 
 }  // namespace
+
+PicturePanel PictureArgs::panel(const MixedMesh& mesh, const std::string& title, const std::string& caption) const {
+  if (color == "quality") return {&mesh, title, caption, "quality", cell_qualities(mesh), true};
+  return {&mesh, title, caption, {}, {}};
+}
 
 PictureOptions PictureArgs::options() const {
   for (const std::string* f : {&png, &order_png})

@@ -24,7 +24,10 @@ struct Global {
 struct PictureArgs {
   std::string png, order_png;
   std::string cut = "x";
-  std::string size;  // WIDTHxHEIGHT; empty: the defaults
+  std::string size;            // WIDTHxHEIGHT; empty: the defaults
+  std::string color = "type";  // mesh and compare: the cells coloured by type or by quality
+  // The panel of `mesh` as --picture-color asks: by type (the paper's colours) or by scaled Jacobian.
+  PicturePanel panel(const MixedMesh& mesh, const std::string& title, const std::string& caption) const;
   // Parsed before the pipeline runs, so that a typo fails in a second, not after the mesh.
   PictureOptions options() const;
 };

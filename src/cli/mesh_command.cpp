@@ -29,7 +29,7 @@ MeshResult run_mesh_command(const Surface* surface, const std::string& input, Me
   if (surface && !a.output.empty()) write_mesh_result(r, a.output, a.write());
   const std::string title = std::filesystem::path(input).filename().string();
   if (!a.picture.png.empty())
-    write_picture({{&r.mesh, title, cut_caption(r.stats), {}, {}}}, a.picture.options(), a.picture.png);
+    write_picture({a.picture.panel(r.mesh, title, cut_caption(r.stats))}, a.picture.options(), a.picture.png);
   if (!a.picture.order_png.empty())
     write_picture({{&r.mesh, title + ": insertion order", cut_caption(r.stats), "order", r.point_order}},
                   a.picture.options(), a.picture.order_png);

@@ -4,6 +4,7 @@
 #include <vtkCamera.h>
 #include <vtkCellData.h>
 #include <vtkDataSetSurfaceFilter.h>
+#include <vtkDoubleArray.h>
 #include <vtkExtractGeometry.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
@@ -28,6 +29,7 @@
 #include "display.hpp"
 #include "hexdom/atomic_file.hpp"
 #include "hexdom/error.hpp"
+#include "hexdom/quality.hpp"
 #include "io/vtk_grid.hpp"
 
 namespace hexdom {
@@ -53,6 +55,13 @@ const std::array<std::array<double, 3>, cell_type_count>& cell_type_colours() {
   return colours;
 }
 
+std::vector<double> cell_qualities(const MixedMesh& mesh) {
+  std::vector<double> q;
+  q.reserve(mesh.cells.size());
+  for (const Cell& c : mesh.cells) q.push_back(scaled_jacobian(mesh, c));
+  return q;
+}
+
 std::string cut_caption(const MeshStats& stats) {
   char text[160];
   std::snprintf(text, sizeof text, "N = %zu   H# = %.1f %%   Hvol = %.1f %%", stats.cells, 100 * stats.hex_ratio_number,
@@ -62,13 +71,29 @@ std::string cut_caption(const MeshStats& stats) {
 
 namespace {
 
-void add_text(vtkRenderer* r, const std::string& s, double x, double y, int size, bool top) {
+// Viridis (matplotlib's perceptually uniform map), sampled at nine points and interpolated into 256 colours.
+void viridis(vtkLookupTable* lut) {
+  static const double anchors[9][3] = {{0.267, 0.005, 0.329}, {0.283, 0.141, 0.458}, {0.254, 0.265, 0.530},
+                                       {0.207, 0.372, 0.553}, {0.164, 0.471, 0.558}, {0.128, 0.567, 0.551},
+                                       {0.135, 0.659, 0.518}, {0.478, 0.821, 0.318}, {0.993, 0.906, 0.144}};
+  lut->SetNumberOfTableValues(256);
+  for (int i = 0; i < 256; ++i) {
+    const double x = i / 255.0 * 8;
+    const int k = std::min(7, static_cast<int>(x));
+    const double f = x - k;
+    lut->SetTableValue(i, anchors[k][0] + f * (anchors[k + 1][0] - anchors[k][0]),
+                       anchors[k][1] + f * (anchors[k + 1][1] - anchors[k][1]),
+                       anchors[k][2] + f * (anchors[k + 1][2] - anchors[k][2]), 1.0);
+  }
+}
+
+void add_text(vtkRenderer* r, const std::string& s, double x, double y, int size) {
   vtkNew<vtkTextActor> text;
   text->SetInput(s.c_str());
   text->GetTextProperty()->SetFontSize(size);
   text->GetTextProperty()->SetColor(0, 0, 0);
   text->GetTextProperty()->SetJustificationToCentered();
-  text->GetTextProperty()->SetVerticalJustification(top ? VTK_TEXT_TOP : VTK_TEXT_BOTTOM);
+  text->GetTextProperty()->SetVerticalJustification(VTK_TEXT_CENTERED);
   text->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   text->SetPosition(x, y);
   r->AddActor2D(text);
@@ -76,9 +101,12 @@ void add_text(vtkRenderer* r, const std::string& s, double x, double y, int size
 
 // One panel: the clipped mesh, its colours, the camera, the legend or colour bar, the texts.
 void fill_renderer(vtkRenderer* renderer, const PicturePanel& panel, const CutPlane& cut, int font) {
+  if (panel.per_cell && panel.scalar.size() != panel.mesh->cells.size())
+    throw Error(ExitCode::internal, "picture: " + std::to_string(panel.scalar.size()) + " values for " +
+                                        std::to_string(panel.mesh->cells.size()) + " cells");
   const MixedMesh& mesh = *panel.mesh;
   std::vector<PointArray> point_data;
-  if (!panel.scalar_name.empty()) point_data.push_back({panel.scalar_name, 1, panel.scalar});
+  if (!panel.scalar_name.empty() && !panel.per_cell) point_data.push_back({panel.scalar_name, 1, panel.scalar});
   vtkSmartPointer<vtkUnstructuredGrid> grid = detail::to_vtk_grid(mesh, point_data);
   vtkNew<vtkUnsignedCharArray> rgb;
   rgb->SetName("colour");
@@ -132,16 +160,23 @@ void fill_renderer(vtkRenderer* renderer, const PicturePanel& panel, const CutPl
       if (std::isfinite(s)) lo = std::min(lo, s), hi = std::max(hi, s);
     if (!(lo <= hi)) lo = 0, hi = 1;
     if (lo == hi) hi = lo + 1;
-    lut->SetHueRange(0.667, 0.0);  // blue (low) to red (high)
+    viridis(lut);
     lut->SetNanColor(0.6, 0.6, 0.6, 1);
     lut->SetTableRange(lo, hi);
-    lut->Build();
     mapper->SetLookupTable(lut);
-    mapper->SetScalarModeToUsePointFieldData();
+    if (panel.per_cell) {
+      vtkNew<vtkDoubleArray> values;
+      values->SetName(panel.scalar_name.c_str());
+      for (double v : panel.scalar) values->InsertNextValue(v);
+      grid->GetCellData()->AddArray(values);
+      mapper->SetScalarModeToUseCellFieldData();
+    } else {
+      mapper->SetScalarModeToUsePointFieldData();
+      mapper->InterpolateScalarsBeforeMappingOn();
+    }
     mapper->SelectColorArray(panel.scalar_name.c_str());
     mapper->SetScalarRange(lo, hi);
     mapper->SetColorModeToMapScalars();
-    mapper->InterpolateScalarsBeforeMappingOn();
     vtkNew<vtkScalarBarActor> bar;
     bar->SetLookupTable(lut);
     bar->SetTitle(panel.scalar_name.c_str());
@@ -180,9 +215,6 @@ void fill_renderer(vtkRenderer* renderer, const PicturePanel& panel, const CutPl
   camera->SetViewUp(up.data());
   renderer->ResetCamera();
   camera->Zoom(1.05);
-
-  if (!panel.title.empty()) add_text(renderer, panel.title, 0.5, 0.97, font, true);
-  if (!panel.caption.empty()) add_text(renderer, panel.caption, 0.5, 0.02, font, false);
 }
 
 }  // namespace
@@ -199,11 +231,19 @@ void write_picture(const std::vector<PicturePanel>& panels, const PictureOptions
   window->SetMultiSamples(0);  // exact colours at pixel level: the tests classify them
   const int font = std::max(10, options.height / 32);
   const double share = 1.0 / static_cast<double>(panels.size());
+  // Each panel: the title in a strip above the view of the mesh, the caption in a strip below, so that neither is
+  // drawn over the mesh.
+  const double strip = std::min(0.2, 1.8 * font / options.height);
   for (std::size_t i = 0; i < panels.size(); ++i) {
-    vtkNew<vtkRenderer> renderer;
-    renderer->SetViewport(i * share, 0, (i + 1) * share, 1);
+    vtkNew<vtkRenderer> renderer, above, below;
+    renderer->SetViewport(i * share, strip, (i + 1) * share, 1 - strip);
+    above->SetViewport(i * share, 1 - strip, (i + 1) * share, 1);
+    below->SetViewport(i * share, 0, (i + 1) * share, strip);
     fill_renderer(renderer, panels[i], options.cut, font);
-    window->AddRenderer(renderer);
+    for (vtkRenderer* r : {above.Get(), below.Get()}) r->SetBackground(1, 1, 1);
+    if (!panels[i].title.empty()) add_text(above, panels[i].title, 0.5, 0.5, font);
+    if (!panels[i].caption.empty()) add_text(below, panels[i].caption, 0.5, 0.5, font);
+    for (vtkRenderer* r : {renderer.Get(), above.Get(), below.Get()}) window->AddRenderer(r);
   }
   window->Render();
   vtkNew<vtkWindowToImageFilter> image;
