@@ -121,7 +121,8 @@ std::string angle_help() {
 
 void add_check_and_stats(CLI::App& app, Commands& c) {
   c.check = app.add_subcommand("check", "Read and validate a closed surface; print what was found");
-  c.check->add_option("input", c.input, "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh)")->required(!c.library);
+  c.check->add_option("input", c.input, "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh) or CAD model (STEP, IGES, BREP)")
+      ->required(!c.library);
   c.check->add_flag("--json", c.json, "Print a JSON report instead of the summary");
   c.check->add_option("--feature-angle", c.feature_angle, angle_help())->check(range(0.0, 180.0));
   c.check
@@ -209,7 +210,7 @@ void add_mesh_options(CLI::App* sub, MeshArgs& a) {
 
 void add_mesh(CLI::App& app, Commands& c) {
   c.mesh = app.add_subcommand("mesh", "Surface in, volume mesh out (the whole pipeline)");
-  c.mesh->add_option("input", c.input, "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh; STEP, IGES, BREP)")
+  c.mesh->add_option("input", c.input, "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh) or CAD model (STEP, IGES, BREP)")
       ->required(!c.library);
   c.mesh->add_option("-o,--output", c.mesh_args.output, "Output mesh (.vtu, .msh, Abaqus .inp or CGNS .cgns)")
       ->required(!c.library);
