@@ -342,11 +342,14 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   r.inserted_points = inserted.points.size();
   clock.lap(Stage::point_insertion);
 
-  say("tetrahedralizing " + std::to_string(boundary->points.size() + inserted.points.size()) + " points");
+  const std::string tetrahedralizing =
+      "tetrahedralizing " + std::to_string(boundary->points.size() + inserted.points.size()) + " points";
+  say(tetrahedralizing);
   if (options.before_tetgen) options.before_tetgen(*boundary, inserted.points);
   TetgenOptions tetgen;
   tetgen.refine = false;  // the points are the method's: no quality refinement that would add more
   tetgen.interior_points = inserted.points;
+  tetgen.progress = fraction_of(progress, tetrahedralizing);
   TetgenResult tets = tetrahedralize(*boundary, tetgen);
   r.steiner_points = tets.steiner_points;
   give_back_freed_memory();

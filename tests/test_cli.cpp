@@ -381,7 +381,7 @@ TEST(Cli, ProgressBarOnATerminalOnly) {
   EXPECT_NE(seen.find(" %"), std::string::npos) << seen;
   // Every bar ends full, every stage's line with its elapsed time.
   EXPECT_NE(seen.find("] 100 %  ("), std::string::npos) << seen;
-  EXPECT_NE(seen.find("tetrahedralizing"), std::string::npos) << seen;
+  EXPECT_NE(seen.find(" points [####################] 100 %"), std::string::npos) << "TetGen's bar: " << seen;
   EXPECT_NE(seen.find(" s)"), std::string::npos) << seen;
   EXPECT_EQ(run_hexdom("-q " + cmd).err, "");
 }

@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "hexdom/progress.hpp"
 #include "hexdom/surface.hpp"
 #include "hexdom/tet_mesh.hpp"
 
@@ -21,6 +22,7 @@ struct TetgenOptions {
   // TetGen's m: the target edge length at each surface point, which its refinement interpolates inside (empty:
   // none; then only max_volume and radius_edge bound the tets).
   std::vector<double> point_sizes;
+  StageProgress progress;  // the share of TetGen's steps done, after each (not with stock_tetgen)
 };
 
 struct TetgenResult {

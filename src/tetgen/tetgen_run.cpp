@@ -119,7 +119,7 @@ void recover_delaunay(tetgenmesh& m) {
 
 }  // namespace
 
-void run_tetgen(const std::string& switches, tetgenio& in, tetgenio& out) {
+void run_tetgen(const std::string& switches, tetgenio& in, tetgenio& out, const StageProgress& step) {
   tetgenbehavior b;
   std::string s = switches;
   if (!b.parse_commandline(s.data())) throw 10;  // TetGen's code for an input error
@@ -130,20 +130,28 @@ void run_tetgen(const std::string& switches, tetgenio& in, tetgenio& out) {
   m.initializepools();
   m.transfernodes();
   exactinit(b.verbose, b.noexact, b.nostaticfilter, m.xmax - m.xmin, m.ymax - m.ymin, m.zmax - m.zmin);
+  // The share of the work each step has done by its end, about (the Delaunay insertion of the points is the most).
+  const auto done = [&](double share) {
+    if (step) step(share);
+  };
   std::clock_t ticks = 0;
   m.incrementaldelaunay(ticks);
+  done(0.5);
   if (b.plc) {
     m.meshsurface();
     if (b.nobisect)
       m.recoverboundary(ticks);
     else
       m.constraineddelaunay(ticks);
+    done(0.7);
     m.carveholes();
     if (b.nobisect && m.subvertstack->objects > 0) m.suppresssteinerpoints();
     if (b.nobisect) recover_delaunay(m);
+    done(0.8);
   }
   if (b.quality) m.delaunayrefinement();
   if (b.plc && b.optlevel > 0) m.optimizemesh();
+  done(0.9);
   if (!b.nojettison && (m.dupverts > 0 || m.unuverts > 0)) m.jettisonnodes();
   // The refinement's queue of bad tets (a sixth of its peak) and the recovery's slices are freed by now but still
   // resident: given back before the output arrays are mapped, they do not add to the peak.
@@ -154,6 +162,7 @@ void run_tetgen(const std::string& switches, tetgenio& in, tetgenio& out) {
   if (m.tetrahedrons->items > 0) m.outelements(&out);
   if (b.plc && m.subfaces->items > 0) m.outsubfaces(&out);
   if (b.plc) m.outsubsegments(&out);
+  done(1.0);
 }
 
 }  // namespace hexdom

@@ -23,8 +23,16 @@ namespace hexdom {
 
 namespace {
 
-// The child's answer, sent through a pipe: counts, then the arrays.
+// What the child sends through the pipe: progress records while TetGen runs, then its answer.
+enum class Message : std::int64_t { progress, answer };
+struct ProgressRecord {
+  Message kind = Message::progress;
+  double fraction = 0;
+};
+
+// The child's answer: its kind, counts, then the arrays.
 struct Header {
+  Message kind = Message::answer;
   std::int64_t points, tets, faces;
   std::int64_t status;   // 0 ok, otherwise TetGen's error code
   std::int64_t regions;  // 1: a region number per tet follows the tets
@@ -86,7 +94,7 @@ std::string switches(const TetgenOptions& o, bool regions) {
 
 // In the worker: run TetGen and send the result. False when the parent is gone.
 bool run_once(int fd, const Surface& surface, const TetgenOptions& options) {
-  Header header{0, 0, 0, 0, 0};
+  Header header{Message::answer, 0, 0, 0, 0, 0};
   try {
     // The interior points go into the PLC's point list as isolated vertices, which TetGen inserts: its 'i' switch
     // (a separate list) crashes TetGen 1.5 on some inputs together with 'Y'.
@@ -123,7 +131,10 @@ bool run_once(int fd, const Surface& surface, const TetgenOptions& options) {
     if (options.stock_tetgen)
       tetrahedralize(sw.data(), &in, &out);
     else
-      run_tetgen(sw, in, out);
+      run_tetgen(sw, in, out, [fd](double f) {
+        const ProgressRecord r{Message::progress, f};
+        write_all(fd, &r, sizeof r);  // a parent gone is found when the answer is written
+      });
 
     header.points = out.numberofpoints;
     header.tets = out.numberoftetrahedra;
@@ -303,7 +314,15 @@ TetgenResult tetrahedralize(const Surface& surface, const TetgenOptions& options
   TetMesh& m = result.mesh;
   std::vector<double> region;
   std::vector<int> markers;
-  bool ok = read_all(fd, &h, sizeof h);
+  // Progress records until the answer: both begin with their kind; a record's fraction follows it.
+  bool ok = read_all(fd, &h.kind, sizeof h.kind);
+  while (ok && h.kind == Message::progress) {
+    double fraction = 0;
+    ok = read_all(fd, &fraction, sizeof fraction) && read_all(fd, &h.kind, sizeof h.kind);
+    if (ok && options.progress) options.progress(fraction);
+  }
+  ok = ok && h.kind == Message::answer &&
+       read_all(fd, reinterpret_cast<char*>(&h) + sizeof h.kind, sizeof h - sizeof h.kind);
   if (ok && h.status == 0) {
     std::vector<double> xyz(static_cast<std::size_t>(3 * h.points));
     m.tets.resize(static_cast<std::size_t>(h.tets));
