@@ -169,8 +169,12 @@ void finish(Job& job, int status, const rusage& ru, double seconds) {
   const std::string log = read_text(job.log);
   fs::remove(job.log);
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
-    job.row = hexdom::batch_row(job.report, read_text(job.report));
-    return;
+    try {
+      job.row = hexdom::batch_row(job.report, read_text(job.report));
+      return;
+    } catch (const Error& e) {  // a run that says it succeeded but left no report fails like any other
+      job.row.error = e.what();
+    }
   }
   job.row.status = "failed";
   job.row.seconds = seconds;
@@ -181,7 +185,10 @@ void finish(Job& job, int status, const rusage& ru, double seconds) {
   for (std::string l; std::getline(lines, l);)
     if (!l.empty()) last = l;
   if (last.rfind("hexdom: ", 0) == 0) last = last.substr(8);
-  job.row.error = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status)) : last;
+  if (WIFSIGNALED(status))
+    job.row.error = "killed by signal " + std::to_string(WTERMSIG(status));
+  else if (job.row.error.empty())
+    job.row.error = last;
 }
 
 void run_jobs(const hexdom::cli::Global& g, std::vector<Job>& jobs, const std::vector<std::size_t>& pending,

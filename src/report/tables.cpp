@@ -38,7 +38,11 @@ std::string render_table(const std::vector<std::string>& head, const std::vector
     o << "\n";
     for (const auto& r : rows) {
       o << "|";
-      for (const std::string& c : r) o << " " << c << " |";
+      for (const std::string& c : r) {
+        std::string cell;  // a '|' in a cell (an error message) would end it
+        for (char ch : c) cell += ch == '|' ? std::string("\\|") : std::string(1, ch);
+        o << " " << cell << " |";
+      }
       o << "\n";
     }
     return o.str();
