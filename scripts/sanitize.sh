@@ -21,12 +21,12 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=99
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for f in data/bad/*.* data/bad/fuzz/*; do
-  # AddressSanitizer's allocator ignores the reader child's address-space limit: a file that asks for 8 GB is
-  # allocated and filled for 40 s before it fails (the release build's tests check the limit).
-  case "$f" in */oom_*) continue ;; esac
   for command in check stats; do
     code=0
-    "$exe" -q "$command" "$f" >/dev/null 2>"$tmp/err" || code=$?
+    # ASan's allocator is not bounded by the reader child's RLIMIT_AS: its own bound instead, and a child's report of
+    # hitting it (an answer: the file is refused) kept in a log; the parent's reports still end it with 99.
+    ASAN_OPTIONS="$ASAN_OPTIONS:max_allocation_size_mb=1024:log_path=$tmp/asan" "$exe" -q "$command" "$f" \
+      >/dev/null 2>"$tmp/err" || code=$?
     if [ "$code" -eq 99 ] || [ "$code" -gt 128 ] || grep -q "Sanitizer" "$tmp/err"; then
       echo "sanitizer: $command $f failed ($code):"; cat "$tmp/err"; exit 1
     fi
@@ -35,4 +35,4 @@ done
 "$exe" -q mesh data/paper/cube_h0.1.stl --size 0.1 -o "$tmp/cube.vtu"
 "$exe" -q stats "$tmp/cube.vtu" >/dev/null
 "$exe" -q mesh data/real/t20_data.step -o "$tmp/t20.msh"  # the CAD path: OpenCASCADE, remeshing, projection
-echo "sanitizers: the reader tests, $(ls data/bad/*.* data/bad/fuzz/* | grep -vc /oom_) bad files, a cube and a STEP part ran clean"
+echo "sanitizers: the reader tests, $(ls data/bad/*.* data/bad/fuzz/* | wc -l) bad files, a cube and a STEP part ran clean"

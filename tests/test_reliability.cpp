@@ -26,6 +26,19 @@ struct FuzzCase {
   int code;
 };
 
+// The environment of a case's run. Under AddressSanitizer the reader child's address-space limit (RLIMIT_AS) does
+// not bound ASan's allocator, which would fill the 8 GB a bad header asks for (40 s) before failing: ASan's own
+// bound takes its place, and the child's report of hitting it goes to a log, as the crash of a contained reader
+// is an answer here (the parent's own reports still end it with exit 99).
+std::string case_env() {
+#if defined(__SANITIZE_ADDRESS__)
+  const fs::path log = fs::temp_directory_path() / ("hexdom_fuzz_asan_" + std::to_string(::getpid()));
+  return "ASAN_OPTIONS=\"$ASAN_OPTIONS:max_allocation_size_mb=1024:log_path=" + log.string() + "\"";
+#else
+  return "";
+#endif
+}
+
 // Runs `command` on the case; a failure must say one line that starts with the file's name, and write nothing.
 void expect_answer(const FuzzCase& c) {
   const std::string path = fixtures::data(std::string("bad/fuzz/") + c.file);
@@ -33,7 +46,7 @@ void expect_answer(const FuzzCase& c) {
   fs::remove(out);
   const std::string command = c.command;
   const bool writes = command == "mesh" || command == "recombine";
-  const CommandResult r = run_hexdom(command + " -q " + path + (writes ? " -o " + out.string() : ""));
+  const CommandResult r = run_hexdom(command + " -q " + path + (writes ? " -o " + out.string() : ""), case_env());
   EXPECT_EQ(r.code, c.code) << c.file << ": " << r.err;
   if (r.code == 0) return;
   EXPECT_EQ(lines(r.err), 1) << c.file << ": " << r.err;
@@ -76,14 +89,7 @@ TEST(Reliability, MalformedReadersInputIsRefusedInOneLine) {
       {"crash_vtk_reader_compressed_block.vtu", "recombine", 3},
       {"oom_vtk_reader_block_size.vtu", "stats", 3},
   };
-  for (const FuzzCase& c : cases) {
-#if defined(__SANITIZE_ADDRESS__)
-    // AddressSanitizer's allocator does not honour the reader child's address-space limit: the 8 GB this file asks
-    // for are allocated and filled (40 s) before failing. The release build checks the limit.
-    if (std::string(c.file).rfind("oom_", 0) == 0) continue;
-#endif
-    expect_answer(c);
-  }
+  for (const FuzzCase& c : cases) expect_answer(c);
 }
 
 TEST(Reliability, WrongGeometryIsRefusedNotMeshed) {
