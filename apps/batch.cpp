@@ -8,12 +8,10 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -131,12 +129,13 @@ std::vector<Job> plan_jobs(const CLI::App* batch, const hexdom::cli::BatchArgs& 
 // Up to date: the mesh and its report are there, the report was made with these arguments from this input.
 bool up_to_date(Job& job) {
   if (!fs::exists(job.output) || !fs::exists(job.report)) return false;
-  const nlohmann::json j = nlohmann::json::parse(read_text(job.report), nullptr, false);
+  const std::string report = read_text(job.report);
+  const nlohmann::json j = nlohmann::json::parse(report, nullptr, false);
   if (j.is_discarded() || !j.is_object() || j.value("arguments", nlohmann::json()) != nlohmann::json(job.arguments))
     return false;
   try {
     if (j.value("input_sha256", nlohmann::json()) != hexdom::file_sha256(job.spec.input)) return false;
-    job.row = hexdom::batch_row(job.report, read_text(job.report), "up to date");
+    job.row = hexdom::batch_row(job.report, report, "up to date");
     return true;
   } catch (const Error&) {
     return false;  // a missing input fails when it is meshed, with the mesh run's message

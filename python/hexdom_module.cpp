@@ -198,12 +198,8 @@ py::object run_mesh(const std::string& path, const py::object& points, const py:
   const std::string input = path.empty() ? "<arrays>" : path;
   auto out = std::make_shared<MeshRun>();
   out->result = without_gil(threads, [&] {
-    return hexdom::cli::run_mesh_command(surface.get(), input, c.mesh_args, run, progress_of(callback));
+    return hexdom::cli::run_mesh_command(surface.get(), input, c.mesh_args, run, progress_of(callback), &out->report);
   });
-  hexdom::RunRecord kept = run;
-  for (const std::string* o : {&c.mesh_args.output, &c.mesh_args.report})
-    if (!o->empty()) kept.outputs.push_back(*o);
-  out->report = hexdom::with_run_record(hexdom::to_json(out->result, input, c.mesh_args.options), kept);
   return py::cast(out);
 }
 

@@ -95,11 +95,10 @@ std::unique_ptr<SizeField> size_field_of(const Surface& surface, const FeatureGr
   // A global size beyond the part's extent is the extent; one that would make more cells than asked for is refused
   // before the work starts.
   r.estimate = estimate_mesh(r.surface, o);
-  const double size = r.estimate.size;
-  if (global_size(o.size, o.sizing.fraction, r.surface.box) > size) {
+  const double size = r.estimate.size, asked = global_size(o.size, o.sizing.fraction, r.surface.box);
+  if (asked > size) {
     char text[160];
-    std::snprintf(text, sizeof text, "size %.6g clipped to the bounding-box diagonal %.6g",
-                  global_size(o.size, o.sizing.fraction, r.surface.box), size);
+    std::snprintf(text, sizeof text, "size %.6g clipped to the bounding-box diagonal %.6g", asked, size);
     r.size_note = text;
   }
   if (!(r.estimate.cubes <= o.max_cells)) {

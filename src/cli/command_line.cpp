@@ -21,6 +21,27 @@ std::string shown(double v) {
   return o.str();
 }
 
+// An input or an output every subcommand has: required on the command line, not in library mode.
+template <class Value>
+void add_required(CLI::App* sub, const Commands& c, const std::string& name, Value& value, const std::string& help) {
+  sub->add_option(name, value, help)->required(!c.library);
+}
+
+void add_report_option(CLI::App* sub, std::string& path) {
+  sub->add_option("--report", path, "Write a JSON report (docs/report-schema.md)");
+}
+
+constexpr const char* mesh_output_help = "Output mesh (.vtu, .msh, Abaqus .inp or CGNS .cgns)";
+constexpr const char* surface_input_help =
+    "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh) or CAD model (STEP, IGES, BREP)";
+
+// How a .msh output is written, on `mesh`, `batch` and `recombine`.
+void add_msh_options(CLI::App* sub, MeshArgs& a) {
+  sub->add_flag("--binary", a.binary, "Binary .msh instead of ASCII");
+  sub->add_option("--msh-version", a.msh_version, "Gmsh format of a .msh output: 4.1 (default) | 2.2")
+      ->check(CLI::IsMember({"4.1", "2.2"}));
+}
+
 void add_frame_init_option(CLI::App* sub, hexdom::FrameFieldOptions& o) {
   const std::map<std::string, hexdom::FrameInit> inits{{"smoothest", hexdom::FrameInit::smoothest},
                                                        {"nearest", hexdom::FrameInit::nearest}};
@@ -121,8 +142,7 @@ std::string angle_help() {
 
 void add_check_and_stats(CLI::App& app, Commands& c) {
   c.check = app.add_subcommand("check", "Read and validate a closed surface; print what was found");
-  c.check->add_option("input", c.input, "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh) or CAD model (STEP, IGES, BREP)")
-      ->required(!c.library);
+  add_required(c.check, c, "input", c.input, surface_input_help);
   c.check->add_flag("--json", c.json, "Print a JSON report instead of the summary");
   c.check->add_option("--feature-angle", c.feature_angle, angle_help())->check(range(0.0, 180.0));
   c.check
@@ -132,7 +152,7 @@ void add_check_and_stats(CLI::App& app, Commands& c) {
       ->type_name("H|P%");
 
   c.stats = app.add_subcommand("stats", "Hex ratio, validity, quality and conformity of a mixed mesh");
-  c.stats->add_option("mesh", c.input, "Mesh file (.msh 2.2/4.1, .vtu)")->required(!c.library);
+  add_required(c.stats, c, "mesh", c.input, "Mesh file (.msh 2.2/4.1, .vtu)");
   c.stats->add_flag("--json", c.json, "Print a JSON report instead of the summary");
 }
 
@@ -175,9 +195,7 @@ void add_mesh_options(CLI::App* sub, MeshArgs& a) {
                   "Refuse, before any work, a size estimated to make more cells (volume / h^3; default " +
                       shown(hexdom::defaults::max_cells) + ")")
       ->check(range(1.0, 1e12));
-  sub->add_flag("--binary", a.binary, "Binary .msh instead of ASCII");
-  sub->add_option("--msh-version", a.msh_version, "Gmsh format of a .msh output: 4.1 (default) | 2.2")
-      ->check(CLI::IsMember({"4.1", "2.2"}));
+  add_msh_options(sub, a);
   add_recombine_options(sub, a.options.recombine);
   add_optimize_option(sub, a.options.optimize);
   const std::map<std::string, hexdom::Insertion> insertions{{"smooth", hexdom::Insertion::smooth},
@@ -210,11 +228,9 @@ void add_mesh_options(CLI::App* sub, MeshArgs& a) {
 
 void add_mesh(CLI::App& app, Commands& c) {
   c.mesh = app.add_subcommand("mesh", "Surface in, volume mesh out (the whole pipeline)");
-  c.mesh->add_option("input", c.input, "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh) or CAD model (STEP, IGES, BREP)")
-      ->required(!c.library);
-  c.mesh->add_option("-o,--output", c.mesh_args.output, "Output mesh (.vtu, .msh, Abaqus .inp or CGNS .cgns)")
-      ->required(!c.library);
-  c.mesh->add_option("--report", c.mesh_args.report, "Write a JSON report (docs/report-schema.md)");
+  add_required(c.mesh, c, "input", c.input, surface_input_help);
+  add_required(c.mesh, c, "-o,--output", c.mesh_args.output, mesh_output_help);
+  add_report_option(c.mesh, c.mesh_args.report);
   add_mesh_options(c.mesh, c.mesh_args);
   add_picture_options(c.mesh, c.mesh_args.picture, "cells coloured by type, as the paper's Figs. 6, 8, 9", true);
   c.mesh->add_option("--picture-order", c.mesh_args.picture.order_png,
@@ -223,14 +239,14 @@ void add_mesh(CLI::App& app, Commands& c) {
 
 void add_surface(CLI::App& app, Commands& c) {
   c.surface_cmd = app.add_subcommand("surface", "Resample the boundary along the cross field");
-  c.surface_cmd->add_option("input", c.input, "Surface file")->required(!c.library);
-  c.surface_cmd->add_option("-o,--output", c.surface_args.output, "Output surface (.vtu, .msh, .stl, .obj, .off, .ply)")
-      ->required(!c.library);
+  add_required(c.surface_cmd, c, "input", c.input, "Surface file");
+  add_required(c.surface_cmd, c, "-o,--output", c.surface_args.output,
+               "Output surface (.vtu, .msh, .stl, .obj, .off, .ply)");
   c.surface_cmd->add_option("--size", c.surface_args.options.resample.size, "Spacing h " + size_help())
       ->check(positive());
   c.surface_cmd->add_option("--feature-angle", c.surface_args.options.feature_angle, angle_help())
       ->check(range(0.0, 180.0));
-  c.surface_cmd->add_option("--report", c.surface_args.report, "Write a JSON report (docs/report-schema.md)");
+  add_report_option(c.surface_cmd, c.surface_args.report);
   c.surface_cmd->add_flag("--remesh", c.surface_args.options.resample.remesh_kept,
                           "Remesh isotropically at h (CGAL) what cannot be resampled, instead of keeping it");
   c.surface_cmd->add_option(
@@ -243,7 +259,7 @@ void add_surface(CLI::App& app, Commands& c) {
 
 void add_compare(CLI::App& app, Commands& c) {
   c.compare = app.add_subcommand("compare", "Frontal against smoothness-ordered insertion: the paper's Table 1");
-  c.compare->add_option("inputs", c.compare_args.inputs, "Surface files")->required(!c.library);
+  add_required(c.compare, c, "inputs", c.compare_args.inputs, "Surface files");
   c.compare->add_option("--size", c.compare_args.sizes, "Target edge length " + size_help())
       ->check(positive())
       ->expected(1);
@@ -269,9 +285,8 @@ void add_compare(CLI::App& app, Commands& c) {
 
 void add_field(CLI::App& app, Commands& c) {
   c.field = app.add_subcommand("field", "Cross field, 3D frame field and smoothness, for inspection");
-  c.field->add_option("input", c.input, "Surface file")->required(!c.library);
-  c.field->add_option("-o,--output", c.field_args.output, "Output .vtu (the surface goes to <stem>_surface.vtu)")
-      ->required(!c.library);
+  add_required(c.field, c, "input", c.input, "Surface file");
+  add_required(c.field, c, "-o,--output", c.field_args.output, "Output .vtu (the surface goes to <stem>_surface.vtu)");
   c.field->add_option("--size", c.field_args.options.frames.size, "Background edge length h " + size_help())
       ->check(positive());
   c.field
@@ -288,19 +303,15 @@ void add_field(CLI::App& app, Commands& c) {
                    "Smoothness estimator: minimal-rotation (default) | paper")
       ->transform(CLI::CheckedTransformer(estimators));
   add_picture_options(c.field, c.field_args.picture, "the smoothness on the background mesh (the paper's Fig. 7)");
-  c.field->add_option("--report", c.field_args.report, "Write a JSON report (docs/report-schema.md)");
+  add_report_option(c.field, c.field_args.report);
 }
 
 void add_recombine(CLI::App& app, Commands& c) {
   c.recombine = app.add_subcommand("recombine", "Recombine a tetrahedral mesh into a hex-dominant one");
-  c.recombine->add_option("input", c.input, "Tetrahedral mesh (.msh 2.2/4.1, .vtu), made by anyone")
-      ->required(!c.library);
-  c.recombine->add_option("-o,--output", c.mesh_args.output, "Output mesh (.vtu, .msh, Abaqus .inp or CGNS .cgns)")
-      ->required(!c.library);
-  c.recombine->add_flag("--binary", c.mesh_args.binary, "Binary .msh instead of ASCII");
-  c.recombine->add_option("--msh-version", c.mesh_args.msh_version, "Gmsh format of a .msh output: 4.1 (default) | 2.2")
-      ->check(CLI::IsMember({"4.1", "2.2"}));
-  c.recombine->add_option("--report", c.mesh_args.report, "Write a JSON report (docs/report-schema.md)");
+  add_required(c.recombine, c, "input", c.input, "Tetrahedral mesh (.msh 2.2/4.1, .vtu), made by anyone");
+  add_required(c.recombine, c, "-o,--output", c.mesh_args.output, mesh_output_help);
+  add_msh_options(c.recombine, c.mesh_args);
+  add_report_option(c.recombine, c.mesh_args.report);
   add_recombine_options(c.recombine, c.mesh_args.options.recombine);
   add_optimize_option(c.recombine, c.mesh_args.options.optimize);
 }
@@ -312,8 +323,8 @@ void add_batch(CLI::App& app, Commands& c) {
   c.batch->add_option("--manifest", b.manifest,
                       "A .csv (columns part, size, format, groups, options) or .json (a list of objects with those "
                       "keys) naming the parts and their own options; paths relative to the manifest");
-  c.batch->add_option("-o,--output-dir", b.output_dir, "Folder for the meshes, reports and summaries (made if missing)")
-      ->required(!c.library);
+  add_required(c.batch, c, "-o,--output-dir", b.output_dir,
+               "Folder for the meshes, reports and summaries (made if missing)");
   c.batch->add_option("--format", b.format, "Mesh format of every part without its own: vtu (default) | msh | inp")
       ->check(CLI::IsMember({"vtu", "msh", "inp"}));
   c.batch->add_option("--jobs", b.jobs, "Parts meshed at once (default 1); the cores are shared out between them")
@@ -323,7 +334,7 @@ void add_batch(CLI::App& app, Commands& c) {
 
 void add_summary(CLI::App& app, Commands& c) {
   c.summary = app.add_subcommand("summary", "The batch summary table of mesh reports (hexdom mesh --report)");
-  c.summary->add_option("reports", c.summary_args.reports, "Mesh reports (.json)")->required(!c.library);
+  add_required(c.summary, c, "reports", c.summary_args.reports, "Mesh reports (.json)");
   c.summary->add_option("-o,--output", c.summary_args.output,
                         "Write the table here: .csv, .md or .json (default: text on standard output)");
 }

@@ -116,14 +116,18 @@ void parse_command_options(Commands& c, const std::string& command, const std::v
 
 // Writes `text` to `path`, whole or not at all.
 void write_text(const std::string& path, const std::string& text);
-// A run's report with how it was asked for (with_run_record): `run`'s arguments, the SHA-256 of `input_file` (none
-// when empty: data given in memory), the outputs that are not empty.
-void write_report(const std::string& path, const std::string& report, RunRecord run, const std::string& input_file,
-                  std::initializer_list<const std::string*> outputs);
+// A run's report with how it was asked for (with_run_record): `run`'s arguments, its input_sha256 (or, when that is
+// empty, the SHA-256 of `input_file`; none when both are: data given in memory), the outputs that are not empty.
+std::string recorded_report(const std::string& report, RunRecord run, const std::string& input_file,
+                            std::initializer_list<const std::string*> outputs);
+// recorded_report written to `path`.
+void write_report(const std::string& path, const std::string& report, const RunRecord& run,
+                  const std::string& input_file, std::initializer_list<const std::string*> outputs);
 
 // `hexdom mesh` after parsing: meshes `surface` (or, when null, the file `input`), then writes the mesh, its
-// pictures and its report as `a` asks, all of them or none. `input` names the data in messages and the report.
+// pictures and its report as `a` asks, all of them or none. `input` names the data in messages and the report;
+// `report`, when given, receives the recorded report (written or not).
 MeshResult run_mesh_command(const Surface* surface, const std::string& input, MeshArgs& a, const RunRecord& run,
-                            const Progress& progress);
+                            const Progress& progress, std::string* report = nullptr);
 
 }  // namespace hexdom::cli

@@ -12,16 +12,21 @@ void write_text(const std::string& path, const std::string& text) {
   write_atomically(path, [&](const std::string& tmp) { return write_bytes(tmp, text); });
 }
 
-void write_report(const std::string& path, const std::string& report, RunRecord run, const std::string& input_file,
-                  std::initializer_list<const std::string*> outputs) {
-  if (!input_file.empty()) run.input_sha256 = file_sha256(input_file);
+std::string recorded_report(const std::string& report, RunRecord run, const std::string& input_file,
+                            std::initializer_list<const std::string*> outputs) {
+  if (!input_file.empty() && run.input_sha256.empty()) run.input_sha256 = file_sha256(input_file);
   for (const std::string* o : outputs)
     if (!o->empty()) run.outputs.push_back(*o);
-  write_text(path, with_run_record(report, run) + "\n");
+  return with_run_record(report, run);
+}
+
+void write_report(const std::string& path, const std::string& report, const RunRecord& run,
+                  const std::string& input_file, std::initializer_list<const std::string*> outputs) {
+  write_text(path, recorded_report(report, run, input_file, outputs) + "\n");
 }
 
 MeshResult run_mesh_command(const Surface* surface, const std::string& input, MeshArgs& a, const RunRecord& run,
-                            const Progress& progress) {
+                            const Progress& progress, std::string* report) {
   a.prepare();
   Outputs outputs{&a.output, &a.report, &a.picture.png, &a.picture.order_png};
   MeshResult r =
@@ -33,9 +38,12 @@ MeshResult run_mesh_command(const Surface* surface, const std::string& input, Me
   if (!a.picture.order_png.empty())
     write_picture({{&r.mesh, title + ": insertion order", cut_caption(r.stats), "order", r.point_order}},
                   a.picture.options(), a.picture.order_png);
-  if (!a.report.empty())
-    write_report(a.report, to_json(r, input, a.options), run, surface ? "" : input,
-                 {&a.output, &a.report, &a.picture.png, &a.picture.order_png});
+  if (!a.report.empty() || report) {
+    const std::string text = recorded_report(to_json(r, input, a.options), run, surface ? "" : input,
+                                             {&a.output, &a.report, &a.picture.png, &a.picture.order_png});
+    if (!a.report.empty()) write_text(a.report, text + "\n");
+    if (report) *report = text;
+  }
   outputs.commit();
   return r;
 }
