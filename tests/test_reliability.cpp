@@ -142,7 +142,8 @@ TEST(Reliability, NonFiniteAndAbsurdOptionsAreUsageErrors) {
     const CommandResult r = run_hexdom("mesh -q " + cube + " -o " + out.string() + " " + option);
     EXPECT_EQ(r.code, 2) << option << ": " << r.err;
     EXPECT_EQ(lines(r.err), 1) << option << ": " << r.err;
-    EXPECT_LT(r.err.size(), 200u) << option << ": " << r.err;
+    // One short line whatever the folder the part is in: its path is not counted.
+    EXPECT_LT(r.err.size(), 200u + cube.size()) << option << ": " << r.err;
     EXPECT_FALSE(fs::exists(out)) << option;
   }
   // The limit on the estimated cells: a size that asks for more is refused with the estimate and how to lift it.
