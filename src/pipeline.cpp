@@ -317,7 +317,13 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
     frames.size_at = [&field_sizes](const Point& p, bool on_boundary) { return field_sizes.at(p, on_boundary); };
   frames.gradation = field_sizes.gradation();
   frames.progress = fraction_of(progress, "frame field");
-  if (boundary == &resampled) frames.boundary_size = boundary_spacing(resampled, features, r.size);
+  // Without a size field, the volume points follow the boundary where it is finer than h (a size field sets the
+  // boundary's sizes and the volume's together).
+  std::vector<double> spacing = boundary == &resampled ? boundary_spacing(resampled, features, r.size)
+                                                       : std::vector<double>(boundary->points.size(), r.size);
+  if (field_sizes.uniform()) follow_fine_edges(*boundary, r.size, spacing);
+  if (boundary == &resampled || std::any_of(spacing.begin(), spacing.end(), [&](double s) { return s < r.size; }))
+    frames.boundary_size = std::move(spacing);
   InsertedPoints inserted;
   std::map<Point, double> boundary_smoothness;
   {
@@ -365,7 +371,9 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   clock.lap(Stage::recombine);
   // Labelled before the optimization moves points: labels are found by coordinates, and kept by index after.
   label_points(r, *boundary, boundary_smoothness, inserted);
-  r.optimization = optimize_recombined(r.mesh, options.optimize, options.recombine, &surface);
+  OptimizeOptions optimize = options.optimize;
+  optimize.size = r.size;
+  r.optimization = optimize_recombined(r.mesh, optimize, options.recombine, &surface);
   if (surface.exact) r.snap = snap_to_geometry(r.mesh, *surface.exact);
   clock.lap(Stage::optimization);
   std::map<int, int> merged;

@@ -3,7 +3,7 @@
 // discretisation error of the input's volume (0.5 %: measured at most 0.37 %, fandisk, whose blends the resampled
 // boundary cuts; the inputs kept as they are move by the bulge of their boundary quads only, below 0.03 %); no hex
 // folded inside or with a quad face past the fold limit; above a floor by volume on three CAD parts that resample; the
-// boundary closed, of the input's genus and within 0.2 h of the input both ways.
+// boundary closed, of the input's genus and within 0.25 h of the input both ways.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -13,6 +13,7 @@
 #include "hexdom/inside.hpp"
 #include "hexdom/io.hpp"
 #include "hexdom/pipeline.hpp"
+#include "hexdom/quality.hpp"
 #include "hexdom/validate.hpp"
 #include "invariants.hpp"
 
@@ -20,8 +21,10 @@ using namespace hexdom;
 
 namespace {
 
-// The mesh's boundary faces as a triangulated surface (a quad as two triangles), on the points they use.
-Surface boundary_surface(const MixedMesh& m) {
+// The mesh's boundary faces as a triangulated surface on the points they use, then (from `corners` on) a point at
+// each quad's centre, the quad as four triangles around it: split along a diagonal instead, two quads sharing two
+// edges at a vertex (a corner of both) would give the same triangle twice.
+Surface boundary_surface(const MixedMesh& m, std::size_t* corners) {
   Surface s;
   std::map<int, int> at;
   auto point = [&](int v) {
@@ -29,9 +32,19 @@ Surface boundary_surface(const MixedMesh& m) {
     if (fresh) s.points.push_back(m.points[v]);
     return it->second;
   };
+  for (const BoundaryFace& f : m.boundary)
+    for (int k = 0; k < f.size; ++k) point(f.v[k]);
+  *corners = s.points.size();
   for (const BoundaryFace& f : m.boundary) {
-    s.triangles.push_back({point(f.v[0]), point(f.v[1]), point(f.v[2])});
-    if (f.size == 4) s.triangles.push_back({point(f.v[0]), point(f.v[2]), point(f.v[3])});
+    if (f.size == 3) {
+      s.triangles.push_back({point(f.v[0]), point(f.v[1]), point(f.v[2])});
+      continue;
+    }
+    Point centre{0, 0, 0};
+    for (int k = 0; k < 4; ++k) centre = centre + 0.25 * m.points[f.v[k]];
+    const int c = static_cast<int>(s.points.size());
+    s.points.push_back(centre);
+    for (int k = 0; k < 4; ++k) s.triangles.push_back({point(f.v[k]), point(f.v[(k + 1) % 4]), c});
   }
   return s;
 }
@@ -49,15 +62,20 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
   const std::string file = fixtures::data(std::string("real/") + GetParam());
   const MeshResult r = mesh(read_surface(file), MeshOptions{}, {}, file);
   const MeshStats& s = r.stats;
-  // The boundary, resampled or kept: closed, manifold, oriented, the input's genus, within 0.2 h of the input both
-  // ways (vertices; the new vertices lie on the input, the input's within the resampling's max_deviation).
-  Surface boundary = boundary_surface(r.mesh);
+  // The boundary, resampled or kept: closed, manifold, oriented, the input's genus, near the input both ways
+  // (vertices; the new vertices lie on the input, the input's within the resampling's max_deviation).
+  std::size_t corners = 0;
+  Surface boundary = boundary_surface(r.mesh, &corners);
+  const std::vector<Point> vertices(boundary.points.begin(), boundary.points.begin() + corners);
   const SurfaceReport b = check_surface(boundary);
   EXPECT_TRUE(b.valid()) << b.refusal;
   EXPECT_EQ(b.genus, r.surface.genus);
   const Surface input = read_valid_surface(file);
-  EXPECT_LT(farthest(boundary.points, input), 1e-6 * r.size);
-  EXPECT_LT(farthest(input.points, boundary), 0.2 * r.size);
+  EXPECT_LT(farthest(vertices, input), 1e-6 * r.size);
+  // The resampling keeps the input within 0.2 h of its triangles; a boundary quad made of two of them, folded up to
+  // the warp limit, departs from them by its own non-planarity (couplingdown's kept patches: 0.21 h with the quads
+  // as fans of four triangles about their centres).
+  EXPECT_LT(farthest(input.points, boundary), 0.25 * r.size);
   EXPECT_EQ(s.inverted_cells, 0u);
   EXPECT_EQ(s.zero_volume_cells, 0u);
   EXPECT_EQ(s.hanging_quads, 0u);
@@ -70,8 +88,22 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
   // docs/benchmarks.md).
   const std::map<std::string, double> floor{{"fandisk.off", 0.60}, {"t20_data_gmsh.msh", 0.65}, {"joint.off", 0.36}};
   if (const auto it = floor.find(GetParam()); it != floor.end()) EXPECT_GE(s.hex_ratio_volume, it->second);
-  std::printf("%s: %zu vertices, %zu cells, hex ratio %.1f %% / %.1f %%, volume %+.3f %%%s\n", GetParam(), s.vertices,
-              s.cells, 100 * s.hex_ratio_number, 100 * s.hex_ratio_volume,
+  std::size_t poor = 0;
+  for (const Cell& c : r.mesh.cells) poor += scaled_jacobian(r.mesh, c) < 0.1;
+  const double poor_share = static_cast<double>(poor) / static_cast<double>(s.cells);
+  // The share of cells below a scaled Jacobian of 0.1, at most (measured: docs/benchmarks.md, "Volume points at the
+  // boundary's spacing"). The parts whose boundary is remeshed or resampled meet its spacing inside and are under
+  // 1 %; those keeping input triangles still have the slivers of their needles.
+  const std::map<std::string, double> ceiling{
+      {"fandisk.off", 0.005},   {"joint.off", 0.005},           {"anchor.off", 0.005},
+      {"pinion.off", 0.01},     {"t20_data_gmsh.msh", 0.005},   {"linkrods_gmsh.msh", 0.005},
+      {"armadillo.off", 0.01},  {"refined_elephant.off", 0.01}, {"knot1.off", 0.01},
+      {"femur.off", 0.015},     {"turbine.off", 0.02},          {"M3x10_screw.stl", 0.02},
+      {"hinge.stl", 0.025},     {"couplingdown.off", 0.08},     {"TR12J_OCC.stl", 0.07},
+      {"frame_gmsh.msh", 0.10}, {"cheese.off", 0.30},           {"lever.stl", 0.35}};
+  EXPECT_LE(poor_share, ceiling.at(GetParam()));
+  std::printf("%s: %zu vertices, %zu cells, %.2f %% below 0.1, hex ratio %.1f %% / %.1f %%, volume %+.3f %%%s\n",
+              GetParam(), s.vertices, s.cells, 100 * poor_share, 100 * s.hex_ratio_number, 100 * s.hex_ratio_volume,
               100 * (s.volume - r.surface.volume) / r.surface.volume, r.resample_note.empty() ? ", resampled" : "");
 }
 

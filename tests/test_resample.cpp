@@ -510,3 +510,38 @@ TEST(BoundaryResample, UnmappablePartIsRemeshedWhole) { expect_remeshed("real/pi
 TEST(BoundaryResample, PatchesThatCannotBeResampledAreRemeshed) { expect_remeshed("real/joint.off", false); }
 
 }  // namespace
+
+namespace {
+
+// A scan whose remeshing at one size crosses itself where the part is thinner than that size: remeshed again there,
+// finer, and taken (it was refused whole before: its input kept, 32 % of the cells below 0.1).
+TEST(BoundaryResample, CrossingsAreRemeshedFinerWhereTheyAre) {
+  const Surface input = read_valid_surface(fixtures::data("real/armadillo.off"));
+  const double h = default_size(input);
+  const ResampledBoundary r = resample(input, h, true);
+  ASSERT_TRUE(r.remeshed) << r.why_not;
+  EXPECT_NE(r.why_not.find("down to"), std::string::npos) << r.why_not;
+  Surface out = r.surface;
+  const SurfaceReport after = check_surface(out);
+  ASSERT_TRUE(after.valid()) << after.refusal;
+  EXPECT_EQ(after.self_intersections, 0u);
+  EXPECT_LE(one_sided(r.surface, input), 1e-9 * h);
+}
+
+// The spacing follows a boundary's own edges where they are much shorter than h, never below h / 16.
+TEST(BoundaryResample, SpacingFollowsFineEdges) {
+  const Surface cube = read_valid_surface(fixtures::data("paper/cube_h0.1.stl"));
+  auto spacing = [&](double h) {
+    std::vector<double> s(cube.points.size(), h);
+    follow_fine_edges(cube, h, s);
+    return s;
+  };
+  for (double s : spacing(0.12)) EXPECT_EQ(s, 0.12);  // mean edges of 0.079 to 0.12 at a vertex: not under 0.6 h
+  for (double s : spacing(1.0)) {
+    EXPECT_GT(s, 0.075);
+    EXPECT_LT(s, 0.125);
+  }
+  for (double s : spacing(10.0)) EXPECT_EQ(s, 10.0 / 16);
+}
+
+}  // namespace

@@ -64,6 +64,11 @@ double quad_pairing_ratio(const Surface& surface);
 // boundary's grid instead of drifting by the rounding of every curve.
 std::vector<double> boundary_spacing(const Surface& surface, const FeatureGraph& features, double h);
 
+// Where the boundary's own edges are much shorter than h (remeshed finer where a wall is thin or a radius small, or
+// an input kept as it is), the spacing lowered to their mean length at each vertex (never under h / 16): the volume
+// points then meet the boundary at its spacing instead of in slivers between its fine triangles and a lattice at h.
+void follow_fine_edges(const Surface& surface, double h, std::vector<double>& spacing);
+
 // How close the resampled boundary stays to the input and how well it pairs into quads, for `hexdom surface`.
 struct ResampleMeasures {
   double input_to_new = 0, new_to_input = 0;  // largest vertex-to-surface distances, in units of h

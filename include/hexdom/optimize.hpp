@@ -27,6 +27,9 @@ struct OptimizeOptions {
   double max_warp_degrees = defaults::max_warp_degrees;  // as RecombineOptions::max_warp_degrees
   double min_quality = defaults::min_quality;  // as RecombineOptions::min_quality: hexahedra and prisms stay above it
   double volume_tolerance = 0.05;  // no hexahedron or prism changes its volume by more than this share of it
+  // The global size h, when known: a sliding vertex takes no input vertex further from the boundary than it was, or
+  // than a tenth of the local edge length and of h (0: of the local edge length only).
+  double size = 0;
 };
 
 struct OptimizeStats {

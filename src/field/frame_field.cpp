@@ -231,6 +231,15 @@ FrameField build_frame_field(const Surface& surface, const FeatureGraph& feature
       if (surface_of[v] >= 0) source[v] = cross.smoothness[surface_of[v]];
     grow_from_smoothest(f, source, o.init_bin);
   }
+  // A boundary finer than h in places (remeshed finer there): the interior takes h, graded down to the boundary's
+  // sizes, instead of the size of the boundary node its frame grew from.
+  const bool fine_boundary =
+      std::any_of(o.boundary_size.begin(), o.boundary_size.end(), [h](double s) { return s < 0.75 * h; });
+  if (fine_boundary && !o.size_at) {
+    for (std::size_t v = 0; v < n; ++v)
+      if (surface_of[v] < 0) f.size[v] = std::max(f.size[v], 0.8 * h);
+    grade_sizes(f.mesh.points, f.offset, f.neighbours, o.gradation, f.size);
+  }
   if (o.size_at) {
     // The size field where it asks for less, graded along the background mesh's edges.
     for (std::size_t v = 0; v < n; ++v)

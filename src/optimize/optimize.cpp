@@ -282,8 +282,9 @@ class VertexMover {
   }
 
   // The surface's vertices near v, with their distances to its faces now: a move must not leave one further from the
-  // boundary than it is, or than `tolerance` — the boundary stays within the resampling's distance of the input both
-  // ways (the faces elsewhere do not move, so no vertex's distance to the whole boundary can grow past that).
+  // boundary than it is, or than `tolerance` (at most 0.1 h) — the boundary stays within the resampling's distance
+  // of the input both ways (the faces elsewhere do not move, so no vertex's distance to the whole boundary can grow
+  // past that).
   struct Near {
     std::vector<int> points;
     std::vector<double> distance;
@@ -298,7 +299,7 @@ class VertexMover {
     }
     n.points = references_->within(p_[v], reach + 0.5 * length);
     for (int r : n.points) n.distance.push_back(star_distance(v, reference_[r]));
-    n.tolerance = 0.1 * length;
+    n.tolerance = 0.1 * (o_.size > 0 ? std::min(length, o_.size) : length);
     return n;
   }
   bool stays_near(std::size_t v, const Near& n) const {

@@ -46,6 +46,68 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
 constexpr double min_remeshed_angle = 5.0;
 // The share of the volume tolerance the remeshing itself may use: the mesh's boundary quads bulge on it.
 constexpr double remesh_volume_share = 0.7;
+// Below this share of h, a boundary vertex's own edges set the spacing of the volume points around it.
+constexpr double fine_boundary = 0.6;
+// How many times a remeshing's defects may be remeshed again at half the size, each time around what is left of them.
+constexpr int max_local_remeshings = 2;
+
+// The triangles within `rings` edges' reach of the listed ones (through shared vertices).
+std::vector<char> around(const Surface& s, const std::vector<int>& triangles, int rings) {
+  std::vector<char> selected(s.triangles.size(), 0), marked(s.points.size(), 0);
+  for (int t : triangles) selected[t] = 1;
+  for (int ring = 0; ring < rings; ++ring) {
+    for (std::size_t t = 0; t < s.triangles.size(); ++t)
+      if (selected[t])
+        for (int v : s.triangles[t]) marked[v] = 1;
+    for (std::size_t t = 0; t < s.triangles.size(); ++t)
+      for (int v : s.triangles[t]) selected[t] |= marked[v];
+  }
+  return selected;
+}
+
+// The triangles of a remeshed surface that keep it from being taken: those in a defect of the validation
+// (crossing, degenerate) and those with a corner under `angle_floor` degrees.
+std::vector<int> remesh_defects(const Surface& r, const SurfaceReport& report, double angle_floor) {
+  std::vector<int> defects = report.valid() ? std::vector<int>{} : report.defective;
+  if (report.valid() && report.min_angle >= angle_floor) return defects;
+  const double floor = angle_floor * M_PI / 180.0;
+  for (std::size_t t = 0; t < r.triangles.size(); ++t) {
+    const Triangle& x = r.triangles[t];
+    if (smallest_angle(r.points[x[0]], r.points[x[1]], r.points[x[2]]) < floor) defects.push_back(static_cast<int>(t));
+  }
+  std::sort(defects.begin(), defects.end());
+  defects.erase(std::unique(defects.begin(), defects.end()), defects.end());
+  return defects;
+}
+
+// A remeshing whose few defects (triangles crossing, degenerate or with too small a corner) are where the surface is
+// thinner or tighter than its steps remeshed again there at half the size, twice at most: one size does not fit a
+// part whose walls or gaps are smaller than it, and halving the size everywhere costs far more triangles than the
+// defects' region needs. Returns the final surface's report; `rounds` says how many times it was remeshed again.
+SurfaceReport remesh_again_at_defects(Surface& r, const resampling::RemeshRequest& request, double angle_floor,
+                                      int* rounds) {
+  Surface check = r;
+  SurfaceReport report = check_surface(check);
+  resampling::RemeshRequest local = request;
+  for (*rounds = 0; *rounds < max_local_remeshings; ++*rounds) {
+    const std::vector<int> defects = remesh_defects(r, report, angle_floor);
+    local.selected = around(r, defects, 2);
+    local.patch = r.patch;
+    local.target /= 2;
+    try {
+      Surface finer = resampling::remesh_patches(r, local);
+      r = std::move(finer);
+    } catch (const Error& e) {
+      if (e.code() != ExitCode::meshing_failed) throw;
+      break;
+    }
+    check = r;
+    report = check_surface(check);
+  }
+  // The surface as checked: vertices the projection put on one point are one vertex (TetGen would merge them).
+  if (report.valid()) r = std::move(check);
+  return report;
+}
 
 // What keeps its input, some patches or the whole surface, remeshed isotropically: an input kept at its own
 // resolution meets the volume points at h in slivers. Refused as a resampling is (topology, validity, volume: the
@@ -101,8 +163,8 @@ void remesh_kept(const Surface& s, const FeatureGraph& features, const FeatureGr
       why = e.what();
       break;
     }
-    Surface check = r;
-    const SurfaceReport report = check_surface(check);
+    int local_rounds = 0;
+    const SurfaceReport report = remesh_again_at_defects(r, request, angle_floor, &local_rounds);
     const double change = (report.volume - volume_in) / volume_in;
     const double own_change = (report.volume - volume_base) / volume_in;
     if (!report.valid() || report.flipped_triangles != 0) {
@@ -136,7 +198,11 @@ void remesh_kept(const Surface& s, const FeatureGraph& features, const FeatureGr
       for (std::size_t v = 0; v < r.points.size(); ++v)
         if (const auto it = label.find(r.points[v]); it != label.end())
           out.smoothness[v] = it->second.first, out.order[v] = it->second.second;
-      std::snprintf(text, sizeof text, "remeshed at %.3g", request.target);
+      if (local_rounds == 0)
+        std::snprintf(text, sizeof text, "remeshed at %.3g", request.target);
+      else
+        std::snprintf(text, sizeof text, "remeshed at %.3g (down to %.3g where the part is thinner)", request.target,
+                      request.target / (1 << local_rounds));
       const std::string kept = "keep their input triangles";
       if (const auto at = out.why_not.find(kept); at != std::string::npos)
         out.why_not.replace(at, kept.size(), std::string("are ") + text);
@@ -256,6 +322,21 @@ ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& featur
     for (int& p : out.surface.patch) p = original[p];
   }
   return out;
+}
+
+void follow_fine_edges(const Surface& surface, double h, std::vector<double>& spacing) {
+  const std::size_t n = surface.points.size();
+  std::vector<double> edge_sum(n, 0.0);
+  std::vector<int> edge_count(n, 0);
+  for (const Triangle& t : surface.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const double l = norm(surface.points[t[(k + 1) % 3]] - surface.points[t[k]]);
+      for (int v : {t[k], t[(k + 1) % 3]}) edge_sum[v] += l, ++edge_count[v];
+    }
+  for (std::size_t v = 0; v < n; ++v)
+    if (edge_count[v] > 0)
+      if (const double own = edge_sum[v] / edge_count[v]; own < fine_boundary * h)
+        spacing[v] = std::min(spacing[v], std::max(own, h / 16));
 }
 
 std::vector<double> boundary_spacing(const Surface& surface, const FeatureGraph& features, double h) {
