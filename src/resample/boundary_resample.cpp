@@ -80,8 +80,8 @@ std::vector<int> remesh_defects(const Surface& r, const SurfaceReport& report, d
   return defects;
 }
 
-// A remeshing whose few defects (triangles crossing, degenerate or with too small a corner) are where the surface is
-// thinner or tighter than its steps remeshed again there at half the size, twice at most: one size does not fit a
+// A remeshing whose defects (triangles crossing, degenerate or with too small a corner), where the surface is
+// thinner or tighter than its steps, are remeshed again there at half the size, twice at most: one size does not fit a
 // part whose walls or gaps are smaller than it, and halving the size everywhere costs far more triangles than the
 // defects' region needs. Returns the final surface's report; `rounds` says how many times it was remeshed again.
 SurfaceReport remesh_again_at_defects(Surface& r, const resampling::RemeshRequest& request, double angle_floor,
@@ -91,6 +91,7 @@ SurfaceReport remesh_again_at_defects(Surface& r, const resampling::RemeshReques
   resampling::RemeshRequest local = request;
   for (*rounds = 0; *rounds < max_local_remeshings; ++*rounds) {
     const std::vector<int> defects = remesh_defects(r, report, angle_floor);
+    if (defects.empty()) break;
     local.selected = around(r, defects, 2);
     local.patch = r.patch;
     local.target /= 2;
