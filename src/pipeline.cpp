@@ -321,7 +321,16 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   // boundary's sizes and the volume's together).
   std::vector<double> spacing = boundary == &resampled ? boundary_spacing(resampled, features, r.size)
                                                        : std::vector<double>(boundary->points.size(), r.size);
-  if (field_sizes.uniform()) follow_fine_edges(*boundary, r.size, spacing);
+  if (field_sizes.uniform()) {
+    follow_fine_edges(*boundary, r.size, spacing);
+    if (const double finest = *std::min_element(spacing.begin(), spacing.end()); finest < r.size) {
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "volume points at the boundary's spacing where it is finer than h (down to %.2g h)",
+                    finest / r.size);
+      say(text);
+    }
+  }
   if (boundary == &resampled || std::any_of(spacing.begin(), spacing.end(), [&](double s) { return s < r.size; }))
     frames.boundary_size = std::move(spacing);
   InsertedPoints inserted;
