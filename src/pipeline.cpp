@@ -82,6 +82,15 @@ StageProgress fraction_of(const Progress& progress, const std::string& message) 
   return [progress, message](double f) { progress(message, f); };
 }
 
+// The frame field's two stages, each on its own line: TetGen's background mesh, then the smoothing sweeps.
+void frame_field_progress(const Progress& progress, FrameFieldOptions& frames) {
+  if (!progress) return;
+  progress("background mesh", -1.0);
+  frames.background_progress = fraction_of(progress, "background mesh");
+  frames.smoothing_begins = [progress] { progress("frame field smoothing", -1.0); };
+  frames.progress = fraction_of(progress, "frame field smoothing");
+}
+
 // The size field of a validated surface (the automatic sources measured on it when they are on), and its thinnest
 // wall, said when under h: no room for a hexahedron there, and the size that would let them in.
 std::unique_ptr<SizeField> size_field_of(const Surface& surface, const FeatureGraph& features, const MeshOptions& o,
@@ -310,13 +319,11 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
     }
     clock.lap(Stage::boundary_resampling);
   }
-  say("frame field");
   FrameFieldOptions frames = options.frames;
   frames.size = r.size;
   if (!field_sizes.uniform())
     frames.size_at = [&field_sizes](const Point& p, bool on_boundary) { return field_sizes.at(p, on_boundary); };
   frames.gradation = field_sizes.gradation();
-  frames.progress = fraction_of(progress, "frame field");
   // Without a size field, the volume points follow the boundary where it is finer than h (a size field sets the
   // boundary's sizes and the volume's together).
   std::vector<double> spacing = boundary == &resampled ? boundary_spacing(resampled, features, r.size)
@@ -336,6 +343,7 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   InsertedPoints inserted;
   std::map<Point, double> boundary_smoothness;
   {
+    frame_field_progress(progress, frames);
     const FrameField field = build_frame_field(*boundary, features, cross, frames);
     r.frames = field.stats;
     summarise_sizes(r, field, field_sizes);
@@ -421,9 +429,8 @@ FieldResult field(const Surface& input, const FieldOptions& options, const Progr
   say("cross field on " + std::to_string(r.surface.points.size()) + " surface vertices");
   r.cross = solve_cross_field(r.surface, r.features);
   clock.lap(Stage::cross_field);
-  say("frame field");
   FrameFieldOptions frames = options.frames;
-  frames.progress = fraction_of(progress, "frame field");
+  frame_field_progress(progress, frames);
   frames.size = global_size(frames.size, 0, r.report.box);
   r.field = build_frame_field(r.surface, r.features, r.cross, frames);
   r.timings.push_back({Stage::background_mesh, r.field.stats.seconds_background});

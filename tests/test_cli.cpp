@@ -368,7 +368,7 @@ TEST(Cli, ProgressBarOnATerminalOnly) {
   const CommandResult plain = run_hexdom(cmd);
   ASSERT_EQ(plain.code, 0) << plain.err;
   EXPECT_EQ(plain.err.find('%'), std::string::npos) << plain.err;
-  EXPECT_NE(plain.err.find("hexdom: frame field\n"), std::string::npos) << plain.err;
+  EXPECT_NE(plain.err.find("hexdom: background mesh\nhexdom: frame field smoothing\n"), std::string::npos) << plain.err;
   // util-linux's script (Debian's essential bsdutils) runs the command on a pseudo-terminal.
   ASSERT_EQ(std::system("command -v script > /dev/null 2>&1"), 0) << "no `script` (bsdutils) to fake a terminal";
   const fs::path log = fs::temp_directory_path() / ("hexdom_progress_" + std::to_string(::getpid()) + ".log");

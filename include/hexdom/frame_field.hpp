@@ -48,7 +48,9 @@ struct FrameFieldOptions {
   // `gradation` (empty: as above).
   std::function<double(const Point&, bool on_boundary)> size_at;
   double gradation = defaults::gradation;
-  StageProgress progress;  // after each smoothing sweep
+  StageProgress progress;                  // after each smoothing sweep
+  StageProgress background_progress;       // after each of TetGen's steps on the background mesh
+  std::function<void()> smoothing_begins;  // between the background mesh and the first sweep
 };
 
 struct FrameFieldStats {

@@ -189,6 +189,7 @@ FrameField build_frame_field(const Surface& surface, const FeatureGraph& feature
     for (const Point& p : surface.points) surface_h.push_back(o.size_at(p, true));
     for (double s : surface_h) tg.point_sizes.push_back(o.background_edge * std::min(h, s));
   }
+  tg.progress = o.background_progress;
   f.mesh = tetrahedralize(surface, tg).mesh;
   sort_along_morton_curve(f.mesh, box);
   const std::size_t n = f.mesh.points.size();
@@ -251,6 +252,7 @@ FrameField build_frame_field(const Surface& surface, const FeatureGraph& feature
   f.stats.boundary_nodes = boundary_nodes.size();
   const auto t1 = std::chrono::steady_clock::now();
   f.stats.seconds_background = std::chrono::duration<double>(t1 - t0).count();
+  if (o.smoothing_begins) o.smoothing_begins();
 
   f.stats.energy_before = frame_energy(f);
   FrameSmoother smoother(f, o);

@@ -319,7 +319,16 @@ TetgenResult tetrahedralize(const Surface& surface, const TetgenOptions& options
   while (ok && h.kind == Message::progress) {
     double fraction = 0;
     ok = read_all(fd, &fraction, sizeof fraction) && read_all(fd, &h.kind, sizeof h.kind);
-    if (ok && options.progress) options.progress(fraction);
+    if (ok && options.progress) {
+      try {
+        options.progress(fraction);
+      } catch (...) {
+        // The caller stops the run (a Python callback raised, Ctrl-C): the worker's answer is never read, so it
+        // is let go (its pipes closed, it exits) and the next run starts a fresh one.
+        w.reap();
+        throw;
+      }
+    }
   }
   ok = ok && h.kind == Message::answer &&
        read_all(fd, reinterpret_cast<char*>(&h) + sizeof h.kind, sizeof h - sizeof h.kind);
