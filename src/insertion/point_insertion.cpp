@@ -16,14 +16,18 @@ InsertedPoints insert_points(const FrameField& field, const Surface& surface, co
   const double k = exclusion_of(o);
   const InsideTest inside(surface);
   const NearestPoints nearest(field.mesh.points);
-  double h_min = HUGE_VAL;
-  for (double h : field.size) h_min = std::min(h_min, h);
+  // The grid's cells at the median size: at the smallest one, a field graded down to h / 16 near a fine boundary had
+  // a candidate at h visit 57^3 cells. The cells only speed the search up; its answer does not depend on them.
+  std::vector<double> sizes = field.size;
+  const auto median = sizes.begin() + static_cast<std::ptrdiff_t>(sizes.size() / 2);
+  std::nth_element(sizes.begin(), median, sizes.end());
+  const double h_cell = sizes.empty() ? 1.0 : *median;
 
   // All points so far: the boundary nodes of the background mesh first (they are the surface's points), then the
   // kept interior points. Their frame, size and smoothness are those of the nearest background node.
   std::vector<Point> pts;
   std::vector<int> node;  // background node of each point
-  PointGrid grid(k * h_min);
+  PointGrid grid(k * h_cell);
   for (std::size_t v = 0; v < field.mesh.points.size(); ++v)
     if (field.boundary[v]) {
       grid.add(field.mesh.points[v], static_cast<int>(pts.size()));
