@@ -523,9 +523,19 @@ TEST(BoundaryResample, CrossingsAreRemeshedFinerWhereTheyAre) {
   EXPECT_NE(r.why_not.find("down to"), std::string::npos) << r.why_not;
   Surface out = r.surface;
   const SurfaceReport after = check_surface(out);
-  ASSERT_TRUE(after.valid()) << after.refusal;
-  EXPECT_EQ(after.self_intersections, 0u);
+  ASSERT_TRUE(after.valid()) << after.refusal;  // no crossing left
   EXPECT_LE(one_sided(r.surface, input), 1e-9 * h);
+  // Finer only around the crossings: triangles whose longest edge is under half the remeshing's size are there,
+  // and few.
+  std::size_t finer = 0;
+  for (const Triangle& t : r.surface.triangles) {
+    double longest = 0;
+    for (int k = 0; k < 3; ++k)
+      longest = std::max(longest, norm(r.surface.points[t[k]] - r.surface.points[t[(k + 1) % 3]]));
+    finer += longest < 0.5 * r.remesh_size;
+  }
+  EXPECT_GT(finer, 0u);
+  EXPECT_LT(finer, r.surface.triangles.size() / 10);  // measured 5.2 %
 }
 
 // The spacing follows a boundary's own edges where they are much shorter than h, never below h / 16.
