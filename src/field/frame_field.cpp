@@ -234,11 +234,13 @@ FrameField build_frame_field(const Surface& surface, const FeatureGraph& feature
   }
   // A boundary finer than h in places (remeshed finer there): the interior takes h, graded down to the boundary's
   // sizes, instead of the size of the boundary node its frame grew from.
+  // (0.8 h: the least spacing a resampled boundary's lattice fit gives, boundary_spacing.)
+  const double lattice_least = 0.8 * h;
   const bool fine_boundary =
-      std::any_of(o.boundary_size.begin(), o.boundary_size.end(), [h](double s) { return s < 0.75 * h; });
+      std::any_of(o.boundary_size.begin(), o.boundary_size.end(), [&](double s) { return s < lattice_least; });
   if (fine_boundary && !o.size_at) {
     for (std::size_t v = 0; v < n; ++v)
-      if (surface_of[v] < 0) f.size[v] = std::max(f.size[v], 0.8 * h);
+      if (surface_of[v] < 0) f.size[v] = std::max(f.size[v], lattice_least);
     grade_sizes(f.mesh.points, f.offset, f.neighbours, o.gradation, f.size);
   }
   if (o.size_at) {

@@ -51,20 +51,6 @@ constexpr double fine_boundary = 0.6;
 // How many times a remeshing's defects may be remeshed again at half the size, each time around what is left of them.
 constexpr int max_local_remeshings = 2;
 
-// The triangles within `rings` edges' reach of the listed ones (through shared vertices).
-std::vector<char> around(const Surface& s, const std::vector<int>& triangles, int rings) {
-  std::vector<char> selected(s.triangles.size(), 0), marked(s.points.size(), 0);
-  for (int t : triangles) selected[t] = 1;
-  for (int ring = 0; ring < rings; ++ring) {
-    for (std::size_t t = 0; t < s.triangles.size(); ++t)
-      if (selected[t])
-        for (int v : s.triangles[t]) marked[v] = 1;
-    for (std::size_t t = 0; t < s.triangles.size(); ++t)
-      for (int v : s.triangles[t]) selected[t] |= marked[v];
-  }
-  return selected;
-}
-
 // The triangles of a remeshed surface that keep it from being taken: those in a defect of the validation
 // (crossing, degenerate) and those with a corner under `angle_floor` degrees.
 std::vector<int> remesh_defects(const Surface& r, const SurfaceReport& report, double angle_floor) {
@@ -92,7 +78,9 @@ SurfaceReport remesh_again_at_defects(Surface& r, const resampling::RemeshReques
   for (*rounds = 0; *rounds < max_local_remeshings; ++*rounds) {
     const std::vector<int> defects = remesh_defects(r, report, angle_floor);
     if (defects.empty()) break;
-    local.selected = around(r, defects, 2);
+    std::vector<char> at_defects(r.triangles.size(), 0);
+    for (int t : defects) at_defects[t] = 1;
+    local.selected = resampling::within_rings(r, std::move(at_defects), 2);
     local.patch = r.patch;
     local.target /= 2;
     try {

@@ -173,6 +173,18 @@ void join_small_patches(const Surface& s, double target, std::vector<int>& patch
 
 }  // namespace
 
+std::vector<char> within_rings(const Surface& s, std::vector<char> selected, int rings) {
+  std::vector<char> marked(s.points.size(), 0);
+  for (int ring = 0; ring < rings; ++ring) {
+    for (std::size_t t = 0; t < s.triangles.size(); ++t)
+      if (selected[t])
+        for (int v : s.triangles[t]) marked[v] = 1;
+    for (std::size_t t = 0; t < s.triangles.size(); ++t)
+      for (int v : s.triangles[t]) selected[t] |= marked[v];
+  }
+  return selected;
+}
+
 Surface remesh_patches(const Surface& s, const RemeshRequest& request) {
   namespace PMP = CGAL::Polygon_mesh_processing;
   Mesh m = surface_mesh(s);
@@ -180,19 +192,13 @@ Surface remesh_patches(const Surface& s, const RemeshRequest& request) {
   auto feature = m.add_property_map<EdgeIndex, bool>("e:feature", false).first;
   auto fixed = m.add_property_map<VertexIndex, bool>("v:fixed", false).first;
   const std::size_t nt = s.triangles.size();
-  std::vector<char> near_selected(s.points.size(), 0);
-  for (std::size_t t = 0; t < nt; ++t) {
-    patch[FaceIndex(t)] = request.patch[t];
-    if (request.selected[t])
-      for (int v : s.triangles[t]) near_selected[v] = 1;
-  }
+  const std::vector<char> remeshed_faces = within_rings(s, request.selected, 1);
   std::vector<FaceIndex> faces;
   for (std::size_t t = 0; t < nt; ++t) {
-    const Triangle& x = s.triangles[t];
-    if (near_selected[x[0]] || near_selected[x[1]] || near_selected[x[2]])
+    if (remeshed_faces[t])
       faces.push_back(FaceIndex(t));
     else
-      for (int v : x) fixed[VertexIndex(v)] = true;
+      for (int v : s.triangles[t]) fixed[VertexIndex(v)] = true;
   }
   std::vector<int> joined = request.patch;
   join_small_patches(s, request.target, joined);

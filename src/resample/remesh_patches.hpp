@@ -28,4 +28,7 @@ struct RemeshRequest {
 // their edges is split.
 Surface remesh_patches(const Surface& surface, const RemeshRequest& request);
 
+// The selected triangles (1 per triangle) and those within `rings` rings of them, through shared vertices.
+std::vector<char> within_rings(const Surface& surface, std::vector<char> selected, int rings);
+
 }  // namespace hexdom::resampling
