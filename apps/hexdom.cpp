@@ -141,13 +141,17 @@ using hexdom::cli::write_text;
 
 int run_recombine(const Global& g, const std::string& input, const MeshArgs& a, const RunRecord& run) {
   require_extension(a.output, hexdom::mesh_output_extensions());
-  Outputs outputs{&a.output, &a.report};
-  ProgressPrinter printer(g);
-  hexdom::RecombineRunOptions options{a.options.recombine, a.options.optimize};
-  const hexdom::RecombineResult r = hexdom::recombine_file(input, a.output, options, a.write(), printer.callback());
-  printer.finish();
-  if (!a.report.empty()) write_report(a.report, hexdom::to_json(r, input, options), run, input, {&a.output, &a.report});
-  outputs.commit();
+  hexdom::RecombineResult r;
+  hexdom::cli::with_failure_report("recombine", input, input, a.report, run, [&] {
+    Outputs outputs{&a.output, &a.report};
+    ProgressPrinter printer(g);
+    hexdom::RecombineRunOptions options{a.options.recombine, a.options.optimize};
+    r = hexdom::recombine_file(input, a.output, options, a.write(), printer.callback());
+    printer.finish();
+    if (!a.report.empty())
+      write_report(a.report, hexdom::to_json(r, input, options), run, input, {&a.output, &a.report});
+    outputs.commit();
+  });
   if (!g.quiet) std::cout << hexdom::summary(r, a.output, g.verbose);
   return 0;
 }

@@ -474,4 +474,35 @@ TEST(Cli, SizeFieldAndSizeOptions) {
   fs::remove_all(dir);
 }
 
+// A run that fails after its input was found good (TetGen fails on two cubes 1e-9 apart) answers its --report with a
+// failure report (the error's line, exit 5, the input's SHA-256) and writes no mesh; bad input (a self-intersecting
+// surface, exit 4) writes nothing at all.
+TEST(Cli, AFailedRunWritesAFailureReportOnly) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("hexdom_failure_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string fails = fixtures::data("bad/fuzz/tetgen_crash_gap_1e-9.stl");
+  CommandResult r =
+      run_hexdom("-q mesh " + fails + " -o " + (dir / "m.vtu").string() + " --report " + (dir / "m.json").string());
+  EXPECT_EQ(r.code, 5) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "m.vtu"));
+  ASSERT_TRUE(fs::exists(dir / "m.json"));
+  const auto doc = nlohmann::json::parse(slurp(dir / "m.json"));
+  EXPECT_EQ(doc["schema"], "hexdom.failure");
+  EXPECT_EQ(doc["command"], "mesh");
+  EXPECT_EQ(doc["status"], "failed");
+  EXPECT_EQ(doc["exit_code"], 5);
+  EXPECT_NE(doc["error"].get<std::string>().find("TetGen"), std::string::npos);
+  EXPECT_NE(r.err.find(doc["error"].get<std::string>()), std::string::npos) << r.err;  // the line printed
+  EXPECT_EQ(doc["input_sha256"].get<std::string>().size(), 64u);
+  EXPECT_EQ(doc["outputs"], nlohmann::json::array({(dir / "m.json").string()}));
+
+  r = run_hexdom("-q mesh " + fixtures::data("bad/man.off") + " -o " + (dir / "b.vtu").string() + " --report " +
+                 (dir / "b.json").string());
+  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "b.vtu"));
+  EXPECT_FALSE(fs::exists(dir / "b.json"));
+  fs::remove_all(dir);
+}
+
 }  // namespace

@@ -88,6 +88,7 @@ TEST(Report, EveryReportMatchesItsSchema) {
   fs::create_directories(d);
   const std::string cube = fixtures::data("paper/cube_h0.1.stl"), step = fixtures::data("real/t20_data.step");
   const std::string tets = fixtures::data("gmsh/cube_hemisphere_tets.msh"), bad = fixtures::data("bad/man.off");
+  const std::string fails = fixtures::data("bad/fuzz/tetgen_crash_gap_1e-9.stl");  // valid, TetGen fails on it
   const auto to = [&](const std::string& name) { return (d / name).string(); };
   const std::vector<std::pair<std::string, std::string>> runs{
       {"check --json " + cube, "check.json"},
@@ -99,12 +100,15 @@ TEST(Report, EveryReportMatchesItsSchema) {
       {"recombine " + tets + " -o " + to("r.msh") + " --report " + to("recombine.json"), ""},
       {"field " + cube + " -o " + to("f.vtu") + " --report " + to("field.json"), ""},
       {"surface " + cube + " -o " + to("s.vtu") + " --report " + to("surface.json"), ""},
-      {"compare " + cube + " --format json", "compare.json"}};
+      {"compare " + cube + " --format json", "compare.json"},
+      {"mesh " + fails + " -o " + to("fails.vtu") + " --report " + to("failure.json"), ""}};
   std::string files;
   for (const auto& [args, stdout_file] : runs) {
     const CommandResult r = run_hexdom("-q " + args);
-    // The self-intersecting surface is refused (4), with its report; every other run succeeds.
-    EXPECT_EQ(r.code, stdout_file == "check_bad.json" ? 4 : 0) << args << ": " << r.err;
+    // The self-intersecting surface is refused (4), with its report; the one TetGen fails on fails (5), with its
+    // failure report; every other run succeeds.
+    const int expected = stdout_file == "check_bad.json" ? 4 : args.find(fails) != std::string::npos ? 5 : 0;
+    EXPECT_EQ(r.code, expected) << args << ": " << r.err;
     if (!stdout_file.empty()) std::ofstream(d / stdout_file) << r.out;
   }
   for (const auto& entry : fs::directory_iterator(d))
@@ -113,7 +117,7 @@ TEST(Report, EveryReportMatchesItsSchema) {
       std::string(HEXDOM_SOURCE_DIR) + "/tests/validate_report.py " + HEXDOM_SOURCE_DIR + "/docs/schemas";
   const CommandResult v = run_python(validate + files);
   EXPECT_EQ(v.code, 0) << v.out;
-  EXPECT_EQ(std::count(v.out.begin(), v.out.end(), '\n'), 11) << v.out;  // compare's two runs, each validated
+  EXPECT_EQ(std::count(v.out.begin(), v.out.end(), '\n'), 12) << v.out;  // compare's two runs, each validated
 
   nlohmann::json broken = nlohmann::json::parse(slurp(d / "mesh.json"));
   broken["stats"]["cells"] = "many";

@@ -32,6 +32,10 @@ std::string to_json(const FieldResult& result, const std::string& input, const F
 // `hexdom surface --report`: options, whether and why not resampled, counts, distances, quad pairing, timings.
 std::string to_json(const SurfaceResult& run, const std::string& input);
 
+// The report of a `command` (mesh, recombine) that failed after its input was found good: schema hexdom.failure,
+// status "failed", the error's line and its exit code.
+std::string failure_json(const std::string& command, const std::string& input, const std::string& error, int exit_code);
+
 // How a report's run was asked for: its arguments as given (hexdom::cli::command_arguments, or the Python module's),
 // the input file's SHA-256 (empty for data given in memory), the files it wrote.
 struct RunRecord {

@@ -3,6 +3,7 @@
 // arguments are these options).
 #pragma once
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <initializer_list>
 #include <string>
 #include <vector>
@@ -123,6 +124,13 @@ std::string recorded_report(const std::string& report, RunRecord run, const std:
 // recorded_report written to `path`.
 void write_report(const std::string& path, const std::string& report, const RunRecord& run,
                   const std::string& input_file, std::initializer_list<const std::string*> outputs);
+
+// Runs `work`; when it fails after the input was found good (meshing failed, an internal error) and a report was
+// asked for, writes a failure report there (failure_json on `input`, with the run's record and the SHA-256 of
+// `input_file` when not empty) before the error goes on. Bad usage, bad input and unwritable outputs write nothing;
+// nor does `work`, whose outputs are dropped with it.
+void with_failure_report(const std::string& command, const std::string& input, const std::string& input_file,
+                         const std::string& report, const RunRecord& run, const std::function<void()>& work);
 
 // `hexdom mesh` after parsing: meshes `surface` (or, when null, the file `input`), then writes the mesh, its
 // pictures and its report as `a` asks, all of them or none. `input` names the data in messages and the report;

@@ -25,9 +25,11 @@ void write_report(const std::string& path, const std::string& report, const RunR
   write_text(path, recorded_report(report, run, input_file, outputs) + "\n");
 }
 
-MeshResult run_mesh_command(const Surface* surface, const std::string& input, MeshArgs& a, const RunRecord& run,
-                            const Progress& progress, std::string* report) {
-  a.prepare();
+namespace {
+
+// The mesh made and written with its pictures and report, all of them or none.
+MeshResult mesh_and_write(const Surface* surface, const std::string& input, MeshArgs& a, const RunRecord& run,
+                          const Progress& progress, std::string* report) {
   Outputs outputs{&a.output, &a.report, &a.picture.png, &a.picture.order_png};
   MeshResult r =
       surface ? mesh(*surface, a.options, progress, input) : mesh_file(input, a.output, a.options, a.write(), progress);
@@ -45,6 +47,34 @@ MeshResult run_mesh_command(const Surface* surface, const std::string& input, Me
     if (report) *report = text;
   }
   outputs.commit();
+  return r;
+}
+
+}  // namespace
+
+void with_failure_report(const std::string& command, const std::string& input, const std::string& input_file,
+                         const std::string& report, const RunRecord& run, const std::function<void()>& work) {
+  try {
+    work();
+  } catch (const Error& e) {
+    if (report.empty() || (e.code() != ExitCode::meshing_failed && e.code() != ExitCode::internal)) throw;
+    try {
+      Outputs outputs{&report};
+      write_report(report, failure_json(command, input, e.what(), static_cast<int>(e.code())), run, input_file,
+                   {&report});
+      outputs.commit();
+    } catch (const Error&) {  // the run's own error is the one to tell
+    }
+    throw;
+  }
+}
+
+MeshResult run_mesh_command(const Surface* surface, const std::string& input, MeshArgs& a, const RunRecord& run,
+                            const Progress& progress, std::string* report) {
+  a.prepare();
+  MeshResult r;
+  with_failure_report("mesh", input, surface ? "" : input, a.report, run,
+                      [&] { r = mesh_and_write(surface, input, a, run, progress, report); });
   return r;
 }
 

@@ -323,6 +323,16 @@ std::string comparison_table(const std::vector<ComparisonRow>& rows, TableFormat
   return render_table({std::begin(head), std::end(head)}, all, f, "lllrrrrrrrrrrr");
 }
 
+std::string failure_json(const std::string& command, const std::string& input, const std::string& error,
+                         int exit_code) {
+  ordered_json j = head("hexdom.failure", input);
+  j["command"] = command;
+  j["status"] = "failed";
+  j["exit_code"] = exit_code;
+  j["error"] = error;
+  return j.dump(2);
+}
+
 std::string with_run_record(const std::string& report, const RunRecord& run) {
   const ordered_json in = ordered_json::parse(report);
   ordered_json out;
