@@ -108,16 +108,24 @@ TEST(Cli, StatsJson) {
   const fs::path p = fs::temp_directory_path() / ("hexdom_cli_stats_" + std::to_string(::getpid()) + ".msh");
   {
     std::ofstream out(p);
-    out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n8\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n"
-           "5 0 0 1\n6 1 0 1\n7 1 1 1\n8 0 1 1\n$EndNodes\n$Elements\n1\n1 5 2 1 1 1 2 3 4 5 6 7 8\n$EndElements\n";
+    // A unit cube and, apart from it, a flat tetrahedron 0.01 high (a sliver: scaled Jacobian under 0.1).
+    out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n12\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n"
+           "5 0 0 1\n6 1 0 1\n7 1 1 1\n8 0 1 1\n9 0 0 2\n10 1 0 2\n11 0 1 2\n12 0.3 0.3 2.01\n$EndNodes\n"
+           "$Elements\n2\n1 5 2 1 1 1 2 3 4 5 6 7 8\n2 4 2 1 1 9 10 11 12\n$EndElements\n";
   }
   const CommandResult r = run_hexdom("stats --json " + p.string());
   ASSERT_EQ(r.code, 0) << r.err;
   const auto doc = nlohmann::json::parse(r.out);
   EXPECT_EQ(doc["cells_by_type"]["hexahedron"]["count"], 1);
-  EXPECT_DOUBLE_EQ(doc["hex_ratio"]["number"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(doc["hex_ratio"]["number"].get<double>(), 0.5);
   EXPECT_EQ(doc["conformity"]["conforming"], true);
-  EXPECT_NEAR(doc["boundary"]["enclosed_volume"].get<double>(), 1.0, 1e-12);
+  EXPECT_NEAR(doc["boundary"]["enclosed_volume"].get<double>(), 1.0 + 0.01 / 6, 1e-12);
+  // The quality histograms: the cube in the top bin, the sliver in the first, counted as the one cell below 0.1.
+  EXPECT_EQ(doc["cells_by_type"]["hexahedron"]["quality_histogram"][9], 1);
+  EXPECT_EQ(doc["cells_by_type"]["tetrahedron"]["quality_histogram"][0], 1);
+  EXPECT_EQ(doc["cells_below_0_1"], 1);
+  const CommandResult text = run_hexdom("stats " + p.string());
+  EXPECT_NE(text.out.find("quality: 1 cells below 0.1 (50.00 %), worst 0.0"), std::string::npos) << text.out;
 }
 
 }  // namespace

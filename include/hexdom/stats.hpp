@@ -14,6 +14,9 @@ struct CellTypeStats {
   double min_quality = 0.0;  // minimum scaled Jacobian (0 when count == 0)
   double mean_quality = 0.0;
   std::size_t inverted = 0;  // scaled Jacobian <= 0 at some corner
+  // Ten bins of the scaled Jacobian over [0, 1] (inverted cells in the first): bin 0 holds the cells below 0.1, the
+  // ones a solver's quality check flags.
+  std::array<std::size_t, 10> quality_bins{};
 };
 
 struct MeshStats {
@@ -33,6 +36,11 @@ struct MeshStats {
   std::size_t inverted_cells = 0;
 
   bool conforming() const { return non_manifold_faces == 0 && hanging_quads == 0; }
+  std::size_t cells_below_0_1() const {
+    std::size_t n = 0;
+    for (const CellTypeStats& t : by_type) n += t.quality_bins[0];
+    return n;
+  }
   bool valid() const { return inverted_cells == 0 && zero_volume_cells == 0; }
 };
 

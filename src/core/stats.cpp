@@ -26,6 +26,7 @@ MeshStats compute_stats(const MixedMesh& mesh) {
     t.volume += vol;
     t.min_quality = std::min(t.min_quality, q);
     t.mean_quality += q;
+    ++t.quality_bins[static_cast<std::size_t>(std::clamp(static_cast<int>(q * 10), 0, 9))];
     if (q <= 0.0) ++t.inverted;
     if (std::fabs(vol) <= zero_volume) ++s.zero_volume_cells;
     s.volume += vol;

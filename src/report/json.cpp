@@ -38,7 +38,8 @@ ordered_json stats_json(const MeshStats& s) {
                                                                     {"volume", c.volume},
                                                                     {"min_quality", c.min_quality},
                                                                     {"mean_quality", c.mean_quality},
-                                                                    {"inverted", c.inverted}};
+                                                                    {"inverted", c.inverted},
+                                                                    {"quality_histogram", c.quality_bins}};
   }
   j["cells_by_type"] = types;
   j["volume"] = s.volume;
@@ -51,6 +52,7 @@ ordered_json stats_json(const MeshStats& s) {
                      {"hanging_quads", s.hanging_quads}};
   j["validity"] = {
       {"valid", s.valid()}, {"inverted_cells", s.inverted_cells}, {"zero_volume_cells", s.zero_volume_cells}};
+  j["cells_below_0_1"] = s.cells_below_0_1();
   return j;
 }
 
@@ -195,12 +197,8 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
   }
   // Quality histograms: ten bins of the scaled Jacobian over [0, 1] per cell type (inverted cells in bin 0).
   ordered_json hist = ordered_json::object();
-  std::array<std::array<std::size_t, 10>, cell_type_count> bins{};
-  for (const Cell& c : r.mesh.cells) {
-    const double q = scaled_jacobian(r.mesh, c);
-    bins[static_cast<int>(c.type)][std::clamp(static_cast<int>(q * 10), 0, 9)]++;
-  }
-  for (int t = 0; t < cell_type_count; ++t) hist[std::string(cell_type_name(static_cast<CellType>(t)))] = bins[t];
+  for (int t = 0; t < cell_type_count; ++t)
+    hist[std::string(cell_type_name(static_cast<CellType>(t)))] = r.stats.by_type[t].quality_bins;
   j["quality_histograms"] = hist;
   ordered_json shares = ordered_json::object();
   for (int k = 0; k < size_source_count; ++k) shares[size_source_name(static_cast<SizeSource>(k))] = r.size_share[k];
