@@ -324,19 +324,17 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   if (!field_sizes.uniform())
     frames.size_at = [&field_sizes](const Point& p, bool on_boundary) { return field_sizes.at(p, on_boundary); };
   frames.gradation = field_sizes.gradation();
-  // Without a size field, the volume points follow the boundary where it is finer than h (a size field sets the
-  // boundary's sizes and the volume's together).
+  // The volume points follow the boundary where it is finer than h or than the size field asks (remeshed finer
+  // where a wall is thin, an input kept with its own triangles): a lattice coarser than the triangles beside it
+  // leaves TetGen only slivers between them.
   std::vector<double> spacing = boundary == &resampled ? boundary_spacing(resampled, features, r.size)
                                                        : std::vector<double>(boundary->points.size(), r.size);
-  if (field_sizes.uniform()) {
-    follow_fine_edges(*boundary, r.size, spacing);
-    if (const double finest = *std::min_element(spacing.begin(), spacing.end()); finest < r.size) {
-      char text[160];
-      std::snprintf(text, sizeof text,
-                    "volume points at the boundary's spacing where it is finer than h (down to %.2g h)",
-                    finest / r.size);
-      say(text);
-    }
+  follow_fine_edges(*boundary, r.size, spacing);
+  if (const double finest = *std::min_element(spacing.begin(), spacing.end()); finest < r.size) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "volume points at the boundary's spacing where it is finer than h (down to %.2g h)", finest / r.size);
+    say(text);
   }
   if (boundary == &resampled || std::any_of(spacing.begin(), spacing.end(), [&](double s) { return s < r.size; }))
     frames.boundary_size = std::move(spacing);

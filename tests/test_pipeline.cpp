@@ -203,9 +203,33 @@ TEST(SizeField, UserFieldRefinesHalfTheCube) {
       "user share %.2f\n",
       fine, coarse, r.size_min, r.size_mean, r.size_max, r.size_share[static_cast<int>(SizeSource::user)]);
   EXPECT_GE(fine, 6 * coarse);
-  EXPECT_NEAR(r.size_min, 0.05, 1e-12);
+  // The smallest size is the field's, or the boundary's own spacing where it is a little finer (its curves cut into
+  // whole numbers of segments, the volume points following it).
+  EXPECT_LE(r.size_min, 0.05 + 1e-12);
+  EXPECT_GE(r.size_min, 0.05 * 0.98);
   EXPECT_NEAR(r.size_max, 0.2, 1e-12);
   EXPECT_GT(r.size_share[static_cast<int>(SizeSource::user)], 0.3);
+}
+
+// An input kept with triangles finer than h (the half-sphere at 0.05 kept, h = 0.2) and a size source on: the volume
+// points follow the boundary's spacing with a size field too, graded to the field's sizes. A lattice at the field's
+// sizes against the fine triangles left 7.5 % of the cells below a scaled Jacobian of 0.1 (27.8 % hexahedra by
+// volume); following them, 0.31 % (38.4 %).
+TEST(SizeField, VolumePointsFollowAFineBoundaryWithASizeField) {
+  MeshOptions o;
+  o.size = 0.2;
+  o.boundary = BoundaryMode::keep;
+  o.sizing.cells_across = 1;
+  const Surface s = read_surface(fixtures::data("paper/cube_hemisphere_h0.05.stl"));
+  const MeshResult r = mesh(s, o);
+  EXPECT_TRUE(r.stats.valid() && r.stats.conforming());
+  EXPECT_NEAR(r.stats.volume, r.stats.boundary_volume, 1e-9 * r.stats.volume);  // the cells fill their boundary
+  EXPECT_NEAR(r.stats.volume, enclosed_volume(s), 5e-3 * enclosed_volume(s));   // which slid on the input's
+  const double below = static_cast<double>(r.stats.cells_below_0_1()) / static_cast<double>(r.stats.cells);
+  std::printf("half-sphere kept at 0.05, h = 0.2, --cells-across 1: %zu cells, %.2f %% below 0.1, %.1f %% hex vol\n",
+              r.stats.cells, 100 * below, 100 * r.stats.hex_ratio_volume);
+  EXPECT_LT(below, 0.01);
+  EXPECT_GT(r.stats.hex_ratio_volume, 0.33);
 }
 
 }  // namespace

@@ -238,18 +238,15 @@ FrameField build_frame_field(const Surface& surface, const FeatureGraph& feature
   const double lattice_least = 0.8 * h;
   const bool fine_boundary =
       std::any_of(o.boundary_size.begin(), o.boundary_size.end(), [&](double s) { return s < lattice_least; });
-  if (fine_boundary && !o.size_at) {
+  if (fine_boundary)
     for (std::size_t v = 0; v < n; ++v)
       if (surface_of[v] < 0) f.size[v] = std::max(f.size[v], lattice_least);
-    grade_sizes(f.mesh.points, f.offset, f.neighbours, o.gradation, f.size);
-  }
-  if (o.size_at) {
-    // The size field where it asks for less, graded along the background mesh's edges.
+  if (o.size_at)  // the size field where it asks for less
     for (std::size_t v = 0; v < n; ++v)
       f.size[v] =
           std::min(f.size[v], surface_of[v] >= 0 ? surface_h[surface_of[v]] : o.size_at(f.mesh.points[v], false));
-    grade_sizes(f.mesh.points, f.offset, f.neighbours, o.gradation, f.size);
-  }
+  // Graded along the background mesh's edges.
+  if (fine_boundary || o.size_at) grade_sizes(f.mesh.points, f.offset, f.neighbours, o.gradation, f.size);
   f.stats.nodes = n;
   f.stats.boundary_nodes = boundary_nodes.size();
   const auto t1 = std::chrono::steady_clock::now();
