@@ -118,6 +118,7 @@ add_library(hexdom_core
   src/recombine/select.cpp
   src/optimize/optimize.cpp
   src/optimize/snap_boundary.cpp
+  src/optimize/peel_slivers.cpp
   src/optimize/tet_flips.cpp
   src/report/json.cpp
   src/report/summary.cpp

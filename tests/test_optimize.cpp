@@ -3,13 +3,16 @@
 // floor, quad faces within the fold limit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
+#include "core/faces.hpp"
 #include "fixtures.hpp"
 #include "hexdom/optimize.hpp"
 #include "hexdom/pipeline.hpp"
 #include "hexdom/quality.hpp"
 #include "hexdom/recombine.hpp"
+#include "hexdom/stats.hpp"
 #include "invariants.hpp"
 #include "lattice.hpp"
 #include "pipeline_runs.hpp"
@@ -173,10 +176,13 @@ TEST(Optimize, ThePipelineRaisesThePaperCasesPoorCells) {
   EXPECT_LT(poor1, poor0 / 2);
   EXPECT_TRUE(with.stats.valid());
   EXPECT_TRUE(with.stats.conforming());
-  // Boundary vertices slid on the input: the volume no further from the input's than before, or 0.01 % of it.
+  // Boundary vertices slid on the input: the volume no further from the input's than before, or 0.01 % of it, but
+  // for the slivers peeled off the boundary (their volume, under 0.01 % of it).
   const double input = with.surface.volume;
-  EXPECT_LE(std::fabs(with.stats.volume - input),
-            std::max(std::fabs(without.stats.volume - input), 1e-4 * input) * (1 + 1e-9));
+  EXPECT_LE(
+      std::fabs(with.stats.volume - input),
+      std::max(std::fabs(without.stats.volume - input), 1e-4 * input) * (1 + 1e-9) + with.optimization.peeled_volume);
+  EXPECT_LT(with.optimization.peeled_volume, 1e-4 * input);
   EXPECT_NEAR(with.stats.boundary_volume, with.stats.volume, 1e-9 * with.stats.volume);
   lattice::expect_cells_within_limits(with.mesh);
   // Each point keeps its insertion order and smoothness (the paper's Fig. 5(d)) though it moved.
@@ -189,6 +195,65 @@ TEST(Optimize, ThePipelineRaisesThePaperCasesPoorCells) {
   }
   EXPECT_GT(labelled, with.point_order.size() / 2);
   EXPECT_EQ(same, labelled);
+}
+
+}  // namespace
+
+namespace {
+
+// A block of three tetrahedra whose top is a flat sliver: its faces abc and abd are the boundary (the edge ab just
+// above the edge cd), its faces acd and bcd lie on two tets down to e. `lift`: how far ab is above cd.
+MixedMesh block_with_a_sliver_on_top(double lift, int patch_of_abd) {
+  MixedMesh m;
+  m.points = {{0, 0, lift}, {1, 1, lift}, {1, 0, 0}, {0, 1, 0}, {0.5, 0.5, -1}};  // a b c d e
+  for (const std::array<int, 4>& t : {std::array<int, 4>{0, 1, 2, 3}, {0, 2, 3, 4}, {1, 2, 3, 4}}) {
+    Cell c;
+    c.type = CellType::tet;
+    std::copy(t.begin(), t.end(), c.v.begin());
+    if (cell_volume(m, c) < 0) std::swap(c.v[0], c.v[1]);
+    m.cells.push_back(c);
+  }
+  for (const CellFace& f : match_faces(m.cells).boundary) {
+    BoundaryFace b;
+    b.size = 3;
+    std::copy(f.nodes.begin(), f.nodes.begin() + 3, b.v.begin());
+    const bool abd = f.key[0] == 0 && f.key[1] == 1 && f.key[2] == 3;
+    b.patch = abd ? patch_of_abd : 0;
+    m.boundary.push_back(b);
+  }
+  return m;
+}
+
+// The sliver goes, its two inner faces become the boundary (facing up, the edge ab flipped into cd), the cells
+// still fill their boundary; not across a group's border, and not where the boundary folds more than the limit.
+TEST(Optimize, SliversFlatOnTheBoundaryArePeeledOff) {
+  MixedMesh m = block_with_a_sliver_on_top(0.01, 0);
+  ASSERT_LT(scaled_jacobian(m, m.cells[0]), 0.1);
+  EXPECT_EQ(peel_boundary_slivers(m, 0.1, 20), 1u);
+  ASSERT_EQ(m.cells.size(), 2u);
+  const MeshStats s = compute_stats(m);
+  EXPECT_TRUE(s.valid() && s.conforming());
+  EXPECT_NEAR(s.volume, s.boundary_volume, 1e-12);
+  EXPECT_EQ(m.boundary.size(), 6u);
+  int up = 0;
+  for (const BoundaryFace& f : m.boundary) {
+    const bool top = std::count_if(f.v.begin(), f.v.begin() + 3, [](int v) { return v == 4; }) == 0;
+    if (!top) continue;
+    EXPECT_GT(cross(m.points[f.v[1]] - m.points[f.v[0]], m.points[f.v[2]] - m.points[f.v[0]])[2], 0);
+    EXPECT_TRUE(std::count(f.v.begin(), f.v.begin() + 3, 2) && std::count(f.v.begin(), f.v.begin() + 3, 3));
+    ++up;
+  }
+  EXPECT_EQ(up, 2);
+
+  MixedMesh two_groups = block_with_a_sliver_on_top(0.01, 1);
+  EXPECT_EQ(peel_boundary_slivers(two_groups, 0.1, 20), 0u);
+  EXPECT_EQ(two_groups.cells.size(), 3u);
+  // Lifted 0.3 the top is a ridge, its two faces 46 degrees apart (the tet's quality 0.55): left under 0.1, and
+  // under 0.6 too while the fold limit is under 46 degrees.
+  MixedMesh ridge = block_with_a_sliver_on_top(0.3, 0);
+  EXPECT_EQ(peel_boundary_slivers(ridge, 0.1, 20), 0u);
+  EXPECT_EQ(peel_boundary_slivers(ridge, 0.6, 40), 0u);
+  EXPECT_EQ(peel_boundary_slivers(ridge, 0.6, 50), 1u);
 }
 
 }  // namespace

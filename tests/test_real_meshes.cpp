@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 #include <string>
 
 #include "fixtures.hpp"
@@ -96,12 +97,22 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
   // 1 %; those keeping input triangles still have the slivers of their needles.
   const std::map<std::string, double> ceiling{
       {"fandisk.off", 0.005},   {"joint.off", 0.005},           {"anchor.off", 0.005},
-      {"pinion.off", 0.01},     {"t20_data_gmsh.msh", 0.005},   {"linkrods_gmsh.msh", 0.005},
-      {"armadillo.off", 0.01},  {"refined_elephant.off", 0.01}, {"knot1.off", 0.01},
+      {"pinion.off", 0.005},    {"t20_data_gmsh.msh", 0.005},   {"linkrods_gmsh.msh", 0.005},
+      {"armadillo.off", 0.01},  {"refined_elephant.off", 0.01}, {"knot1.off", 0.005},
       {"femur.off", 0.015},     {"turbine.off", 0.02},          {"M3x10_screw.stl", 0.02},
       {"hinge.stl", 0.025},     {"couplingdown.off", 0.08},     {"TR12J_OCC.stl", 0.07},
       {"frame_gmsh.msh", 0.10}, {"cheese.off", 0.30},           {"lever.stl", 0.35}};
   EXPECT_LE(poor_share, ceiling.at(GetParam()));
+  // The floor, no cell under 0.02, on the parts that meet it (measured worst 0.026 to 0.110, with the slivers
+  // flat on the boundary peeled off: docs/algorithms.md section 9).
+  const std::set<std::string> no_cell_under_0_02{
+      "anchor.off", "armadillo.off",     "fandisk.off",          "joint.off",        "knot1.off",
+      "pinion.off", "linkrods_gmsh.msh", "refined_elephant.off", "t20_data_gmsh.msh"};
+  if (no_cell_under_0_02.count(GetParam())) {
+    std::size_t under = 0;
+    for (const Cell& c : r.mesh.cells) under += scaled_jacobian(r.mesh, c) < 0.02;
+    EXPECT_EQ(under, 0u);
+  }
   std::printf("%s: %zu vertices, %zu cells, %.2f %% below 0.1, hex ratio %.1f %% / %.1f %%, volume %+.3f %%%s\n",
               GetParam(), s.vertices, s.cells, 100 * poor_share, 100 * s.hex_ratio_number, 100 * s.hex_ratio_volume,
               100 * (s.volume - r.surface.volume) / r.surface.volume, r.resample_note.empty() ? ", resampled" : "");

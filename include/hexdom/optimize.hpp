@@ -37,7 +37,9 @@ struct OptimizeStats {
   std::size_t moved = 0;      // of those, moved at least once
   double worst_before = 1.0;  // the mesh's worst scaled Jacobian, before and after
   double worst_after = 1.0;
-  std::size_t flips = 0;  // tetrahedra flipped (flip_tets), both rounds
+  std::size_t flips = 0;     // tetrahedra flipped (flip_tets), both rounds
+  std::size_t peeled = 0;    // slivers on the boundary removed (peel_boundary_slivers; with a surface to keep only)
+  double peeled_volume = 0;  // theirs
   double seconds = 0.0;
 };
 
@@ -53,6 +55,13 @@ OptimizeStats optimize_vertices(MixedMesh& mesh, const OptimizeOptions& options 
 // cells and the faces they share with the tets stay as they are, and the volume is the same. Sequential: the same
 // mesh whatever the thread count. Returns the flips made.
 std::size_t flip_tets(MixedMesh& mesh, double below);
+
+// Tetrahedra below `below` lying flat on the boundary removed: two of their faces boundary triangles of one patch,
+// the other two (which become the boundary, the edge between the first two flipped) facing the same way within
+// `max_fold_degrees`, their shared edge not on the boundary yet. The boundary moves by the slivers' thickness; the
+// cells still fill it. Sequential, in cell order. Returns how many were removed (peel_slivers.cpp); adds their
+// volume to `volume` when given.
+std::size_t peel_boundary_slivers(MixedMesh& mesh, double below, double max_fold_degrees, double* volume = nullptr);
 
 // The optimization of `hexdom mesh` and `hexdom recombine`: flips, vertex moves, flips again (a move opens flips and a
 // flip frees vertices). `options.sweeps` 0: nothing.

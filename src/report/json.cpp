@@ -101,6 +101,7 @@ ordered_json optimization_json(const OptimizeStats& os) {
   return ordered_json{{"vertices", os.vertices},
                       {"moved", os.moved},
                       {"flips", os.flips},
+                      {"peeled", os.peeled},
                       {"worst_before", os.worst_before},
                       {"worst_after", os.worst_after}};
 }
