@@ -388,6 +388,7 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   label_points(r, *boundary, boundary_smoothness, inserted);
   OptimizeOptions optimize = options.optimize;
   optimize.size = r.size;
+  optimize.feature_angle = options.feature_angle;
   r.optimization = optimize_recombined(r.mesh, optimize, options.recombine, &surface);
   if (surface.exact) r.snap = snap_to_geometry(r.mesh, *surface.exact);
   clock.lap(Stage::optimization);

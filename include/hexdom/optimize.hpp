@@ -30,6 +30,9 @@ struct OptimizeOptions {
   // The global size h, when known: a sliding vertex takes no input vertex further from the boundary than it was, or
   // than a tenth of the local edge length and of h (0: of the local edge length only).
   double size = 0;
+  // Edges sharper than this (degrees) are features: a sliver on the boundary is peeled off only where the boundary
+  // folds less (peel_boundary_slivers).
+  double feature_angle = defaults::feature_angle;
 };
 
 struct OptimizeStats {

@@ -387,9 +387,8 @@ VertexMover::Outcome VertexMover::search(std::size_t v) {
 
 namespace {
 
-// Slivers on the boundary peeled: under the quality a solver's check flags, and flat to within this (degrees).
+// Slivers on the boundary peeled: under the quality a solver's check flags.
 constexpr double peel_below = 0.1;
-constexpr double peel_fold_degrees = 20.0;
 
 // The rounds asked for, timed, with the mesh's worst cell before and after; `flips`: the flip rounds around the moves.
 OptimizeStats optimize(MixedMesh& mesh, const OptimizeOptions& options, const Surface* onto, bool flips) {
@@ -399,7 +398,8 @@ OptimizeStats optimize(MixedMesh& mesh, const OptimizeOptions& options, const Su
   if (options.sweeps <= 0 || mesh.cells.empty()) return stats;
   // With the input surface to keep (`hexdom mesh`), slivers flat on the boundary go first: their corners are all on
   // the surface, where no move opens them. `hexdom recombine` keeps its tets' boundary as it is.
-  if (flips && onto) stats.peeled = peel_boundary_slivers(mesh, peel_below, peel_fold_degrees, &stats.peeled_volume);
+  if (flips && onto)
+    stats.peeled = peel_boundary_slivers(mesh, peel_below, options.feature_angle, &stats.peeled_volume);
   if (flips) stats.flips = flip_tets(mesh, options.below);
   std::vector<char> moved(mesh.points.size(), 0), seen(mesh.points.size(), 0);
   VertexMover(mesh, options, onto).sweeps(seen, moved);
