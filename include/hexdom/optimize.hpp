@@ -59,7 +59,7 @@ OptimizeStats optimize_vertices(MixedMesh& mesh, const OptimizeOptions& options 
 // mesh whatever the thread count. Returns the flips made.
 std::size_t flip_tets(MixedMesh& mesh, double below);
 
-// Tetrahedra below `below` lying flat on the boundary removed: two of their faces boundary triangles of one patch,
+// Tetrahedra below `below` lying flat on the boundary removed: two of their faces boundary triangles of one group,
 // the other two (which become the boundary, the edge between the first two flipped) facing the same way within
 // `max_fold_degrees`, their shared edge not on the boundary yet. The boundary moves by the slivers' thickness; the
 // cells still fill it. Sequential, in cell order. Returns how many were removed (peel_slivers.cpp); adds their

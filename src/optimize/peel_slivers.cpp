@@ -1,5 +1,5 @@
 // Slivers lying flat on the boundary peeled off: a tetrahedron two of whose faces are boundary triangles of one
-// patch, nearly in one plane, is the boundary's two triangles abc, abd seen from inside with a fourth corner on each
+// group, nearly in one plane, is the boundary's two triangles abc, abd seen from inside with a fourth corner on each
 // side of the edge ab; no vertex move can open it, as all four corners lie on the surface. Removing it flips the
 // boundary's edge ab into cd (the tet's two inner faces become the boundary), which moves the surface by the sliver's
 // thickness only.
@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/topology.hpp"
 #include "hexdom/optimize.hpp"
 #include "hexdom/quality.hpp"
 
@@ -15,14 +16,12 @@ namespace hexdom {
 namespace {
 
 using Key = std::array<int, 3>;
-using EdgeKey = std::array<int, 2>;
 
 Key key_of(int a, int b, int c) {
   Key k{a, b, c};
   std::sort(k.begin(), k.end());
   return k;
 }
-EdgeKey edge_of(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
 
 Vec3 normal_of(const std::vector<Point>& p, const std::array<int, 4>& f) {
   return cross(p[f[1]] - p[f[0]], p[f[2]] - p[f[0]]);
@@ -36,8 +35,8 @@ double cos_between(const Vec3& u, const Vec3& v) {
 }  // namespace
 
 std::size_t peel_boundary_slivers(MixedMesh& mesh, double below, double max_fold_degrees, double* volume) {
-  std::map<Key, int> face_at;        // boundary triangle -> its index in mesh.boundary
-  std::map<EdgeKey, int> edge_uses;  // boundary edge -> boundary faces on it
+  std::map<Key, int> face_at;     // boundary triangle -> its index in mesh.boundary
+  std::map<Edge, int> edge_uses;  // boundary edge -> boundary faces on it
   for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
     const BoundaryFace& f = mesh.boundary[i];
     for (int k = 0; k < f.size; ++k) ++edge_uses[edge_of(f.v[k], f.v[(k + 1) % f.size])];
