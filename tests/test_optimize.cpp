@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <set>
 
 #include "core/faces.hpp"
 #include "fixtures.hpp"
@@ -233,7 +234,19 @@ TEST(Optimize, SliversFlatOnTheBoundaryArePeeledOff) {
   ASSERT_EQ(m.cells.size(), 2u);
   const MeshStats s = compute_stats(m);
   EXPECT_TRUE(s.valid() && s.conforming());
-  EXPECT_NEAR(s.volume, s.boundary_volume, 1e-12);
+  // The boundary faces the peeling kept and made are the cells' own boundary, oriented as the cells orient it.
+  std::set<std::array<int, 4>> kept, cells_own;
+  for (const BoundaryFace& f : m.boundary) {
+    auto v = f.v;
+    std::rotate(v.begin(), std::min_element(v.begin(), v.begin() + 3), v.begin() + 3);
+    kept.insert(v);
+  }
+  for (const CellFace& f : match_faces(m.cells).boundary) {
+    auto v = f.nodes;
+    std::rotate(v.begin(), std::min_element(v.begin(), v.begin() + 3), v.begin() + 3);
+    cells_own.insert(v);
+  }
+  EXPECT_EQ(kept, cells_own);
   EXPECT_EQ(m.boundary.size(), 6u);
   int up = 0;
   for (const BoundaryFace& f : m.boundary) {

@@ -76,11 +76,9 @@ std::size_t peel_boundary_slivers(MixedMesh& mesh, double below, double max_fold
         shared[n_shared++] = v;
     if (n_shared != 2 || edge_uses.count(edge_of(shared[0], shared[1]))) continue;
     // Flat: the old faces and the new ones all face the same way, within the fold limit.
-    const Vec3 n_old = normal_of(mesh.points, {b0.v[0], b0.v[1], b0.v[2], -1}) +
-                       normal_of(mesh.points, {b1.v[0], b1.v[1], b1.v[2], -1});
-    bool flat = cos_between(normal_of(mesh.points, {b0.v[0], b0.v[1], b0.v[2], -1}),
-                            normal_of(mesh.points, {b1.v[0], b1.v[1], b1.v[2], -1})) >= cos_limit;
-    for (const auto& m : made) flat = flat && cos_between(normal_of(mesh.points, m), n_old) >= cos_limit;
+    const Vec3 n0 = normal_of(mesh.points, b0.v), n1 = normal_of(mesh.points, b1.v);
+    bool flat = cos_between(n0, n1) >= cos_limit;
+    for (const auto& m : made) flat = flat && cos_between(normal_of(mesh.points, m), n0 + n1) >= cos_limit;
     if (!flat) continue;
     dead_cell[c] = 1;
     if (volume) *volume += cell_volume(mesh, cell);
