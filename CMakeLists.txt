@@ -113,6 +113,7 @@ add_library(hexdom_core
   src/recombine/conflicts.cpp
   src/recombine/conform.cpp
   src/recombine/covering.cpp
+  src/recombine/iterated_search.cpp
   src/recombine/leftover_pyramids.cpp
   src/recombine/recombine.cpp
   src/recombine/select.cpp

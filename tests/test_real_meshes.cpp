@@ -92,25 +92,27 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
   std::size_t poor = 0;
   for (const Cell& c : r.mesh.cells) poor += scaled_jacobian(r.mesh, c) < 0.1;
   const double poor_share = static_cast<double>(poor) / static_cast<double>(s.cells);
-  // The share of cells below a scaled Jacobian of 0.1, at most (measured: docs/benchmarks.md, "Volume points at the
-  // boundary's spacing"). The parts whose boundary is remeshed or resampled meet its spacing inside and are under
-  // 1 %; those keeping input triangles still have the slivers of their needles.
-  const std::map<std::string, double> ceiling{
-      {"fandisk.off", 0.005},   {"joint.off", 0.005},           {"anchor.off", 0.005},
-      {"pinion.off", 0.005},    {"t20_data_gmsh.msh", 0.005},   {"linkrods_gmsh.msh", 0.005},
-      {"armadillo.off", 0.01},  {"refined_elephant.off", 0.01}, {"knot1.off", 0.005},
-      {"femur.off", 0.015},     {"turbine.off", 0.02},          {"M3x10_screw.stl", 0.02},
-      {"hinge.stl", 0.025},     {"couplingdown.off", 0.08},     {"TR12J_OCC.stl", 0.07},
-      {"frame_gmsh.msh", 0.10}, {"cheese.off", 0.30},           {"lever.stl", 0.35}};
+  // The share of cells below a scaled Jacobian of 0.1, at most (measured: docs/benchmarks.md, "Closing and
+  // selection"). Nine parts have none or almost none: the cells closing the quad faces stay above 0.1 where the tets
+  // they replace were; those keeping input triangles still have the slivers of their needles.
+  const std::map<std::string, double> ceiling{{"fandisk.off", 0.001},       {"joint.off", 0.001},
+                                              {"anchor.off", 0.001},        {"pinion.off", 0.001},
+                                              {"t20_data_gmsh.msh", 0.001}, {"linkrods_gmsh.msh", 0.001},
+                                              {"armadillo.off", 0.001},     {"refined_elephant.off", 0.001},
+                                              {"knot1.off", 0.001},         {"femur.off", 0.005},
+                                              {"turbine.off", 0.01},        {"M3x10_screw.stl", 0.012},
+                                              {"hinge.stl", 0.017},         {"couplingdown.off", 0.06},
+                                              {"TR12J_OCC.stl", 0.035},     {"frame_gmsh.msh", 0.08},
+                                              {"cheese.off", 0.27},         {"lever.stl", 0.32}};
   EXPECT_LE(poor_share, ceiling.at(GetParam()));
-  // The issue's floor, no cell under 0.02, on the parts that meet it (measured worst 0.026 to 0.110, with the slivers
-  // flat on the boundary peeled off: docs/algorithms.md section 9).
-  const std::set<std::string> no_cell_under_0_02{
+  // Past the issue's floor (no cell under 0.02) on the parts that meet it: none under 0.04 (measured worst 0.047 to
+  // 0.170; with closing cells accepted from 0.02 whatever they replaced, 0.025 to 0.132).
+  const std::set<std::string> no_cell_under_0_04{
       "anchor.off", "armadillo.off",     "fandisk.off",          "joint.off",        "knot1.off",
       "pinion.off", "linkrods_gmsh.msh", "refined_elephant.off", "t20_data_gmsh.msh"};
-  if (no_cell_under_0_02.count(GetParam())) {
+  if (no_cell_under_0_04.count(GetParam())) {
     std::size_t under = 0;
-    for (const Cell& c : r.mesh.cells) under += scaled_jacobian(r.mesh, c) < 0.02;
+    for (const Cell& c : r.mesh.cells) under += scaled_jacobian(r.mesh, c) < 0.04;
     EXPECT_EQ(under, 0u);
   }
   std::printf("%s: %zu vertices, %zu cells, %.2f %% below 0.1, hex ratio %.1f %% / %.1f %%, volume %+.3f %%%s\n",

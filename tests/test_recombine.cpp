@@ -276,21 +276,34 @@ TEST(Recombine, StarsOnAVertexAddNoPoint) {
   EXPECT_EQ(out.points.size(), tets.points.size() + st.closing_stars - st.closing_vertex_stars + st.remesh_points);
 }
 
-// Greedy against the exact maximum on conflict graphs of unstructured tets: how far from optimal the paper's
-// heuristic is. The exact search runs on subgraphs of 60 candidates.
-TEST(Recombine, GreedyIsCloseToTheExactMaximum) {
+// The conflict graphs of three runs of 60 hex candidates of TetGen's unstructured tets of the cube (small enough for
+// the exact search): f(first candidate, the candidates, their graph, their conflicts, their qualities).
+template <class F>
+void for_each_small_conflict_graph(F f) {
   const TetMesh tets = refined_cube_tets();
   const Adjacency adj(tets);
   const std::vector<Candidate> cand = hex_candidates(adj, loose);
   ASSERT_GE(cand.size(), 180u);
-  long greedy_total = 0, exact_total = 0;
   for (int start = 0; start + 60 <= 180; start += 60) {
-    // Renumber candidates start..start+59 as 0..59.
-    std::vector<Candidate> part(cand.begin() + start, cand.begin() + start + 60);
-    const ConflictGraph g = conflict_graph(part);
-    const Conflicts conflicts(part);
-    std::vector<double> q(part.size()), ones(part.size(), 1.0);
+    const std::vector<Candidate> part(cand.begin() + start, cand.begin() + start + 60);
+    std::vector<double> q(part.size());
     for (std::size_t i = 0; i < part.size(); ++i) q[i] = part[i].quality;
+    f(start, part, conflict_graph(part), Conflicts(part), q);
+  }
+}
+
+void expect_independent(const ConflictGraph& g, const std::vector<char>& chosen) {
+  for (std::size_t i = 0; i + 1 < g.off.size(); ++i)
+    for (std::size_t k = g.off[i]; k < g.off[i + 1]; ++k) EXPECT_FALSE(chosen[i] && chosen[g.adj[k]]);
+}
+
+// Greedy against the exact maximum on conflict graphs of unstructured tets: how far from optimal the paper's
+// heuristic is.
+TEST(Recombine, GreedyIsCloseToTheExactMaximum) {
+  long greedy_total = 0, exact_total = 0;
+  for_each_small_conflict_graph([&](int start, const std::vector<Candidate>& part, const ConflictGraph& g,
+                                    const Conflicts& conflicts, const std::vector<double>& q) {
+    const std::vector<double> ones(part.size(), 1.0);
     const std::vector<char> none(part.size(), 0);
     std::vector<char> greedy = greedy_select(conflicts, q, none);
     const long g0 = std::count(greedy.begin(), greedy.end(), 1);
@@ -302,15 +315,39 @@ TEST(Recombine, GreedyIsCloseToTheExactMaximum) {
                 g.edges(), g0, g1, e);
     EXPECT_LE(g1, e);
     EXPECT_GE(g1, g0);
-    for (std::size_t i = 0; i < part.size(); ++i)  // both are independent sets
-      for (std::size_t k = g.off[i]; k < g.off[i + 1]; ++k) {
-        EXPECT_FALSE(exact[i] && exact[g.adj[k]]);
-        EXPECT_FALSE(greedy[i] && greedy[g.adj[k]]);
-      }
+    expect_independent(g, exact);
+    expect_independent(g, greedy);
     greedy_total += g1;
     exact_total += e;
-  }
+  });
   EXPECT_GE(static_cast<double>(greedy_total), 0.8 * static_cast<double>(exact_total));
+}
+
+// The iterated search from greedy + one pass of swaps: never smaller, never above the exact maximum, an independent
+// set, and on these subgraphs the maximum itself (one pass of swaps stays one short on the third).
+TEST(Recombine, IteratedSearchReachesTheExactMaximum) {
+  long search_total = 0, exact_total = 0;
+  for_each_small_conflict_graph([&](int start, const std::vector<Candidate>& part, const ConflictGraph& g,
+                                    const Conflicts& conflicts, const std::vector<double>& q) {
+    const std::vector<double> ones(part.size(), 1.0);
+    const std::vector<char> none(part.size(), 0);
+    std::vector<char> chosen = greedy_select(conflicts, q, none);
+    improve_by_swaps(conflicts, ones, chosen, none, 1);
+    const long s1 = std::count(chosen.begin(), chosen.end(), 1);
+    const std::size_t gained = improve_by_iterated_search(conflicts, q, chosen, none, 4 * part.size(), 1);
+    const long s2 = std::count(chosen.begin(), chosen.end(), 1);
+    const std::vector<char> exact = exact_select(g, ones);
+    const long e = std::count(exact.begin(), exact.end(), 1);
+    std::printf("cube, candidates %d-%d: greedy + swaps %ld, iterated search %ld, exact %ld\n", start, start + 59, s1,
+                s2, e);
+    EXPECT_EQ(static_cast<long>(gained), s2 - s1);
+    EXPECT_GE(s2, s1);
+    EXPECT_LE(s2, e);
+    expect_independent(g, chosen);
+    search_total += s2;
+    exact_total += e;
+  });
+  EXPECT_EQ(search_total, exact_total);
 }
 
 // Conflicts are found from the candidates at each vertex, never by comparing all pairs, and by the shape of the
@@ -410,6 +447,38 @@ TEST(Recombine, GmshTetMeshRecombines) {
       "hex ratio %.1f %% / %.1f %%\n",
       st.tets_in, ms.by_type[3].count, ms.by_type[2].count, ms.by_type[1].count, ms.by_type[0].count,
       100 * ms.hex_ratio_number, 100 * ms.hex_ratio_volume);
+}
+
+// Gmsh's own Delaunay tets of the paper's case, on which Gmsh's recombination keeps 30.6 % of the volume in hexahedra
+// with 6,282 quads hanging. Conforming, hexdom keeps 25.7 % with its closing cells above 0.1 (or the tets they
+// replace) and 28.4 % with them from 0.02 — where grouping the open quads without their diagonal fans gave 435 hexes
+// back (22.4 %), and greedy + swaps without the iterated search kept 27.1 %.
+TEST(Recombine, GmshDelaunayTetsOfThePaperCase) {
+  const MixedMesh file = read_mesh(fixtures::data("gmsh/cube_hemisphere_rtree_tets.msh"));
+  const TetMesh tets = tet_mesh_of(file, "cube_hemisphere_rtree_tets.msh");
+  ASSERT_EQ(tets.tets.size(), 30031u);
+  for (const double closing : {defaults::closing_quality, 0.02}) {
+    RecombineOptions o;
+    o.closing_quality = closing;
+    RecombineStats st;
+    const MixedMesh out = recombine(tets, o, &st);
+    const MeshStats ms = lattice::expect_valid_recombination(out, tets);
+    std::size_t poor = 0;
+    for (const Cell& c : out.cells) poor += scaled_jacobian(out, c) < 0.1;
+    std::printf(
+        "Gmsh's Delaunay tets, closing from %.2f: %zu hexes, %.1f %% / %.1f %%; %zu cells below 0.1; %zu given back, "
+        "+%zu hexes by iterated search\n",
+        closing, ms.by_type[3].count, 100 * ms.hex_ratio_number, 100 * ms.hex_ratio_volume, poor,
+        st.dropped_for_conformity, st.hexes_from_iterated_search);
+    EXPECT_GE(st.hexes_from_iterated_search, 50u);
+    if (closing < 0.05) {
+      EXPECT_GE(ms.hex_ratio_volume, 0.28);
+      EXPECT_LE(st.dropped_for_conformity, 200u);
+    } else {
+      EXPECT_GE(ms.hex_ratio_volume, 0.25);
+      EXPECT_LE(poor, out.cells.size() / 1000);
+    }
+  }
 }
 
 TEST(Recombine, BadInputIsRefused) {

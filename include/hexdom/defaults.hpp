@@ -47,11 +47,14 @@ inline constexpr double surface_exclusion = 0.7;
 // Frame field: the paper's 20 smoothing sweeps at most.
 inline constexpr int smooth_iterations = 20;
 
-// Recombination: the smallest scaled Jacobian of a candidate cell, the largest fold of its quad faces (degrees) and
-// the swap passes after the greedy selection.
+// Recombination: the smallest scaled Jacobian of a candidate cell, the largest fold of its quad faces (degrees), the
+// swap passes after the greedy selection, the iterated search's rounds per hex candidate, and the quality the cells
+// closing a quad face must reach unless the tets they replace were worse.
 inline constexpr double min_quality = 0.3;
 inline constexpr double max_warp_degrees = 45.0;
 inline constexpr int local_search_passes = 1;
+inline constexpr int iterated_search_rounds = 4;
+inline constexpr double closing_quality = 0.1;
 
 // Optimization after the recombination: sweeps over the vertices near poor cells.
 inline constexpr int optimize_sweeps = 3;

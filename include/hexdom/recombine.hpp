@@ -25,6 +25,11 @@ struct RecombineOptions {
   // PENTFACEWARPTOL). Smaller limits lose hexahedra on curved CAD parts (docs/benchmarks.md).
   double max_warp_degrees = defaults::max_warp_degrees;
   int local_search_passes = defaults::local_search_passes;  // sweeps of (1,2)-swap improvement after greedy; 0: none
+  // A cell that closes a quad face must be above this or, where the tets it replaces are worse, above the worst of
+  // them (and above 0.02 whatever they are): the closing makes no poor cell where there was none.
+  double closing_quality = defaults::closing_quality;
+  // Rounds of iterated local search after the swaps, per hex candidate; 0: none.
+  int iterated_search_rounds = defaults::iterated_search_rounds;
   StageProgress progress;  // at the end of each phase (candidates, conflicts, selection, conformity)
 };
 
@@ -32,7 +37,7 @@ struct RecombineStats {
   std::size_t tets_in = 0;
   std::size_t hex_candidates = 0, prism_candidates = 0;
   std::size_t conflicting_candidates = 0;  // candidates the greedy selection left out for a conflict
-  std::size_t greedy_hexes = 0, hexes_from_local_search = 0;
+  std::size_t greedy_hexes = 0, hexes_from_local_search = 0, hexes_from_iterated_search = 0;
   std::size_t selected_hexes = 0, selected_prisms = 0;
   std::size_t dropped_for_conformity = 0;  // selected cells given back to tets because a quad face could not be closed
   std::size_t closing_pyramids = 0;        // pyramids made from two tets to close a quad face

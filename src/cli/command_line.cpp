@@ -122,6 +122,15 @@ void add_recombine_options(CLI::App* sub, hexdom::RecombineOptions& o) {
   sub->add_option("--local-search", o.local_search_passes,
                   "Passes of swap search after greedy (default " + shown(hexdom::defaults::local_search_passes) + ")")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--closing-quality", o.closing_quality,
+                  "Scaled Jacobian the cells closing a quad face must reach, unless the tets they replace were worse "
+                  "(default " +
+                      shown(hexdom::defaults::closing_quality) + "; never below 0.02)")
+      ->check(range(0.0, 1.0));
+  sub->add_option("--iterated-search", o.iterated_search_rounds,
+                  "Rounds of iterated local search after the swaps, per hex candidate (default " +
+                      shown(hexdom::defaults::iterated_search_rounds) + "; 0: none)")
+      ->check(CLI::NonNegativeNumber);
 }
 
 // The optimization after the recombination, on `mesh`, `recombine` and `compare`.

@@ -12,8 +12,8 @@
 
 namespace hexdom::recombination {
 
-Closer::Closer(const TetMesh& m, std::vector<char>& free_tet, std::vector<Point>& points)
-    : m_(m), free_(free_tet), points_(points) {
+Closer::Closer(const TetMesh& m, std::vector<char>& free_tet, std::vector<Point>& points, double closing_quality)
+    : m_(m), free_(free_tet), points_(points), closing_quality_(closing_quality) {
   by_face_.reserve(2 * m.tets.size());
   for (int t = 0; t < static_cast<int>(m.tets.size()); ++t)
     if (free_[t])
@@ -34,6 +34,15 @@ void Closer::set_open_quads(const std::vector<OpenQuad>& open) {
     }
 }
 
+double Closer::closing_floor(const std::vector<int>& tets) const {
+  double worst = closing_quality_;
+  for (int t : tets) {
+    const int v[4] = {m_.tets[t][0], m_.tets[t][1], m_.tets[t][2], m_.tets[t][3]};
+    worst = std::min(worst, scaled_jacobian(points_, CellType::tet, v));
+  }
+  return std::max(worst, star_min_quality);
+}
+
 bool Closer::pyramid(const OpenQuad& q, std::vector<Cell>& out) {
   if (q.tet[0] < 0 || q.tet[1] < 0 || q.tet[0] == q.tet[1] || !free_[q.tet[0]] || !free_[q.tet[1]]) return false;
   const int a0 = apex(q.tet[0], q.tri[0]), a1 = apex(q.tet[1], q.tri[1]);
@@ -42,7 +51,7 @@ bool Closer::pyramid(const OpenQuad& q, std::vector<Cell>& out) {
   c.type = CellType::pyramid;
   std::copy(q.v.begin(), q.v.end(), c.v.begin());
   c.v[4] = a0;
-  if (scaled_jacobian(points_, CellType::pyramid, c.v.data()) <= star_min_quality) return false;
+  if (scaled_jacobian(points_, CellType::pyramid, c.v.data()) <= closing_floor({q.tet[0], q.tet[1]})) return false;
   free_[q.tet[0]] = free_[q.tet[1]] = 0;
   closed_.insert(&q);
   out.push_back(c);
@@ -92,6 +101,7 @@ bool Closer::try_remesh(std::vector<const OpenQuad*>& quads, Cavity& cav, std::v
     }
     if (quads.size() > max_star_quads) return false;
   }
+  const double floor = closing_floor(cavity);
   for (double height : {0.3, 0.15}) {
     Surface cavity_surface;
     std::map<int, int> local;
@@ -132,7 +142,7 @@ bool Closer::try_remesh(std::vector<const OpenQuad*>& quads, Cavity& cav, std::v
       p.type = CellType::pyramid;
       std::copy(v.begin(), v.end(), p.v.begin());
       p.v[4] = apex;
-      if (scaled_jacobian(points_, CellType::pyramid, p.v.data()) <= star_min_quality) ok = false;
+      if (scaled_jacobian(points_, CellType::pyramid, p.v.data()) <= floor) ok = false;
       pyramids.push_back(p);
       // The pyramid's side triangles, outward from the rest of the cavity (= toward the pyramid).
       for (int j = 0; j < 4; ++j) cavity_surface.triangles.push_back({id(v[j]), id(apex), id(v[(j + 1) % 4])});
@@ -147,7 +157,7 @@ bool Closer::try_remesh(std::vector<const OpenQuad*>& quads, Cavity& cav, std::v
         bool good = true;
         for (const Tet& t : r.mesh.tets) {
           const int tv[4] = {t[0], t[1], t[2], t[3]};
-          good = good && scaled_jacobian(r.mesh.points, CellType::tet, tv) > star_min_quality;
+          good = good && scaled_jacobian(r.mesh.points, CellType::tet, tv) > floor;
         }
         if (!good) throw Error(ExitCode::meshing_failed, "poor cavity tets");
         // TetGen's points: the cavity's (same coordinates, maybe renumbered), then its own.
@@ -182,7 +192,7 @@ bool Closer::try_remesh(std::vector<const OpenQuad*>& quads, Cavity& cav, std::v
 }
 
 double Closer::cone(const StarSite& site, const std::map<Key3, Face>& fs, int apex, std::vector<Cell>* cells,
-                    std::vector<int>* grow, double stop_at) {
+                    std::vector<int>* grow, double floor, double stop_at) {
   const bool evaluating = cells == nullptr && grow == nullptr;
   double worst = 1.0;
   std::vector<char> quad_done(site.quads.size(), 0);
@@ -208,7 +218,7 @@ double Closer::cone(const StarSite& site, const std::map<Key3, Face>& fs, int ap
     if (evaluating && worst <= stop_at) return worst;
     if (cells) cells->push_back(cell);
     // Where the centre does not see a face, the cavity may grow across it (a free tet, not a quad).
-    if (grow && q <= star_min_quality && qi == site.quad_of.end()) {
+    if (grow && q <= floor && qi == site.quad_of.end()) {
       const int behind = tet_at(k, e.tet);
       if (behind >= 0 && !std::binary_search(site.cavity.begin(), site.cavity.end(), behind)) grow->push_back(behind);
     }
@@ -227,9 +237,9 @@ bool Closer::star_on_a_vertex(const StarSite& site, const std::vector<int>& tets
   std::sort(corners.begin(), corners.end());
   corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
   int best_vertex = -1;
-  double best_at_vertex = star_min_quality;
+  double best_at_vertex = closing_floor(tets);
   for (int v : corners) {
-    const double q = cone(site, tet_faces, v, nullptr, nullptr, best_at_vertex);
+    const double q = cone(site, tet_faces, v, nullptr, nullptr, star_min_quality, best_at_vertex);
     if (q > best_at_vertex) best_at_vertex = q, best_vertex = v;
   }
   if (best_vertex < 0) return false;
@@ -259,20 +269,21 @@ bool Closer::star_on_a_new_point(const StarSite& site, const std::map<Key3, Face
     if (e.count == 1) verts.insert(verts.end(), k.begin(), k.end());
   std::sort(verts.begin(), verts.end());
   verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+  const double floor = closing_floor(site.cavity);
   const int c = static_cast<int>(points_.size());
   points_.push_back({0, 0, 0});
   auto build = [&](const Point& centre, std::vector<Cell>* cells, std::vector<int>* grown, double stop_at = -HUGE_VAL) {
     points_[c] = centre;
-    return cone(site, faces, c, cells, grown, stop_at);
+    return cone(site, faces, c, cells, grown, floor, stop_at);
   };
   Point centre{0, 0, 0};
   for (int v : verts) centre = centre + (1.0 / static_cast<double>(verts.size())) * m_.points[v];
   double radius = 0;
   for (int v : verts) radius = std::max(radius, norm(m_.points[v] - centre));
   double best = build(centre, nullptr, nullptr);
-  for (double step = 0.25 * radius; step > 0.01 * radius && best <= star_min_quality; step *= 0.5) {
+  for (double step = 0.25 * radius; step > 0.01 * radius && best <= floor; step *= 0.5) {
     bool moved = true;
-    while (moved && best <= star_min_quality) {
+    while (moved && best <= floor) {
       moved = false;
       for (int axis = 0; axis < 3; ++axis)
         for (double sign : {-1.0, 1.0}) {
@@ -285,7 +296,7 @@ bool Closer::star_on_a_new_point(const StarSite& site, const std::map<Key3, Face
   }
   std::vector<Cell> cells;
   build(centre, &cells, &grow);
-  if (best > star_min_quality) {
+  if (best > floor) {
     for (int t : site.cavity) free_[t] = 0;
     closed_.insert(site.quads.begin(), site.quads.end());
     out.insert(out.end(), cells.begin(), cells.end());
@@ -328,7 +339,7 @@ bool Closer::star(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out) {
     if (round == 0) {
       std::vector<int> fanned = cavity;
       bool usable = true;
-      for (const OpenQuad* q : quads) usable = usable && add_diagonal_fan(*q, fanned);
+      for (const OpenQuad* q : quads) usable = usable && walk_diagonal_fan(*q, fanned, &cavity);
       if (usable && star_on_a_vertex_of_grown(site, fanned, out)) return true;
       std::vector<int> ring = cavity;
       for (const auto& [k, e] : faces) {
@@ -337,6 +348,16 @@ bool Closer::star(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out) {
         if (behind >= 0 && !behind_open_quad_.count(behind)) ring.push_back(behind);
       }
       if (star_on_a_vertex_of_grown(site, ring, out)) return true;
+      // Else the new point's cavity is the fanned one: the tets behind a quad meet only along its diagonal.
+      if (usable) {
+        std::sort(fanned.begin(), fanned.end());
+        fanned.erase(std::unique(fanned.begin(), fanned.end()), fanned.end());
+        std::map<Key3, Face> ff = faces_of(fanned);
+        bool clean = true;
+        for (const auto& [k, e] : ff)
+          if (e.count == 1 && !site.quad_of.count(k) && any_quad_.count(k)) clean = false;
+        if (clean) cavity = fanned, faces = std::move(ff);
+      }
     }
     std::vector<int> grow;
     if (star_on_a_new_point(site, faces, out, grow)) return true;
@@ -360,7 +381,7 @@ std::map<Key3, Closer::Face> Closer::faces_of(const std::vector<int>& tets) cons
   return faces;
 }
 
-bool Closer::add_diagonal_fan(const OpenQuad& q, std::vector<int>& tets) const {
+bool Closer::walk_diagonal_fan(const OpenQuad& q, std::vector<int>& tets, const std::vector<int>* cavity) const {
   int diagonal[2], n = 0;
   for (int v : q.tri[0])
     if (std::find(q.tri[1].begin(), q.tri[1].end(), v) != q.tri[1].end() && n < 2) diagonal[n++] = v;
@@ -372,7 +393,8 @@ bool Closer::add_diagonal_fan(const OpenQuad& q, std::vector<int>& tets) const {
     const int next = tet_at(f, t);
     if (next < 0) return false;
     if (next == q.tet[1]) return true;
-    if (behind_open_quad_.count(next)) return false;
+    if (cavity && behind_open_quad_.count(next) && !std::binary_search(cavity->begin(), cavity->end(), next))
+      return false;
     tets.push_back(next);
     t = next;
   }

@@ -12,7 +12,10 @@
 
 namespace hexdom::recombination {
 
-constexpr double star_min_quality = 0.02;  // a closing cell below this (or inverted) is not accepted
+// A closing cell must be above the worst of the tets it replaces, within [star_min_quality, the closing quality]
+// (RecombineOptions::closing_quality, 0.1): a closing never makes a cell below 0.1 where the tets were better, and
+// never one below 0.02.
+constexpr double star_min_quality = 0.02;
 constexpr int star_growth_rounds = 8;
 constexpr std::size_t max_star_quads = 24;
 constexpr int remesh_rings = 2;  // a cavity larger than this is not star-shaped in practice
@@ -41,7 +44,7 @@ struct Cavity {
 class Closer {
  public:
   // Over the tets of `m` still free (`free_tet`, updated as tets are used); new points go to `points`.
-  Closer(const TetMesh& m, std::vector<char>& free_tet, std::vector<Point>& points);
+  Closer(const TetMesh& m, std::vector<char>& free_tet, std::vector<Point>& points, double closing_quality);
 
   // The open quads of the layout: a cavity that reaches one of them must close it too.
   void set_open_quads(const std::vector<OpenQuad>& open);
@@ -69,6 +72,11 @@ class Closer {
     return -1;
   }
   std::size_t vertex_stars() const { return vertex_stars_; }
+  // The floor of the cells that replace `tets` (see star_min_quality).
+  double closing_floor(const std::vector<int>& tets) const;
+  // Adds the free tets around the quad's diagonal between its two tets (the fan from one to the other); false if
+  // one is missing or taken, the fan is long, or (given a sorted `cavity`) a tet behind an open quad outside it.
+  bool walk_diagonal_fan(const OpenQuad& q, std::vector<int>& tets, const std::vector<int>* cavity = nullptr) const;
 
  private:
   // Faces of a set of tets, oriented into it, with how many of the tets have each.
@@ -78,10 +86,6 @@ class Closer {
     int tet;
   };
   std::map<Key3, Face> faces_of(const std::vector<int>& tets) const;
-
-  // Adds the free tets around the quad's diagonal between its two tets (the fan from one to the other); false if
-  // one is missing, taken, behind another open quad, or the fan is long.
-  bool add_diagonal_fan(const OpenQuad& q, std::vector<int>& tets) const;
 
   bool try_remesh(std::vector<const OpenQuad*>& quads, Cavity& cav, std::vector<Cell>& out);
 
@@ -95,8 +99,9 @@ class Closer {
   // faces around the apex when it is one of the cavity's vertices); returns the worst quality, -1 when a quad is
   // not on the boundary of `faces`. Evaluating only (no `cells`, no `grow`), it stops as soon as the worst is down
   // to `stop_at`. `grow` gets the free tets behind the faces the centre does not see well.
+  // `grow` takes the tets behind faces whose cell is not above `floor`.
   double cone(const StarSite& site, const std::map<Key3, Face>& faces, int apex, std::vector<Cell>* cells,
-              std::vector<int>* grow, double stop_at = -HUGE_VAL);
+              std::vector<int>* grow, double floor = star_min_quality, double stop_at = -HUGE_VAL);
   // The star centred on the best vertex of the cavity `tets` (faces `tet_faces`) it is star-shaped from, if any.
   bool star_on_a_vertex(const StarSite& site, const std::vector<int>& tets, const std::map<Key3, Face>& tet_faces,
                         std::vector<Cell>& out);
@@ -117,6 +122,7 @@ class Closer {
   const TetMesh& m_;
   std::vector<char>& free_;
   std::vector<Point>& points_;
+  double closing_quality_;
   FaceMap<std::array<int, 2>> by_face_ = {};
   std::map<Key3, const OpenQuad*> any_quad_ = {};
   std::set<const OpenQuad*> closed_ = {};

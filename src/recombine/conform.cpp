@@ -48,8 +48,60 @@ std::size_t take_chosen_tets(const std::vector<Candidate>& cand, const std::vect
   return slivers;
 }
 
+// Groups the open quads whose tets touch, and closes each group: a pyramid, a star, TetGen on the cavity; a group
+// that stays open gives back its worst cell. The tets a quad needs are the two behind it and the fan around its
+// diagonal between them (a star on a vertex of that fan is the usual closing): two quads that need one tet are
+// closed together (apart, the first one closed would take the tet the other needs).
+void close_groups(Closer& closer, const std::vector<OpenQuad>& open, const std::vector<Candidate>& cand, Layout& L) {
+  UnionFind group(open.size());
+  std::map<int, int> first_quad_of_tet;
+  std::vector<int> reach;
+  for (int i = 0; i < static_cast<int>(open.size()); ++i) {
+    reach.assign(open[i].tet.begin(), open[i].tet.end());
+    closer.walk_diagonal_fan(open[i], reach);
+    for (int t : reach) {
+      if (t < 0) continue;
+      const auto [it, fresh] = first_quad_of_tet.emplace(t, i);
+      if (!fresh) group.attach(i, it->second);
+    }
+  }
+  std::map<int, std::vector<const OpenQuad*>> groups;
+  for (int i = 0; i < static_cast<int>(open.size()); ++i) groups[group.find(i)].push_back(&open[i]);
+  std::vector<char> dropped(cand.size(), 0);
+  for (auto& [root, group_quads] : groups) {
+    // A quad an earlier star reached is closed already.
+    std::vector<const OpenQuad*> quads;
+    for (const OpenQuad* q : group_quads)
+      if (!closer.is_closed(q)) quads.push_back(q);
+    if (quads.empty()) continue;
+    bool closed = false;
+    const bool found = std::all_of(quads.begin(), quads.end(), [](const OpenQuad* q) { return q->tet[0] >= 0; });
+    if (found && quads.size() == 1) closed = closer.pyramid(*quads[0], L.cells), L.pyramids += closed;
+    if (found && !closed) {
+      std::vector<const OpenQuad*> grown = quads;
+      closed = closer.star(grown, L.cells);
+      L.stars += closed;
+    }
+    if (found && !closed) {
+      std::vector<const OpenQuad*> grown = quads;
+      const std::size_t before = L.points.size();
+      closed = closer.remesh(grown, L.cells);
+      L.remeshed += closed;
+      L.remesh_points += L.points.size() - before;
+    }
+    // Not closed: give back the worst cell of the group only (often a skewed hex grown into a hole), and try
+    // again; the good cells around a hole usually survive.
+    if (!closed) {
+      const OpenQuad* worst = *std::min_element(quads.begin(), quads.end(), [&](const OpenQuad* a, const OpenQuad* b) {
+        return std::make_pair(cand[a->owner].quality, a->owner) < std::make_pair(cand[b->owner].quality, b->owner);
+      });
+      if (!dropped[worst->owner]) dropped[worst->owner] = 1, L.drop.push_back(worst->owner);
+    }
+  }
+}
+
 Layout lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const std::vector<char>& chosen,
-               const FaceMap<int>& boundary, bool close) {
+               const FaceMap<int>& boundary, bool close, double closing_quality) {
   const TetMesh& m = adj.mesh();
   Layout L;
   L.points = m.points;
@@ -75,7 +127,7 @@ Layout lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const s
     }
 
   // Quads of chosen cells with no cell on the other side, and not on the boundary.
-  Closer closer(m, free_tet, L.points);
+  Closer closer(m, free_tet, L.points, closing_quality);
   std::vector<OpenQuad> open;
   const std::vector<CellFace> faces = collect_faces(cells);
   for (std::size_t i = 0; i < faces.size();) {
@@ -109,51 +161,8 @@ Layout lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const s
   L.hanging = open.size();
   L.cells.assign(cells.begin(), cells.begin() + static_cast<std::ptrdiff_t>(chosen_count));
   if (close && !open.empty()) {
-    // Group the open quads whose tets touch (share a tet or a face), then close each group.
-    UnionFind group(open.size());
-    std::map<int, int> first_quad_of_tet;
-    for (int i = 0; i < static_cast<int>(open.size()); ++i)
-      for (int t : open[i].tet) {
-        if (t < 0) continue;
-        const auto [it, fresh] = first_quad_of_tet.emplace(t, i);
-        if (!fresh) group.attach(i, it->second);
-      }
-    std::map<int, std::vector<const OpenQuad*>> groups;
-    for (int i = 0; i < static_cast<int>(open.size()); ++i) groups[group.find(i)].push_back(&open[i]);
-    std::vector<char> dropped(cand.size(), 0);
     closer.set_open_quads(open);
-    for (auto& [root, group_quads] : groups) {
-      // A quad an earlier star reached is closed already.
-      std::vector<const OpenQuad*> quads;
-      for (const OpenQuad* q : group_quads)
-        if (!closer.is_closed(q)) quads.push_back(q);
-      if (quads.empty()) continue;
-      bool closed = false;
-      const bool found = std::all_of(quads.begin(), quads.end(), [](const OpenQuad* q) { return q->tet[0] >= 0; });
-      if (found && quads.size() == 1) closed = closer.pyramid(*quads[0], L.cells), L.pyramids += closed;
-      if (found && !closed) {
-        std::vector<const OpenQuad*> grown = quads;
-        closed = closer.star(grown, L.cells);
-        L.stars += closed;
-      }
-      if (found && !closed) {
-        std::vector<const OpenQuad*> grown = quads;
-        const std::size_t before = L.points.size();
-        closed = closer.remesh(grown, L.cells);
-        L.remeshed += closed;
-        L.remesh_points += L.points.size() - before;
-      }
-      // Not closed: give back the worst cell of the group only (often a skewed hex grown into a hole), and try
-      // again; the good cells around a hole usually survive.
-      if (!closed) {
-        const OpenQuad* worst =
-            *std::min_element(quads.begin(), quads.end(), [&](const OpenQuad* a, const OpenQuad* b) {
-              return std::make_pair(cand[a->owner].quality, a->owner) <
-                     std::make_pair(cand[b->owner].quality, b->owner);
-            });
-        if (!dropped[worst->owner]) dropped[worst->owner] = 1, L.drop.push_back(worst->owner);
-      }
-    }
+    close_groups(closer, open, cand, L);
     L.hanging = 0;
   }
   for (std::size_t t = 0; t < m.tets.size(); ++t)
@@ -179,7 +188,7 @@ MixedMesh conform(const Adjacency& adj, const std::vector<Candidate>& cand, std:
   const bool conforming = options.conformity == Conformity::conforming;
   Layout L;
   for (;;) {
-    L = lay_out(adj, cand, chosen, boundary, conforming);
+    L = lay_out(adj, cand, chosen, boundary, conforming, options.closing_quality);
     if (!conforming || L.drop.empty()) break;
     for (int i : L.drop) chosen[i] = 0;
     stats.dropped_for_conformity += L.drop.size();

@@ -124,6 +124,32 @@ void Conflicts::gather(int i, Scratch& s, std::vector<int>& out, Lists lists, Ke
   std::sort(out.begin(), out.end());
 }
 
+// The chosen candidates at each vertex, kept up to date as the selection changes: a candidate's chosen
+// conflicts are then found among a few cells per vertex.
+class ChosenAt {
+ public:
+  explicit ChosenAt(const Conflicts& g) : g_(g), at_(g.vertex_count()) {}
+  void add(int i) {
+    for (int k = 0; k < node_count(g_[i].type); ++k) at_[g_[i].v[k]].push_back(i);
+  }
+  void remove(int i) {
+    for (int k = 0; k < node_count(g_[i].type); ++k) {
+      std::vector<int>& l = at_[g_[i].v[k]];
+      l.erase(std::find(l.begin(), l.end(), i));
+    }
+  }
+  // The chosen candidates in conflict with i (with first_only, one at most).
+  void conflicts_of(int i, Conflicts::Scratch& s, std::vector<int>& out, bool first_only = false) const {
+    g_.gather(
+        i, s, out, [&](int v) { return std::pair(at_[v].data(), at_[v].data() + at_[v].size()); },
+        [](int) { return true; }, first_only);
+  }
+
+ private:
+  const Conflicts& g_;
+  std::vector<std::vector<int>> at_;
+};
+
 // The whole conflict graph in CSR form (neighbours of i: adj[off[i] .. off[i+1])), for small cases: the exact
 // search and the tests.
 struct ConflictGraph {
@@ -139,6 +165,10 @@ std::vector<char> greedy_select(const Conflicts& g, const std::vector<double>& w
                                 const std::vector<char>& forbidden, std::size_t* rejected = nullptr);
 std::size_t improve_by_swaps(const Conflicts& g, const std::vector<double>& weight, std::vector<char>& chosen,
                              const std::vector<char>& forbidden, int passes);
+// Iterated local search from `chosen` (counts, not weights): `rounds` random perturbations, each kept unless it
+// makes the set smaller (src/recombine/iterated_search.cpp). Returns how many were gained.
+std::size_t improve_by_iterated_search(const Conflicts& g, const std::vector<double>& weight, std::vector<char>& chosen,
+                                       const std::vector<char>& forbidden, std::size_t rounds, std::uint64_t seed);
 // Exact maximum-weight independent set by branch and bound, for small graphs (tests measure greedy against it).
 std::vector<char> exact_select(const ConflictGraph& g, const std::vector<double>& weight);
 

@@ -100,6 +100,71 @@ TetMesh tet_mesh_of(const MixedMesh& m, const std::string& name) {
   return t;
 }
 
+namespace {
+
+// The chosen hexes' tet lists, found again (the candidates are stored without them).
+void restore_tets(const Adjacency& adj, const CandidateOptions& co, std::vector<Candidate>& cand,
+                  const std::vector<char>& chosen) {
+  std::vector<std::size_t> picked;
+  for (std::size_t i = 0; i < cand.size(); ++i)
+    if (chosen[i] && cand[i].tets.empty()) picked.push_back(i);
+  std::atomic<bool> tiled{true};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, picked.size(), 1024),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t k = r.begin(); k != r.end(); ++k) {
+                        Candidate& c = cand[picked[k]];
+                        if (!make_candidate(adj, c.type, c.v, co, c)) tiled = false;
+                      }
+                    });
+  if (!tiled)
+    throw Error(ExitCode::meshing_failed, "recombination: a chosen hexahedron is no longer tiled by its tets");
+}
+
+// The chosen hexes, then prisms among the tets they leave and compatible with them: only those can ever be chosen,
+// so they are selected among themselves. The chosen hexes are moved out of `cand`.
+std::vector<Candidate> with_prisms(const Adjacency& adj, const CandidateOptions& co, std::vector<Candidate>& cand,
+                                   const std::vector<char>& chosen, const RecombineOptions& options,
+                                   RecombineStats& stats) {
+  std::vector<Candidate> kept;
+  std::vector<char> used(adj.mesh().tets.size(), 0);
+  std::vector<std::vector<int>> hexes_at(adj.mesh().points.size());
+  for (std::size_t i = 0; i < cand.size(); ++i)
+    if (chosen[i]) {
+      // Its flat tets too: a prism on one would meet the hex in four vertices that are not a face of both, which
+      // no conforming mesh allows; marked, the vertices around them are skipped by the prism enumeration.
+      for (int t : cand[i].tets) used[t] = 1;
+      for (int t : cand[i].slivers) used[t] = 1;
+      for (int k = 0; k < 8; ++k) hexes_at[cand[i].v[k]].push_back(static_cast<int>(kept.size()));
+      kept.push_back(std::move(cand[i]));
+    }
+  if (options.level == RecombineLevel::hex) return kept;
+  std::vector<Candidate> prisms = prism_candidates(adj, co, used);
+  stats.prism_candidates = prisms.size();
+  std::vector<Candidate> free_prisms;
+  for (Candidate& p : prisms) {
+    bool ok = std::none_of(p.tets.begin(), p.tets.end(), [&](int t) { return used[t] != 0; });
+    for (int k = 0; k < 6 && ok; ++k)
+      for (int h : hexes_at[p.v[k]])
+        if (!compatible(p, kept[h])) {
+          ok = false;
+          break;
+        }
+    if (ok) free_prisms.push_back(std::move(p));
+  }
+  const Conflicts prism_conflicts(free_prisms);
+  std::vector<double> pw(free_prisms.size());
+  for (std::size_t i = 0; i < free_prisms.size(); ++i) pw[i] = weight_of(free_prisms[i], options.weight);
+  std::size_t prisms_left_out = 0;
+  const std::vector<char> pick =
+      greedy_select(prism_conflicts, pw, std::vector<char>(free_prisms.size(), 0), &prisms_left_out);
+  stats.conflicting_candidates += prisms_left_out;
+  for (std::size_t i = 0; i < free_prisms.size(); ++i)
+    if (pick[i]) kept.push_back(std::move(free_prisms[i]));
+  return kept;
+}
+
+}  // namespace
+
 MixedMesh recombine(const TetMesh& tets, const RecombineOptions& options, RecombineStats* stats_out) {
   RecombineStats stats;
   stats.tets_in = tets.tets.size();
@@ -114,7 +179,7 @@ MixedMesh recombine(const TetMesh& tets, const RecombineOptions& options, Recomb
   stats.seconds_candidates = seconds_since(clock);
   report(options.progress, 0.3);
 
-  // Hexes first (greedy, then swaps): the priority of Gmsh's levels.
+  // Hexes first (greedy, swaps, iterated search): the priority of Gmsh's levels.
   const Conflicts conflicts(cand);
   stats.seconds_conflicts = seconds_since(clock);
   report(options.progress, 0.4);
@@ -126,73 +191,17 @@ MixedMesh recombine(const TetMesh& tets, const RecombineOptions& options, Recomb
   // Swaps are judged by count: two hexes for one is a gain whatever their weights.
   const std::vector<double> ones(cand.size(), 1.0);
   stats.hexes_from_local_search = improve_by_swaps(conflicts, ones, chosen, none, options.local_search_passes);
-  {
-    std::vector<std::size_t> picked;
-    for (std::size_t i = 0; i < cand.size(); ++i)
-      if (chosen[i]) picked.push_back(i);
-    std::atomic<bool> tiled{true};
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, picked.size(), 1024),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                        for (std::size_t k = r.begin(); k != r.end(); ++k) {
-                          Candidate& c = cand[picked[k]];
-                          if (!make_candidate(adj, c.type, c.v, co, c)) tiled = false;
-                        }
-                      });
-    if (!tiled)
-      throw Error(ExitCode::meshing_failed, "recombination: a chosen hexahedron is no longer tiled by its tets");
-  }
+  const std::size_t rounds = cand.size() * static_cast<std::size_t>(std::max(0, options.iterated_search_rounds));
+  stats.hexes_from_iterated_search = improve_by_iterated_search(conflicts, weight, chosen, none, rounds, 1);
+  restore_tets(adj, co, cand, chosen);
   stats.seconds_selection = seconds_since(clock);
   report(options.progress, 0.5);
 
-  // Then prisms, among the tets the chosen hexes left and compatible with them: only those can ever be chosen, so
-  // they are selected among themselves.
-  if (options.level != RecombineLevel::hex) {
-    std::vector<char> used(tets.tets.size(), 0);
-    std::vector<std::vector<int>> hexes_at(tets.points.size());
-    std::vector<Candidate> kept;
-    for (std::size_t i = 0; i < cand.size(); ++i)
-      if (chosen[i]) {
-        // Its flat tets too: a prism on one would meet the hex in four vertices that are not a face of both, which
-        // no conforming mesh allows; marked, the vertices around them are skipped by the prism enumeration.
-        for (int t : cand[i].tets) used[t] = 1;
-        for (int t : cand[i].slivers) used[t] = 1;
-        for (int k = 0; k < 8; ++k) hexes_at[cand[i].v[k]].push_back(static_cast<int>(kept.size()));
-        kept.push_back(std::move(cand[i]));
-      }
-    std::vector<Candidate> prisms = prism_candidates(adj, co, used);
-    stats.prism_candidates = prisms.size();
-    std::vector<Candidate> free_prisms;
-    for (Candidate& p : prisms) {
-      bool ok = std::none_of(p.tets.begin(), p.tets.end(), [&](int t) { return used[t] != 0; });
-      for (int k = 0; k < 6 && ok; ++k)
-        for (int h : hexes_at[p.v[k]])
-          if (!compatible(p, kept[h])) {
-            ok = false;
-            break;
-          }
-      if (ok) free_prisms.push_back(std::move(p));
-    }
-    stats.seconds_candidates += seconds_since(clock);
-    const Conflicts prism_conflicts(free_prisms);
-    stats.seconds_conflicts += seconds_since(clock);
-    std::vector<double> pw(free_prisms.size());
-    for (std::size_t i = 0; i < free_prisms.size(); ++i) pw[i] = weight_of(free_prisms[i], options.weight);
-    std::size_t prisms_left_out = 0;
-    const std::vector<char> pick =
-        greedy_select(prism_conflicts, pw, std::vector<char>(free_prisms.size(), 0), &prisms_left_out);
-    stats.conflicting_candidates += prisms_left_out;
-    cand = std::move(kept);
-    chosen.assign(cand.size(), 1);
-    for (std::size_t i = 0; i < free_prisms.size(); ++i)
-      if (pick[i]) {
-        cand.push_back(std::move(free_prisms[i]));
-        chosen.push_back(1);
-      }
-    stats.seconds_selection += seconds_since(clock);
-  }
-
+  std::vector<Candidate> cells = with_prisms(adj, co, cand, chosen, options, stats);
+  stats.seconds_candidates += seconds_since(clock);
   report(options.progress, 0.7);
-  MixedMesh out = conform(adj, cand, chosen, options, stats);
+  chosen.assign(cells.size(), 1);
+  MixedMesh out = conform(adj, cells, chosen, options, stats);
   stats.seconds_conformity = seconds_since(clock);
   if (stats_out) *stats_out = stats;
   return out;

@@ -15,32 +15,6 @@ std::vector<int> by_weight(const std::vector<double>& w) {
   return order;
 }
 
-// The chosen candidates at each vertex, kept up to date as the selection changes: a candidate's chosen
-// conflicts are then found among a few cells per vertex.
-class ChosenAt {
- public:
-  explicit ChosenAt(const Conflicts& g) : g_(g), at_(g.vertex_count()) {}
-  void add(int i) {
-    for (int k = 0; k < node_count(g_[i].type); ++k) at_[g_[i].v[k]].push_back(i);
-  }
-  void remove(int i) {
-    for (int k = 0; k < node_count(g_[i].type); ++k) {
-      std::vector<int>& l = at_[g_[i].v[k]];
-      l.erase(std::find(l.begin(), l.end(), i));
-    }
-  }
-  // The chosen candidates in conflict with i (with first_only, one at most).
-  void conflicts_of(int i, Conflicts::Scratch& s, std::vector<int>& out, bool first_only = false) const {
-    g_.gather(
-        i, s, out, [&](int v) { return std::pair(at_[v].data(), at_[v].data() + at_[v].size()); },
-        [](int) { return true; }, first_only);
-  }
-
- private:
-  const Conflicts& g_;
-  std::vector<std::vector<int>> at_;
-};
-
 }  // namespace
 
 std::vector<char> greedy_select(const Conflicts& g, const std::vector<double>& weight,

@@ -88,6 +88,7 @@ ordered_json recombination_json(const RecombineStats& rs) {
                       {"conflicting_candidates", rs.conflicting_candidates},
                       {"greedy_hexes", rs.greedy_hexes},
                       {"hexes_from_local_search", rs.hexes_from_local_search},
+                      {"hexes_from_iterated_search", rs.hexes_from_iterated_search},
                       {"given_back", rs.dropped_for_conformity},
                       {"closing_pyramids", rs.closing_pyramids},
                       {"closing_vertex_stars", rs.closing_vertex_stars},
@@ -116,6 +117,8 @@ ordered_json recombine_options_json(const RecombineOptions& r, const OptimizeOpt
           {"max_warp_degrees", r.max_warp_degrees},
           {"conformity", r.conformity == Conformity::conforming ? "conforming" : "none"},
           {"local_search_passes", r.local_search_passes},
+          {"iterated_search_rounds", r.iterated_search_rounds},
+          {"closing_quality", r.closing_quality},
           {"optimize_sweeps", o.sweeps}};
 }
 

@@ -72,10 +72,11 @@ namespace {
 void recombination_lines(std::ostream& o, const RecombineStats& s, const OptimizeStats& opt, const Timings& timings) {
   o << "recombination: " << s.hex_candidates << " hex and " << s.prism_candidates << " prism candidates, "
     << s.conflicting_candidates << " left out for conflicts; " << s.greedy_hexes << " hexes by greedy, +"
-    << s.hexes_from_local_search << " by swaps; " << s.dropped_for_conformity << " given back, " << s.closing_pyramids
-    << " pyramids, " << s.closing_stars << " stars (" << s.closing_vertex_stars << " on a vertex), "
-    << s.remeshed_cavities << " cavities remeshed to conform; " << s.boundary_pyramids
-    << " pyramids on boundary quads, " << s.octahedron_pyramids << " octahedra made two\n"
+    << s.hexes_from_local_search << " by swaps, +" << s.hexes_from_iterated_search << " by iterated search; "
+    << s.dropped_for_conformity << " given back, " << s.closing_pyramids << " pyramids, " << s.closing_stars
+    << " stars (" << s.closing_vertex_stars << " on a vertex), " << s.remeshed_cavities
+    << " cavities remeshed to conform; " << s.boundary_pyramids << " pyramids on boundary quads, "
+    << s.octahedron_pyramids << " octahedra made two\n"
     << "recombination time: candidates " << s.seconds_candidates << " s, conflicts " << s.seconds_conflicts
     << " s, selection " << s.seconds_selection << " s, conformity " << s.seconds_conformity << " s\n";
   if (opt.vertices > 0 || opt.flips > 0)
