@@ -98,8 +98,8 @@ class Closer {
   // The star's cells for a centre `apex`: a pyramid on each quad, a tet on each other face of `faces` (not the
   // faces around the apex when it is one of the cavity's vertices); returns the worst quality, -1 when a quad is
   // not on the boundary of `faces`. Evaluating only (no `cells`, no `grow`), it stops as soon as the worst is down
-  // to `stop_at`. `grow` gets the free tets behind the faces the centre does not see well.
-  // `grow` takes the tets behind faces whose cell is not above `floor`.
+  // to `stop_at`. `grow` gets the free tets behind the faces the centre does not see well: those whose cell is not
+  // above `floor`.
   double cone(const StarSite& site, const std::map<Key3, Face>& faces, int apex, std::vector<Cell>* cells,
               std::vector<int>* grow, double floor = star_min_quality, double stop_at = -HUGE_VAL);
   // The star centred on the best vertex of the cavity `tets` (faces `tet_faces`) it is star-shaped from, if any.
