@@ -450,8 +450,8 @@ TEST(Recombine, GmshTetMeshRecombines) {
 }
 
 // Gmsh's own Delaunay tets of the paper's case, on which Gmsh's recombination keeps 30.6 % of the volume in hexahedra
-// with 6,282 quads hanging. Conforming, hexdom keeps 25.7 % with its closing cells above 0.1 (or the tets they
-// replace) and 28.4 % with them from 0.02 — where grouping the open quads without their diagonal fans gave 435 hexes
+// with 6,282 quads hanging. Conforming, hexdom keeps 26.3 % with its closing cells above 0.1 (or the tets they
+// replace) and 28.7 % with them from 0.02 — where grouping the open quads without their diagonal fans gave 435 hexes
 // back (22.4 %), and greedy + swaps without the iterated search kept 27.1 %.
 TEST(Recombine, GmshDelaunayTetsOfThePaperCase) {
   const MixedMesh file = read_mesh(fixtures::data("gmsh/cube_hemisphere_rtree_tets.msh"));
@@ -475,7 +475,7 @@ TEST(Recombine, GmshDelaunayTetsOfThePaperCase) {
       EXPECT_GE(ms.hex_ratio_volume, 0.28);
       EXPECT_LE(st.dropped_for_conformity, 200u);
     } else {
-      EXPECT_GE(ms.hex_ratio_volume, 0.25);
+      EXPECT_GE(ms.hex_ratio_volume, 0.26);
       EXPECT_LE(poor, out.cells.size() / 1000);
     }
   }

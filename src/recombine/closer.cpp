@@ -281,17 +281,22 @@ bool Closer::star_on_a_new_point(const StarSite& site, const std::map<Key3, Face
   double radius = 0;
   for (int v : verts) radius = std::max(radius, norm(m_.points[v] - centre));
   double best = build(centre, nullptr, nullptr);
-  for (double step = 0.25 * radius; step > 0.01 * radius && best <= floor; step *= 0.5) {
+  // Or from the cavity's centroid by volume, where its vertices crowd on one side.
+  const Point centroid = volume_centroid(site.cavity);
+  if (const double q = build(centroid, nullptr, nullptr, best); q > best) best = q, centre = centroid;
+  // A pattern search over the 26 neighbours of a cube, the step halved down to 1/1000 of the cavity: the worst
+  // cell is not smooth in the centre, and the six axis directions alone stopped short of the floor more often (on
+  // Gmsh's tets of the paper's case, 302 cells given back against 263).
+  for (double step = 0.25 * radius; step > 1e-3 * radius && best <= floor; step *= 0.5) {
     bool moved = true;
     while (moved && best <= floor) {
       moved = false;
-      for (int axis = 0; axis < 3; ++axis)
-        for (double sign : {-1.0, 1.0}) {
-          Point trial = centre;
-          trial[axis] += sign * step;
-          const double q = build(trial, nullptr, nullptr, best);
-          if (q > best) best = q, centre = trial, moved = true;
-        }
+      for (int d = 0; d < 27; ++d) {
+        if (d == 13) continue;  // (0, 0, 0)
+        const Point trial = centre + step * Vec3{double(d % 3 - 1), double(d / 3 % 3 - 1), double(d / 9 - 1)};
+        const double q = build(trial, nullptr, nullptr, best);
+        if (q > best) best = q, centre = trial, moved = true;
+      }
     }
   }
   std::vector<Cell> cells;
@@ -365,6 +370,19 @@ bool Closer::star(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out) {
     cavity.insert(cavity.end(), grow.begin(), grow.end());
   }
   return false;
+}
+
+Point Closer::volume_centroid(const std::vector<int>& tets) const {
+  Point sum{0, 0, 0};
+  double volume = 0;
+  for (int t : tets) {
+    const Tet& x = m_.tets[t];
+    const Point& a = m_.points[x[0]];
+    const double w = std::fabs(det3(m_.points[x[1]] - a, m_.points[x[2]] - a, m_.points[x[3]] - a));
+    sum = sum + (0.25 * w) * (a + m_.points[x[1]] + m_.points[x[2]] + m_.points[x[3]]);
+    volume += w;
+  }
+  return volume > 0 ? (1.0 / volume) * sum : sum;
 }
 
 std::map<Key3, Closer::Face> Closer::faces_of(const std::vector<int>& tets) const {

@@ -86,6 +86,7 @@ class Closer {
     int tet;
   };
   std::map<Key3, Face> faces_of(const std::vector<int>& tets) const;
+  Point volume_centroid(const std::vector<int>& tets) const;
 
   bool try_remesh(std::vector<const OpenQuad*>& quads, Cavity& cav, std::vector<Cell>& out);
 
