@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Each linear CGNS element split into tetrahedra in the SIDS node order (the order of CGNS's own element test,
-// src/tests/elemtest.c: a prism's first triangle turns towards its second); all positive <=> the element is.
+// src/tests/elemtest.c: a prism's first triangle turns towards its second), for its volume.
 const std::map<CGNS_ENUMT(ElementType_t), std::vector<std::array<int, 4>>>& sids_splits() {
   static const std::map<CGNS_ENUMT(ElementType_t), std::vector<std::array<int, 4>>> splits{
       {CGNS_ENUMV(TETRA_4), {{0, 1, 2, 3}}},
@@ -28,6 +28,26 @@ const std::map<CGNS_ENUMT(ElementType_t), std::vector<std::array<int, 4>>>& sids
       {CGNS_ENUMV(PENTA_6), {{0, 1, 2, 3}, {1, 2, 3, 4}, {2, 3, 4, 5}}},
       {CGNS_ENUMV(HEXA_8), {{0, 1, 3, 4}, {1, 2, 3, 6}, {1, 6, 3, 4}, {1, 5, 6, 4}, {3, 6, 7, 4}}}};
   return splits;
+}
+
+// The corners of each element in the SIDS node order, as (corner, three neighbours right-handed): all positive when
+// the element is positive in that order (the pyramid's apex, with four edges, left out). A split into tetrahedra is
+// not a test: a valid cell with a folded quad face can have one of a split's tets negative.
+const std::map<CGNS_ENUMT(ElementType_t), std::vector<std::array<int, 4>>>& sids_corners() {
+  static const std::map<CGNS_ENUMT(ElementType_t), std::vector<std::array<int, 4>>> corners{
+      {CGNS_ENUMV(TETRA_4), {{0, 1, 2, 3}}},
+      {CGNS_ENUMV(PYRA_5), {{0, 1, 3, 4}, {1, 2, 0, 4}, {2, 3, 1, 4}, {3, 0, 2, 4}}},
+      {CGNS_ENUMV(PENTA_6), {{0, 1, 2, 3}, {1, 2, 0, 4}, {2, 0, 1, 5}, {3, 5, 4, 0}, {4, 3, 5, 1}, {5, 4, 3, 2}}},
+      {CGNS_ENUMV(HEXA_8),
+       {{0, 1, 3, 4},
+        {1, 2, 0, 5},
+        {2, 3, 1, 6},
+        {3, 0, 2, 7},
+        {4, 7, 5, 0},
+        {5, 4, 6, 1},
+        {6, 5, 7, 2},
+        {7, 6, 4, 3}}}};
+  return corners;
 }
 
 double signed_volume(const std::vector<std::array<double, 3>>& p, const std::array<int, 4>& t, const cgsize_t* nodes) {
@@ -90,12 +110,10 @@ TEST(MeshIO, CgnsReadsBackThroughTheCgnsLibrary) {
     if (split == sids_splits().end()) continue;  // the boundary faces
     int n = 0;
     ASSERT_EQ(cg_npe(type, &n), CG_OK);
-    for (std::size_t e = 0; e + n <= nodes.size(); e += n)
-      for (const auto& t : split->second) {
-        const double v = signed_volume(p, t, nodes.data() + e);
-        volume += v;
-        negative += v <= 0;
-      }
+    for (std::size_t e = 0; e + n <= nodes.size(); e += n) {
+      for (const auto& t : split->second) volume += signed_volume(p, t, nodes.data() + e);
+      for (const auto& c : sids_corners().at(type)) negative += signed_volume(p, c, nodes.data() + e) <= 0;
+    }
   }
   EXPECT_EQ(count[CGNS_ENUMV(HEXA_8)], r.stats.by_type[static_cast<int>(CellType::hex)].count);
   EXPECT_EQ(count[CGNS_ENUMV(PENTA_6)], r.stats.by_type[static_cast<int>(CellType::prism)].count);

@@ -105,7 +105,7 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
                                               {"TR12J_OCC.stl", 0.035},     {"frame_gmsh.msh", 0.08},
                                               {"cheese.off", 0.27},         {"lever.stl", 0.32}};
   EXPECT_LE(poor_share, ceiling.at(GetParam()));
-  // Past the floor (no cell under 0.02) on the parts that meet it: none under 0.04 (measured worst 0.041 to
+  // Past the floor (no cell under 0.02) on the parts that meet it: none under 0.04 (measured worst 0.047 to
   // 0.162; with closing cells accepted from 0.02 whatever they replaced, 0.025 to 0.132).
   const std::set<std::string> no_cell_under_0_04{
       "anchor.off", "armadillo.off",     "fandisk.off",          "joint.off",        "knot1.off",

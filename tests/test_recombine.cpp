@@ -450,9 +450,10 @@ TEST(Recombine, GmshTetMeshRecombines) {
 }
 
 // Gmsh's own Delaunay tets of the paper's case, on which Gmsh's recombination keeps 30.6 % of the volume in hexahedra
-// with 6,282 quads hanging. Conforming, hexdom keeps 26.3 % with its closing cells above 0.1 (or the tets they
-// replace) and 28.7 % with them from 0.02 — where grouping the open quads without their diagonal fans gave 435 hexes
-// back (22.4 %), and greedy + swaps without the iterated search kept 27.1 %.
+// with 6,282 quads hanging. Conforming, hexdom keeps 28.4 % with its closing cells above 0.1 (or the tets they
+// replace) and 29.7 % with them from 0.02 — where grouping the open quads without their diagonal fans gave 435
+// cells back (22.4 %), greedy + swaps without the iterated search kept 27.1 %, and giving back the worst cell of a
+// group that cannot be closed, hex or prism, 26.3 %.
 TEST(Recombine, GmshDelaunayTetsOfThePaperCase) {
   const MixedMesh file = read_mesh(fixtures::data("gmsh/cube_hemisphere_rtree_tets.msh"));
   const TetMesh tets = tet_mesh_of(file, "cube_hemisphere_rtree_tets.msh");
@@ -472,10 +473,10 @@ TEST(Recombine, GmshDelaunayTetsOfThePaperCase) {
         st.dropped_for_conformity, st.hexes_from_iterated_search);
     EXPECT_GE(st.hexes_from_iterated_search, 50u);
     if (closing < 0.05) {
-      EXPECT_GE(ms.hex_ratio_volume, 0.28);
-      EXPECT_LE(st.dropped_for_conformity, 200u);
+      EXPECT_GE(ms.hex_ratio_volume, 0.29);
+      EXPECT_LE(st.dropped_for_conformity, 250u);
     } else {
-      EXPECT_GE(ms.hex_ratio_volume, 0.26);
+      EXPECT_GE(ms.hex_ratio_volume, 0.28);
       EXPECT_LE(poor, out.cells.size() / 1000);
     }
   }

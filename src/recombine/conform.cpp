@@ -89,9 +89,18 @@ void close_groups(Closer& closer, const std::vector<OpenQuad>& open, const std::
       L.remeshed += closed;
       L.remesh_points += L.points.size() - before;
     }
-    // Not closed: give back the worst cell of the group only (often a skewed hex grown into a hole), and try
-    // again; the good cells around a hole usually survive.
+    // Not closed: give back its prisms (their quads are open too, and they count for no hexahedron; on Gmsh's
+    // tets of the paper's case 26.3 -> 28.3 % of the volume in hexes), or else its worst hex only (often a skewed
+    // one grown into a hole), and try again: the good cells around a hole usually survive. All the prisms at once:
+    // one at a time took a fifth more of the recombination's time for the same cells.
     if (!closed) {
+      bool prisms = false;
+      for (const OpenQuad* q : quads)
+        if (cand[q->owner].type != CellType::hex) {
+          prisms = true;
+          if (!dropped[q->owner]) dropped[q->owner] = 1, L.drop.push_back(q->owner);
+        }
+      if (prisms) continue;
       const OpenQuad* worst = *std::min_element(quads.begin(), quads.end(), [&](const OpenQuad* a, const OpenQuad* b) {
         return std::make_pair(cand[a->owner].quality, a->owner) < std::make_pair(cand[b->owner].quality, b->owner);
       });
