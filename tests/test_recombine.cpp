@@ -297,10 +297,20 @@ void expect_independent(const ConflictGraph& g, const std::vector<char>& chosen)
     for (std::size_t k = g.off[i]; k < g.off[i + 1]; ++k) EXPECT_FALSE(chosen[i] && chosen[g.adj[k]]);
 }
 
+// Maximal: every candidate left out conflicts with a chosen one (none could simply be added).
+void expect_maximal(const ConflictGraph& g, const std::vector<char>& chosen) {
+  for (std::size_t i = 0; i + 1 < g.off.size(); ++i) {
+    if (chosen[i]) continue;
+    bool blocked = false;
+    for (std::size_t k = g.off[i]; k < g.off[i + 1] && !blocked; ++k) blocked = chosen[g.adj[k]] != 0;
+    EXPECT_TRUE(blocked) << "candidate " << i << " could be added";
+  }
+}
+
 // Greedy against the exact maximum on conflict graphs of unstructured tets: how far from optimal the paper's
 // heuristic is.
 TEST(Recombine, GreedyIsCloseToTheExactMaximum) {
-  long greedy_total = 0, exact_total = 0;
+  long plain_total = 0, greedy_total = 0, exact_total = 0;
   for_each_small_conflict_graph([&](int start, const std::vector<Candidate>& part, const ConflictGraph& g,
                                     const Conflicts& conflicts, const std::vector<double>& q) {
     const std::vector<double> ones(part.size(), 1.0);
@@ -314,17 +324,20 @@ TEST(Recombine, GreedyIsCloseToTheExactMaximum) {
     std::printf("cube, candidates %d-%d: %zu conflicts: greedy %ld, after swaps %ld, exact %ld\n", start, start + 59,
                 g.edges(), g0, g1, e);
     EXPECT_LE(g1, e);
-    EXPECT_GE(g1, g0);
     expect_independent(g, exact);
     expect_independent(g, greedy);
+    expect_maximal(g, greedy);
+    plain_total += g0;
     greedy_total += g1;
     exact_total += e;
   });
+  EXPECT_GT(greedy_total, plain_total);  // the swaps gain (23 / 23 / 24 -> 26 / 25 / 29)
   EXPECT_GE(static_cast<double>(greedy_total), 0.8 * static_cast<double>(exact_total));
 }
 
-// The iterated search from greedy + one pass of swaps: never smaller, never above the exact maximum, an independent
-// set, and on these subgraphs the maximum itself (one pass of swaps stays one short on the third).
+// The iterated search from greedy + one pass of swaps: its gain as counted, never above the exact maximum, an
+// independent and maximal set, and on these subgraphs the maximum itself (one pass of swaps stays one short on the
+// third).
 TEST(Recombine, IteratedSearchReachesTheExactMaximum) {
   long search_total = 0, exact_total = 0;
   for_each_small_conflict_graph([&](int start, const std::vector<Candidate>& part, const ConflictGraph& g,
@@ -341,9 +354,9 @@ TEST(Recombine, IteratedSearchReachesTheExactMaximum) {
     std::printf("cube, candidates %d-%d: greedy + swaps %ld, iterated search %ld, exact %ld\n", start, start + 59, s1,
                 s2, e);
     EXPECT_EQ(static_cast<long>(gained), s2 - s1);
-    EXPECT_GE(s2, s1);
     EXPECT_LE(s2, e);
     expect_independent(g, chosen);
+    expect_maximal(g, chosen);
     search_total += s2;
     exact_total += e;
   });
