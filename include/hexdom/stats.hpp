@@ -41,6 +41,13 @@ struct MeshStats {
     for (const CellTypeStats& t : by_type) n += t.quality_bins[0];
     return n;
   }
+  // The smallest scaled Jacobian over the cells (1 with none: no cell scores above it).
+  double worst_quality() const {
+    double q = 1.0;
+    for (const CellTypeStats& t : by_type)
+      if (t.count > 0 && t.min_quality < q) q = t.min_quality;
+    return q;
+  }
   bool valid() const { return inverted_cells == 0 && zero_volume_cells == 0; }
 };
 

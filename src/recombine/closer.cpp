@@ -257,9 +257,13 @@ bool Closer::star_on_a_vertex_of_grown(const StarSite& site, std::vector<int> gr
   grown.erase(std::unique(grown.begin(), grown.end()), grown.end());
   if (grown.size() <= site.cavity.size()) return false;
   const std::map<Key3, Face> grown_faces = faces_of(grown);
-  for (const auto& [k, e] : grown_faces)
-    if (e.count == 1 && !site.quad_of.count(k) && any_quad_.count(k)) return false;
-  return star_on_a_vertex(site, grown, grown_faces, out);
+  return !reaches_another_quad(site, grown_faces) && star_on_a_vertex(site, grown, grown_faces, out);
+}
+
+bool Closer::reaches_another_quad(const StarSite& site, const std::map<Key3, Face>& faces) const {
+  for (const auto& [k, e] : faces)
+    if (e.count == 1 && !site.quad_of.count(k) && any_quad_.count(k)) return true;
+  return false;
 }
 
 bool Closer::star_on_a_new_point(const StarSite& site, const std::map<Key3, Face>& faces, std::vector<Cell>& out,
@@ -345,7 +349,14 @@ bool Closer::star(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out) {
       std::vector<int> fanned = cavity;
       bool usable = true;
       for (const OpenQuad* q : quads) usable = usable && walk_diagonal_fan(*q, fanned, &cavity);
-      if (usable && star_on_a_vertex_of_grown(site, fanned, out)) return true;
+      std::map<Key3, Face> fanned_faces;
+      if (usable) {
+        std::sort(fanned.begin(), fanned.end());
+        fanned.erase(std::unique(fanned.begin(), fanned.end()), fanned.end());
+        fanned_faces = faces_of(fanned);
+        usable = !reaches_another_quad(site, fanned_faces);
+      }
+      if (usable && fanned.size() > cavity.size() && star_on_a_vertex(site, fanned, fanned_faces, out)) return true;
       std::vector<int> ring = cavity;
       for (const auto& [k, e] : faces) {
         if (e.count != 1 || cav.quad_of.count(k)) continue;
@@ -354,15 +365,7 @@ bool Closer::star(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out) {
       }
       if (star_on_a_vertex_of_grown(site, ring, out)) return true;
       // Else the new point's cavity is the fanned one: the tets behind a quad meet only along its diagonal.
-      if (usable) {
-        std::sort(fanned.begin(), fanned.end());
-        fanned.erase(std::unique(fanned.begin(), fanned.end()), fanned.end());
-        std::map<Key3, Face> ff = faces_of(fanned);
-        bool clean = true;
-        for (const auto& [k, e] : ff)
-          if (e.count == 1 && !site.quad_of.count(k) && any_quad_.count(k)) clean = false;
-        if (clean) cavity = fanned, faces = std::move(ff);
-      }
+      if (usable) cavity = std::move(fanned), faces = std::move(fanned_faces);
     }
     std::vector<int> grow;
     if (star_on_a_new_point(site, faces, out, grow)) return true;

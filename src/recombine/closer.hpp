@@ -106,6 +106,8 @@ class Closer {
   // The star centred on the best vertex of the cavity `tets` (faces `tet_faces`) it is star-shaped from, if any.
   bool star_on_a_vertex(const StarSite& site, const std::vector<int>& tets, const std::map<Key3, Face>& tet_faces,
                         std::vector<Cell>& out);
+  // Whether a cavity with these faces meets an open quad the site does not close.
+  bool reaches_another_quad(const StarSite& site, const std::map<Key3, Face>& faces) const;
   // The same on the cavity grown by some tets, if that adds any and reaches no other open quad.
   bool star_on_a_vertex_of_grown(const StarSite& site, std::vector<int> grown, std::vector<Cell>& out);
   // The star on a new point, placed by a pattern search from the mean of the cavity's boundary vertices; when no

@@ -107,7 +107,7 @@ void restore_tets(const Adjacency& adj, const CandidateOptions& co, std::vector<
                   const std::vector<char>& chosen) {
   std::vector<std::size_t> picked;
   for (std::size_t i = 0; i < cand.size(); ++i)
-    if (chosen[i] && cand[i].tets.empty()) picked.push_back(i);
+    if (chosen[i]) picked.push_back(i);
   std::atomic<bool> tiled{true};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, picked.size(), 1024),
                     [&](const tbb::blocked_range<std::size_t>& r) {

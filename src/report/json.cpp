@@ -302,9 +302,7 @@ std::string comparison_table(const std::vector<ComparisonRow>& rows, TableFormat
                         "hex vol", "hexahedra", "prisms",    "pyramids", "tetrahedra", "min quality", "total s"};
   auto cells = [](const ComparisonRow& row) {
     const MeshStats& s = row.result.stats;
-    double q = 1;
-    for (const auto& t : s.by_type)
-      if (t.count) q = std::min(q, t.min_quality);
+    const double q = s.worst_quality();
     return std::vector<std::string>{row.input,
                                     format("%.4g", row.result.size),
                                     insertion_name(row.options.insertion.mode),

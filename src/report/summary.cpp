@@ -1,5 +1,4 @@
 // The short human summaries the CLI prints, one per result.
-#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -51,13 +50,10 @@ std::string summary(const MeshStats& s) {
   }
   o << "hex ratio: " << format("%.1f", 100 * s.hex_ratio_number) << " % by number, "
     << format("%.1f", 100 * s.hex_ratio_volume) << " % by volume\n";
-  double worst = HUGE_VAL;
-  for (const CellTypeStats& c : s.by_type)
-    if (c.count > 0) worst = std::min(worst, c.min_quality);
   if (s.cells > 0)
     o << "quality: " << s.cells_below_0_1() << " cells below 0.1 ("
       << format("%.2f", 100.0 * static_cast<double>(s.cells_below_0_1()) / static_cast<double>(s.cells))
-      << " %), worst " << format("%.3f", worst) << "\n";
+      << " %), worst " << format("%.3f", s.worst_quality()) << "\n";
   o << "volume " << format("%.9g", s.volume) << " (boundary encloses " << format("%.9g", s.boundary_volume)
     << "), boundary " << s.boundary_triangles << " triangles + " << s.boundary_quads << " quads\n";
   o << "conformity: " << (s.conforming() ? "conforming" : "NOT conforming") << " (" << s.non_manifold_faces
