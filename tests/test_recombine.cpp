@@ -252,6 +252,29 @@ TEST(Recombine, JitteredLatticeIsAlmostAllHexes) {
   EXPECT_GE(sum / 4, 0.98);
 }
 
+// Two solids meeting on the diagonal plane x = y of a 3 x 3 x 3 block of six-tet cubes (each diagonal cube's tets
+// split three and three by it): no cell crosses the plane, so the nine cubes it cuts become two prisms each and the
+// others hexahedra, every cell in the region of its tets; conforming across the plane. One region: 27 hexahedra.
+TEST(Recombine, CellsStayInTheirRegion) {
+  TetMesh tets = lattice::six_tet_cubes(3);
+  EXPECT_EQ(count(recombine(tets, {}), CellType::hex), 27u);
+  for (const Tet& t : tets.tets) {
+    double side = 0;
+    for (int v : t) side += tets.points[v][0] - tets.points[v][1];
+    tets.region.push_back(side > 0 ? 1 : 0);
+  }
+  const MixedMesh out = recombine(tets, {});
+  lattice::expect_valid_recombination(out, tets);
+  EXPECT_EQ(count(out, CellType::hex), 18u);
+  EXPECT_EQ(count(out, CellType::prism), 18u);
+  EXPECT_EQ(out.cells.size(), 36u);
+  for (const Cell& c : out.cells)
+    for (int k = 0; k < node_count(c.type); ++k) {
+      const double side = out.points[c.v[k]][0] - out.points[c.v[k]][1];
+      EXPECT_TRUE(c.region == 1 ? side >= 0 : side <= 0) << "a cell of region " << c.region << " crosses x = y";
+    }
+}
+
 // TetGen's refinement of the cube: with a low quality floor its tets give many overlapping candidates.
 TetMesh refined_cube_tets() {
   const Surface cube = read_valid_surface(fixtures::data("paper/cube_h0.1.stl"));

@@ -15,6 +15,10 @@ struct TetMesh {
   std::vector<Tet> tets;
   std::vector<Triangle> boundary;   // outward
   std::vector<int> boundary_patch;  // one per boundary triangle
+  // Per tet, the solid it lies in, for a part of several solids (their shared faces are triangles of two tets of
+  // different regions); empty: one region, 0. No cell the recombination makes crosses from one region to another.
+  std::vector<int> region;
+  int region_of(std::size_t tet) const { return region.empty() ? 0 : region[tet]; }
 };
 
 }  // namespace hexdom

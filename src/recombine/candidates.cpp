@@ -142,6 +142,13 @@ bool make_candidate(const Adjacency& adj, CellType type, const std::array<int, 8
       (sliver ? out.slivers : out.tets).push_back(*t);
     }
   if (out.tets.empty()) return false;
+  // A cell lies in one solid: its tets (and the flat ones on its faces) of one region.
+  if (!adj.mesh().region.empty()) {
+    const int region = adj.mesh().region[out.tets[0]];
+    for (const auto* list : {&out.tets, &out.slivers})
+      for (int t : *list)
+        if (adj.mesh().region[t] != region) return false;
+  }
   // The union of the tets must be bounded by exactly the cell's faces: one triangle for each triangular face, the
   // two triangles of one diagonal for each quad. Then the tets tile the cell.
   thread_local std::vector<std::array<int, 3>> faces, boundary;  // reused: this runs millions of times

@@ -44,13 +44,14 @@ double Closer::closing_floor(const std::vector<int>& tets) const {
 }
 
 bool Closer::pyramid(const OpenQuad& q, std::vector<Cell>& out) {
-  if (q.tet[0] < 0 || q.tet[1] < 0 || q.tet[0] == q.tet[1] || !free_[q.tet[0]] || !free_[q.tet[1]]) return false;
+  if (q.tet[0] < 0 || q.tet[1] < 0 || q.tet[0] == q.tet[1] || !free_in_one_region({q.tet[0], q.tet[1]})) return false;
   const int a0 = apex(q.tet[0], q.tri[0]), a1 = apex(q.tet[1], q.tri[1]);
   if (a0 < 0 || a0 != a1) return false;
   Cell c;
   c.type = CellType::pyramid;
   std::copy(q.v.begin(), q.v.end(), c.v.begin());
   c.v[4] = a0;
+  c.region = m_.region_of(static_cast<std::size_t>(q.tet[0]));
   if (scaled_jacobian(points_, CellType::pyramid, c.v.data()) <= closing_floor({q.tet[0], q.tet[1]})) return false;
   free_[q.tet[0]] = free_[q.tet[1]] = 0;
   closed_.insert(&q);
@@ -86,8 +87,7 @@ bool Closer::try_remesh(std::vector<const OpenQuad*>& quads, Cavity& cav, std::v
   for (bool joined = true; joined;) {
     std::sort(cavity.begin(), cavity.end());
     cavity.erase(std::unique(cavity.begin(), cavity.end()), cavity.end());
-    for (int t : cavity)
-      if (t < 0 || !free_[t]) return false;
+    if (!free_in_one_region(cavity)) return false;
     faces = faces_of(cavity);
     // Another open quad reached by the cavity joins it.
     joined = false;
@@ -142,6 +142,7 @@ bool Closer::try_remesh(std::vector<const OpenQuad*>& quads, Cavity& cav, std::v
       p.type = CellType::pyramid;
       std::copy(v.begin(), v.end(), p.v.begin());
       p.v[4] = apex;
+      p.region = region_of(cavity);
       if (scaled_jacobian(points_, CellType::pyramid, p.v.data()) <= floor) ok = false;
       pyramids.push_back(p);
       // The pyramid's side triangles, outward from the rest of the cavity (= toward the pyramid).
@@ -179,6 +180,7 @@ bool Closer::try_remesh(std::vector<const OpenQuad*>& quads, Cavity& cav, std::v
         for (const Tet& t : r.mesh.tets) {
           Cell c;
           for (int j = 0; j < 4; ++j) c.v[j] = to_global[t[j]];
+          c.region = region_of(cavity);
           out.push_back(c);
         }
         return true;
@@ -213,6 +215,7 @@ double Closer::cone(const StarSite& site, const std::map<Key3, Face>& fs, int ap
       cell.type = CellType::tet;
       cell.v = {e.v[0], e.v[1], e.v[2], apex, -1, -1, -1, -1};
     }
+    cell.region = region_of(site.cavity);
     const double q = scaled_jacobian(points_, cell.type, cell.v.data());
     worst = std::min(worst, q);
     if (evaluating && worst <= stop_at) return worst;
@@ -322,8 +325,7 @@ bool Closer::star(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out) {
   for (int round = 0; round <= star_growth_rounds; ++round) {
     std::sort(cavity.begin(), cavity.end());
     cavity.erase(std::unique(cavity.begin(), cavity.end()), cavity.end());
-    for (int t : cavity)
-      if (!free_[t]) return false;
+    if (!free_in_one_region(cavity)) return false;
     std::map<Key3, Face> faces = faces_of(cavity);
     // Another open quad reached by the cavity joins it, and the round starts again.
     bool joined = false;

@@ -63,12 +63,16 @@ class Closer {
   bool remesh(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out);
 
   bool is_closed(const OpenQuad* q) const { return closed_.count(q) > 0; }
-  // The free tet behind a triangle, other than `not_this`.
+  // The free tet behind a triangle, other than `not_this` and in its region: a face two solids share bounds a
+  // cavity as the boundary does.
   int tet_at(const Key3& k, int not_this = -1) const {
     const auto it = by_face_.find(k);
     if (it == by_face_.end()) return -1;
     for (int t : it->second)
-      if (t >= 0 && t != not_this && free_[t]) return t;
+      if (t >= 0 && t != not_this && free_[t] &&
+          (not_this < 0 ||
+           m_.region_of(static_cast<std::size_t>(t)) == m_.region_of(static_cast<std::size_t>(not_this))))
+        return t;
     return -1;
   }
   std::size_t vertex_stars() const { return vertex_stars_; }
@@ -86,6 +90,15 @@ class Closer {
     int tet;
   };
   std::map<Key3, Face> faces_of(const std::vector<int>& tets) const;
+  // Every tet listed free and in the region of the first (the region the cells made of them are in).
+  bool free_in_one_region(const std::vector<int>& tets) const {
+    for (int t : tets)
+      if (t < 0 || !free_[t] ||
+          m_.region_of(static_cast<std::size_t>(t)) != m_.region_of(static_cast<std::size_t>(tets[0])))
+        return false;
+    return true;
+  }
+  int region_of(const std::vector<int>& tets) const { return m_.region_of(static_cast<std::size_t>(tets.front())); }
   Point volume_centroid(const std::vector<int>& tets) const;
 
   bool try_remesh(std::vector<const OpenQuad*>& quads, Cavity& cav, std::vector<Cell>& out);

@@ -124,6 +124,7 @@ Layout lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const s
       Cell c;
       c.type = cand[i].type;
       c.v = cand[i].v;
+      c.region = m.region_of(static_cast<std::size_t>(cand[i].tets.front()));
       cells.push_back(c);
       source.push_back(static_cast<int>(i));
     }
@@ -132,6 +133,7 @@ Layout lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const s
     if (free_tet[t]) {
       Cell c;
       std::copy(m.tets[t].begin(), m.tets[t].end(), c.v.begin());
+      c.region = m.region_of(t);
       cells.push_back(c);
     }
 
@@ -178,6 +180,7 @@ Layout lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const s
     if (free_tet[t]) {
       Cell c;
       std::copy(m.tets[t].begin(), m.tets[t].end(), c.v.begin());
+      c.region = m.region_of(t);
       L.cells.push_back(c);
     }
   L.vertex_stars = closer.vertex_stars();

@@ -93,7 +93,7 @@ std::size_t boundary_pyramids(std::vector<Cell>& cells, const std::vector<Point>
   for (const auto& [edge, ts] : at_edge) {
     if (ts.size() != 2) continue;
     const BoundaryTriangle &s = tri[ts[0]], &t = tri[ts[1]];
-    if (s.cell == t.cell || s.patch != t.patch) continue;
+    if (s.cell == t.cell || s.patch != t.patch || cells[s.cell].region != cells[t.cell].region) continue;
     auto apex_of = [&](const BoundaryTriangle& b) {
       for (int k = 0; k < 4; ++k) {
         const int x = cells[b.cell].v[k];
@@ -132,7 +132,10 @@ std::size_t octahedron_pyramids(std::vector<Cell>& cells, const std::vector<Poin
   }
   std::vector<Merge> found;
   for (const auto& [edge, ts] : around) {
-    if (ts.size() != 4) continue;
+    // Four tets of one region: the pyramids cross the faces between them.
+    if (ts.size() != 4 ||
+        std::any_of(ts.begin(), ts.end(), [&](int t) { return cells[t].region != cells[ts[0]].region; }))
+      continue;
     // The other two vertices of each tet; walked into a ring, which must close over the four (then no other cell
     // holds the edge, and the four fill the octahedron).
     std::array<std::array<int, 2>, 4> far;
