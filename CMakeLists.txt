@@ -87,6 +87,7 @@ add_library(hexdom_core
   src/core/tet_mesh.cpp
   src/surface/cross_field.cpp
   src/surface/features.cpp
+  src/surface/regions.cpp
   src/surface/validate.cpp
   src/sizing/curvature.cpp
   src/sizing/narrow_faces.cpp

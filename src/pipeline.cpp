@@ -14,6 +14,7 @@
 #include "hexdom/inside.hpp"
 #include "hexdom/point_insertion.hpp"
 #include "hexdom/recombine.hpp"
+#include "hexdom/regions.hpp"
 #include "hexdom/stats.hpp"
 #include "hexdom/tet_mesh.hpp"
 #include "hexdom/tetrahedralize.hpp"
@@ -137,20 +138,131 @@ std::unique_ptr<SizeField> size_field_of(const Surface& surface, const FeatureGr
   return sizes;
 }
 
-// The size field as the background mesh's nodes have it: the range and, per source, the share of the nodes it sets.
-void summarise_sizes(MeshResult& r, const FrameField& field, const SizeField& sizes) {
-  if (field.size.empty()) return;
-  r.size_min = *std::min_element(field.size.begin(), field.size.end());
-  r.size_max = *std::max_element(field.size.begin(), field.size.end());
-  double sum = 0;
+// The size field as the background meshes' nodes have it (every solid's): the range and, per source, the share of the
+// nodes it sets.
+struct SizeSummary {
+  double min = HUGE_VAL, max = 0, sum = 0;
+  std::size_t nodes = 0;
   std::array<std::size_t, size_source_count> by_source{};
-  for (std::size_t v = 0; v < field.size.size(); ++v) {
-    sum += field.size[v];
-    by_source[static_cast<int>(sizes.source(field.mesh.points[v], field.boundary[v]))]++;
+  void add(const FrameField& field, const SizeField& sizes) {
+    for (std::size_t v = 0; v < field.size.size(); ++v) {
+      min = std::min(min, field.size[v]), max = std::max(max, field.size[v]), sum += field.size[v];
+      by_source[static_cast<int>(sizes.source(field.mesh.points[v], field.boundary[v]))]++;
+    }
+    nodes += field.size.size();
   }
-  r.size_mean = sum / static_cast<double>(field.size.size());
-  for (int k = 0; k < size_source_count; ++k)
-    r.size_share[k] = static_cast<double>(by_source[k]) / static_cast<double>(field.size.size());
+  void write(MeshResult& r) const {
+    if (nodes == 0) return;
+    r.size_min = min, r.size_max = max, r.size_mean = sum / static_cast<double>(nodes);
+    for (int k = 0; k < size_source_count; ++k)
+      r.size_share[k] = static_cast<double>(by_source[k]) / static_cast<double>(nodes);
+  }
+};
+
+// What one solid's volume is built from: its closed boundary, with its features and cross field.
+struct SolidInputs {
+  const Surface& boundary;
+  const FeatureGraph& features;
+  const SurfaceCrossField& cross;
+};
+
+// One solid's tets: the frame field on a background mesh at the target size, the points along it (section 3.4), TetGen
+// on them and the boundary. The points are added to `inserted`, the boundary nodes' smoothness to
+// `boundary_smoothness`, the frame field's figures to r.frames.
+TetgenResult solid_tets(const SolidInputs& solid, bool resampled, const SizeField& field_sizes,
+                        const MeshOptions& options, MeshResult& r, const Progress& progress, Stopwatch& clock,
+                        InsertedPoints& inserted, std::map<Point, double>& boundary_smoothness, SizeSummary& sizes) {
+  auto say = [&](const std::string& s) {
+    if (progress) progress(s, -1.0);
+  };
+  const Surface& boundary = solid.boundary;
+  FrameFieldOptions frames = options.frames;
+  frames.size = r.size;
+  if (!field_sizes.uniform())
+    frames.size_at = [&field_sizes](const Point& p, bool on_boundary) { return field_sizes.at(p, on_boundary); };
+  frames.gradation = field_sizes.gradation();
+  // The volume points follow the boundary where it is finer than h or than the size field asks (remeshed finer
+  // where a wall is thin, an input kept with its own triangles): a lattice coarser than the triangles beside it
+  // leaves TetGen only slivers between them.
+  std::vector<double> spacing = resampled ? boundary_spacing(boundary, solid.features, r.size)
+                                          : std::vector<double>(boundary.points.size(), r.size);
+  follow_fine_edges(boundary, r.size, spacing);
+  if (const double finest = *std::min_element(spacing.begin(), spacing.end()); finest < r.size) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "volume points at the boundary's spacing where it is finer than h (down to %.2g h)", finest / r.size);
+    say(text);
+  }
+  if (resampled || std::any_of(spacing.begin(), spacing.end(), [&](double s) { return s < r.size; }))
+    frames.boundary_size = std::move(spacing);
+  InsertedPoints own;
+  {
+    frame_field_progress(progress, frames);
+    const FrameField field = build_frame_field(boundary, solid.features, solid.cross, frames);
+    // Several solids: the counts are all of theirs, the rest the last one's.
+    const std::size_t nodes = r.frames.nodes, boundary_nodes = r.frames.boundary_nodes;
+    r.frames = field.stats;
+    r.frames.nodes += nodes, r.frames.boundary_nodes += boundary_nodes;
+    sizes.add(field, field_sizes);
+    r.timings.push_back({Stage::background_mesh, field.stats.seconds_background});
+    r.timings.push_back({Stage::smoothing, field.stats.seconds_smoothing});
+    clock.restart();
+    const std::string inserting =
+        std::string(options.insertion.mode == Insertion::smooth ? "smoothness-ordered" : "frontal") +
+        " point insertion";
+    say(inserting);
+    InsertionOptions insertion = options.insertion;
+    insertion.progress = fraction_of(progress, inserting);
+    own = insert_points(field, boundary, insertion);
+    for (std::size_t v = 0; v < field.mesh.points.size(); ++v)
+      if (field.boundary[v]) boundary_smoothness.emplace(field.mesh.points[v], field.smoothness[v]);
+  }  // the background mesh and its frames are not needed past here: freed before TetGen and the recombination
+  give_back_freed_memory();
+  clock.lap(Stage::point_insertion);
+
+  const std::string tetrahedralizing =
+      "tetrahedralizing " + std::to_string(boundary.points.size() + own.points.size()) + " points";
+  say(tetrahedralizing);
+  if (options.before_tetgen) options.before_tetgen(boundary, own.points);
+  TetgenOptions tetgen;
+  tetgen.refine = false;  // the points are the method's: no quality refinement that would add more
+  tetgen.interior_points = own.points;
+  tetgen.progress = fraction_of(progress, tetrahedralizing);
+  TetgenResult tets = tetrahedralize(boundary, tetgen);
+  clock.lap(Stage::tetrahedralize);
+  inserted.points.insert(inserted.points.end(), own.points.begin(), own.points.end());
+  inserted.smoothness.insert(inserted.smoothness.end(), own.smoothness.begin(), own.smoothness.end());
+  inserted.popped += own.popped, inserted.outside += own.outside;
+  inserted.near_boundary += own.near_boundary, inserted.too_close += own.too_close;
+  return tets;
+}
+
+// Stages that ran once per solid summed into one entry each, where each first ran.
+void merge_stage_times(Timings& timings) {
+  Timings merged;
+  for (const StageTime& t : timings) {
+    const auto it = std::find_if(merged.begin(), merged.end(), [&](const StageTime& m) { return m.stage == t.stage; });
+    if (it == merged.end())
+      merged.push_back(t);
+    else
+      it->seconds += t.seconds;
+  }
+  timings = std::move(merged);
+}
+
+// The boundary triangles of the faces the solids share (inside the part once every solid's tets are in) dropped.
+void drop_shared_faces(const Surface& boundary, TetMesh& tets) {
+  std::size_t kept = 0;
+  for (std::size_t f = 0; f < tets.boundary.size(); ++f) {
+    const int p = f < tets.boundary_patch.size() ? tets.boundary_patch[f] : 0;
+    const bool shared = p >= 0 && static_cast<std::size_t>(p) < boundary.patch_solids.size() &&
+                        boundary.patch_solids[p][0] >= 0 && boundary.patch_solids[p][1] >= 0;
+    if (shared) continue;
+    tets.boundary[kept] = tets.boundary[f];
+    tets.boundary_patch[kept++] = p;
+  }
+  tets.boundary.resize(kept);
+  tets.boundary_patch.resize(kept);
 }
 
 // Labels every mesh point with its insertion order and smoothness. TetGen and the recombination copy coordinates
@@ -275,14 +387,22 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   Surface surface = validated(input, r.surface, options.feature_angle, name);
   clock.lap(Stage::validate);
   FeatureGraph features = detect_features(surface, options.feature_angle);
-  const std::unique_ptr<SizeField> sizes = size_field_of(surface, features, options, r, name, say);
+  // Several solids: the sizes from the part's outer surface (walls, curvature), and the model's triangulation
+  // resampled as it is (the isotropic remeshing takes one closed surface).
+  const bool solids = region_count(surface) > 1;
+  const Surface outer = solids ? region_surface(surface, -1) : Surface{};
+  const std::unique_ptr<SizeField> sizes =
+      solids ? size_field_of(outer, detect_features(outer, options.feature_angle), options, r, name, say)
+             : size_field_of(surface, features, options, r, name, say);
   clock.lap(Stage::size_field);  // with the features, which the curvature source needs
-  if (surface.exact && options.boundary != BoundaryMode::keep) even_on_geometry(surface, features, r, options);
+  if (surface.exact && options.boundary != BoundaryMode::keep && !solids)
+    even_on_geometry(surface, features, r, options);
   // The stages number the boundary by feature patch; the optimization and the output by the input's groups (a CAD
   // model's faces), the output merged as asked.
   GroupNames patch_names = surface.patch_names;
   const std::vector<int> group_of = patch_groups(surface, features);
   const std::vector<int> merged_of = merge_groups(group_of, options.groups, patch_names);
+  if (solids) surface.patch_solids = renumbered_sides(surface, features.patch);
   surface.patch = features.patch;
   const SizeField& field_sizes = *sizes;
   const std::function<double(const Point&)> size_at =
@@ -319,69 +439,43 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
     }
     clock.lap(Stage::boundary_resampling);
   }
-  FrameFieldOptions frames = options.frames;
-  frames.size = r.size;
-  if (!field_sizes.uniform())
-    frames.size_at = [&field_sizes](const Point& p, bool on_boundary) { return field_sizes.at(p, on_boundary); };
-  frames.gradation = field_sizes.gradation();
-  // The volume points follow the boundary where it is finer than h or than the size field asks (remeshed finer
-  // where a wall is thin, an input kept with its own triangles): a lattice coarser than the triangles beside it
-  // leaves TetGen only slivers between them.
-  std::vector<double> spacing = boundary == &resampled ? boundary_spacing(resampled, features, r.size)
-                                                       : std::vector<double>(boundary->points.size(), r.size);
-  follow_fine_edges(*boundary, r.size, spacing);
-  if (const double finest = *std::min_element(spacing.begin(), spacing.end()); finest < r.size) {
-    char text[160];
-    std::snprintf(text, sizeof text,
-                  "volume points at the boundary's spacing where it is finer than h (down to %.2g h)", finest / r.size);
-    say(text);
-  }
-  if (boundary == &resampled || std::any_of(spacing.begin(), spacing.end(), [&](double s) { return s < r.size; }))
-    frames.boundary_size = std::move(spacing);
+  // Each solid's volume in turn (one, but for a CAD model whose solids share faces), its tets in its region.
+  const int regions = region_count(*boundary);
+  TetMesh all_tets;
   InsertedPoints inserted;
   std::map<Point, double> boundary_smoothness;
-  {
-    frame_field_progress(progress, frames);
-    const FrameField field = build_frame_field(*boundary, features, cross, frames);
-    r.frames = field.stats;
-    summarise_sizes(r, field, field_sizes);
-    r.timings.push_back({Stage::background_mesh, field.stats.seconds_background});
-    r.timings.push_back({Stage::smoothing, field.stats.seconds_smoothing});
-    clock.restart();
-    const std::string inserting =
-        std::string(options.insertion.mode == Insertion::smooth ? "smoothness-ordered" : "frontal") +
-        " point insertion";
-    say(inserting);
-    InsertionOptions insertion = options.insertion;
-    insertion.progress = fraction_of(progress, inserting);
-    inserted = insert_points(field, *boundary, insertion);
-    for (std::size_t v = 0; v < field.mesh.points.size(); ++v)
-      if (field.boundary[v]) boundary_smoothness.emplace(field.mesh.points[v], field.smoothness[v]);
-  }  // the background mesh and its frames are not needed past here: freed before TetGen and the recombination
-  give_back_freed_memory();
+  SizeSummary size_summary;
+  for (int region = 0; region < regions; ++region) {
+    TetgenResult tets;
+    const bool resampled_boundary = boundary == &resampled;
+    if (regions == 1) {
+      tets = solid_tets({*boundary, features, cross}, resampled_boundary, field_sizes, options, r, progress, clock,
+                        inserted, boundary_smoothness, size_summary);
+    } else {
+      const Surface own = region_surface(*boundary, region);
+      const FeatureGraph own_features = detect_features(own, options.feature_angle);
+      const SurfaceCrossField own_cross = solve_cross_field(own, own_features);
+      tets = solid_tets({own, own_features, own_cross}, resampled_boundary, field_sizes, options, r, progress, clock,
+                        inserted, boundary_smoothness, size_summary);
+    }
+    r.steiner_points += tets.steiner_points;
+    if (regions == 1)
+      all_tets = std::move(tets.mesh);
+    else
+      append_region(all_tets, tets.mesh, region);
+    give_back_freed_memory();
+  }
+  if (regions > 1) drop_shared_faces(*boundary, all_tets), merge_stage_times(r.timings);
+  size_summary.write(r);
   r.inserted_points = inserted.points.size();
-  clock.lap(Stage::point_insertion);
 
-  const std::string tetrahedralizing =
-      "tetrahedralizing " + std::to_string(boundary->points.size() + inserted.points.size()) + " points";
-  say(tetrahedralizing);
-  if (options.before_tetgen) options.before_tetgen(*boundary, inserted.points);
-  TetgenOptions tetgen;
-  tetgen.refine = false;  // the points are the method's: no quality refinement that would add more
-  tetgen.interior_points = inserted.points;
-  tetgen.progress = fraction_of(progress, tetrahedralizing);
-  TetgenResult tets = tetrahedralize(*boundary, tetgen);
-  r.steiner_points = tets.steiner_points;
-  give_back_freed_memory();
-  clock.lap(Stage::tetrahedralize);
-
-  const std::string recombining = "recombining " + std::to_string(tets.mesh.tets.size()) + " tetrahedra";
+  const std::string recombining = "recombining " + std::to_string(all_tets.tets.size()) + " tetrahedra";
   say(recombining);
   RecombineOptions recombine_options = options.recombine;
   recombine_options.progress = fraction_of(progress, recombining);
-  r.mesh = recombine(tets.mesh, recombine_options, &r.recombination);
+  r.mesh = recombine(all_tets, recombine_options, &r.recombination);
   for (BoundaryFace& f : r.mesh.boundary) f.patch = group_of[static_cast<std::size_t>(f.patch)];
-  tets.mesh = TetMesh{};
+  all_tets = TetMesh{};
   give_back_freed_memory();  // the recombination's candidates and lists, before the statistics and the writer
   clock.lap(Stage::recombine);
   // Labelled before the optimization moves points: labels are found by coordinates, and kept by index after.
@@ -389,13 +483,14 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   OptimizeOptions optimize = options.optimize;
   optimize.size = r.size;
   optimize.feature_angle = options.feature_angle;
-  r.optimization = optimize_recombined(r.mesh, optimize, options.recombine, &surface);
+  r.optimization = optimize_recombined(r.mesh, optimize, options.recombine, solids ? &outer : &surface);
   if (surface.exact) r.snap = snap_to_geometry(r.mesh, *surface.exact);
   clock.lap(Stage::optimization);
   std::map<int, int> merged;
   for (std::size_t p = 0; p < group_of.size(); ++p) merged[group_of[p]] = merged_of[p];
   for (BoundaryFace& f : r.mesh.boundary) f.patch = merged.at(f.patch);
   r.mesh.patch_names = std::move(patch_names);
+  r.mesh.region_names = surface.region_names;
   r.stats = compute_stats(r.mesh);
   clock.lap(Stage::statistics);
   require_solver_ready(r.stats, options.recombine);

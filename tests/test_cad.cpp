@@ -8,11 +8,13 @@
 #include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepExtrema_DistShapeShape.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepTools.hxx>
 #include <STEPControl_Reader.hxx>
 #include <STEPControl_Writer.hxx>
 #include <TopExp.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
+#include <gp_Ax2.hxx>
 #include <gp_Pln.hxx>
 
 #include <filesystem>
@@ -20,10 +22,13 @@
 #include <set>
 
 #include "cli_runner.hpp"
+#include "core/faces.hpp"
 #include "fixtures.hpp"
 #include "hexdom/error.hpp"
 #include "hexdom/io.hpp"
 #include "hexdom/pipeline.hpp"
+#include "hexdom/quality.hpp"
+#include "hexdom/regions.hpp"
 #include "lattice.hpp"
 
 using namespace hexdom;
@@ -136,18 +141,6 @@ TEST(Cad, BadCadFilesAreRefusedInOneLine) {
   writer.Transfer(BRepBuilderAPI_MakeEdge(gp_Pnt(0, 0, 0), gp_Pnt(1, 0, 0)).Edge(), STEPControl_AsIs);
   writer.Write((d / "edge.step").c_str());
   EXPECT_EQ(exit_code_of([&] { read_surface((d / "edge.step").string()); }), 4);
-  // Two boxes sharing a face: refused as not built yet, saying so.
-  BRepAlgoAPI_BuilderAlgo fuse;
-  TopTools_ListOfShape boxes;
-  boxes.Append(BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 1, 1, 1).Shape());
-  boxes.Append(BRepPrimAPI_MakeBox(gp_Pnt(1, 0, 0), 1, 1, 1).Shape());
-  fuse.SetArguments(boxes);
-  fuse.Build();
-  ASSERT_TRUE(fuse.IsDone());
-  STEPControl_Writer two;
-  two.Transfer(fuse.Shape(), STEPControl_AsIs);
-  two.Write((d / "two_boxes.step").c_str());
-  EXPECT_EQ(exit_code_of([&] { read_surface((d / "two_boxes.step").string()); }), 64);
   // From the command line: one line naming the file, the documented code, nothing written.
   for (const auto& [file, code] : std::vector<std::pair<std::string, int>>{{"empty.step", 3}, {"open.brep", 4}}) {
     const fs::path out = d / (file + ".msh");
@@ -163,6 +156,97 @@ TEST(Cad, BadCadFilesAreRefusedInOneLine) {
   const Surface box = read_surface((d / "box.brep").string());
   EXPECT_EQ(box.exact->info().format, "BREP");
   EXPECT_EQ(box.exact->info().faces, 6u);
+}
+
+// Solids written apart, fused (OpenCASCADE's general fuse) into solids that share faces, as a STEP file.
+std::string step_of_solids(const std::vector<TopoDS_Shape>& solids, const std::string& name) {
+  BRepAlgoAPI_BuilderAlgo fuse;
+  TopTools_ListOfShape list;
+  for (const TopoDS_Shape& s : solids) list.Append(s);
+  fuse.SetArguments(list);
+  fuse.Build();
+  EXPECT_TRUE(fuse.IsDone());
+  STEPControl_Writer writer;
+  writer.Transfer(fuse.Shape(), STEPControl_AsIs);
+  const std::string path = (temp_dir() / name).string();
+  writer.Write(path.c_str());
+  return path;
+}
+
+// Per region, the volume of its cells; and the area of the faces two regions share, with the largest distance of
+// their vertices from `on_face` (the shared face's equation, 0 on it).
+struct RegionMeasures {
+  std::map<int, double> volume;
+  double shared_area = 0, off_face = 0;
+};
+RegionMeasures measure_regions(const MixedMesh& m, const std::function<double(const Point&)>& on_face) {
+  RegionMeasures r;
+  for (const Cell& c : m.cells) r.volume[c.region] += cell_volume(m.points, c.type, c.v.data());
+  const std::vector<CellFace> faces = collect_faces(m.cells);
+  for (std::size_t i = 0; i + 1 < faces.size(); ++i) {
+    if (faces[i].key != faces[i + 1].key || m.cells[faces[i].cell].region == m.cells[faces[i + 1].cell].region)
+      continue;
+    const CellFace& f = faces[i];
+    const Point& a = m.points[f.nodes[0]];
+    for (int k = 1; k + 1 < f.size; ++k)
+      r.shared_area += 0.5 * norm(cross(m.points[f.nodes[k]] - a, m.points[f.nodes[k + 1]] - a));
+    for (int k = 0; k < f.size; ++k) r.off_face = std::max(r.off_face, std::fabs(on_face(m.points[f.nodes[k]])));
+  }
+  return r;
+}
+
+// Solids that share faces: one mesh, a region (volume group) each, conforming across the faces they share, which
+// stay on the model — two boxes side by side (a plane between them), and a cylinder inside a box (a curved face and
+// two discs between them). A solid's cells fill its own volume.
+TEST(Cad, SolidsSharingFacesMeshAsOneConformingMesh) {
+  const std::string boxes = step_of_solids(
+      {BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 1, 1, 1).Shape(), BRepPrimAPI_MakeBox(gp_Pnt(1, 0, 0), 1, 1, 1).Shape()},
+      "two_boxes.step");
+  const Surface s = read_surface(boxes);
+  EXPECT_EQ(s.exact->info().solids, 2u);
+  EXPECT_EQ(region_count(s), 2);
+  Surface checked = s;
+  const SurfaceReport report = check_surface(checked);
+  ASSERT_TRUE(report.valid()) << report.refusal;
+  EXPECT_NEAR(report.volume, 2.0, 1e-9);
+  const MeshResult r = mesh(s, MeshOptions{});
+  EXPECT_TRUE(r.stats.valid() && r.stats.conforming());
+  EXPECT_NEAR(r.stats.volume, 2.0, 1e-9);
+  EXPECT_GE(r.stats.hex_ratio_volume, 0.95);  // 99.8 % measured (docs/benchmarks.md)
+  const RegionMeasures boxes_measured = measure_regions(r.mesh, [](const Point& p) { return p[0] - 1; });
+  ASSERT_EQ(boxes_measured.volume.size(), 2u);
+  for (const auto& [region, volume] : boxes_measured.volume) EXPECT_NEAR(volume, 1.0, 1e-9) << "region " << region;
+  EXPECT_NEAR(boxes_measured.shared_area, 1.0, 1e-9) << "the shared face covered once, by faces of both solids";
+  EXPECT_LT(boxes_measured.off_face, 1e-12);
+  std::set<int> groups;
+  for (const BoundaryFace& f : r.mesh.boundary) groups.insert(f.patch);
+  EXPECT_EQ(groups.size(), 10u) << "a boundary group per outer face";
+
+  const double radius = 0.3, length = 1.0;
+  const std::string inside =
+      step_of_solids({BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 2, 1, 1).Shape(),
+                      BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0.5, 0.5, 0.5), gp::DX()), radius, length).Shape()},
+                     "box_cylinder.step");
+  const MeshResult c = mesh(read_surface(inside), MeshOptions{});
+  EXPECT_TRUE(c.stats.valid() && c.stats.conforming());
+  EXPECT_NEAR(c.stats.volume, 2.0, 5e-3 * 2.0);
+  EXPECT_GE(c.stats.hex_ratio_volume, 0.55);  // 64.2 % measured
+  EXPECT_LE(c.stats.cells_below_0_1(), c.mesh.cells.size() / 1000);
+  const RegionMeasures measured = measure_regions(c.mesh, [&](const Point& p) {
+    const double rho = std::hypot(p[1] - 0.5, p[2] - 0.5);
+    return std::min({std::fabs(rho - radius), std::fabs(p[0] - 0.5), std::fabs(p[0] - 1.5)});
+  });
+  ASSERT_EQ(measured.volume.size(), 2u);
+  const double cylinder = M_PI * radius * radius * length;
+  const double smaller = std::min(measured.volume.begin()->second, measured.volume.rbegin()->second);
+  // The cylinder's cells fill the polygonal prism its resampled boundary makes: 1-2 % under the round one.
+  EXPECT_LT(smaller, cylinder);
+  EXPECT_GT(smaller, 0.97 * cylinder);
+  // Covered once by flat faces: chords about h long round the circle take 0.5-1 % off the curved face's area.
+  const double shared = 2 * M_PI * radius * length + 2 * M_PI * radius * radius;
+  EXPECT_LT(measured.shared_area, shared);
+  EXPECT_GT(measured.shared_area, 0.985 * shared);
+  EXPECT_LT(measured.off_face, 1e-6) << "the shared faces' vertices on the model";
 }
 
 // The names of a .msh input's physical surfaces reach every output, --group merges and names groups, and Gmsh's own

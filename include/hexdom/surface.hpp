@@ -26,8 +26,8 @@ struct CadInfo {
 class ExactGeometry {
  public:
   virtual ~ExactGeometry() = default;
-  // The point nearest p that lies on every listed patch: on that face (one), on an edge the faces share (two), on a
-  // vertex they share (more); p itself when they share nothing.
+  // The point nearest p that lies on every listed patch: on that face (one), on an edge the faces share (two, or
+  // more where solids meet along it), else on a vertex they share; p itself when they share nothing.
   virtual Point project(const Point& p, const std::vector<int>& patches) const = 0;
   virtual const CadInfo& info() const = 0;
 };
@@ -38,6 +38,11 @@ struct Surface {
   // Per triangle, the patch (CAD face, or physical surface of a .msh) it came from; empty when the file had none.
   std::vector<int> patch;
   GroupNames patch_names;  // names of some of the patches
+  // A part of several solids that share faces (a CAD model's): per patch id, the solids on either side of its
+  // triangles — [0] the one they face out of, [1] the one they face into, -1 outside the part. Empty for one solid,
+  // when the surface is closed and bounds it alone. src/surface/regions.cpp splits such a surface into its solids'.
+  std::vector<std::array<int, 2>> patch_solids;
+  GroupNames region_names;  // names of some of the solids, by region (from 0)
   // The model the triangles approximate (CAD input), none for a triangulated input; shared by copies.
   std::shared_ptr<const ExactGeometry> exact;
 };
@@ -50,13 +55,23 @@ inline Vec3 area_normal(const Surface& s, const Triangle& x) {
 inline double triangle_area(const Surface& s, int t) { return 0.5 * norm(area_normal(s, s.triangles[t])); }
 
 // The volume a closed, outward surface encloses, about the centre of its bounding box: about the origin, a part far
-// from it loses its volume to cancellation.
+// from it loses its volume to cancellation. For several solids, their volume together: the faces they share count
+// for none, the others outward from their solid.
 inline double enclosed_volume(const Surface& s) {
   BoundingBox box;
   for (const Point& q : s.points) box.add(q);
   const Point c = 0.5 * (box.min + box.max);
   double volume = 0;
-  for (const Triangle& t : s.triangles) volume += det3(s.points[t[0]] - c, s.points[t[1]] - c, s.points[t[2]] - c) / 6;
+  for (std::size_t k = 0; k < s.triangles.size(); ++k) {
+    double sign = 1;
+    if (!s.patch_solids.empty() && k < s.patch.size() && s.patch[k] >= 0 &&
+        static_cast<std::size_t>(s.patch[k]) < s.patch_solids.size()) {
+      const std::array<int, 2>& sides = s.patch_solids[s.patch[k]];
+      sign = sides[0] >= 0 && sides[1] >= 0 ? 0.0 : sides[0] >= 0 ? 1.0 : -1.0;
+    }
+    const Triangle& t = s.triangles[k];
+    volume += sign * det3(s.points[t[0]] - c, s.points[t[1]] - c, s.points[t[2]] - c) / 6;
+  }
   return volume;
 }
 

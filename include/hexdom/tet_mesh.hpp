@@ -30,6 +30,11 @@ namespace hexdom {
 // The tet mesh as a mixed mesh (all cells tetrahedra, boundary triangles with their patch), for writing and stats.
 MixedMesh to_mixed_mesh(const TetMesh& tets);
 
+// Appends the tets of one solid, in region `region`, to `all`: a point at the coordinates of one already there is
+// that point (the faces solids share are the same triangles on both sides, their points the same coordinates).
+// The boundary triangles come too; those of faces the solids share are `all`'s to drop once every solid is in.
+void append_region(TetMesh& all, const TetMesh& part, int region);
+
 // The vertices sharing a tet with each vertex, sorted: `neighbours[offset[v]] .. [offset[v + 1] - 1]`.
 void vertex_neighbours(const TetMesh& tets, std::vector<int>& offset, std::vector<int>& neighbours);
 

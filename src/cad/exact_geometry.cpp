@@ -1,5 +1,5 @@
 // The model as the pipeline's ExactGeometry: points put on a face (ShapeAnalysis_Surface's nearest (u, v)), on an
-// edge two faces share, or on a vertex several faces share.
+// edge the faces share (two, or more where solids meet), or on a vertex several faces share.
 #include <BRepBndLib.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
@@ -76,10 +76,10 @@ class CadGeometry final : public ExactGeometry {
         const gp_Pnt2d uv = surface_[faces[0]]->ValueOfUV(to_occ(p), precision_);
         return from_occ(surface_[faces[0]]->Value(uv));
       }
-      std::vector<int> vertices = face_vertices_[faces[0]];
-      for (std::size_t k = 1; k < faces.size(); ++k) vertices = common(vertices, face_vertices_[faces[k]]);
-      if (faces.size() > 2 && !vertices.empty()) return nearest_vertex(p, vertices);
-      const std::vector<int> edges = common(face_edges_[faces[0]], face_edges_[faces[1]]);
+      // An edge every face has (two faces, or more where solids meet along it), else a vertex they all have.
+      std::vector<int> vertices = face_vertices_[faces[0]], edges = face_edges_[faces[0]];
+      for (std::size_t k = 1; k < faces.size(); ++k)
+        vertices = common(vertices, face_vertices_[faces[k]]), edges = common(edges, face_edges_[faces[k]]);
       if (!edges.empty()) return nearest_on_edges(p, edges);
       return vertices.empty() ? p : nearest_vertex(p, vertices);
     } catch (const Standard_Failure&) {

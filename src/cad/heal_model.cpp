@@ -49,7 +49,7 @@ std::size_t free_edges(const TopoDS_Shape& shape) {
   return n;
 }
 
-// Faces of one solid that another solid has too: conforming multi-solid meshes are not built yet.
+// Faces of one solid that another solid has too.
 std::size_t shared_faces(const TopoDS_Shape& shape) {
   TopTools_IndexedDataMapOfShapeListOfShape solids_of;
   TopExp::MapShapesAndUniqueAncestors(shape, TopAbs_FACE, TopAbs_SOLID, solids_of);
@@ -132,9 +132,8 @@ void heal_model(Model& m, const std::string& path) {
       TopExp::MapShapes(m.shape, TopAbs_SOLID, m.solids);
     }
     if (const std::size_t shared = shared_faces(m.shape); shared > 0)
-      throw Error(ExitCode::not_implemented,
-                  path + ": " + plural(static_cast<std::size_t>(m.solids.Extent()), "solid") + " sharing " +
-                      plural(shared, "face") + ": hexdom meshes solids that touch along faces as separate runs");
+      m.info.healing.push_back(plural(static_cast<std::size_t>(m.solids.Extent()), "solid") + " sharing " +
+                               plural(shared, "face") + ": one mesh, a region each, conforming across them");
     GProp_GProps props;
     BRepGProp::VolumeProperties(m.shape, props);
     m.info.volume = props.Mass();

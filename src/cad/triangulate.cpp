@@ -57,9 +57,13 @@ class Joiner {
   [[noreturn]] void fail(const std::string& what) const {
     throw Error(ExitCode::invalid_geometry, path_ + ": " + what);
   }
+  // A point at the coordinates of one made before is that one: solids fused by OpenCASCADE may keep two vertices (and
+  // edges) at one place, one for a face left as it was and one for the faces it split.
   int add_point(const gp_Pnt& p) {
-    s_.points.push_back({p.X(), p.Y(), p.Z()});
-    return static_cast<int>(s_.points.size()) - 1;
+    const Point q{p.X(), p.Y(), p.Z()};
+    const auto [it, fresh] = at_.emplace(q, static_cast<int>(s_.points.size()));
+    if (fresh) s_.points.push_back(q);
+    return it->second;
   }
   int vertex(const TopoDS_Vertex& v) {
     int& g = vertex_[m_.vertices.FindIndex(v)];
@@ -97,6 +101,7 @@ class Joiner {
   const Model& m_;
   Surface& s_;
   const std::string& path_;
+  std::map<Point, int> at_;             // every point by its coordinates
   std::vector<int> vertex_;             // per CAD vertex, its point
   std::vector<std::vector<int>> edge_;  // per CAD edge, its points from its first vertex to its last
 };
@@ -143,6 +148,28 @@ void flip_caps(Surface& s) {
   }
 }
 
+// Per face, the solids on either side of its triangles (Surface::patch_solids), when some solids share faces: a
+// face's triangles are oriented as its first occurrence (the one the map holds), outward from that solid; a solid
+// that has the face the other way round is in front of them.
+void sides_of_faces(const Model& m, Surface& s) {
+  if (m.solids.Extent() < 2) return;
+  std::vector<std::array<int, 2>> sides(static_cast<std::size_t>(m.faces.Extent()) + 1, {-1, -1});
+  bool shared = false;
+  for (int solid = 1; solid <= m.solids.Extent(); ++solid)
+    for (TopExp_Explorer e(m.solids(solid), TopAbs_FACE); e.More(); e.Next()) {
+      const int f = m.faces.FindIndex(e.Current());
+      if (f <= 0) continue;
+      const bool out_of = e.Current().Orientation() == m.faces(f).Orientation();
+      int& side = sides[static_cast<std::size_t>(f)][out_of ? 0 : 1];
+      if (side >= 0 && side != solid - 1) continue;  // a face a solid has twice (inside it): left as it is
+      side = solid - 1;
+      shared = shared || (sides[f][0] >= 0 && sides[f][1] >= 0);
+    }
+  if (!shared) return;  // solids apart: one region
+  s.patch_solids = std::move(sides);
+  for (const auto& [region, name] : m.solid_names) s.region_names[region] = name;
+}
+
 }  // namespace
 
 Surface triangulate_model(const Model& m, const CadOptions& o, const std::string& path) {
@@ -160,6 +187,7 @@ Surface triangulate_model(const Model& m, const CadOptions& o, const std::string
                 path + ": OpenCASCADE could not triangulate the model (" + e.GetMessageString() + ")");
   }
   flip_caps(s);
+  sides_of_faces(m, s);
   for (int f = 1; f <= m.faces.Extent(); ++f) {
     const auto it = m.face_names.find(f);
     s.patch_names[f] = it != m.face_names.end() ? it->second : "face_" + std::to_string(f);

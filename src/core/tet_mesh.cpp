@@ -20,6 +20,25 @@ void vertex_neighbours(const TetMesh& m, std::vector<int>& offset, std::vector<i
   pack_sorted_unique_runs(neighbours, offset);
 }
 
+void append_region(TetMesh& all, const TetMesh& part, int region) {
+  std::map<Point, int> at;
+  for (std::size_t v = 0; v < all.points.size(); ++v) at.emplace(all.points[v], static_cast<int>(v));
+  std::vector<int> id(part.points.size());
+  for (std::size_t v = 0; v < part.points.size(); ++v) {
+    const auto [it, fresh] = at.emplace(part.points[v], static_cast<int>(all.points.size()));
+    if (fresh) all.points.push_back(part.points[v]);
+    id[v] = it->second;
+  }
+  all.region.resize(all.tets.size(), 0);
+  for (const Tet& t : part.tets) all.tets.push_back({id[t[0]], id[t[1]], id[t[2]], id[t[3]]});
+  all.region.resize(all.tets.size(), region);
+  for (std::size_t f = 0; f < part.boundary.size(); ++f) {
+    const Triangle& t = part.boundary[f];
+    all.boundary.push_back({id[t[0]], id[t[1]], id[t[2]]});
+    all.boundary_patch.push_back(f < part.boundary_patch.size() ? part.boundary_patch[f] : 0);
+  }
+}
+
 MixedMesh to_mixed_mesh(const TetMesh& t) {
   MixedMesh m;
   m.points = t.points;

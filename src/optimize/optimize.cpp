@@ -70,6 +70,15 @@ constexpr double poor_quality = 0.1;
 // Boundary faces further apart than this in direction are a feature: their vertex does not slide.
 constexpr double smooth_degrees = 30.0;
 
+// The vertices of the faces two solids share stay: moved, they would take the face off the model.
+void pin_shared_faces(const MixedMesh& m, std::vector<Mobility>& mob) {
+  if (std::all_of(m.cells.begin(), m.cells.end(), [&](const Cell& c) { return c.region == m.cells[0].region; })) return;
+  const std::vector<CellFace> all = collect_faces(m.cells);
+  for (std::size_t i = 0; i + 1 < all.size(); ++i)
+    if (all[i].key == all[i + 1].key && m.cells[all[i].cell].region != m.cells[all[i + 1].cell].region)
+      for (int k = 0; k < all[i].size; ++k) mob[all[i].nodes[k]] = Mobility::fixed;
+}
+
 // What each vertex may do. Inside: on no face that only one cell has (found from the cells, not from `m.boundary`,
 // so a mesh whose boundary list is missing cannot have its boundary moved). On the surface: every boundary face at it
 // listed in `m.boundary` with one patch, within `smooth_degrees` of their mean direction, no hanging quad at it —
@@ -86,6 +95,7 @@ std::vector<Mobility> mobility(const MixedMesh& m, const FaceMatching& faces, co
     for (int k = 0; k < f.size; ++k) mob[f.nodes[k]] = Mobility::on_surface;
   for (const CellFace& f : faces.hanging_quads)
     for (int k = 0; k < f.size; ++k) mob[f.nodes[k]] = Mobility::fixed;
+  pin_shared_faces(m, mob);
   const double cos_smooth = std::cos(smooth_degrees * pi / 180.0);
   for (std::size_t v = 0; v < m.points.size(); ++v) {
     if (mob[v] != Mobility::on_surface) continue;

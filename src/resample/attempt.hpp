@@ -9,6 +9,7 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 
+#include <algorithm>
 #include <map>
 #include <string>
 #include <vector>
@@ -32,9 +33,10 @@ struct CurvePoint {
 };
 
 struct Segment {
-  int a, b;  // new points
-  int patch[2];
-  bool resampled;  // false: an input edge (the curve borders a kept patch)
+  int a, b;                  // new points
+  std::vector<int> patches;  // that the curve borders: two, or more where solids share a face
+  bool resampled;            // false: an input edge (the curve borders a kept patch)
+  bool borders(int p) const { return std::find(patches.begin(), patches.end(), p) != patches.end(); }
 };
 
 struct Attempt {

@@ -309,6 +309,7 @@ ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& featur
     std::vector<int> original(static_cast<std::size_t>(f.patch_count), 0);
     for (std::size_t t = 0; t < s.triangles.size(); ++t) original[f.patch[t]] = features.patch[t];
     for (int& p : out.surface.patch) p = original[p];
+    out.surface.patch_solids = s.patch_solids;
   }
   return out;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "hexdom/regions.hpp"
 #include "hexdom/validate.hpp"
 #include "resample/attempt.hpp"
 
@@ -54,6 +55,7 @@ void accept_attempt(Attempt& a) {
   for (const CurvePoint& c : a.points) r.points.push_back(c.p);
   r.triangles = a.result;
   r.patch = a.result_patch;
+  if (!s.patch_solids.empty()) r.patch_solids = renumbered_sides(s, a.f.patch);
   Surface check = r;
   const SurfaceReport report = check_surface(check);
 

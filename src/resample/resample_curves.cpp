@@ -55,11 +55,14 @@ void sample_curves(Attempt& a) {
     const int n = along.empty() ? cut.count : std::max(cut.count, static_cast<int>(std::lround(along.back())));
     if (cut.bent && acc.back() / n / a.h < a.out.min_step)
       a.out.min_step = acc.back() / n / a.h, a.out.min_step_at = s.points[chain[0]];
-    const auto& tris = a.edge_tris.at(edge_of(chain[0], chain[1]));
-    const int pa = a.f.patch[tris[0]], pb = tris.size() > 1 ? a.f.patch[tris[1]] : pa;
-    if (a.keep[pa] || a.keep[pb]) {  // a kept patch's border stays as it is, on both sides
+    std::vector<int> patches;
+    for (int t : a.edge_tris.at(edge_of(chain[0], chain[1]))) patches.push_back(a.f.patch[t]);
+    std::sort(patches.begin(), patches.end());
+    patches.erase(std::unique(patches.begin(), patches.end()), patches.end());
+    if (std::any_of(patches.begin(), patches.end(), [&](int p) { return a.keep[p] != 0; })) {
+      // a kept patch's border stays as it is, on every side
       for (std::size_t i = 1; i < chain.size(); ++i)
-        a.segments.push_back({a.vertex_point(chain[i - 1]), a.vertex_point(chain[i]), {pa, pb}, false});
+        a.segments.push_back({a.vertex_point(chain[i - 1]), a.vertex_point(chain[i]), patches, false});
       continue;
     }
     int prev = a.vertex_point(chain.front());
@@ -71,10 +74,10 @@ void sample_curves(Attempt& a) {
       const int va = chain[seg - 1], vb = chain[seg];
       const int id = static_cast<int>(a.points.size());
       a.points.push_back({(1 - t) * s.points[va] + t * s.points[vb], va, vb, t});
-      a.segments.push_back({prev, id, {pa, pb}, true});
+      a.segments.push_back({prev, id, patches, true});
       prev = id;
     }
-    a.segments.push_back({prev, a.vertex_point(chain.back()), {pa, pb}, true});
+    a.segments.push_back({prev, a.vertex_point(chain.back()), patches, true});
   }
   a.out.curve_points = a.points.size();
 }

@@ -75,7 +75,7 @@ struct PatchPointSet {
 PatchPointSet border_points(const Attempt& a, int p, const PatchUV& uv) {
   PatchPointSet set;
   for (const Segment& g : a.segments) {
-    if (g.patch[0] != p && g.patch[1] != p) continue;
+    if (!g.borders(p)) continue;
     for (int e : {g.a, g.b}) {
       const CurvePoint& c = a.points[e];
       set.add(e,
@@ -96,7 +96,7 @@ double patch_step(const Attempt& a, int p) {
   double hp = 0;
   int sampled = 0;
   for (const Segment& g : a.segments)
-    if ((g.patch[0] == p || g.patch[1] == p) && g.resampled) hp += norm(a.points[g.b].p - a.points[g.a].p), ++sampled;
+    if (g.borders(p) && g.resampled) hp += norm(a.points[g.b].p - a.points[g.a].p), ++sampled;
   hp = sampled ? hp / sampled : a.h;
   if (!(hp > 0.5 * a.h && hp < 2 * a.h) && !(a.o.size_at && hp > 0 && hp < 2 * a.h)) hp = a.h;
   return hp;

@@ -15,6 +15,7 @@
 
 #include "core/topology.hpp"
 #include "hexdom/error.hpp"
+#include "hexdom/regions.hpp"
 
 namespace hexdom {
 
@@ -229,13 +230,21 @@ std::string plural(std::size_t n, const std::string& what) {
   return std::to_string(n) + " " + word;
 }
 
-SurfaceReport check_and_repair(Surface& s, const CheckOptions& options) {
-  SurfaceReport r;
+// Vertices repeated at the same coordinates merged and unused ones dropped (the repairs that keep every triangle's
+// patch and orientation); what was done, for the report.
+std::vector<std::string> weld(Surface& s, SurfaceReport& r) {
+  std::vector<std::string> repairs;
   const std::size_t welded = weld_vertices(s);
-  if (welded > 0) r.repairs.push_back("merged " + plural(welded, "vertex") + " repeated at the same coordinates");
+  if (welded > 0) repairs.push_back("merged " + plural(welded, "vertex") + " repeated at the same coordinates");
   drop_unused_vertices(s, r);
   r.unused_vertices -= welded;
-  if (r.unused_vertices > 0) r.repairs.push_back("removed " + plural(r.unused_vertices, "unused vertex"));
+  if (r.unused_vertices > 0) repairs.push_back("removed " + plural(r.unused_vertices, "unused vertex"));
+  return repairs;
+}
+
+SurfaceReport check_and_repair(Surface& s, const CheckOptions& options) {
+  SurfaceReport r;
+  r.repairs = weld(s, r);
   r.vertices = s.points.size();
   r.triangles = s.triangles.size();
   measure(s, r);
@@ -288,6 +297,14 @@ SurfaceReport check_and_repair(Surface& s, const CheckOptions& options) {
 }  // namespace
 
 SurfaceReport check_surface(Surface& s, const CheckOptions& options) {
+  if (!s.patch_solids.empty()) {  // several solids: each checked on its own, only welded in place
+    SurfaceReport welding;
+    const std::vector<std::string> repairs = weld(s, welding);
+    SurfaceReport r = check_regions(s, options);
+    r.unused_vertices = welding.unused_vertices;
+    r.repairs = repairs;
+    return r;
+  }
   SurfaceReport r = check_and_repair(s, options);
   if (s.exact) r.cad = s.exact->info();
   std::sort(r.defective.begin(), r.defective.end());

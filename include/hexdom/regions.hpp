@@ -1,0 +1,29 @@
+// A part of several solids that share faces (Surface::patch_solids): the closed surface of each solid, and the
+// outer one, taken out of the surface that holds every face once.
+#pragma once
+#include <vector>
+
+#include "hexdom/surface.hpp"
+#include "hexdom/validate.hpp"
+
+namespace hexdom {
+
+// How many solids the surface bounds: 1 without patch_solids.
+int region_count(const Surface& s);
+
+// The closed surface of solid `region` (from 0), outward from it; -1: the part's outer surface (the faces with the
+// outside on one side), outward. Its points are the ones its triangles use, in the order of first use; `triangle_of`,
+// when given, gets each triangle's index in `s`. Patches, their names and the exact geometry are carried over.
+Surface region_surface(const Surface& s, int region, std::vector<int>* triangle_of = nullptr);
+
+// `patch_solids` renumbered for a surface whose patches are now numbered `patch` (one per triangle of `s`, whose
+// patches are `s.patch`): a patch made of one face's triangles takes that face's sides.
+std::vector<std::array<int, 2>> renumbered_sides(const Surface& s, const std::vector<int>& patch);
+
+// check_surface for a surface of several solids: each solid's closed surface and the outer one checked as a
+// surface of one solid (nothing repaired: a solid whose triangles would need turning is refused); the counts are the
+// whole surface's (each shared face once), the volume, area, box, components and genus the outer surface's. A
+// refusal names the solid ("solid 2: ...") and `defective` lists triangles of `s`.
+SurfaceReport check_regions(const Surface& s, const CheckOptions& options);
+
+}  // namespace hexdom

@@ -1,0 +1,91 @@
+#include "hexdom/regions.hpp"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "core/topology.hpp"
+
+namespace hexdom {
+
+int region_count(const Surface& s) {
+  int n = 0;
+  for (const auto& sides : s.patch_solids) n = std::max({n, sides[0] + 1, sides[1] + 1});
+  return std::max(n, 1);
+}
+
+Surface region_surface(const Surface& s, int region, std::vector<int>* triangle_of) {
+  Surface out;
+  out.patch_names = s.patch_names;
+  out.exact = s.exact;
+  std::vector<int> local(s.points.size(), -1);
+  auto id = [&](int v) {
+    if (local[v] < 0) local[v] = static_cast<int>(out.points.size()), out.points.push_back(s.points[v]);
+    return local[v];
+  };
+  if (triangle_of) triangle_of->clear();
+  for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+    const int p = t < s.patch.size() ? s.patch[t] : 0;
+    const std::array<int, 2> sides =
+        p >= 0 && static_cast<std::size_t>(p) < s.patch_solids.size() ? s.patch_solids[p] : std::array<int, 2>{0, -1};
+    // Outward from a solid: facing out of it. Outward from the part: facing into the outside (-1).
+    const bool outward = region >= 0 ? sides[0] == region && sides[1] != region : sides[1] == -1 && sides[0] != -1;
+    const bool inward = region >= 0 ? sides[1] == region && sides[0] != region : sides[0] == -1 && sides[1] != -1;
+    if (!outward && !inward) continue;
+    const Triangle& x = s.triangles[t];
+    out.triangles.push_back(outward ? Triangle{id(x[0]), id(x[1]), id(x[2])} : Triangle{id(x[0]), id(x[2]), id(x[1])});
+    out.patch.push_back(p);
+    if (triangle_of) triangle_of->push_back(static_cast<int>(t));
+  }
+  return out;
+}
+
+std::vector<std::array<int, 2>> renumbered_sides(const Surface& s, const std::vector<int>& patch) {
+  int n = 0;
+  for (int p : patch) n = std::max(n, p + 1);
+  std::vector<std::array<int, 2>> sides(static_cast<std::size_t>(n), {0, -1});
+  for (std::size_t t = 0; t < patch.size() && t < s.patch.size(); ++t)
+    if (s.patch[t] >= 0 && static_cast<std::size_t>(s.patch[t]) < s.patch_solids.size())
+      sides[patch[t]] = s.patch_solids[s.patch[t]];
+  return sides;
+}
+
+SurfaceReport check_regions(const Surface& s, const CheckOptions& options) {
+  SurfaceReport r;
+  std::vector<int> from;
+  Surface outer = region_surface(s, -1, &from);
+  std::vector<int> defective;
+  const auto take_defects = [&](const std::vector<int>& part, const std::vector<int>& of) {
+    for (int t : part)
+      if (t >= 0 && static_cast<std::size_t>(t) < of.size()) defective.push_back(of[t]);
+  };
+  r = check_surface(outer, options);
+  take_defects(r.defective, from);
+  if (!r.valid()) r.refusal = "the outer surface: " + r.refusal;
+  if (r.valid() && r.flipped_triangles > 0)
+    r.refusal = "the outer surface: " + std::to_string(r.flipped_triangles) + " triangles face the wrong way";
+  for (int region = 0; region < region_count(s); ++region) {
+    Surface own = region_surface(s, region, &from);
+    const SurfaceReport part = check_surface(own, options);
+    take_defects(part.defective, from);
+    r.min_angle = std::min(r.min_angle, part.min_angle);
+    if (r.valid() && !part.valid()) r.refusal = "solid " + std::to_string(region + 1) + ": " + part.refusal;
+    if (r.valid() && part.flipped_triangles > 0)
+      r.refusal = "solid " + std::to_string(region + 1) + ": " + std::to_string(part.flipped_triangles) +
+                  " triangles face the wrong way";
+    r.flipped_triangles += part.flipped_triangles;
+  }
+  r.repairs.clear();  // none is written back
+  // The whole surface's counts: each shared face once.
+  std::set<int> used;
+  for (const Triangle& t : s.triangles) used.insert(t.begin(), t.end());
+  r.vertices = used.size();
+  r.triangles = s.triangles.size();
+  r.edges = triangles_at_edges(s.triangles).size();
+  r.defective = std::move(defective);
+  std::sort(r.defective.begin(), r.defective.end());
+  r.defective.erase(std::unique(r.defective.begin(), r.defective.end()), r.defective.end());
+  return r;
+}
+
+}  // namespace hexdom
