@@ -221,6 +221,19 @@ TEST(Cad, SolidsSharingFacesMeshAsOneConformingMesh) {
   std::set<int> groups;
   for (const BoundaryFace& f : r.mesh.boundary) groups.insert(f.patch);
   EXPECT_EQ(groups.size(), 10u) << "a boundary group per outer face";
+  // From the command line, read back by Gmsh: a volume group per solid, with its cells.
+  const std::string msh = (temp_dir() / "two_boxes.msh").string();
+  const CommandResult c1 = run_hexdom("-q mesh " + boxes + " -o " + msh);
+  ASSERT_EQ(c1.code, 0) << c1.err;
+  const CommandResult g = run_python(std::string(HEXDOM_SOURCE_DIR) + "/tests/gmsh_groups.py " + msh);
+  ASSERT_EQ(g.code, 0) << g.out;
+  std::map<int, std::size_t> cells;
+  for (const Cell& x : r.mesh.cells) cells[x.region]++;
+  for (const auto& [region, n] : cells)
+    EXPECT_NE(g.out.find("3 " + std::to_string(region + 1) + " region_" + std::to_string(region) + " " +
+                         std::to_string(n) + "\n"),
+              std::string::npos)
+        << g.out;
 
   const double radius = 0.3, length = 1.0;
   const std::string inside =
