@@ -250,21 +250,6 @@ void merge_stage_times(Timings& timings) {
   timings = std::move(merged);
 }
 
-// The boundary triangles of the faces the solids share (inside the part once every solid's tets are in) dropped.
-void drop_shared_faces(const Surface& boundary, TetMesh& tets) {
-  std::size_t kept = 0;
-  for (std::size_t f = 0; f < tets.boundary.size(); ++f) {
-    const int p = f < tets.boundary_patch.size() ? tets.boundary_patch[f] : 0;
-    const bool shared = p >= 0 && static_cast<std::size_t>(p) < boundary.patch_solids.size() &&
-                        boundary.patch_solids[p][0] >= 0 && boundary.patch_solids[p][1] >= 0;
-    if (shared) continue;
-    tets.boundary[kept] = tets.boundary[f];
-    tets.boundary_patch[kept++] = p;
-  }
-  tets.boundary.resize(kept);
-  tets.boundary_patch.resize(kept);
-}
-
 // Labels every mesh point with its insertion order and smoothness. TetGen and the recombination copy coordinates
 // exactly and may renumber, so points are matched by coordinates.
 // `field_smoothness`: the frame field's smoothness at its boundary nodes, by coordinates.
@@ -445,9 +430,9 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   InsertedPoints inserted;
   std::map<Point, double> boundary_smoothness;
   SizeSummary size_summary;
+  const bool resampled_boundary = boundary == &resampled;
   for (int region = 0; region < regions; ++region) {
     TetgenResult tets;
-    const bool resampled_boundary = boundary == &resampled;
     if (regions == 1) {
       tets = solid_tets({*boundary, features, cross}, resampled_boundary, field_sizes, options, r, progress, clock,
                         inserted, boundary_smoothness, size_summary);

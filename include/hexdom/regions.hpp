@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "hexdom/surface.hpp"
+#include "hexdom/tet_mesh.hpp"
 #include "hexdom/validate.hpp"
 
 namespace hexdom {
@@ -19,6 +20,10 @@ Surface region_surface(const Surface& s, int region, std::vector<int>* triangle_
 // `patch_solids` renumbered for a surface whose patches are now numbered `patch` (one per triangle of `s`, whose
 // patches are `s.patch`): a patch made of one face's triangles takes that face's sides.
 std::vector<std::array<int, 2>> renumbered_sides(const Surface& s, const std::vector<int>& patch);
+
+// The boundary triangles of `tets` on faces two solids share (by their patch in `boundary`) dropped: once every
+// solid's tets are in one mesh, those faces are inside it.
+void drop_shared_faces(const Surface& boundary, TetMesh& tets);
 
 // check_surface for a surface of several solids: each solid's closed surface and the outer one checked as a
 // surface of one solid (nothing repaired: a solid whose triangles would need turning is refused); the counts are the

@@ -47,6 +47,16 @@ struct Surface {
   std::shared_ptr<const ExactGeometry> exact;
 };
 
+// The solids on either side of patch p (Surface::patch_solids); one solid, {0, -1}, when the surface has no sides.
+inline std::array<int, 2> solids_of_patch(const Surface& s, int p) {
+  return p >= 0 && static_cast<std::size_t>(p) < s.patch_solids.size() ? s.patch_solids[p] : std::array<int, 2>{0, -1};
+}
+// A face two solids share: inside the part.
+inline bool shared_patch(const Surface& s, int p) {
+  const std::array<int, 2> sides = solids_of_patch(s, p);
+  return sides[0] >= 0 && sides[1] >= 0;
+}
+
 // Twice the area times the unit normal (right-handed in the triangle's vertex order).
 inline Vec3 area_normal(const Surface& s, const Triangle& x) {
   return cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]]);
@@ -63,12 +73,8 @@ inline double enclosed_volume(const Surface& s) {
   const Point c = 0.5 * (box.min + box.max);
   double volume = 0;
   for (std::size_t k = 0; k < s.triangles.size(); ++k) {
-    double sign = 1;
-    if (!s.patch_solids.empty() && k < s.patch.size() && s.patch[k] >= 0 &&
-        static_cast<std::size_t>(s.patch[k]) < s.patch_solids.size()) {
-      const std::array<int, 2>& sides = s.patch_solids[s.patch[k]];
-      sign = sides[0] >= 0 && sides[1] >= 0 ? 0.0 : sides[0] >= 0 ? 1.0 : -1.0;
-    }
+    const std::array<int, 2> sides = solids_of_patch(s, k < s.patch.size() ? s.patch[k] : 0);
+    const double sign = sides[0] >= 0 && sides[1] >= 0 ? 0.0 : sides[0] >= 0 ? 1.0 : -1.0;
     const Triangle& t = s.triangles[k];
     volume += sign * det3(s.points[t[0]] - c, s.points[t[1]] - c, s.points[t[2]] - c) / 6;
   }

@@ -26,8 +26,7 @@ Surface region_surface(const Surface& s, int region, std::vector<int>* triangle_
   if (triangle_of) triangle_of->clear();
   for (std::size_t t = 0; t < s.triangles.size(); ++t) {
     const int p = t < s.patch.size() ? s.patch[t] : 0;
-    const std::array<int, 2> sides =
-        p >= 0 && static_cast<std::size_t>(p) < s.patch_solids.size() ? s.patch_solids[p] : std::array<int, 2>{0, -1};
+    const std::array<int, 2> sides = solids_of_patch(s, p);
     // Outward from a solid: facing out of it. Outward from the part: facing into the outside (-1).
     const bool outward = region >= 0 ? sides[0] == region && sides[1] != region : sides[1] == -1 && sides[0] != -1;
     const bool inward = region >= 0 ? sides[1] == region && sides[0] != region : sides[0] == -1 && sides[1] != -1;
@@ -44,10 +43,20 @@ std::vector<std::array<int, 2>> renumbered_sides(const Surface& s, const std::ve
   int n = 0;
   for (int p : patch) n = std::max(n, p + 1);
   std::vector<std::array<int, 2>> sides(static_cast<std::size_t>(n), {0, -1});
-  for (std::size_t t = 0; t < patch.size() && t < s.patch.size(); ++t)
-    if (s.patch[t] >= 0 && static_cast<std::size_t>(s.patch[t]) < s.patch_solids.size())
-      sides[patch[t]] = s.patch_solids[s.patch[t]];
+  for (std::size_t t = 0; t < patch.size() && t < s.patch.size(); ++t) sides[patch[t]] = solids_of_patch(s, s.patch[t]);
   return sides;
+}
+
+void drop_shared_faces(const Surface& boundary, TetMesh& tets) {
+  std::size_t kept = 0;
+  for (std::size_t f = 0; f < tets.boundary.size(); ++f) {
+    const int p = f < tets.boundary_patch.size() ? tets.boundary_patch[f] : 0;
+    if (shared_patch(boundary, p)) continue;
+    tets.boundary[kept] = tets.boundary[f];
+    tets.boundary_patch[kept++] = p;
+  }
+  tets.boundary.resize(kept);
+  tets.boundary_patch.resize(kept);
 }
 
 SurfaceReport check_regions(const Surface& s, const CheckOptions& options) {
