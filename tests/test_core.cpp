@@ -153,6 +153,25 @@ TEST(Stats, CubeFiveAndSixTets) {
   }
 }
 
+// Zero volume is flatness to the cell's own size: a sliver a thousandth of the part across (the lever's boundary
+// is that fine in places) is a valid cell of small volume; a tet flat to 1e-13 of its edges is not.
+TEST(Stats, ZeroVolumeIsMeasuredAgainstTheCellsOwnSize) {
+  MixedMesh m;
+  m.points = {{0, 0, 0}, {1000, 0, 0}, {0, 1000, 0}, {0, 0, 1000},         // a large tet, for the part's extent
+              {0, 0, 0}, {0.1, 0, 0},  {0, 0.1, 0},  {0.03, 0.03, 0.002},  // small, flat-ish: volume 3e-6
+              {0, 0, 0}, {1, 0, 0},    {0, 1, 0},    {0.3, 0.3, 1e-13}};   // flat to its own precision
+  for (int first : {0, 4, 8}) {
+    Cell c;
+    for (int k = 0; k < 4; ++k) c.v[k] = first + k;
+    m.cells.push_back(c);
+  }
+  const MeshStats s = compute_stats(m);
+  EXPECT_EQ(s.inverted_cells, 0u);
+  EXPECT_EQ(s.zero_volume_cells, 1u);  // the last one; the small one was counted as zero beside the large one
+  m.cells.pop_back();
+  EXPECT_TRUE(compute_stats(m).valid());
+}
+
 TEST(Stats, HangingQuadIsFound) {
   const MeshStats s = compute_stats(hanging_quad());
   EXPECT_EQ(s.hanging_quads, 1u);

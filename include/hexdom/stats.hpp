@@ -32,7 +32,7 @@ struct MeshStats {
   std::size_t interior_faces = 0;
   std::size_t non_manifold_faces = 0;  // faces shared by more than two cells
   std::size_t hanging_quads = 0;       // quad faces against two triangles
-  std::size_t zero_volume_cells = 0;   // |volume| below 1e-12 of the bounding box's diagonal cubed
+  std::size_t zero_volume_cells = 0;   // |volume| below 1e-12 of the cube of the cell's own bounding-box diagonal
   std::size_t inverted_cells = 0;
 
   bool conforming() const { return non_manifold_faces == 0 && hanging_quads == 0; }

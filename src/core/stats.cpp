@@ -9,13 +9,24 @@
 
 namespace hexdom {
 
+namespace {
+
+// Flat to the precision of its own coordinates: a cell is measured against its own extent, not the part's (a
+// well-shaped cell a hundredth of h across, where the boundary is that fine, is no degenerate one).
+bool zero_volume(const MixedMesh& mesh, const Cell& c, double volume) {
+  BoundingBox own;
+  for (int k = 0; k < node_count(c.type); ++k) own.add(mesh.points[c.v[k]]);
+  return std::fabs(volume) <= 1e-12 * std::pow(own.diagonal(), 3);
+}
+
+}  // namespace
+
 MeshStats compute_stats(const MixedMesh& mesh) {
   MeshStats s;
   s.vertices = mesh.points.size();
   s.cells = mesh.cells.size();
   BoundingBox box;
   for (const Point& p : mesh.points) box.add(p);
-  const double zero_volume = mesh.points.empty() ? 0.0 : 1e-12 * std::pow(box.diagonal(), 3);
 
   for (auto& t : s.by_type) t.min_quality = HUGE_VAL;
   for (const Cell& c : mesh.cells) {
@@ -28,7 +39,7 @@ MeshStats compute_stats(const MixedMesh& mesh) {
     t.mean_quality += q;
     ++t.quality_bins[static_cast<std::size_t>(std::clamp(static_cast<int>(q * 10), 0, 9))];
     if (q <= 0.0) ++t.inverted;
-    if (std::fabs(vol) <= zero_volume) ++s.zero_volume_cells;
+    if (zero_volume(mesh, c, vol)) ++s.zero_volume_cells;
     s.volume += vol;
   }
   for (auto& t : s.by_type) {
