@@ -450,7 +450,8 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
       append_region(all_tets, tets.mesh, region);
     give_back_freed_memory();
   }
-  if (regions > 1) drop_shared_faces(*boundary, all_tets), merge_stage_times(r.timings);
+  std::map<std::array<int, 3>, int> shared_triangles;  // of the faces solids share: inside the mesh
+  if (regions > 1) shared_triangles = drop_shared_faces(*boundary, all_tets), merge_stage_times(r.timings);
   size_summary.write(r);
   r.inserted_points = inserted.points.size();
 
@@ -470,6 +471,11 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   optimize.feature_angle = options.feature_angle;
   r.optimization = optimize_recombined(r.mesh, optimize, options.recombine, solids ? &outer : &surface);
   if (surface.exact) r.snap = snap_to_geometry(r.mesh, *surface.exact);
+  // The faces two solids share, a group each as every other CAD face (after the moves: their vertices stay).
+  for (BoundaryFace f : faces_between_solids(r.mesh, shared_triangles)) {
+    f.patch = group_of[static_cast<std::size_t>(f.patch)];
+    r.mesh.boundary.push_back(f);
+  }
   clock.lap(Stage::optimization);
   std::map<int, int> merged;
   for (std::size_t p = 0; p < group_of.size(); ++p) merged[group_of[p]] = merged_of[p];

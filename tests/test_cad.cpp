@@ -218,15 +218,35 @@ TEST(Cad, SolidsSharingFacesMeshAsOneConformingMesh) {
   for (const auto& [region, volume] : boxes_measured.volume) EXPECT_NEAR(volume, 1.0, 1e-9) << "region " << region;
   EXPECT_NEAR(boxes_measured.shared_area, 1.0, 1e-9) << "the shared face covered once, by faces of both solids";
   EXPECT_LT(boxes_measured.off_face, 1e-12);
-  std::set<int> groups;
-  for (const BoundaryFace& f : r.mesh.boundary) groups.insert(f.patch);
-  EXPECT_EQ(groups.size(), 10u) << "a boundary group per outer face";
+  // A group per CAD face, the shared one too: its faces those between the two solids, each once, on x = 1.
+  std::map<int, double> group_area;
+  for (const BoundaryFace& f : r.mesh.boundary) {
+    const Point& a = r.mesh.points[f.v[0]];
+    for (int k = 1; k + 1 < f.size; ++k)
+      group_area[f.patch] += 0.5 * norm(cross(r.mesh.points[f.v[k]] - a, r.mesh.points[f.v[k + 1]] - a));
+  }
+  EXPECT_EQ(group_area.size(), 11u) << "a boundary group per CAD face";
+  int shared_group = -1;
+  for (const BoundaryFace& f : r.mesh.boundary) {
+    bool on_plane = true;
+    for (int k = 0; k < f.size; ++k) on_plane = on_plane && std::fabs(r.mesh.points[f.v[k]][0] - 1) < 1e-12;
+    if (on_plane) {
+      EXPECT_TRUE(shared_group < 0 || shared_group == f.patch) << "the faces on x = 1 are one group";
+      shared_group = f.patch;
+    }
+  }
+  ASSERT_GE(shared_group, 0);
+  EXPECT_NEAR(group_area[shared_group], 1.0, 1e-9);
+  for (const auto& [group, area] : group_area) EXPECT_NEAR(area, 1.0, 1e-9) << "group " << group;
   // From the command line, read back by Gmsh: a volume group per solid, with its cells.
   const std::string msh = (temp_dir() / "two_boxes.msh").string();
   const CommandResult c1 = run_hexdom("-q mesh " + boxes + " -o " + msh);
   ASSERT_EQ(c1.code, 0) << c1.err;
   const CommandResult g = run_python(std::string(HEXDOM_SOURCE_DIR) + "/tests/gmsh_groups.py " + msh);
   ASSERT_EQ(g.code, 0) << g.out;
+  EXPECT_NE(g.out.find("2 " + std::to_string(shared_group + 1) + " face_" + std::to_string(shared_group) + " "),
+            std::string::npos)
+      << g.out;
   std::map<int, std::size_t> cells;
   for (const Cell& x : r.mesh.cells) cells[x.region]++;
   for (const auto& [region, n] : cells)

@@ -1,4 +1,5 @@
-// A hex-dominant volume mesh: points, cells of four kinds, and the boundary faces with their patch id.
+// A hex-dominant volume mesh: points, cells of four kinds, and the boundary faces with their patch id (and, in a mesh
+// of several solids, the faces two solids share, each once, as groups of their own).
 // Node order of every cell is Gmsh's (docs/file-formats.md); a cell with positive orientation has positive volume.
 // Writers convert to other orders (VTK's wedge is the mirror of Gmsh's prism).
 #pragma once

@@ -87,7 +87,8 @@ bool write_inp(const MixedMesh& mesh, const std::string& path, const WriteOption
       out << "\n";
     }
   }
-  // Each boundary face found as a face of its cell, by its vertices; a surface per patch.
+  // Each boundary face found as a face of its cell, by its vertices; a surface per patch. A face two solids share
+  // is taken on the first cell that has it: a surface of one side.
   std::map<FaceKey, int> patch_of;
   for (const BoundaryFace& f : mesh.boundary) patch_of[key_of({f.v.begin(), f.v.begin() + f.size})] = f.patch;
   std::map<int, std::vector<std::pair<std::size_t, int>>> surfaces;  // patch -> (element, face label)
@@ -97,7 +98,9 @@ bool write_inp(const MixedMesh& mesh, const std::string& path, const WriteOption
       std::vector<int> v;
       for (int local : faces[k]) v.push_back(mesh.cells[c].v[local]);
       const auto it = patch_of.find(key_of(v));
-      if (it != patch_of.end()) surfaces[it->second].push_back({number_of[c], static_cast<int>(k) + 1});
+      if (it == patch_of.end()) continue;
+      surfaces[it->second].push_back({number_of[c], static_cast<int>(k) + 1});
+      patch_of.erase(it);
     }
   }
   for (auto& [patch, faces] : surfaces) {

@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include "core/faces.hpp"
 #include "core/topology.hpp"
 
 namespace hexdom {
@@ -47,16 +48,50 @@ std::vector<std::array<int, 2>> renumbered_sides(const Surface& s, const std::ve
   return sides;
 }
 
-void drop_shared_faces(const Surface& boundary, TetMesh& tets) {
+std::map<std::array<int, 3>, int> drop_shared_faces(const Surface& boundary, TetMesh& tets) {
+  std::map<std::array<int, 3>, int> shared;
   std::size_t kept = 0;
   for (std::size_t f = 0; f < tets.boundary.size(); ++f) {
     const int p = f < tets.boundary_patch.size() ? tets.boundary_patch[f] : 0;
-    if (shared_patch(boundary, p)) continue;
+    if (shared_patch(boundary, p)) {
+      std::array<int, 3> key = tets.boundary[f];
+      std::sort(key.begin(), key.end());
+      shared[key] = p;
+      continue;
+    }
     tets.boundary[kept] = tets.boundary[f];
     tets.boundary_patch[kept++] = p;
   }
   tets.boundary.resize(kept);
   tets.boundary_patch.resize(kept);
+  return shared;
+}
+
+std::vector<BoundaryFace> faces_between_solids(const MixedMesh& mesh, const std::map<std::array<int, 3>, int>& shared) {
+  std::vector<BoundaryFace> out;
+  if (shared.empty()) return out;
+  auto patch_of = [&](int a, int b, int c) {
+    std::array<int, 3> key{a, b, c};
+    std::sort(key.begin(), key.end());
+    const auto it = shared.find(key);
+    return it == shared.end() ? -1 : it->second;
+  };
+  const std::vector<CellFace> faces = collect_faces(mesh.cells);
+  for (std::size_t i = 0; i + 1 < faces.size(); ++i) {
+    const CellFace &a = faces[i], &b = faces[i + 1];
+    if (a.key != b.key || mesh.cells[a.cell].region == mesh.cells[b.cell].region) continue;
+    const CellFace& f = mesh.cells[a.cell].region < mesh.cells[b.cell].region ? a : b;
+    const auto& v = f.nodes;
+    int p = patch_of(v[0], v[1], v[2]);
+    if (p < 0 && f.size == 4) p = patch_of(v[0], v[1], v[3]);
+    if (p < 0) continue;
+    BoundaryFace face;
+    face.size = f.size;
+    std::copy(v.begin(), v.end(), face.v.begin());
+    face.patch = p;
+    out.push_back(face);
+  }
+  return out;
 }
 
 SurfaceReport check_regions(const Surface& s, const CheckOptions& options) {
