@@ -159,8 +159,10 @@ struct SizeSummary {
   }
 };
 
-// What one solid's volume is built from: its closed boundary, with its features and cross field.
+// What one solid's volume is built from: its closed boundary, with its features and cross field; and the surface of
+// every solid it was taken from (whose patches say which faces solids share).
 struct SolidInputs {
+  const Surface& whole;
   const Surface& boundary;
   const FeatureGraph& features;
   const SurfaceCrossField& cross;
@@ -228,6 +230,11 @@ TetgenResult solid_tets(const SolidInputs& solid, bool resampled, const SizeFiel
   tetgen.refine = false;  // the points are the method's: no quality refinement that would add more
   tetgen.interior_points = own.points;
   tetgen.progress = fraction_of(progress, tetrahedralizing);
+  for (int p : boundary.patch)  // the faces solids share stay as the other solid has them
+    if (shared_patch(solid.whole, p)) {
+      if (tetgen.kept_patches.size() <= static_cast<std::size_t>(p)) tetgen.kept_patches.resize(p + 1, 0);
+      tetgen.kept_patches[p] = 1;
+    }
   TetgenResult tets = tetrahedralize(boundary, tetgen);
   clock.lap(Stage::tetrahedralize);
   inserted.points.insert(inserted.points.end(), own.points.begin(), own.points.end());
@@ -434,14 +441,14 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   for (int region = 0; region < regions; ++region) {
     TetgenResult tets;
     if (regions == 1) {
-      tets = solid_tets({*boundary, features, cross}, resampled_boundary, field_sizes, options, r, progress, clock,
-                        inserted, boundary_smoothness, size_summary);
+      tets = solid_tets({*boundary, *boundary, features, cross}, resampled_boundary, field_sizes, options, r, progress,
+                        clock, inserted, boundary_smoothness, size_summary);
     } else {
       const Surface own = region_surface(*boundary, region);
       const FeatureGraph own_features = detect_features(own, options.feature_angle);
       const SurfaceCrossField own_cross = solve_cross_field(own, own_features);
-      tets = solid_tets({own, own_features, own_cross}, resampled_boundary, field_sizes, options, r, progress, clock,
-                        inserted, boundary_smoothness, size_summary);
+      tets = solid_tets({*boundary, own, own_features, own_cross}, resampled_boundary, field_sizes, options, r,
+                        progress, clock, inserted, boundary_smoothness, size_summary);
     }
     r.steiner_points += tets.steiner_points;
     if (regions == 1)

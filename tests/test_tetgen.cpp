@@ -182,12 +182,11 @@ TEST(Tetrahedralize, TetgenFailureIsAnError) {
 
 namespace {
 
-// Two tets under an apex over a square whose corner 1 sits 1e-9 below the others, and the flat tet that closes the
-// square from below (what TetGen must make under two input triangles folded the wrong way). Peeling it leaves a
-// closed boundary with the square split along the other diagonal, and the two tets.
-TEST(PeelFlatTets, FlipsTheBoundaryEdgeUnderAFlatTet) {
+// Two tets under an apex over a square whose corner 1 sits `drop` below the others, and the flat tet that closes the
+// square from below (what TetGen must make under two input triangles folded the wrong way).
+TetMesh flat_tet_under_a_fold(double drop) {
   TetMesh m;
-  m.points = {{0, 0, 0}, {1, 0, -1e-9}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 1}};
+  m.points = {{0, 0, 0}, {1, 0, -drop}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 1}};
   m.tets = {{0, 1, 2, 4}, {0, 2, 3, 4}, {0, 1, 2, 3}};
   m.boundary = {{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}, {0, 3, 1}, {1, 3, 2}};
   const Point centre{0.5, 0.5, 0.3};
@@ -200,17 +199,31 @@ TEST(PeelFlatTets, FlipsTheBoundaryEdgeUnderAFlatTet) {
     if (dot(n, m.points[f[0]] - centre) < 0) std::swap(f[1], f[2]);
   }
   m.boundary_patch.assign(m.boundary.size(), 7);
+  return m;
+}
+
+// A flat tet of zero volume (flat to 1e-12 of its size) is peeled: the boundary is left closed, the square split
+// along the other diagonal, the two tets. One flat to 1e-9 only is a valid cell and stays; so does one on a patch
+// that must be kept (a face another solid shares).
+TEST(PeelFlatTets, FlipsTheBoundaryEdgeUnderAFlatTet) {
+  TetMesh thin = flat_tet_under_a_fold(1e-9);
+  EXPECT_EQ(peel_flat_boundary_tets(thin), 0u) << "flat to 1e-9 of its size: not of zero volume";
+  TetMesh m = flat_tet_under_a_fold(1e-13);
   const MeshStats before = compute_stats(to_mixed_mesh(m));
   ASSERT_TRUE(before.conforming());
-  EXPECT_EQ(peel_flat_boundary_tets(m, 1e-12), 0u) << "the flat tet's volume is above this bound";
-  EXPECT_EQ(peel_flat_boundary_tets(m, 1e-6), 1u);
+  EXPECT_EQ(before.zero_volume_cells, 1u);
+  std::vector<char> kept(8, 0);
+  kept[7] = 1;
+  EXPECT_EQ(peel_flat_boundary_tets(m, kept), 0u) << "its patch is to be kept";
+  EXPECT_EQ(peel_flat_boundary_tets(m), 1u);
   ASSERT_EQ(m.tets.size(), 2u);
   ASSERT_EQ(m.boundary.size(), 6u);
   const MeshStats after = compute_stats(to_mixed_mesh(m));
   EXPECT_TRUE(after.conforming());
   EXPECT_EQ(after.interior_faces, 1u);
   EXPECT_NEAR(after.boundary_volume, after.volume, 1e-15);
-  EXPECT_NEAR(after.volume, before.volume, 1e-9);
+  EXPECT_NEAR(after.volume, before.volume, 1e-12);
+  EXPECT_EQ(after.zero_volume_cells, 0u);
   for (int p : m.boundary_patch) EXPECT_EQ(p, 7);
 }
 

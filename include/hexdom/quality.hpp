@@ -28,6 +28,10 @@ double quad_fold_degrees(const std::vector<Point>& pts, int a, int b, int c, int
 // valid everywhere, not only at its corners, which a warped hex can fail to be.
 double hex_jacobian_lower_bound(const std::vector<Point>& pts, const int* v);
 
+// Of zero volume: |volume| below 1e-12 of the cube of the cell's own bounding-box diagonal — flat to the precision
+// of its coordinates, whatever its size beside the part's (`hexdom stats`, the solver check, TetGen's flat tets).
+bool zero_volume(const std::vector<Point>& pts, CellType type, const int* v, double volume);
+
 inline double cell_volume(const MixedMesh& m, const Cell& c) { return cell_volume(m.points, c.type, c.v.data()); }
 inline double scaled_jacobian(const MixedMesh& m, const Cell& c) {
   return scaled_jacobian(m.points, c.type, c.v.data());

@@ -38,11 +38,12 @@ void append_region(TetMesh& all, const TetMesh& part, int region);
 // The vertices sharing a tet with each vertex, sorted: `neighbours[offset[v]] .. [offset[v + 1] - 1]`.
 void vertex_neighbours(const TetMesh& tets, std::vector<int>& offset, std::vector<int>& neighbours);
 
-// Removes the flat tets (volume at most `max_volume`) that lie on the boundary by two faces: TetGen, bound by `Y` to
-// the input's triangles, must put one under every pair of near-coplanar input triangles that fold the wrong way.
-// Peeling one flips the boundary edge between the two faces: the surface moves by the tet's thickness, the volume by
-// at most `max_volume`. Tets with three or four boundary faces are kept (peeling would drop a boundary vertex).
-// Returns how many were peeled.
-std::size_t peel_flat_boundary_tets(TetMesh& tets, double max_volume);
+// Removes the flat tets (of zero volume as quality.hpp says) that lie on the boundary by two faces: TetGen, bound by
+// `Y` to the input's triangles, must put one under every pair of near-coplanar input triangles that fold the wrong
+// way. Peeling one flips the boundary edge between the two faces: the surface moves by the tet's thickness. Tets
+// with three or four boundary faces are kept (peeling would drop a boundary vertex), and so are those on a patch
+// marked in `kept_patch` (a face another solid shares, which must stay as that solid has it). Returns how many were
+// peeled.
+std::size_t peel_flat_boundary_tets(TetMesh& tets, const std::vector<char>& kept_patch = {});
 
 }  // namespace hexdom

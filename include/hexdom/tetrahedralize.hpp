@@ -23,6 +23,9 @@ struct TetgenOptions {
   // none; then only max_volume and radius_edge bound the tets).
   std::vector<double> point_sizes;
   StageProgress progress;  // the share of TetGen's steps done, after each (not with stock_tetgen)
+  // Per patch of the surface: its triangles stay the mesh's boundary faces as they are, no flat tet peeled off them
+  // (a face another solid shares); empty: none.
+  std::vector<char> kept_patches;
 };
 
 struct TetgenResult {

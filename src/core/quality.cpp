@@ -26,6 +26,13 @@ double face_flux(const std::vector<Point>& pts, const int* v, int size, const Po
   return 0.25 * sum;
 }
 
+bool zero_volume(const std::vector<Point>& pts, CellType type, const int* v, double volume) {
+  BoundingBox own;
+  for (int k = 0; k < node_count(type); ++k) own.add(pts[v[k]]);
+  const double d = own.diagonal();
+  return std::fabs(volume) <= 1e-12 * d * d * d;
+}
+
 double cell_volume(const std::vector<Point>& pts, CellType type, const int* v) {
   const CellTopology& t = topology(type);
   // Measure from the first node: keeps the flux terms small and the sum accurate far from the origin.

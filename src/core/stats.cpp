@@ -9,18 +9,6 @@
 
 namespace hexdom {
 
-namespace {
-
-// Flat to the precision of its own coordinates: a cell is measured against its own extent, not the part's (a
-// well-shaped cell a hundredth of h across, where the boundary is that fine, is no degenerate one).
-bool zero_volume(const MixedMesh& mesh, const Cell& c, double volume) {
-  BoundingBox own;
-  for (int k = 0; k < node_count(c.type); ++k) own.add(mesh.points[c.v[k]]);
-  return std::fabs(volume) <= 1e-12 * std::pow(own.diagonal(), 3);
-}
-
-}  // namespace
-
 MeshStats compute_stats(const MixedMesh& mesh) {
   MeshStats s;
   s.vertices = mesh.points.size();
@@ -39,7 +27,7 @@ MeshStats compute_stats(const MixedMesh& mesh) {
     t.mean_quality += q;
     ++t.quality_bins[static_cast<std::size_t>(std::clamp(static_cast<int>(q * 10), 0, 9))];
     if (q <= 0.0) ++t.inverted;
-    if (zero_volume(mesh, c, vol)) ++s.zero_volume_cells;
+    if (zero_volume(mesh.points, c.type, c.v.data(), vol)) ++s.zero_volume_cells;
     s.volume += vol;
   }
   for (auto& t : s.by_type) {

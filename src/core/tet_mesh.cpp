@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include "core/topology.hpp"
+#include "hexdom/quality.hpp"
 
 namespace hexdom {
 
@@ -64,7 +65,7 @@ std::array<int, 3> sorted(std::array<int, 3> t) {
 }
 }  // namespace
 
-std::size_t peel_flat_boundary_tets(TetMesh& m, double max_volume) {
+std::size_t peel_flat_boundary_tets(TetMesh& m, const std::vector<char>& kept_patch) {
   constexpr int face[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};  // outward for a positive tet
   std::size_t peeled = 0;
   for (;;) {  // a peel can lay another flat tet bare
@@ -72,12 +73,16 @@ std::size_t peel_flat_boundary_tets(TetMesh& m, double max_volume) {
     for (std::size_t t = 0; t < m.tets.size(); ++t) {
       const Tet& q = m.tets[t];
       const Point& a = m.points[q[0]];
-      if (std::fabs(det3(m.points[q[1]] - a, m.points[q[2]] - a, m.points[q[3]] - a)) / 6 <= max_volume)
-        flat.push_back(t);
+      const double volume = det3(m.points[q[1]] - a, m.points[q[2]] - a, m.points[q[3]] - a) / 6;
+      if (zero_volume(m.points, CellType::tet, q.data(), volume)) flat.push_back(t);
     }
     if (flat.empty()) return peeled;
     std::map<std::array<int, 3>, std::size_t> on_boundary;
     for (std::size_t f = 0; f < m.boundary.size(); ++f) on_boundary.emplace(sorted(m.boundary[f]), f);
+    auto kept = [&](std::size_t f) {
+      const int p = f < m.boundary_patch.size() ? m.boundary_patch[f] : 0;
+      return p >= 0 && static_cast<std::size_t>(p) < kept_patch.size() && kept_patch[p];
+    };
     // Candidates: two faces on the boundary, not shared with another candidate. Their inner faces become boundary,
     // oriented as seen from outside the tet on their other side (a flat tet's own orientation says nothing).
     std::vector<char> candidate(m.tets.size(), 0), face_used(m.boundary.size(), 0);
@@ -90,7 +95,7 @@ std::size_t peel_flat_boundary_tets(TetMesh& m, double max_volume) {
         const auto it = on_boundary.find(sorted({q[f[0]], q[f[1]], q[f[2]]}));
         if (it != on_boundary.end()) mine.push_back(it->second);
       }
-      if (mine.size() != 2 || face_used[mine[0]] || face_used[mine[1]]) continue;
+      if (mine.size() != 2 || face_used[mine[0]] || face_used[mine[1]] || kept(mine[0]) || kept(mine[1])) continue;
       face_used[mine[0]] = face_used[mine[1]] = 1;
       candidate[t] = 1;
       candidates.push_back(t);

@@ -398,10 +398,8 @@ TetgenResult tetrahedralize(const Surface& surface, const TetgenOptions& options
   }
   m.boundary = std::move(boundary);
 
-  // Flat tets on the boundary, below what the statistics call zero volume (src/stats.cpp), are peeled off.
-  BoundingBox box;
-  for (const Point& p : surface.points) box.add(p);
-  result.peeled_tets = peel_flat_boundary_tets(m, 1e-12 * std::pow(box.diagonal(), 3));
+  // Flat tets on the boundary, of what the statistics call zero volume, are peeled off.
+  result.peeled_tets = peel_flat_boundary_tets(m, options.kept_patches);
 
   // Points no kept tet uses (interior points TetGen dropped, points of removed regions) leave the mesh.
   const std::vector<int> remap = compact_points(m.points, m.tets);
