@@ -257,6 +257,44 @@ void merge_stage_times(Timings& timings) {
   timings = std::move(merged);
 }
 
+// Every solid's tets in one mesh, each tet in its solid's region (one solid, but for a CAD model whose solids share
+// faces: each filled inside its own closed surface in turn), the points inserted and the boundary nodes' smoothness.
+struct VolumeTets {
+  TetMesh tets;
+  InsertedPoints inserted;
+  std::map<Point, double> boundary_smoothness;
+  std::map<std::array<int, 3>, int> shared_triangles;  // of the faces solids share, inside the mesh
+};
+VolumeTets every_solid_tets(const SolidInputs& all, bool resampled, const SizeField& field_sizes,
+                            const MeshOptions& options, MeshResult& r, const Progress& progress, Stopwatch& clock) {
+  VolumeTets v;
+  SizeSummary sizes;
+  const int regions = region_count(all.whole);
+  for (int region = 0; region < regions; ++region) {
+    TetgenResult tets;
+    if (regions == 1) {
+      tets = solid_tets(all, resampled, field_sizes, options, r, progress, clock, v.inserted, v.boundary_smoothness,
+                        sizes);
+    } else {
+      const Surface own = region_surface(all.whole, region);
+      const FeatureGraph own_features = detect_features(own, options.feature_angle);
+      const SurfaceCrossField own_cross = solve_cross_field(own, own_features);
+      tets = solid_tets({all.whole, own, own_features, own_cross}, resampled, field_sizes, options, r, progress, clock,
+                        v.inserted, v.boundary_smoothness, sizes);
+    }
+    r.steiner_points += tets.steiner_points;
+    if (regions == 1)
+      v.tets = std::move(tets.mesh);
+    else
+      append_region(v.tets, tets.mesh, region);
+    give_back_freed_memory();
+  }
+  if (regions > 1) v.shared_triangles = drop_shared_faces(all.whole, v.tets), merge_stage_times(r.timings);
+  sizes.write(r);
+  r.inserted_points = v.inserted.points.size();
+  return v;
+}
+
 // Labels every mesh point with its insertion order and smoothness. TetGen and the recombination copy coordinates
 // exactly and may renumber, so points are matched by coordinates.
 // `field_smoothness`: the frame field's smoothness at its boundary nodes, by coordinates.
@@ -431,36 +469,11 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
     }
     clock.lap(Stage::boundary_resampling);
   }
-  // Each solid's volume in turn (one, but for a CAD model whose solids share faces), its tets in its region.
-  const int regions = region_count(*boundary);
-  TetMesh all_tets;
-  InsertedPoints inserted;
-  std::map<Point, double> boundary_smoothness;
-  SizeSummary size_summary;
-  const bool resampled_boundary = boundary == &resampled;
-  for (int region = 0; region < regions; ++region) {
-    TetgenResult tets;
-    if (regions == 1) {
-      tets = solid_tets({*boundary, *boundary, features, cross}, resampled_boundary, field_sizes, options, r, progress,
-                        clock, inserted, boundary_smoothness, size_summary);
-    } else {
-      const Surface own = region_surface(*boundary, region);
-      const FeatureGraph own_features = detect_features(own, options.feature_angle);
-      const SurfaceCrossField own_cross = solve_cross_field(own, own_features);
-      tets = solid_tets({*boundary, own, own_features, own_cross}, resampled_boundary, field_sizes, options, r,
-                        progress, clock, inserted, boundary_smoothness, size_summary);
-    }
-    r.steiner_points += tets.steiner_points;
-    if (regions == 1)
-      all_tets = std::move(tets.mesh);
-    else
-      append_region(all_tets, tets.mesh, region);
-    give_back_freed_memory();
-  }
-  std::map<std::array<int, 3>, int> shared_triangles;  // of the faces solids share: inside the mesh
-  if (regions > 1) shared_triangles = drop_shared_faces(*boundary, all_tets), merge_stage_times(r.timings);
-  size_summary.write(r);
-  r.inserted_points = inserted.points.size();
+  VolumeTets volume = every_solid_tets({*boundary, *boundary, features, cross}, boundary == &resampled, field_sizes,
+                                       options, r, progress, clock);
+  TetMesh& all_tets = volume.tets;
+  const InsertedPoints& inserted = volume.inserted;
+  const std::map<Point, double>& boundary_smoothness = volume.boundary_smoothness;
 
   const std::string recombining = "recombining " + std::to_string(all_tets.tets.size()) + " tetrahedra";
   say(recombining);
@@ -479,7 +492,7 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   r.optimization = optimize_recombined(r.mesh, optimize, options.recombine, solids ? &outer : &surface);
   if (surface.exact) r.snap = snap_to_geometry(r.mesh, *surface.exact);
   // The faces two solids share, a group each as every other CAD face (after the moves: their vertices stay).
-  for (BoundaryFace f : faces_between_solids(r.mesh, shared_triangles)) {
+  for (BoundaryFace f : faces_between_solids(r.mesh, volume.shared_triangles)) {
     f.patch = group_of[static_cast<std::size_t>(f.patch)];
     r.mesh.boundary.push_back(f);
   }
