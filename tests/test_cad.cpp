@@ -9,6 +9,7 @@
 #include <BRepExtrema_DistShapeShape.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakeSphere.hxx>
 #include <BRepTools.hxx>
 #include <STEPControl_Reader.hxx>
 #include <STEPControl_Writer.hxx>
@@ -196,8 +197,8 @@ RegionMeasures measure_regions(const MixedMesh& m, const std::function<double(co
 }
 
 // Solids that share faces: one mesh, a region (volume group) each, conforming across the faces they share, which
-// stay on the model — two boxes side by side (a plane between them), and a cylinder inside a box (a curved face and
-// two discs between them). A solid's cells fill its own volume.
+// stay on the model — two boxes side by side (a plane between them), a cylinder inside a box (a curved face and two
+// discs between them), a sphere inside a box (one closed face). A solid's cells fill its own volume.
 TEST(Cad, SolidsSharingFacesMeshAsOneConformingMesh) {
   const std::string boxes = step_of_solids(
       {BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 1, 1, 1).Shape(), BRepPrimAPI_MakeBox(gp_Pnt(1, 0, 0), 1, 1, 1).Shape()},
@@ -280,6 +281,24 @@ TEST(Cad, SolidsSharingFacesMeshAsOneConformingMesh) {
   EXPECT_LT(measured.shared_area, shared);
   EXPECT_GT(measured.shared_area, 0.985 * shared);
   EXPECT_LT(measured.off_face, 1e-6) << "the shared faces' vertices on the model";
+
+  // A sphere inside a box: a shared face with no border at all.
+  const std::string ball = step_of_solids({BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 1, 1, 1).Shape(),
+                                           BRepPrimAPI_MakeSphere(gp_Pnt(0.5, 0.5, 0.5), 0.3).Shape()},
+                                          "box_sphere.step");
+  const MeshResult b = mesh(read_surface(ball), MeshOptions{});
+  EXPECT_TRUE(b.stats.valid() && b.stats.conforming());
+  EXPECT_NEAR(b.stats.volume, 1.0, 1e-9);
+  const RegionMeasures in_ball = measure_regions(b.mesh, [](const Point& p) {
+    return norm(p - Point{0.5, 0.5, 0.5}) - 0.3;
+  });
+  ASSERT_EQ(in_ball.volume.size(), 2u);
+  const double sphere = 4.0 / 3.0 * M_PI * 0.027;
+  const double inner = std::min(in_ball.volume.begin()->second, in_ball.volume.rbegin()->second);
+  EXPECT_LT(inner, sphere);
+  EXPECT_GT(inner, 0.95 * sphere);
+  EXPECT_LT(in_ball.off_face, 1e-6);
+  EXPECT_GT(in_ball.shared_area, 0.97 * 4 * M_PI * 0.09);
 }
 
 // The names of a .msh input's physical surfaces reach every output, --group merges and names groups, and Gmsh's own
