@@ -18,6 +18,8 @@
 #include <gp_Ax2.hxx>
 #include <gp_Pln.hxx>
 
+#include <tbb/global_control.h>
+
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -213,6 +215,14 @@ TEST(Cad, SolidsSharingFacesMeshAsOneConformingMesh) {
   const MeshResult r = mesh(s, MeshOptions{});
   EXPECT_TRUE(r.stats.valid() && r.stats.conforming());
   EXPECT_NEAR(r.stats.volume, 2.0, 1e-9);
+  {  // the same mesh on one thread
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    const MeshResult alone = mesh(s, MeshOptions{});
+    EXPECT_EQ(alone.mesh.points, r.mesh.points);
+    ASSERT_EQ(alone.mesh.cells.size(), r.mesh.cells.size());
+    for (std::size_t c = 0; c < r.mesh.cells.size(); ++c)
+      EXPECT_TRUE(alone.mesh.cells[c].v == r.mesh.cells[c].v && alone.mesh.cells[c].region == r.mesh.cells[c].region);
+  }
   EXPECT_GE(r.stats.hex_ratio_volume, 0.95);  // 99.8 % measured (docs/benchmarks.md)
   const RegionMeasures boxes_measured = measure_regions(r.mesh, [](const Point& p) { return p[0] - 1; });
   ASSERT_EQ(boxes_measured.volume.size(), 2u);
