@@ -176,6 +176,11 @@ std::string step_of_solids(const std::vector<TopoDS_Shape>& solids, const std::s
   return path;
 }
 
+std::size_t cells_of(const MixedMesh& m, int region) {
+  return static_cast<std::size_t>(
+      std::count_if(m.cells.begin(), m.cells.end(), [&](const Cell& c) { return c.region == region; }));
+}
+
 // Per region, the volume of its cells; and the area of the faces two regions share, with the largest distance of
 // their vertices from `on_face` (the shared face's equation, 0 on it).
 struct RegionMeasures {
@@ -251,8 +256,12 @@ TEST(Cad, SolidsSharingFacesMeshAsOneConformingMesh) {
   for (const auto& [group, area] : group_area) EXPECT_NEAR(area, 1.0, 1e-9) << "group " << group;
   // From the command line, read back by Gmsh: a volume group per solid, with its cells.
   const std::string msh = (temp_dir() / "two_boxes.msh").string();
-  const CommandResult c1 = run_hexdom("-q mesh " + boxes + " -o " + msh);
+  const CommandResult c1 = run_hexdom("mesh " + boxes + " -o " + msh);
   ASSERT_EQ(c1.code, 0) << c1.err;
+  EXPECT_NE(c1.out.find("solids: region_0 " + std::to_string(cells_of(r.mesh, 0)) + " cells, volume 1, region_1 " +
+                        std::to_string(cells_of(r.mesh, 1)) + " cells, volume 1\n"),
+            std::string::npos)
+      << c1.out;
   const CommandResult g = run_python(std::string(HEXDOM_SOURCE_DIR) + "/tests/gmsh_groups.py " + msh);
   ASSERT_EQ(g.code, 0) << g.out;
   EXPECT_NE(g.out.find("2 " + std::to_string(shared_group + 1) + " face_" + std::to_string(shared_group) + " "),

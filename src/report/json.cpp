@@ -130,16 +130,21 @@ ordered_json cad_json(const CadInfo& c) {
           {"vertices", c.vertices}, {"healing", c.healing}, {"volume", c.volume}};
 }
 
-// The boundary and volume groups as written: id (a .msh physical tag is id + 1), name, how many faces or cells.
+// The boundary and volume groups as written: id (a .msh physical tag is id + 1), name, how many faces or cells (and
+// the cells' volume, a solid's own when the part has several).
 ordered_json groups_json(const MixedMesh& mesh) {
   std::map<int, std::size_t> faces, cells;
+  std::map<int, double> cell_volume_of;
   for (const BoundaryFace& f : mesh.boundary) faces[f.patch]++;
-  for (const Cell& c : mesh.cells) cells[c.region]++;
+  for (const Cell& c : mesh.cells) cells[c.region]++, cell_volume_of[c.region] += cell_volume(mesh, c);
   ordered_json boundary = ordered_json::array(), volume = ordered_json::array();
   for (const auto& [id, n] : faces)
     boundary.push_back({{"id", id}, {"name", group_name(mesh.patch_names, id, "boundary")}, {"faces", n}});
   for (const auto& [id, n] : cells)
-    volume.push_back({{"id", id}, {"name", group_name(mesh.region_names, id, "region")}, {"cells", n}});
+    volume.push_back({{"id", id},
+                      {"name", group_name(mesh.region_names, id, "region")},
+                      {"cells", n},
+                      {"volume", cell_volume_of[id]}});
   return {{"boundary", boundary}, {"volume", volume}};
 }
 

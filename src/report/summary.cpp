@@ -1,7 +1,9 @@
 // The short human summaries the CLI prints, one per result.
 #include <cmath>
+#include <map>
 #include <sstream>
 
+#include "hexdom/quality.hpp"
 #include "hexdom/report.hpp"
 #include "report/internal.hpp"
 
@@ -91,6 +93,16 @@ std::string summary(const MeshResult& r, const std::string& output, bool verbose
   o << "wrote " << output;
   if (r.size > 0) o << " (size h = " << r.size << ")";
   o << "\n" << summary(r.stats);
+  // Several solids: each one's cells and volume.
+  std::map<int, std::pair<std::size_t, double>> solids;
+  for (const Cell& c : r.mesh.cells) solids[c.region].first++, solids[c.region].second += cell_volume(r.mesh, c);
+  if (solids.size() > 1) {
+    o << "solids:";
+    for (const auto& [region, counted] : solids)
+      o << (region == solids.begin()->first ? " " : ", ") << group_name(r.mesh.region_names, region, "region") << " "
+        << counted.first << " cells, volume " << counted.second;
+    o << "\n";
+  }
   if (verbose) {
     o << "boundary: " << boundary_outcome_name(r.boundary)
       << (r.resample_note.empty() ? "" : " (" + r.resample_note + ")") << "; thinnest wall "
