@@ -5,9 +5,11 @@
 
 #include <tbb/global_control.h>
 
+#include "cli_runner.hpp"
 #include "fixtures.hpp"
 #include "hexdom/error.hpp"
 #include "hexdom/io.hpp"
+#include "hexdom/quality.hpp"
 #include "hexdom/recombine.hpp"
 #include "hexdom/validate.hpp"
 #include "invariants.hpp"
@@ -273,6 +275,35 @@ TEST(Recombine, CellsStayInTheirRegion) {
       const double side = out.points[c.v[k]][0] - out.points[c.v[k]][1];
       EXPECT_TRUE(c.region == 1 ? side >= 0 : side <= 0) << "a cell of region " << c.region << " crosses x = y";
     }
+}
+
+// A tet mesh file with two volume groups (a .msh's physical volumes): `hexdom recombine` keeps them apart and keeps
+// their names — the same cells as the regions given in memory, the groups' volumes the two halves of the block.
+TEST(Recombine, AFilesVolumeGroupsStayApart) {
+  const TetMesh tets = lattice::six_tet_cubes(3);
+  MixedMesh in = to_mixed_mesh(tets);
+  for (Cell& c : in.cells) {
+    double side = 0;
+    for (int k = 0; k < 4; ++k) side += in.points[c.v[k]][0] - in.points[c.v[k]][1];
+    c.region = side > 0 ? 1 : 0;
+  }
+  in.region_names = {{0, "left"}, {1, "right"}};
+  const std::string dir = ::testing::TempDir(), file = dir + "two_groups.msh", out = dir + "two_groups_out.msh";
+  write_mesh(in, file);
+  const TetMesh read = tet_mesh_of(read_mesh(file), file);
+  ASSERT_EQ(read.region.size(), read.tets.size());
+  const CommandResult r = run_hexdom("-q recombine " + file + " -o " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const MixedMesh m = read_mesh(out);
+  EXPECT_EQ(count(m, CellType::hex), 18u);
+  EXPECT_EQ(count(m, CellType::prism), 18u);
+  EXPECT_EQ(m.region_names.at(0), "left");
+  EXPECT_EQ(m.region_names.at(1), "right");
+  std::map<int, double> volume;
+  for (const Cell& c : m.cells) volume[c.region] += cell_volume(m, c);
+  ASSERT_EQ(volume.size(), 2u);
+  EXPECT_NEAR(volume[0], 13.5, 1e-9);
+  EXPECT_NEAR(volume[1], 13.5, 1e-9);
 }
 
 // TetGen's refinement of the cube: with a low quality floor its tets give many overlapping candidates.

@@ -58,7 +58,8 @@ MixedMesh recombine(const TetMesh& tets, const RecombineOptions& options = {}, R
 // Checks a tet mesh for recombination; throws Error(invalid_geometry) with the counts when it is not usable.
 void require_valid_tet_mesh(const TetMesh& tets, const std::string& name);
 
-// The tets of a mixed mesh that holds only tets (as read from a file), with its boundary faces.
+// The tets of a mixed mesh that holds only tets (as read from a file), with its boundary faces and, when it has more
+// than one volume group (or one other than 0), each tet's group as its region: the recombination keeps them apart.
 TetMesh tet_mesh_of(const MixedMesh& mesh, const std::string& name);
 
 }  // namespace hexdom

@@ -73,7 +73,12 @@ TetMesh tet_mesh_of(const MixedMesh& m, const std::string& name) {
       continue;
     }
     t.tets.push_back({c.v[0], c.v[1], c.v[2], c.v[3]});
+    t.region.push_back(c.region);
   }
+  // The file's volume groups are the regions no cell may cross (one group: none).
+  if (std::all_of(t.region.begin(), t.region.end(), [&](int r) { return r == t.region.front(); }) &&
+      (t.region.empty() || t.region.front() == 0))
+    t.region.clear();
   if (other)
     throw Error(ExitCode::invalid_geometry, name + ": holds " + std::to_string(other) +
                                                 " cells that are not tetrahedra; recombine takes a tetrahedral mesh");
