@@ -273,3 +273,26 @@ TEST(Optimize, SliversFlatOnTheBoundaryArePeeledOff) {
 }
 
 }  // namespace
+
+// A tet flat to its own precision (four points of one square) between two tets below the square, split along one
+// diagonal, and two above, split along the other: the flips take it away, the five tets become four around the
+// segment between the apexes, all positive.
+TEST(Optimize, AFlatTetBetweenTwoDiagonalsIsFlippedAway) {
+  MixedMesh m;
+  m.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, -0.7}, {0.5, 0.5, 0.7}};
+  const std::vector<std::array<int, 4>> tets = {{0, 1, 2, 4}, {0, 2, 3, 4}, {0, 1, 3, 5}, {1, 2, 3, 5}, {0, 1, 2, 3}};
+  for (const auto& t : tets) {
+    Cell c;
+    std::copy(t.begin(), t.end(), c.v.begin());
+    const Point& a = m.points[c.v[0]];
+    if (det3(m.points[c.v[1]] - a, m.points[c.v[2]] - a, m.points[c.v[3]] - a) < 0) std::swap(c.v[1], c.v[2]);
+    m.cells.push_back(c);
+  }
+  const MeshStats before = compute_stats(m);
+  EXPECT_EQ(before.zero_volume_cells, 1u);
+  flip_tets(m, 0.3);
+  const MeshStats after = compute_stats(m);
+  EXPECT_TRUE(after.valid()) << after.zero_volume_cells << " zero-volume, " << after.inverted_cells << " inverted";
+  EXPECT_NEAR(after.volume, before.volume, 1e-12);
+  EXPECT_TRUE(after.conforming());
+}
