@@ -81,4 +81,16 @@ FaceMatching match_faces(const std::vector<Cell>& cells) {
   return m;
 }
 
+std::vector<CellFace> faces_between_regions(const std::vector<Cell>& cells) {
+  std::vector<CellFace> out;
+  if (std::all_of(cells.begin(), cells.end(), [&](const Cell& c) { return c.region == cells[0].region; })) return out;
+  const std::vector<CellFace> faces = collect_faces(cells);
+  for (std::size_t i = 0; i + 1 < faces.size(); ++i) {
+    const CellFace &a = faces[i], &b = faces[i + 1];
+    if (a.key == b.key && cells[a.cell].region != cells[b.cell].region)
+      out.push_back(cells[a.cell].region < cells[b.cell].region ? a : b);
+  }
+  return out;
+}
+
 }  // namespace hexdom

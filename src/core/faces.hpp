@@ -27,4 +27,8 @@ struct FaceMatching {
 };
 FaceMatching match_faces(const std::vector<Cell>& cells);
 
+// The faces two cells of different regions share (a part of several solids), each once, as the cell of the lower
+// region orients it (outward from that cell). None when every cell is in one region.
+std::vector<CellFace> faces_between_regions(const std::vector<Cell>& cells);
+
 }  // namespace hexdom

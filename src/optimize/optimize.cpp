@@ -72,11 +72,8 @@ constexpr double smooth_degrees = 30.0;
 
 // The vertices of the faces two solids share stay: moved, they would take the face off the model.
 void pin_shared_faces(const MixedMesh& m, std::vector<Mobility>& mob) {
-  if (std::all_of(m.cells.begin(), m.cells.end(), [&](const Cell& c) { return c.region == m.cells[0].region; })) return;
-  const std::vector<CellFace> all = collect_faces(m.cells);
-  for (std::size_t i = 0; i + 1 < all.size(); ++i)
-    if (all[i].key == all[i + 1].key && m.cells[all[i].cell].region != m.cells[all[i + 1].cell].region)
-      for (int k = 0; k < all[i].size; ++k) mob[all[i].nodes[k]] = Mobility::fixed;
+  for (const CellFace& f : faces_between_regions(m.cells))
+    for (int k = 0; k < f.size; ++k) mob[f.nodes[k]] = Mobility::fixed;
 }
 
 // What each vertex may do. Inside: on no face that only one cell has (found from the cells, not from `m.boundary`,

@@ -76,11 +76,7 @@ std::vector<BoundaryFace> faces_between_solids(const MixedMesh& mesh, const std:
     const auto it = shared.find(key);
     return it == shared.end() ? -1 : it->second;
   };
-  const std::vector<CellFace> faces = collect_faces(mesh.cells);
-  for (std::size_t i = 0; i + 1 < faces.size(); ++i) {
-    const CellFace &a = faces[i], &b = faces[i + 1];
-    if (a.key != b.key || mesh.cells[a.cell].region == mesh.cells[b.cell].region) continue;
-    const CellFace& f = mesh.cells[a.cell].region < mesh.cells[b.cell].region ? a : b;
+  for (const CellFace& f : faces_between_regions(mesh.cells)) {
     const auto& v = f.nodes;
     int p = patch_of(v[0], v[1], v[2]);
     if (p < 0 && f.size == 4) p = patch_of(v[0], v[1], v[3]);
