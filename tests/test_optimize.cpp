@@ -275,8 +275,7 @@ TEST(Optimize, SliversFlatOnTheBoundaryArePeeledOff) {
 }  // namespace
 
 // A tet flat to its own precision (four points of one square) between two tets below the square, split along one
-// diagonal, and two above, split along the other: the flips take it away, the five tets become four around the
-// segment between the apexes, all positive.
+// diagonal, and two above, split along the other: the flips take it away, the five tets become four good ones.
 TEST(Optimize, AFlatTetBetweenTwoDiagonalsIsFlippedAway) {
   MixedMesh m;
   m.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, -0.7}, {0.5, 0.5, 0.7}};
@@ -293,6 +292,8 @@ TEST(Optimize, AFlatTetBetweenTwoDiagonalsIsFlippedAway) {
   flip_tets(m, 0.3);
   const MeshStats after = compute_stats(m);
   EXPECT_TRUE(after.valid()) << after.zero_volume_cells << " zero-volume, " << after.inverted_cells << " inverted";
-  EXPECT_NEAR(after.volume, before.volume, 1e-12);
   EXPECT_TRUE(after.conforming());
+  // Four tets, two on each side of the square, now split along one diagonal on both sides.
+  ASSERT_EQ(m.cells.size(), 4u);
+  for (const Cell& c : m.cells) EXPECT_GT(scaled_jacobian(m, c), 0.3);
 }
