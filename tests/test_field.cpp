@@ -112,32 +112,37 @@ TEST(FrameField, UnitCubeIsAxisAligned) {
   }
 }
 
-// Away from the caps, every frame has an axis along the cylinder's; near the wall another one is radial. (Inside,
-// the field has singular lines parallel to the axis, as a 4-symmetric field that is radial on the wall must.)
+// Away from the caps, every frame has an axis along the cylinder's. Grown from the whole boundary, near the wall
+// another one is radial (inside, the field then has singular lines parallel to the axis, as a 4-symmetric field
+// that is radial on the wall must); grown from the flat caps by default, the interior takes the caps' frames.
 TEST(FrameField, CylinderFollowsAxisAndRadius) {
   Surface s = fixtures::cylinder(64, 16);
   ASSERT_TRUE(check_surface(s).valid());
-  const Field f = field_of(s, 0.15);
-  EXPECT_EQ(f.features.curves.size(), 2u);  // the two rims
-  int near_wall = 0, all = 0;
-  for (std::size_t v = 0; v < f.field.frame.size(); ++v) {
-    const Point& p = f.field.mesh.points[v];
-    const double r = std::hypot(p[0], p[1]);
-    if (p[2] < 0.4 || p[2] > 1.6 || r < 1e-9) continue;
-    const Vec3 radial{p[0] / r, p[1] / r, 0};
-    double best_axis = 0, best_radial = 0;
-    for (const Vec3& a : axes(f.field.frame[v])) {
-      best_axis = std::max(best_axis, std::fabs(a[2]));
-      best_radial = std::max(best_radial, std::fabs(dot(a, radial)));
+  for (FrameInit init : {FrameInit::smoothest, FrameInit::flat}) {
+    FrameFieldOptions o;
+    o.init = init;
+    const Field f = field_of(s, 0.15, o);
+    EXPECT_EQ(f.features.curves.size(), 2u);  // the two rims
+    int near_wall = 0, all = 0;
+    for (std::size_t v = 0; v < f.field.frame.size(); ++v) {
+      const Point& p = f.field.mesh.points[v];
+      const double r = std::hypot(p[0], p[1]);
+      if (p[2] < 0.4 || p[2] > 1.6 || r < 1e-9) continue;
+      const Vec3 radial{p[0] / r, p[1] / r, 0};
+      double best_axis = 0, best_radial = 0;
+      for (const Vec3& a : axes(f.field.frame[v])) {
+        best_axis = std::max(best_axis, std::fabs(a[2]));
+        best_radial = std::max(best_radial, std::fabs(dot(a, radial)));
+      }
+      EXPECT_GT(best_axis, std::cos(1 * pi / 180)) << "node at r = " << r << ", z = " << p[2];
+      ++all;
+      if (r < 0.85 || init != FrameInit::smoothest) continue;
+      EXPECT_GT(best_radial, std::cos(10 * pi / 180)) << "node at r = " << r << ", z = " << p[2];
+      ++near_wall;
     }
-    EXPECT_GT(best_axis, std::cos(1 * pi / 180)) << "node at r = " << r << ", z = " << p[2];
-    ++all;
-    if (r < 0.85) continue;
-    EXPECT_GT(best_radial, std::cos(10 * pi / 180)) << "node at r = " << r << ", z = " << p[2];
-    ++near_wall;
+    EXPECT_GT(all, 200);
+    if (init == FrameInit::smoothest) EXPECT_GT(near_wall, 100);
   }
-  EXPECT_GT(all, 200);
-  EXPECT_GT(near_wall, 100);
 }
 
 TEST(FrameField, SmoothingLowersTheEnergyAndIsDeterministic) {
@@ -226,35 +231,73 @@ TEST(FrameField, CubeHemisphereIsRoughUnderTheRim) {
   EXPECT_GT(far_sum / far, 0.98);
 }
 
+// Of the interior nodes where `chosen` holds (counted in `n`), the share whose frame is within 10 degrees of the axes.
+template <class Chosen>
+double share_along_the_axes(const Field& f, int& n, const Chosen& chosen) {
+  int good = 0;
+  n = 0;
+  for (std::size_t v = 0; v < f.field.frame.size(); ++v) {
+    if (f.field.boundary[v] || !chosen(f.field.mesh.points[v])) continue;
+    ++n;
+    good += axis_aligned(f.field.frame[v], 1 - std::cos(10 * pi / 180));
+  }
+  return n ? static_cast<double>(good) / n : 0.0;
+}
+
 // The paper's Fig. 7 text: "the cross field in the center of the half-sphere and in the cube is clearly not affected
 // by the surrounding boundaries". Growing the interior from the smoothest boundary first gives that; starting from
 // the nearest boundary node leaves the half-sphere's radial frames inside it. Measured: interior nodes of the
 // half-sphere (z > 1.05, 0.15 to 0.4 from its centre) whose frame is within 10 degrees of the cube's axes.
 TEST(FrameField, HalfSphereCentreFollowsTheCube) {
   const Surface s = read_valid_surface(fixtures::data("paper/cube_hemisphere_h0.05.stl"));
-  double aligned[2] = {0, 0};
+  double aligned[3] = {0, 0, 0};
   int count = 0;
-  for (FrameInit init : {FrameInit::smoothest, FrameInit::nearest}) {
+  for (FrameInit init : {FrameInit::smoothest, FrameInit::nearest, FrameInit::flat}) {
     FrameFieldOptions o;
     o.init = init;
-    const Field f = field_of(s, 0.05, o);
-    int n = 0, good = 0;
-    for (std::size_t v = 0; v < f.field.frame.size(); ++v) {
-      const Point& p = f.field.mesh.points[v];
+    aligned[static_cast<int>(init)] = share_along_the_axes(field_of(s, 0.05, o), count, [](const Point& p) {
       const double r = std::hypot(p[0] - 0.5, p[1] - 0.5, p[2] - 1.0);
-      if (f.field.boundary[v] || p[2] < 1.05 || r < 0.15 || r > 0.4) continue;
-      ++n;
-      good += axis_aligned(f.field.frame[v], 1 - std::cos(10 * pi / 180));
-    }
-    ASSERT_GT(n, 30);
-    aligned[init == FrameInit::nearest] = static_cast<double>(good) / n;
-    count = n;
+      return p[2] >= 1.05 && r >= 0.15 && r <= 0.4;
+    });
+    ASSERT_GT(count, 30);
   }
+  const double smoothest = aligned[static_cast<int>(FrameInit::smoothest)],
+               nearest = aligned[static_cast<int>(FrameInit::nearest)],
+               flat = aligned[static_cast<int>(FrameInit::flat)];
   std::printf(
-      "half-sphere inside (%d nodes) cube-aligned: %.0f %% grown from the smoothest, %.0f %% from the nearest\n", count,
-      100 * aligned[0], 100 * aligned[1]);
-  EXPECT_GE(aligned[0], 0.8);
-  EXPECT_LT(aligned[1], aligned[0] - 0.3);
+      "half-sphere inside (%d nodes) cube-aligned: %.0f %% grown from the smoothest, %.0f %% from the flat faces, "
+      "%.0f %% from the nearest\n",
+      count, 100 * smoothest, 100 * flat, 100 * nearest);
+  EXPECT_GE(smoothest, 0.8);
+  EXPECT_GE(flat, 0.8);
+  EXPECT_LT(nearest, smoothest - 0.3);
+}
+
+// A solid with no flat face (an ellipsoid, semi-axes 2, 1 and 0.7): grown from its curved boundary the interior
+// is a patchwork of the boundary's frames, whose seams no hexahedron crosses; with no flat region to grow from, the
+// default takes the solid's principal axes inside, one frame along its length. Measured on the nodes well inside:
+// the share within 10 degrees of the ellipsoid's axes.
+TEST(FrameField, ASolidWithNoFlatFaceTakesItsPrincipalAxesInside) {
+  Surface ellipsoid = fixtures::icosphere(4);
+  for (Point& p : ellipsoid.points) p = Point{2 * p[0], p[1], 0.7 * p[2]};
+  const double h = 0.2;
+  double aligned[3] = {0, 0, 0};
+  int count = 0;
+  for (FrameInit init : {FrameInit::smoothest, FrameInit::flat}) {
+    FrameFieldOptions o;
+    o.init = init;
+    aligned[static_cast<int>(init)] = share_along_the_axes(field_of(ellipsoid, h, o), count, [](const Point& p) {
+      // Inside the ellipsoid shrunk to 0.63 of its size: 1.3 h deep across its thinnest axis, more elsewhere.
+      return 1 - std::pow(p[0] / 2, 2) - std::pow(p[1], 2) - std::pow(p[2] / 0.7, 2) >= 0.6;
+    });
+    ASSERT_GT(count, 20);
+  }
+  const double smoothest = aligned[static_cast<int>(FrameInit::smoothest)],
+               flat = aligned[static_cast<int>(FrameInit::flat)];
+  std::printf("ellipsoid inside (%d nodes) along its axes: %.0f %% grown from the boundary, %.0f %% by default\n",
+              count, 100 * smoothest, 100 * flat);
+  EXPECT_GE(flat, 0.9);
+  EXPECT_LT(smoothest, 0.5);
 }
 
 }  // namespace

@@ -279,3 +279,27 @@ TEST(SizeField, CurvatureRefinesASphere) {
 }
 
 }  // namespace
+
+namespace {
+
+// A sphere of radius 1 at h = 0.2 (no flat face): grown from its curved boundary, the interior frames are a
+// patchwork of the boundary's, and hexahedra stop at every seam; from the solid's principal axes (the default when
+// there is no flat region) the interior is one lattice.
+TEST(Pipeline, ASphereIsOneLatticeInside) {
+  const Surface sphere = fixtures::icosphere(4);
+  MeshOptions o;
+  o.size = 0.2;
+  const MeshResult by_default = mesh(sphere, o);
+  o.frames.init = FrameInit::smoothest;
+  const MeshResult grown = mesh(sphere, o);
+  std::printf("sphere at h = 0.2: %.1f %% hexahedra by volume (%zu cells), grown from the boundary %.1f %% (%zu)\n",
+              100 * by_default.stats.hex_ratio_volume, by_default.stats.cells, 100 * grown.stats.hex_ratio_volume,
+              grown.stats.cells);
+  EXPECT_TRUE(by_default.stats.valid() && by_default.stats.conforming());
+  EXPECT_GE(by_default.stats.hex_ratio_volume, 0.5);
+  EXPECT_GE(by_default.stats.hex_ratio_volume, grown.stats.hex_ratio_volume + 0.1);
+  EXPECT_LE(by_default.stats.cells_below_0_1(), by_default.stats.cells / 200);  // the quality floor of the real parts
+  EXPECT_GE(by_default.stats.worst_quality(), 0.02);
+}
+
+}  // namespace

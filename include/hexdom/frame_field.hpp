@@ -21,8 +21,9 @@ enum class SmoothnessEstimator {
 
 // How interior frames start before smoothing.
 enum class FrameInit {
-  nearest,   // the nearest boundary node's frame (the paper's section 3.2)
-  smoothest  // grown from the boundary, the smoothest boundary regions first (docs/algorithms.md)
+  nearest,    // the nearest boundary node's frame (the paper's section 3.2)
+  smoothest,  // grown from the boundary, the smoothest boundary regions first (docs/algorithms.md)
+  flat        // grown so from the flat regions of the boundary only; with none, the solid's principal axes
 };
 
 struct FrameFieldOptions {
@@ -39,8 +40,13 @@ struct FrameFieldOptions {
   double smooth_threshold = 0.85;  // neighbours at least this smooth get weight 1 ...
   double low_weight = 1e-3;        // ... the others this (Gmsh's values)
   SmoothnessEstimator estimator = SmoothnessEstimator::minimal_rotation;
-  FrameInit init = FrameInit::smoothest;
+  FrameInit init = FrameInit::flat;
   double init_bin = 0.05;  // smoothest: boundary smoothness compared in steps of this, then distance decides
+  double flat_bin = 0.1;   // flat: the same, the top step [0.9, 1] one
+  // flat: a boundary node is on a flat region where the normal turns by less than this over one cell (radians;
+  // 0.05: a sphere of radius 20 h is flat, one of 10 h is not), in a region of at least this many such nodes.
+  double flat_turn = 0.05;
+  int flat_region_nodes = 30;
   // Per surface vertex: the target spacing there (boundary_spacing of a resampled boundary). Interior nodes take the
   // size of the boundary node their frame came from. Empty: `size` everywhere.
   std::vector<double> boundary_size;

@@ -43,11 +43,13 @@ void add_msh_options(CLI::App* sub, MeshArgs& a) {
 }
 
 void add_frame_init_option(CLI::App* sub, hexdom::FrameFieldOptions& o) {
-  const std::map<std::string, hexdom::FrameInit> inits{{"smoothest", hexdom::FrameInit::smoothest},
+  const std::map<std::string, hexdom::FrameInit> inits{{"flat", hexdom::FrameInit::flat},
+                                                       {"smoothest", hexdom::FrameInit::smoothest},
                                                        {"nearest", hexdom::FrameInit::nearest}};
   sub->add_option("--frame-init", o.init,
-                  "Interior frames before smoothing: smoothest (grown from the smoothest boundary first, default) | "
-                  "nearest (the nearest boundary node's, the paper)")
+                  "Interior frames before smoothing: flat (grown from the flat boundary regions, the smoothest first; "
+                  "the solid's principal axes if none; default) | smoothest (grown from the whole boundary, the "
+                  "smoothest first) | nearest (the nearest boundary node's, the paper)")
       ->transform(CLI::CheckedTransformer(inits));
 }
 

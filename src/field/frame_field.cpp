@@ -8,6 +8,8 @@
 #include <queue>
 #include <tuple>
 
+#include <Eigen/Dense>
+
 #include "core/nearest.hpp"
 #include "hexdom/error.hpp"
 #include "hexdom/size_field.hpp"
@@ -94,21 +96,19 @@ void build_adjacency(FrameField& f) {
   f.stats.colours = colours;
 }
 
-// The smoothest-first initialisation: a Dijkstra growth over the background mesh's edges from every boundary node,
-// ordered first by the source's smoothness (in bins of `bin`, highest first), then by path length. Each interior
-// node takes the frame of the node it was reached from. Where the nearest-node start lets every boundary patch claim
-// the volume next to it (so a curved patch's radial frames fill a half-sphere), this lets the smooth regions claim
-// the volume first and leaves the rough patches a thin layer, which the smoothing then blends.
-void grow_from_smoothest(FrameField& f, const std::vector<double>& source_smoothness, double bin) {
+// The smoothest-first initialisation: a Dijkstra growth over the background mesh's edges from the boundary nodes
+// with a level (the bin of their smoothness; -1: not a source), the highest level first, then by path length. Each
+// interior node takes the frame (and with `carry_size` the size) of the node it was reached from. Where the
+// nearest-node start lets every boundary patch claim the volume next to it (so a curved patch's radial frames fill a
+// half-sphere), this lets the smooth regions claim the volume first and leaves the rough patches a thin layer, which
+// the smoothing then blends.
+void grow_from_smoothest(FrameField& f, std::vector<int> level, bool carry_size) {
   const int n = static_cast<int>(f.frame.size());
-  std::vector<int> level(n, -1);  // the source's smoothness bin, higher is better
   std::vector<double> dist(n, HUGE_VAL);
   using Key = std::tuple<int, double, int>;  // (-level, distance, node): the smallest pops first
   std::priority_queue<Key, std::vector<Key>, std::greater<>> queue;
-  const int bins = static_cast<int>(std::ceil(1.0 / bin));
   for (int v = 0; v < n; ++v)
-    if (f.boundary[v]) {
-      level[v] = std::clamp(static_cast<int>(source_smoothness[v] / bin), 0, bins);
+    if (level[v] >= 0) {
       dist[v] = 0;
       queue.emplace(-level[v], 0.0, v);
     }
@@ -126,11 +126,63 @@ void grow_from_smoothest(FrameField& f, const std::vector<double>& source_smooth
         level[w] = -neg_level;
         dist[w] = dw;
         f.frame[w] = f.frame[v];
-        f.size[w] = f.size[v];
+        if (carry_size) f.size[w] = f.size[v];
         queue.emplace(neg_level, dw, w);
       }
     }
   }
+}
+
+// The boundary nodes on flat regions: where the surface's normal turns by less than `turn` radians over one cell
+// (its curvature times the node's size), in connected regions (over the background mesh's edges) of at least
+// `min_nodes` such nodes — a face, not a scan's flat speck.
+std::vector<char> flat_boundary_nodes(const FrameField& f, const std::vector<double>& curvature, double turn,
+                                      int min_nodes) {
+  const std::size_t n = f.frame.size();
+  std::vector<char> flat(n, 0), seen(n, 0);
+  for (std::size_t v = 0; v < n; ++v) flat[v] = f.boundary[v] && curvature[v] * f.size[v] < turn;
+  std::vector<int> region, stack;
+  for (std::size_t v = 0; v < n; ++v) {
+    if (!flat[v] || seen[v]) continue;
+    region.clear();
+    stack.assign(1, static_cast<int>(v));
+    seen[v] = 1;
+    while (!stack.empty()) {
+      const int x = stack.back();
+      stack.pop_back();
+      region.push_back(x);
+      for (int k = f.offset[x]; k < f.offset[x + 1]; ++k) {
+        const int w = f.neighbours[k];
+        if (flat[w] && !seen[w]) seen[w] = 1, stack.push_back(w);
+      }
+    }
+    if (static_cast<int>(region.size()) < min_nodes)
+      for (int x : region) flat[x] = 0;
+  }
+  return flat;
+}
+
+// The principal axes of the mesh's volume (the eigenvectors of its second moments about the centroid): the frame of
+// a solid with no flat face, along its length.
+Quaternion principal_axes(const TetMesh& m) {
+  Eigen::Matrix3d moments = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();
+  double volume = 0;
+  for (const Tet& t : m.tets) {
+    const Point &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]], &d = m.points[t[3]];
+    const double v = std::abs(dot(b - a, cross(c - a, d - a))) / 6;
+    const Point g = 0.25 * (a + b + c + d);
+    const Eigen::Vector3d x(g[0], g[1], g[2]);
+    first += v * x;
+    moments += v * x * x.transpose();
+    volume += v;
+  }
+  if (!(volume > 0)) return {};
+  const Eigen::Vector3d mean = first / volume;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(moments / volume - mean * mean.transpose());
+  const Eigen::Matrix3d e = eigen.eigenvectors();
+  const Vec3 u{e(0, 2), e(1, 2), e(2, 2)}, w{e(0, 1), e(1, 1), e(2, 1)};
+  return from_axes(u, w, cross(u, w));
 }
 
 // Renumbers the nodes along a Morton (Z-order) curve: neighbours in space become neighbours in memory, so a sweep's
@@ -230,7 +282,32 @@ FrameField build_frame_field(const Surface& surface, const FeatureGraph& feature
     std::vector<double> source(n, 0.0);
     for (std::size_t v = 0; v < n; ++v)
       if (surface_of[v] >= 0) source[v] = cross.smoothness[surface_of[v]];
-    grow_from_smoothest(f, source, o.init_bin);
+    // Levels: smoothness in bins of init_bin, 1 a bin of its own (a face whose cross field is exactly uniform).
+    std::vector<int> level(n, -1);
+    for (std::size_t v = 0; v < n; ++v)
+      if (f.boundary[v]) level[v] = static_cast<int>(source[v] / o.init_bin);
+    grow_from_smoothest(f, level, true);
+    if (o.init == FrameInit::flat) {
+      // The frames again, grown from the flat regions only (the sizes stay those of the nearest boundary); with no
+      // flat region, the solid's principal axes everywhere inside.
+      const std::vector<double> on_surface_curvature = vertex_curvature(surface, features);
+      std::vector<double> curvature(n, 0.0);
+      for (std::size_t v = 0; v < n; ++v)
+        if (surface_of[v] >= 0) curvature[v] = on_surface_curvature[surface_of[v]];
+      const std::vector<char> flat = flat_boundary_nodes(f, curvature, o.flat_turn, o.flat_region_nodes);
+      if (std::find(flat.begin(), flat.end(), 1) != flat.end()) {
+        // Levels in bins of flat_bin, 1 in the top one: the flat faces are all good sources, the smoothness only
+        // ranks them coarsely (a few nodes of a uniform cross field would otherwise claim the whole solid).
+        const int top = static_cast<int>(std::ceil(1.0 / o.flat_bin)) - 1;
+        for (std::size_t v = 0; v < n; ++v)
+          level[v] = flat[v] ? std::min(static_cast<int>(source[v] / o.flat_bin), top) : -1;
+        grow_from_smoothest(f, level, true);
+      } else {
+        const Quaternion axes = principal_axes(f.mesh);
+        for (std::size_t v = 0; v < n; ++v)
+          if (!f.boundary[v]) f.frame[v] = axes;
+      }
+    }
   }
   // A boundary finer than h in places (remeshed finer there): the interior takes h, graded down to the boundary's
   // sizes, instead of the size of the boundary node its frame grew from.

@@ -16,6 +16,9 @@ inline std::string format(const char* fmt, double v) {
 }
 
 inline const char* insertion_name(Insertion i) { return i == Insertion::smooth ? "smooth" : "frontal"; }
+inline const char* frame_init_name(FrameInit i) {
+  return i == FrameInit::flat ? "flat" : i == FrameInit::smoothest ? "smoothest" : "nearest";
+}
 
 // A table of strings as text (aligned columns), markdown or CSV: `head` its header, `align` a letter per column, l
 // (left) or r (right). (JSON tables are built by their callers.)

@@ -18,6 +18,7 @@ namespace hexdom {
 namespace {
 
 using report_detail::format;
+using report_detail::frame_init_name;
 using report_detail::insertion_name;
 using report_detail::render_table;
 
@@ -180,7 +181,7 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
                   {"exclusion", exclusion_of(o.insertion)},
                   {"smooth_iterations", o.frames.iterations},
                   {"seed", o.insertion.seed},
-                  {"frame_init", o.frames.init == FrameInit::smoothest ? "smoothest" : "nearest"},
+                  {"frame_init", frame_init_name(o.frames.init)},
                   {"surface", o.boundary == BoundaryMode::resample ? "resample"
                               : o.boundary == BoundaryMode::remesh ? "remesh"
                                                                    : "keep"},
@@ -244,7 +245,7 @@ std::string to_json(const FieldResult& r, const std::string& input, const FieldO
   j["options"] = {{"size", r.field.size.empty() ? 0.0 : r.field.size[0]},
                   {"smooth_iterations", o.frames.iterations},
                   {"estimator", o.frames.estimator == SmoothnessEstimator::paper ? "paper" : "minimal-rotation"},
-                  {"frame_init", o.frames.init == FrameInit::nearest ? "nearest" : "smoothest"},
+                  {"frame_init", frame_init_name(o.frames.init)},
                   {"feature_angle", o.feature_angle}};
   j["surface"] = {{"vertices", r.surface.points.size()},
                   {"triangles", r.surface.triangles.size()},
