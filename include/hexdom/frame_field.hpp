@@ -23,7 +23,7 @@ enum class SmoothnessEstimator {
 enum class FrameInit {
   nearest,    // the nearest boundary node's frame (the paper's section 3.2)
   smoothest,  // grown from the boundary, the smoothest boundary regions first (docs/algorithms.md)
-  flat        // grown so from the flat regions of the boundary only; with none, the solid's principal axes
+  flat        // grown so from the flat regions of the boundary only (frames and sizes); with none, the principal axes
 };
 
 struct FrameFieldOptions {

@@ -288,8 +288,9 @@ FrameField build_frame_field(const Surface& surface, const FeatureGraph& feature
       if (f.boundary[v]) level[v] = static_cast<int>(source[v] / o.init_bin);
     grow_from_smoothest(f, level, true);
     if (o.init == FrameInit::flat) {
-      // The frames again, grown from the flat regions only (the sizes stay those of the nearest boundary); with no
-      // flat region, the solid's principal axes everywhere inside.
+      // The frames and sizes again, grown from the flat regions only (a lattice steps by the spacing of the face it
+      // is aligned with); with no flat region, the solid's principal axes everywhere inside and the sizes grown
+      // from the whole boundary.
       const std::vector<double> on_surface_curvature = vertex_curvature(surface, features);
       std::vector<double> curvature(n, 0.0);
       for (std::size_t v = 0; v < n; ++v)
