@@ -44,9 +44,10 @@ struct FrameFieldOptions {
   double init_bin = 0.05;  // smoothest: boundary smoothness compared in steps of this, then distance decides
   double flat_bin = 0.1;   // flat: the same, the top step [0.9, 1] one
   // flat: a boundary node is on a flat region where the normal turns by less than this over one cell (radians;
-  // 0.05: a sphere of radius 20 h is flat, one of 10 h is not), in a region of at least this many such nodes.
+  // 0.05: a sphere of radius 20 h is flat, one of 10 h is not), in a region of at least this many such nodes (a
+  // face some 10 cells across).
   double flat_turn = 0.05;
-  int flat_region_nodes = 30;
+  int flat_region_nodes = 100;
   // Per surface vertex: the target spacing there (boundary_spacing of a resampled boundary). Interior nodes take the
   // size of the boundary node their frame came from. Empty: `size` everywhere.
   std::vector<double> boundary_size;
