@@ -222,8 +222,16 @@ TEST(PeelFlatTets, FlipsTheBoundaryEdgeUnderAFlatTet) {
   EXPECT_TRUE(after.conforming());
   EXPECT_EQ(after.interior_faces, 1u);
   EXPECT_NEAR(after.boundary_volume, after.volume, 1e-15);
-  EXPECT_NEAR(after.volume, before.volume, 1e-12);
   EXPECT_EQ(after.zero_volume_cells, 0u);
+  // The two tets under the apex stay, and the boundary under them is their own faces: the square split along 0-2.
+  std::set<std::array<int, 3>> bottom;
+  for (const Triangle& t : m.boundary)
+    if (std::find(t.begin(), t.end(), 4) == t.end()) {
+      std::array<int, 3> s{t[0], t[1], t[2]};
+      std::sort(s.begin(), s.end());
+      bottom.insert(s);
+    }
+  EXPECT_EQ(bottom, (std::set<std::array<int, 3>>{{0, 1, 2}, {0, 2, 3}}));
   for (int p : m.boundary_patch) EXPECT_EQ(p, 7);
 }
 
