@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 
 #include "core/nearest.hpp"
+#include "core/topology.hpp"
 #include "hexdom/error.hpp"
 #include "hexdom/size_field.hpp"
 #include "hexdom/tetrahedralize.hpp"
@@ -139,26 +140,18 @@ void grow_from_smoothest(FrameField& f, std::vector<int> level, bool carry_size)
 std::vector<char> flat_boundary_nodes(const FrameField& f, const std::vector<double>& curvature, double turn,
                                       int min_nodes) {
   const std::size_t n = f.frame.size();
-  std::vector<char> flat(n, 0), seen(n, 0);
+  std::vector<char> flat(n, 0);
   for (std::size_t v = 0; v < n; ++v) flat[v] = f.boundary[v] && curvature[v] * f.size[v] < turn;
-  std::vector<int> region, stack;
-  for (std::size_t v = 0; v < n; ++v) {
-    if (!flat[v] || seen[v]) continue;
-    region.clear();
-    stack.assign(1, static_cast<int>(v));
-    seen[v] = 1;
-    while (!stack.empty()) {
-      const int x = stack.back();
-      stack.pop_back();
-      region.push_back(x);
-      for (int k = f.offset[x]; k < f.offset[x + 1]; ++k) {
-        const int w = f.neighbours[k];
-        if (flat[w] && !seen[w]) seen[w] = 1, stack.push_back(w);
-      }
-    }
-    if (static_cast<int>(region.size()) < min_nodes)
-      for (int x : region) flat[x] = 0;
-  }
+  UnionFind regions(n);
+  for (std::size_t v = 0; v < n; ++v)
+    if (flat[v])
+      for (int k = f.offset[v]; k < f.offset[v + 1]; ++k)
+        if (flat[f.neighbours[k]]) regions.unite(static_cast<int>(v), f.neighbours[k]);
+  std::vector<int> nodes(n, 0);
+  for (std::size_t v = 0; v < n; ++v)
+    if (flat[v]) ++nodes[regions.find(static_cast<int>(v))];
+  for (std::size_t v = 0; v < n; ++v)
+    if (flat[v] && nodes[regions.find(static_cast<int>(v))] < min_nodes) flat[v] = 0;
   return flat;
 }
 
