@@ -193,43 +193,59 @@ bool Closer::try_remesh(std::vector<const OpenQuad*>& quads, Cavity& cav, std::v
   return false;
 }
 
-double Closer::cone(const StarSite& site, const std::map<Key3, Face>& fs, int apex, std::vector<Cell>* cells,
-                    std::vector<int>* grow, double floor, double stop_at) {
-  const bool evaluating = cells == nullptr && grow == nullptr;
-  double worst = 1.0;
+Closer::StarBase Closer::star_base(const StarSite& site, const std::map<Key3, Face>& fs) const {
+  StarBase base;
   std::vector<char> quad_done(site.quads.size(), 0);
   for (const auto& [k, e] : fs) {
     if (e.count != 1) continue;
-    const auto qi = site.quad_of.find(k);
-    if (qi == site.quad_of.end() && std::find(k.begin(), k.end(), apex) != k.end()) continue;
-    Cell cell;
-    if (qi != site.quad_of.end()) {
+    StarBase::Entry entry{Cell{}, k, e.tet};
+    Cell& cell = entry.cell;
+    if (const auto qi = site.quad_of.find(k); qi != site.quad_of.end()) {
       const auto idx =
           static_cast<std::size_t>(std::find(site.quads.begin(), site.quads.end(), qi->second) - site.quads.begin());
       if (quad_done[idx]) continue;  // its other triangle made the pyramid already
       quad_done[idx] = 1;
       cell.type = CellType::pyramid;
       std::copy(qi->second->v.begin(), qi->second->v.end(), cell.v.begin());
-      cell.v[4] = apex;
     } else {
       cell.type = CellType::tet;
-      cell.v = {e.v[0], e.v[1], e.v[2], apex, -1, -1, -1, -1};
+      cell.v = {e.v[0], e.v[1], e.v[2], -1, -1, -1, -1, -1};
     }
     cell.region = region_of(site.cavity);
+    base.entries.push_back(entry);
+  }
+  // Every quad must have both its triangles on the cavity's boundary.
+  for (char done : quad_done) base.every_quad = base.every_quad && done;
+  return base;
+}
+
+double Closer::cone(const StarSite& site, const StarBase& base, int apex, std::vector<Cell>* cells,
+                    std::vector<int>* grow, double floor, double stop_at, std::size_t* hot) {
+  const bool evaluating = cells == nullptr && grow == nullptr;
+  const std::size_t n = base.entries.size();
+  const std::size_t first = evaluating && hot && *hot < n ? *hot : 0;
+  double worst = 1.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t at = first + i < n ? first + i : first + i - n;
+    const StarBase::Entry& entry = base.entries[at];
+    const bool on_quad = entry.cell.type == CellType::pyramid;
+    if (!on_quad && std::find(entry.face.begin(), entry.face.end(), apex) != entry.face.end()) continue;
+    Cell cell = entry.cell;
+    cell.v[on_quad ? 4 : 3] = apex;
     const double q = scaled_jacobian(points_, cell.type, cell.v.data());
     worst = std::min(worst, q);
-    if (evaluating && worst <= stop_at) return worst;
+    if (evaluating && worst <= stop_at) {
+      if (hot) *hot = at;
+      return worst;
+    }
     if (cells) cells->push_back(cell);
     // Where the centre does not see a face, the cavity may grow across it (a free tet, not a quad).
-    if (grow && q <= floor && qi == site.quad_of.end()) {
-      const int behind = tet_at(k, e.tet);
+    if (grow && q <= floor && !on_quad) {
+      const int behind = tet_at(entry.face, entry.tet);
       if (behind >= 0 && !std::binary_search(site.cavity.begin(), site.cavity.end(), behind)) grow->push_back(behind);
     }
   }
-  // Every quad must have both its triangles on the cavity's boundary.
-  for (char done : quad_done)
-    if (!done) worst = -1.0;
-  return worst;
+  return base.every_quad ? worst : -1.0;
 }
 
 bool Closer::star_on_a_vertex(const StarSite& site, const std::vector<int>& tets, const std::map<Key3, Face>& tet_faces,
@@ -239,15 +255,17 @@ bool Closer::star_on_a_vertex(const StarSite& site, const std::vector<int>& tets
     if (e.count == 1) corners.insert(corners.end(), k.begin(), k.end());
   std::sort(corners.begin(), corners.end());
   corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  const StarBase base = star_base(site, tet_faces);
   int best_vertex = -1;
   double best_at_vertex = closing_floor(tets);
+  std::size_t hot = 0;
   for (int v : corners) {
-    const double q = cone(site, tet_faces, v, nullptr, nullptr, star_min_quality, best_at_vertex);
+    const double q = cone(site, base, v, nullptr, nullptr, star_min_quality, best_at_vertex, &hot);
     if (q > best_at_vertex) best_at_vertex = q, best_vertex = v;
   }
   if (best_vertex < 0) return false;
   std::vector<Cell> cells;
-  cone(site, tet_faces, best_vertex, &cells, nullptr);
+  cone(site, base, best_vertex, &cells, nullptr);
   for (int t : tets) free_[t] = 0;
   closed_.insert(site.quads.begin(), site.quads.end());
   out.insert(out.end(), cells.begin(), cells.end());
@@ -279,9 +297,11 @@ bool Closer::star_on_a_new_point(const StarSite& site, const std::map<Key3, Face
   const double floor = closing_floor(site.cavity);
   const int c = static_cast<int>(points_.size());
   points_.push_back({0, 0, 0});
+  const StarBase base = star_base(site, faces);
+  std::size_t hot = 0;
   auto build = [&](const Point& centre, std::vector<Cell>* cells, std::vector<int>* grown, double stop_at = -HUGE_VAL) {
     points_[c] = centre;
-    return cone(site, faces, c, cells, grown, floor, stop_at);
+    return cone(site, base, c, cells, grown, floor, stop_at, &hot);
   };
   Point centre{0, 0, 0};
   for (int v : verts) centre = centre + (1.0 / static_cast<double>(verts.size())) * m_.points[v];

@@ -109,13 +109,27 @@ class Closer {
     const std::map<Key3, const OpenQuad*>& quad_of;
     const std::vector<int>& cavity;
   };
-  // The star's cells for a centre `apex`: a pyramid on each quad, a tet on each other face of `faces` (not the
+  // The cells of a star over a cavity's boundary `faces` before its centre is chosen, in the faces' order: a pyramid
+  // on each quad (once, at the first of its triangles), a tet on each other boundary face, the centre's slot empty.
+  // A pattern search evaluates hundreds of centres over one base: the faces are looked up once.
+  struct StarBase {
+    struct Entry {
+      Cell cell;  // the centre goes to v[4] (pyramid) or v[3] (tet)
+      Key3 face;  // its boundary face (a pyramid: the quad's first triangle met)
+      int tet;    // the cavity's tet on that face
+    };
+    std::vector<Entry> entries;
+    bool every_quad = true;  // false when a quad has not both its triangles on the boundary
+  };
+  StarBase star_base(const StarSite& site, const std::map<Key3, Face>& faces) const;
+  // The star's cells for a centre `apex`: a pyramid on each quad, a tet on each other face of the base (not the
   // faces around the apex when it is one of the cavity's vertices); returns the worst quality, -1 when a quad is
-  // not on the boundary of `faces`. Evaluating only (no `cells`, no `grow`), it stops as soon as the worst is down
-  // to `stop_at`. `grow` gets the free tets behind the faces the centre does not see well: those whose cell is not
-  // above `floor`.
-  double cone(const StarSite& site, const std::map<Key3, Face>& faces, int apex, std::vector<Cell>* cells,
-              std::vector<int>* grow, double floor = star_min_quality, double stop_at = -HUGE_VAL);
+  // not on the boundary. Evaluating only (no `cells`, no `grow`), it stops as soon as the worst is down to `stop_at`
+  // and starts with the cell that stopped the last evaluation (`*hot`): the same cells fail for nearby centres, and
+  // the worst of all is the same in any order. `grow` gets the free tets behind the faces the centre does not see
+  // well: those whose cell is not above `floor`.
+  double cone(const StarSite& site, const StarBase& base, int apex, std::vector<Cell>* cells, std::vector<int>* grow,
+              double floor = star_min_quality, double stop_at = -HUGE_VAL, std::size_t* hot = nullptr);
   // The star centred on the best vertex of the cavity `tets` (faces `tet_faces`) it is star-shaped from, if any.
   bool star_on_a_vertex(const StarSite& site, const std::vector<int>& tets, const std::map<Key3, Face>& tet_faces,
                         std::vector<Cell>& out);
