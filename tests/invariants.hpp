@@ -68,6 +68,15 @@ inline MeshStats expect_valid_recombination(const MixedMesh& out, const TetMesh&
   }
   EXPECT_EQ(covered, in.boundary.size());
   EXPECT_EQ(s.boundary_triangles + s.boundary_quads, out.boundary.size());
+  // Every point the closing added (star centres, remeshed cavities' points) is a vertex of a cell: the closings
+  // undone when a cell is given back leave none behind.
+  std::vector<char> used(out.points.size(), 0);
+  for (const Cell& c : out.cells)
+    for (int j = 0; j < node_count(c.type); ++j) used[c.v[j]] = 1;
+  EXPECT_GE(out.points.size(), in.points.size());
+  EXPECT_EQ(
+      std::count(used.begin() + static_cast<std::ptrdiff_t>(std::min(in.points.size(), used.size())), used.end(), 0), 0)
+      << "added points no cell uses";
   expect_cells_within_limits(out);
   return s;
 }

@@ -539,6 +539,10 @@ TEST(Recombine, GmshDelaunayTetsOfThePaperCase) {
         closing, ms.by_type[3].count, 100 * ms.hex_ratio_number, 100 * ms.hex_ratio_volume, poor,
         st.dropped_for_conformity, st.hexes_from_iterated_search);
     EXPECT_GE(st.hexes_from_iterated_search, 50u);
+    // Hundreds of cells given back, each undoing the closings of its quads: the points left are the kept
+    // closings' own.
+    EXPECT_GT(st.dropped_for_conformity, 100u);
+    EXPECT_EQ(out.points.size(), tets.points.size() + st.closing_stars - st.closing_vertex_stars + st.remesh_points);
     if (closing < 0.05) {
       EXPECT_GE(ms.hex_ratio_volume, 0.29);
       EXPECT_LE(st.dropped_for_conformity, 250u);

@@ -53,7 +53,7 @@ bool Closer::pyramid(const OpenQuad& q, std::vector<Cell>& out) {
   c.v[4] = a0;
   c.region = m_.region_of(static_cast<std::size_t>(q.tet[0]));
   if (scaled_jacobian(points_, CellType::pyramid, c.v.data()) <= closing_floor({q.tet[0], q.tet[1]})) return false;
-  free_[q.tet[0]] = free_[q.tet[1]] = 0;
+  take({q.tet[0], q.tet[1]});
   closed_.insert(&q);
   out.push_back(c);
   return true;
@@ -174,7 +174,7 @@ bool Closer::try_remesh(std::vector<const OpenQuad*>& quads, Cavity& cav, std::v
             points_.push_back(r.mesh.points[i]);
           }
         }
-        for (int t : cavity) free_[t] = 0;
+        take(cavity);
         closed_.insert(quads.begin(), quads.end());
         out.insert(out.end(), pyramids.begin(), pyramids.end());
         for (const Tet& t : r.mesh.tets) {
@@ -266,7 +266,7 @@ bool Closer::star_on_a_vertex(const StarSite& site, const std::vector<int>& tets
   if (best_vertex < 0) return false;
   std::vector<Cell> cells;
   cone(site, base, best_vertex, &cells, nullptr);
-  for (int t : tets) free_[t] = 0;
+  take(tets);
   closed_.insert(site.quads.begin(), site.quads.end());
   out.insert(out.end(), cells.begin(), cells.end());
   ++vertex_stars_;
@@ -329,7 +329,7 @@ bool Closer::star_on_a_new_point(const StarSite& site, const std::map<Key3, Face
   std::vector<Cell> cells;
   build(centre, &cells, &grow);
   if (best > floor) {
-    for (int t : site.cavity) free_[t] = 0;
+    take(site.cavity);
     closed_.insert(site.quads.begin(), site.quads.end());
     out.insert(out.end(), cells.begin(), cells.end());
     return true;

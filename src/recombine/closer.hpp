@@ -76,6 +76,9 @@ class Closer {
     return -1;
   }
   std::size_t vertex_stars() const { return vertex_stars_; }
+  // Every tet a closing took, in order: a group's closing took those after the count before it.
+  const std::vector<int>& taken() const { return taken_; }
+  const std::vector<Point>& points() const { return points_; }
   // The floor of the cells that replace `tets` (see star_min_quality).
   double closing_floor(const std::vector<int>& tets) const;
   // Adds the free tets around the quad's diagonal between its two tets (the fan from one to the other); false if
@@ -97,6 +100,10 @@ class Closer {
           m_.region_of(static_cast<std::size_t>(t)) != m_.region_of(static_cast<std::size_t>(tets[0])))
         return false;
     return true;
+  }
+  void take(const std::vector<int>& tets) {
+    for (int t : tets) free_[t] = 0;
+    taken_.insert(taken_.end(), tets.begin(), tets.end());
   }
   int region_of(const std::vector<int>& tets) const { return m_.region_of(static_cast<std::size_t>(tets.front())); }
   Point volume_centroid(const std::vector<int>& tets) const;
@@ -158,6 +165,7 @@ class Closer {
   std::set<const OpenQuad*> closed_ = {};
   std::set<int> behind_open_quad_ = {};
   std::size_t vertex_stars_ = 0;  // stars centred on a vertex of their cavity
+  std::vector<int> taken_ = {};
 };
 
 }  // namespace hexdom::recombination

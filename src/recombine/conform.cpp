@@ -3,7 +3,8 @@
 // or the tets behind a group of open quads form a cavity that one of its own vertices, or else a new point at its
 // centre, turns into pyramids (on the quads) and tets (on the other faces), growing the cavity a few tets where the
 // centre does not see a face (src/recombine/closer.cpp); TetGen on the cavity last.
-// A chosen cell with a face that cannot be closed is given back as tets, and everything runs again.
+// A chosen cell with a face that cannot be closed is given back as tets, and the closing runs again where that
+// changed something: the closings of the quads of the cells given back are undone, the others kept.
 #include <algorithm>
 #include <functional>
 #include <map>
@@ -24,11 +25,21 @@ namespace hexdom::recombination {
 
 namespace {
 
-struct Layout {
-  std::vector<Point> points;  // the input's, plus star centres
+// One group's closing: the cells it made, the tets it took and the candidates whose quads it closed (sorted).
+struct Closing {
+  enum class Kind { pyramid, star, remesh } kind;
   std::vector<Cell> cells;
+  std::vector<int> tets, owners;
+  bool on_a_vertex = false;
+  std::size_t points = 0;  // the points a remeshing added
+};
+
+struct Layout {
+  std::vector<Point> points;  // the input's, plus star centres (those of undone closings removed at the end)
+  std::vector<Cell> cells;    // the chosen cells, then the closings' cells, then the free tets
+  std::vector<Closing> closings;
   std::vector<int> drop;
-  std::size_t hanging = 0, pyramids = 0, stars = 0, vertex_stars = 0, remeshed = 0, remesh_points = 0, slivers = 0;
+  std::size_t hanging = 0, slivers = 0;
 };
 
 // The tets the chosen cells take (free_tet 0) and, of those, the flat ones on their quad faces (sliver 1): they go,
@@ -52,7 +63,8 @@ std::size_t take_chosen_tets(const std::vector<Candidate>& cand, const std::vect
 // that stays open gives back its worst cell. The tets a quad needs are the two behind it and the fan around its
 // diagonal between them (a star on a vertex of that fan is the usual closing): two quads that need one tet are
 // closed together (apart, the first one closed would take the tet the other needs).
-void close_groups(Closer& closer, const std::vector<OpenQuad>& open, const std::vector<Candidate>& cand, Layout& L) {
+std::vector<Closing> close_groups(Closer& closer, const std::vector<OpenQuad>& open, const std::vector<Candidate>& cand,
+                                  std::vector<int>& drop) {
   UnionFind group(open.size());
   std::map<int, int> first_quad_of_tet;
   std::vector<int> reach;
@@ -67,6 +79,7 @@ void close_groups(Closer& closer, const std::vector<OpenQuad>& open, const std::
   }
   std::map<int, std::vector<const OpenQuad*>> groups;
   for (int i = 0; i < static_cast<int>(open.size()); ++i) groups[group.find(i)].push_back(&open[i]);
+  std::vector<Closing> closings;
   std::vector<char> dropped(cand.size(), 0);
   for (auto& [root, group_quads] : groups) {
     // A quad an earlier star reached is closed already.
@@ -74,71 +87,51 @@ void close_groups(Closer& closer, const std::vector<OpenQuad>& open, const std::
     for (const OpenQuad* q : group_quads)
       if (!closer.is_closed(q)) quads.push_back(q);
     if (quads.empty()) continue;
+    Closing c;
+    const std::size_t taken_before = closer.taken().size(), vertex_stars_before = closer.vertex_stars();
+    const std::size_t points_before = closer.points().size();
+    std::vector<const OpenQuad*> grown = quads;
     bool closed = false;
     const bool found = std::all_of(quads.begin(), quads.end(), [](const OpenQuad* q) { return q->tet[0] >= 0; });
-    if (found && quads.size() == 1) closed = closer.pyramid(*quads[0], L.cells), L.pyramids += closed;
+    if (found && quads.size() == 1) closed = closer.pyramid(*quads[0], c.cells), c.kind = Closing::Kind::pyramid;
+    if (found && !closed) closed = closer.star(grown, c.cells), c.kind = Closing::Kind::star;
     if (found && !closed) {
-      std::vector<const OpenQuad*> grown = quads;
-      closed = closer.star(grown, L.cells);
-      L.stars += closed;
+      grown = quads;
+      closed = closer.remesh(grown, c.cells), c.kind = Closing::Kind::remesh;
+      c.points = closer.points().size() - points_before;
     }
-    if (found && !closed) {
-      std::vector<const OpenQuad*> grown = quads;
-      const std::size_t before = L.points.size();
-      closed = closer.remesh(grown, L.cells);
-      L.remeshed += closed;
-      L.remesh_points += L.points.size() - before;
+    if (closed) {
+      c.tets.assign(closer.taken().begin() + static_cast<std::ptrdiff_t>(taken_before), closer.taken().end());
+      for (const OpenQuad* q : grown) c.owners.push_back(q->owner);
+      std::sort(c.owners.begin(), c.owners.end());
+      c.owners.erase(std::unique(c.owners.begin(), c.owners.end()), c.owners.end());
+      c.on_a_vertex = closer.vertex_stars() > vertex_stars_before;
+      closings.push_back(std::move(c));
+      continue;
     }
     // Not closed: give back its prisms (their quads are open too, and they count for no hexahedron; on Gmsh's
     // tets of the paper's case 26.3 -> 28.3 % of the volume in hexes), or else its worst hex only (often a skewed
     // one grown into a hole), and try again: the good cells around a hole usually survive. All the prisms at once:
     // one at a time took a fifth more of the recombination's time for the same cells.
-    if (!closed) {
-      bool prisms = false;
-      for (const OpenQuad* q : quads)
-        if (cand[q->owner].type != CellType::hex) {
-          prisms = true;
-          if (!dropped[q->owner]) dropped[q->owner] = 1, L.drop.push_back(q->owner);
-        }
-      if (prisms) continue;
-      const OpenQuad* worst = *std::min_element(quads.begin(), quads.end(), [&](const OpenQuad* a, const OpenQuad* b) {
-        return std::make_pair(cand[a->owner].quality, a->owner) < std::make_pair(cand[b->owner].quality, b->owner);
-      });
-      if (!dropped[worst->owner]) dropped[worst->owner] = 1, L.drop.push_back(worst->owner);
-    }
+    bool prisms = false;
+    for (const OpenQuad* q : quads)
+      if (cand[q->owner].type != CellType::hex) {
+        prisms = true;
+        if (!dropped[q->owner]) dropped[q->owner] = 1, drop.push_back(q->owner);
+      }
+    if (prisms) continue;
+    const OpenQuad* worst = *std::min_element(quads.begin(), quads.end(), [&](const OpenQuad* a, const OpenQuad* b) {
+      return std::make_pair(cand[a->owner].quality, a->owner) < std::make_pair(cand[b->owner].quality, b->owner);
+    });
+    if (!dropped[worst->owner]) dropped[worst->owner] = 1, drop.push_back(worst->owner);
   }
+  return closings;
 }
 
-Layout lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const std::vector<char>& chosen,
-               const FaceMap<int>& boundary, bool close, double closing_quality) {
-  const TetMesh& m = adj.mesh();
-  Layout L;
-  L.points = m.points;
-  std::vector<char> free_tet, sliver;
-  L.slivers = take_chosen_tets(cand, chosen, m.tets.size(), free_tet, sliver);
-
-  std::vector<Cell> cells;
-  std::vector<int> source;
-  for (std::size_t i = 0; i < cand.size(); ++i)
-    if (chosen[i]) {
-      Cell c;
-      c.type = cand[i].type;
-      c.v = cand[i].v;
-      c.region = m.region_of(static_cast<std::size_t>(cand[i].tets.front()));
-      cells.push_back(c);
-      source.push_back(static_cast<int>(i));
-    }
-  const std::size_t chosen_count = cells.size();
-  for (std::size_t t = 0; t < m.tets.size(); ++t)
-    if (free_tet[t]) {
-      Cell c;
-      std::copy(m.tets[t].begin(), m.tets[t].end(), c.v.begin());
-      c.region = m.region_of(t);
-      cells.push_back(c);
-    }
-
-  // Quads of chosen cells with no cell on the other side, and not on the boundary.
-  Closer closer(m, free_tet, L.points, closing_quality);
+// The open quads of the chosen cells among `cells` (the first `chosen_count`, then the closings' cells and the free
+// tets): quads with no cell on the other side and not on the boundary, with the two tets behind each when found.
+std::vector<OpenQuad> open_quads(const std::vector<Cell>& cells, std::size_t chosen_count,
+                                 const std::vector<int>& source, const FaceMap<int>& boundary, const Closer& closer) {
   std::vector<OpenQuad> open;
   const std::vector<CellFace> faces = collect_faces(cells);
   for (std::size_t i = 0; i < faces.size();) {
@@ -169,22 +162,88 @@ Layout lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const s
     }
     i = j;
   }
-  L.hanging = open.size();
-  L.cells.assign(cells.begin(), cells.begin() + static_cast<std::ptrdiff_t>(chosen_count));
-  if (close && !open.empty()) {
-    closer.set_open_quads(open);
-    close_groups(closer, open, cand, L);
-    L.hanging = 0;
-  }
+  return open;
+}
+
+void append_free_tets(const TetMesh& m, const std::vector<char>& free_tet, std::vector<Cell>& cells) {
   for (std::size_t t = 0; t < m.tets.size(); ++t)
     if (free_tet[t]) {
       Cell c;
       std::copy(m.tets[t].begin(), m.tets[t].end(), c.v.begin());
       c.region = m.region_of(t);
-      L.cells.push_back(c);
+      cells.push_back(c);
     }
-  L.vertex_stars = closer.vertex_stars();
-  return L;
+}
+
+// One round: the chosen cells, the closings kept from earlier rounds (L.closings), the other tets free; the quads
+// still open closed, the new closings added to L.closings, the cells that could not be closed in L.drop.
+void lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const std::vector<char>& chosen,
+             const FaceMap<int>& boundary, bool close, double closing_quality, Layout& L) {
+  const TetMesh& m = adj.mesh();
+  std::vector<char> free_tet, sliver;
+  L.slivers = take_chosen_tets(cand, chosen, m.tets.size(), free_tet, sliver);
+  for (const Closing& c : L.closings)
+    for (int t : c.tets) free_tet[t] = 0;
+
+  std::vector<Cell> cells;
+  std::vector<int> source;
+  for (std::size_t i = 0; i < cand.size(); ++i)
+    if (chosen[i]) {
+      Cell c;
+      c.type = cand[i].type;
+      c.v = cand[i].v;
+      c.region = m.region_of(static_cast<std::size_t>(cand[i].tets.front()));
+      cells.push_back(c);
+      source.push_back(static_cast<int>(i));
+    }
+  const std::size_t chosen_count = cells.size();
+  for (const Closing& c : L.closings) cells.insert(cells.end(), c.cells.begin(), c.cells.end());
+  append_free_tets(m, free_tet, cells);
+
+  Closer closer(m, free_tet, L.points, closing_quality);
+  const std::vector<OpenQuad> open = open_quads(cells, chosen_count, source, boundary, closer);
+  L.hanging = open.size();
+  L.drop.clear();
+  if (close && !open.empty()) {
+    closer.set_open_quads(open);
+    std::vector<Closing> fresh = close_groups(closer, open, cand, L.drop);
+    std::move(fresh.begin(), fresh.end(), std::back_inserter(L.closings));
+    L.hanging = 0;
+  }
+  L.cells.assign(cells.begin(), cells.begin() + static_cast<std::ptrdiff_t>(chosen_count));
+  for (const Closing& c : L.closings) L.cells.insert(L.cells.end(), c.cells.begin(), c.cells.end());
+  append_free_tets(m, free_tet, L.cells);
+}
+
+// The closings that closed a quad of a cell given back are undone (their tets free again): the quads they closed
+// that remain are open again, with the quads that faced the cells given back.
+void undo_closings_of(const std::vector<int>& drop, std::vector<Closing>& closings) {
+  std::vector<int> dropped = drop;
+  std::sort(dropped.begin(), dropped.end());
+  auto touches = [&](const Closing& c) {
+    for (int o : c.owners)
+      if (std::binary_search(dropped.begin(), dropped.end(), o)) return true;
+    return false;
+  };
+  closings.erase(std::remove_if(closings.begin(), closings.end(), touches), closings.end());
+}
+
+// The points past the input's that no cell uses (the centres of undone closings) removed, the cells renumbered.
+void drop_unused_points(std::size_t input_points, std::vector<Point>& points, std::vector<Cell>& cells) {
+  std::vector<char> used(points.size(), 0);
+  for (const Cell& c : cells)
+    for (int j = 0; j < node_count(c.type); ++j) used[c.v[j]] = 1;
+  std::vector<int> index(points.size(), -1);
+  for (std::size_t p = 0; p < input_points; ++p) index[p] = static_cast<int>(p);
+  int next = static_cast<int>(input_points);
+  for (std::size_t p = input_points; p < points.size(); ++p)
+    if (used[p]) {
+      index[p] = next;
+      points[next++] = points[p];
+    }
+  points.resize(static_cast<std::size_t>(next));
+  for (Cell& c : cells)
+    for (int j = 0; j < node_count(c.type); ++j) c.v[j] = index[c.v[j]];
 }
 
 }  // namespace
@@ -199,18 +258,23 @@ MixedMesh conform(const Adjacency& adj, const std::vector<Candidate>& cand, std:
 
   const bool conforming = options.conformity == Conformity::conforming;
   Layout L;
+  L.points = m.points;
   for (;;) {
-    L = lay_out(adj, cand, chosen, boundary, conforming, options.closing_quality);
+    lay_out(adj, cand, chosen, boundary, conforming, options.closing_quality, L);
     if (!conforming || L.drop.empty()) break;
     for (int i : L.drop) chosen[i] = 0;
     stats.dropped_for_conformity += L.drop.size();
+    undo_closings_of(L.drop, L.closings);
   }
+  drop_unused_points(m.points.size(), L.points, L.cells);
   stats.hanging_quads = L.hanging;
-  stats.closing_pyramids = L.pyramids;
-  stats.closing_stars = L.stars;
-  stats.closing_vertex_stars = L.vertex_stars;
-  stats.remeshed_cavities = L.remeshed;
-  stats.remesh_points = L.remesh_points;
+  for (const Closing& c : L.closings) {
+    stats.closing_pyramids += c.kind == Closing::Kind::pyramid;
+    stats.closing_stars += c.kind == Closing::Kind::star;
+    stats.closing_vertex_stars += c.on_a_vertex;
+    stats.remeshed_cavities += c.kind == Closing::Kind::remesh;
+    stats.remesh_points += c.points;
+  }
   stats.slivers_absorbed = L.slivers;
   if (options.level == RecombineLevel::hex_prism_pyramid) {
     stats.boundary_pyramids = boundary_pyramids(L.cells, L.points, boundary, options);
