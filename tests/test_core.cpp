@@ -127,6 +127,36 @@ TEST(Quality, HexJacobianBoundCatchesWhatTheCornersMiss) {
   }
 }
 
+// The fold test without arc cosines answers as the fold angle does, on quads folded across the whole range and on
+// quads folded to within a few ulps of the limit, degenerate ones included.
+TEST(Quality, FoldTestAgreesWithTheFoldAngle) {
+  // Vertex 2 lifted by z folds the quad; z for a fold of 45 degrees found by bisection.
+  std::vector<Point> p{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 0}};
+  auto fold_at = [&](double z) {
+    p[2][2] = z;
+    return quad_fold_degrees(p, 0, 1, 2, 3);
+  };
+  double lo = 0, hi = 10;
+  for (int i = 0; i < 200; ++i) (fold_at(0.5 * (lo + hi)) > 45.0 ? hi : lo) = 0.5 * (lo + hi);
+  std::size_t folded = 0, near_limit = 0;
+  for (int i = -2000; i <= 2000; ++i) {
+    // Across the whole range, then within a few hundred ulps of the limit.
+    for (const double z : {0.003 * (i + 2000), lo * (1 + i * 1e-16)}) {
+      for (const double limit : {45.0, 10.0, 179.0}) {
+        const bool expected = fold_at(z) > limit;
+        EXPECT_EQ(quad_folds_more_than(p, 0, 1, 2, 3, limit), expected) << "z " << z << ", limit " << limit;
+        folded += expected;
+      }
+      near_limit += std::fabs(fold_at(z) - 45.0) < 1e-9;
+    }
+  }
+  EXPECT_GT(folded, 1000u);
+  EXPECT_GT(near_limit, 1000u);
+  // A quad with two vertices at one point: its fold is 180 degrees.
+  EXPECT_TRUE(quad_folds_more_than(p, 0, 1, 4, 3, 45.0));
+  EXPECT_EQ(quad_folds_more_than(p, 0, 1, 4, 3, 45.0), quad_fold_degrees(p, 0, 1, 4, 3) > 45.0);
+}
+
 TEST(Stats, CubeOneHex) {
   const MeshStats s = compute_stats(cube_hex());
   EXPECT_EQ(s.cells, 1u);

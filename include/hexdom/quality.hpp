@@ -22,6 +22,8 @@ double scaled_jacobian(const std::vector<Point>& pts, CellType type, const int* 
 // How far a quad face a-b-c-d folds: the angle in degrees between the normals of its two triangles, the larger over
 // its two diagonals (0 when planar, 180 when degenerate).
 double quad_fold_degrees(const std::vector<Point>& pts, int a, int b, int c, int d);
+// quad_fold_degrees(pts, a, b, c, d) > degrees, mostly without its arc cosines.
+bool quad_folds_more_than(const std::vector<Point>& pts, int a, int b, int c, int d, double degrees);
 
 // A lower bound of a hex's Jacobian determinant over the whole cell: the smallest of its 27 Bernstein coefficients
 // (det J of the trilinear map is of degree 2 in each parameter; Johnen, Remacle & Geuzaine). Positive: the hex is

@@ -60,13 +60,36 @@ double scaled_jacobian(const std::vector<Point>& pts, CellType type, const int* 
   return std::clamp(worst * t.jacobian_scale, -1.0, 1.0);
 }
 
+namespace {
+// The cosine of the fold of quad a-b-c-d along its diagonal a-c (2 when a triangle is degenerate: a fold of 180).
+double fold_cosine(const std::vector<Point>& p, int o, int x, int y, int z) {
+  const Vec3 n1 = cross(p[x] - p[o], p[y] - p[o]), n2 = cross(p[y] - p[o], p[z] - p[o]);
+  const double l = norm(n1) * norm(n2);
+  return l > 0 ? std::clamp(dot(n1, n2) / l, -1.0, 1.0) : 2.0;
+}
+double fold_degrees(double cosine) { return cosine > 1 ? 180.0 : std::acos(cosine) * 180.0 / pi; }
+}  // namespace
+
 double quad_fold_degrees(const std::vector<Point>& p, int a, int b, int c, int d) {
-  auto angle = [&](int o, int x, int y, int z) {
-    const Vec3 n1 = cross(p[x] - p[o], p[y] - p[o]), n2 = cross(p[y] - p[o], p[z] - p[o]);
-    const double l = norm(n1) * norm(n2);
-    return l > 0 ? std::acos(std::clamp(dot(n1, n2) / l, -1.0, 1.0)) * 180.0 / pi : 180.0;
-  };
-  return std::max(angle(a, b, c, d), angle(b, c, d, a));
+  return std::max(fold_degrees(fold_cosine(p, a, b, c, d)), fold_degrees(fold_cosine(p, b, c, d, a)));
+}
+
+bool quad_folds_more_than(const std::vector<Point>& p, int a, int b, int c, int d, double degrees) {
+  // Decided on the cosine unless it is within 1e-9 of the limit's, where the angle itself decides: the answer is
+  // that of quad_fold_degrees(...) > degrees to the bit, without an arc cosine for almost every quad.
+  const double limit = std::cos(degrees * pi / 180.0);
+  const double first = fold_cosine(p, a, b, c, d);
+  if (std::isnan(first)) return false;  // quad_fold_degrees's std::max keeps a first angle that is NaN
+  for (const double cosine : {first, fold_cosine(p, b, c, d, a)}) {
+    if (cosine > 1) {
+      if (180.0 > degrees) return true;
+    } else if (cosine < limit - 1e-9) {
+      return true;
+    } else if (!(cosine > limit + 1e-9) && fold_degrees(cosine) > degrees) {
+      return true;
+    }
+  }
+  return false;
 }
 
 double hex_jacobian_lower_bound(const std::vector<Point>& pts, const int* v) {

@@ -1,6 +1,7 @@
 // Candidate hexahedra and prisms: vertex-based enumeration with early pruning, then an exact tiling check.
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include <tbb/parallel_for.h>
 
@@ -63,6 +64,18 @@ bool contains(const std::array<int, 8>& v, int n, int x) {
   return false;
 }
 
+// A tet with its four vertices on one quad face of the cell: flat, not one of the cell's tets.
+bool flat_on_a_quad(const CellTopology& topo, const std::array<int, 8>& v, const Tet& tet) {
+  for (int f = 0; f < topo.faces; ++f) {
+    if (topo.face[f].size != 4) continue;
+    int on = 0;
+    for (int x : tet)
+      for (int j = 0; j < 4; ++j) on += x == v[topo.face[f].v[j]];
+    if (on == 4) return true;
+  }
+  return false;
+}
+
 // Sorted intersection of neighbour lists, restricted to vertices above `floor`, into `out` (no allocation once
 // the buffers have grown).
 void common(const Adjacency& adj, std::initializer_list<int> of, int floor, std::vector<int>& out,
@@ -117,7 +130,7 @@ bool make_candidate(const Adjacency& adj, CellType type, const std::array<int, 8
   if (q < o.min_quality) return false;
   for (int f = 0; f < topo.faces; ++f) {
     const auto& lf = topo.face[f];
-    if (lf.size == 4 && quad_fold_degrees(p, v[lf.v[0]], v[lf.v[1]], v[lf.v[2]], v[lf.v[3]]) > o.max_warp_degrees)
+    if (lf.size == 4 && quad_folds_more_than(p, v[lf.v[0]], v[lf.v[1]], v[lf.v[2]], v[lf.v[3]], o.max_warp_degrees))
       return false;
   }
   // Positive corners do not make a warped hex positive inside: its Jacobian's Bernstein bound must be too.
@@ -131,15 +144,7 @@ bool make_candidate(const Adjacency& adj, CellType type, const std::array<int, 8
       if (*std::min_element(tet.begin(), tet.end()) != v[k]) continue;
       if (!contains(v, n, tet[0]) || !contains(v, n, tet[1]) || !contains(v, n, tet[2]) || !contains(v, n, tet[3]))
         continue;
-      bool sliver = false;
-      for (int f = 0; f < topo.faces && !sliver; ++f) {
-        if (topo.face[f].size != 4) continue;
-        int on = 0;
-        for (int x : tet)
-          for (int j = 0; j < 4; ++j) on += x == v[topo.face[f].v[j]];
-        sliver = on == 4;
-      }
-      (sliver ? out.slivers : out.tets).push_back(*t);
+      (flat_on_a_quad(topo, v, tet) ? out.slivers : out.tets).push_back(*t);
     }
   if (out.tets.empty()) return false;
   // A cell lies in one solid: its tets (and the flat ones on its faces) of one region.
@@ -241,31 +246,52 @@ std::vector<Candidate> hex_candidates(const Adjacency& adj, const CandidateOptio
   return for_each_vertex(static_cast<int>(p.size()), [&](int v0, std::vector<Candidate>& out) {
     thread_local QuadsAround quads;
     thread_local std::vector<int> s6, scratch;
+    thread_local std::vector<char> flat2, flat5, flat7;
     thread_local Candidate c;
     quads.build(adj, v0);
     const int k = quads.size();
+    // The three quads at v0 folded no more than make_candidate allows, each tested once per pair of neighbours
+    // (the same call as make_candidate's, so the same value): most tuples fail on a fold, and found here they fail
+    // before the loops below them.
+    auto within_fold = [&](std::vector<char>& flat, const int* b, const int* e, auto&& folds) {
+      flat.clear();
+      for (const int* q = b; q != e; ++q) flat.push_back(!folds(*q));
+      return std::find(flat.begin(), flat.end(), 1) != flat.end();
+    };
     // Each hex is found once: at its smallest vertex, with v1 the smallest of that corner's three neighbours
     // (the other two orders of a right-handed corner are rotations of the same hex; left-handed ones fail det > 0).
     for (int i1 = 0; i1 < k; ++i1)
       for (int i3 = i1 + 1; i3 < k; ++i3) {
         const auto [b2, e2] = quads.opposite(i1, i3);
         if (b2 == e2) continue;
+        const int v1 = quads.neighbour(i1), v3 = quads.neighbour(i3);
+        bool face_0321_tested = false;
         for (int i4 = i1 + 1; i4 < k; ++i4) {
           if (i4 == i3) continue;
           const auto [b5, e5] = quads.opposite(i1, i4);
           const auto [b7, e7] = quads.opposite(i3, i4);
           if (b5 == e5 || b7 == e7) continue;
-          const int v1 = quads.neighbour(i1), v3 = quads.neighbour(i3), v4 = quads.neighbour(i4);
+          const int v4 = quads.neighbour(i4);
           if (corner(p, v0, v1, v3, v4) < o.min_quality) continue;
+          // hex face {0, 3, 2, 1}, once per (v1, v3); then {0, 1, 5, 4} and {3, 0, 4, 7}
+          const double warp = o.max_warp_degrees;
+          if (!face_0321_tested) {
+            face_0321_tested = true;
+            if (!within_fold(flat2, b2, e2, [&](int v2) { return quad_folds_more_than(p, v0, v3, v2, v1, warp); }))
+              break;
+          }
+          if (!within_fold(flat5, b5, e5, [&](int v5) { return quad_folds_more_than(p, v0, v1, v5, v4, warp); }) ||
+              !within_fold(flat7, b7, e7, [&](int v7) { return quad_folds_more_than(p, v3, v0, v4, v7, warp); }))
+            continue;
           for (const int* q2 = b2; q2 != e2; ++q2) {
             const int v2 = *q2;
-            if (v2 == v4) continue;
+            if (v2 == v4 || !flat2[q2 - b2]) continue;
             for (const int* q5 = b5; q5 != e5; ++q5) {
               const int v5 = *q5;
-              if (v5 == v2 || v5 == v3 || corner(p, v1, v2, v0, v5) < o.min_quality) continue;
+              if (!flat5[q5 - b5] || v5 == v2 || v5 == v3 || corner(p, v1, v2, v0, v5) < o.min_quality) continue;
               for (const int* q7 = b7; q7 != e7; ++q7) {
                 const int v7 = *q7;
-                if (v7 == v1 || v7 == v2 || v7 == v5) continue;
+                if (!flat7[q7 - b7] || v7 == v1 || v7 == v2 || v7 == v5) continue;
                 if (corner(p, v3, v0, v2, v7) < o.min_quality || corner(p, v4, v7, v5, v0) < o.min_quality) continue;
                 common(adj, {v2, v5, v7}, v0, s6, scratch);
                 for (int v6 : s6) {
@@ -299,6 +325,20 @@ std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOpt
     thread_local Candidate c;
     auto is_used = [&](int t) { return !used.empty() && used[t] != 0; };
     if (std::all_of(adj.tets_begin(v0), adj.tets_end(v0), is_used)) return;  // every tet around it is taken
+    // A prism with a taken tet at v0 is refused anyway (its tets must all be free): found before its tiling.
+    thread_local std::vector<int> used_here;
+    used_here.clear();
+    std::copy_if(adj.tets_begin(v0), adj.tets_end(v0), std::back_inserter(used_here), is_used);
+    const CellTopology& topo = topology(CellType::prism);
+    auto takes_a_used_tet = [&](const std::array<int, 8>& v) {
+      for (int t : used_here) {
+        const Tet& tet = adj.mesh().tets[t];
+        if (contains(v, 6, tet[0]) && contains(v, 6, tet[1]) && contains(v, 6, tet[2]) && contains(v, 6, tet[3]) &&
+            !flat_on_a_quad(topo, v, tet))
+          return true;
+      }
+      return false;
+    };
     quads.build(adj, v0);
     const int k = quads.size();
     // Found once: v0 the smallest vertex; at v0 the triangle neighbours (v1, v2) and the edge v3 are fixed by
@@ -321,7 +361,8 @@ std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOpt
               const int v5 = *q5;
               if (v5 == v1 || v5 == v4 || !adj.face(v3, v4, v5) || !adj.edge(v4, v5)) continue;
               const std::array<int, 8> v{v0, v1, v2, v3, v4, v5, -1, -1};
-              if (make_candidate(adj, CellType::prism, v, o, c) && std::none_of(c.tets.begin(), c.tets.end(), is_used))
+              if (!takes_a_used_tet(v) && make_candidate(adj, CellType::prism, v, o, c) &&
+                  std::none_of(c.tets.begin(), c.tets.end(), is_used))
                 out.push_back(c);
             }
           }
