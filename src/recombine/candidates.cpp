@@ -208,7 +208,8 @@ bool make_candidate(const Adjacency& adj, CellType type, const std::array<int, 8
 // corner two, so the enumeration below only combines these short lists.
 class QuadsAround {
  public:
-  void build(const Adjacency& adj, int v0) {
+  // `only` (optional, per higher neighbour): the pairs to look at; the others get no quad and no triangle.
+  void build(const Adjacency& adj, int v0, const std::vector<char>* only = nullptr) {
     nb_ = std::upper_bound(adj.neighbours_begin(v0), adj.neighbours_end(v0), v0);
     k_ = static_cast<int>(adj.neighbours_end(v0) - nb_);
     off_.assign(static_cast<std::size_t>(k_ * k_ + 1), 0);
@@ -216,7 +217,7 @@ class QuadsAround {
     triangle_.assign(static_cast<std::size_t>(k_ * k_), 0);
     for (int i = 0; i < k_; ++i)
       for (int j = 0; j < k_; ++j) {
-        if (j > i) {
+        if (j > i && (!only || ((*only)[i] && (*only)[j]))) {
           triangle_[i * k_ + j] = triangle_[j * k_ + i] = adj.face(v0, nb_[i], nb_[j]);
           common(adj, {nb_[i], nb_[j]}, v0, tmp_, scratch_);
           for (int c : tmp_)
@@ -227,6 +228,14 @@ class QuadsAround {
   }
   int size() const { return k_; }
   int neighbour(int i) const { return nb_[i]; }
+  // The higher neighbours of v0 (before build(): the same ones) as indices: 1 where x shares a listed tet with v0.
+  static void neighbours_in(const Adjacency& adj, int v0, const std::vector<int>& tets, std::vector<char>& out) {
+    const int* nb = std::upper_bound(adj.neighbours_begin(v0), adj.neighbours_end(v0), v0);
+    out.assign(static_cast<std::size_t>(adj.neighbours_end(v0) - nb), 0);
+    for (int t : tets)
+      for (int x : adj.mesh().tets[t])
+        if (x > v0) out[static_cast<std::size_t>(std::lower_bound(nb, adj.neighbours_end(v0), x) - nb)] = 1;
+  }
   bool triangle(int i, int j) const { return triangle_[i * k_ + j]; }  // v0, i, j a tet face
   // The quads' fourth vertices for neighbours i and j (either order).
   std::pair<const int*, const int*> opposite(int i, int j) const {
@@ -319,6 +328,7 @@ std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOpt
                                         const std::vector<char>& used) {
   const std::vector<Point>& p = adj.mesh().points;
   const double corner_min = o.min_quality * std::sqrt(3.0) / 2.0;  // a prism corner's scaled Jacobian, unscaled
+  const double scale = topology(CellType::prism).jacobian_scale;
   return for_each_vertex(static_cast<int>(p.size()), [&](int v0, std::vector<Candidate>& out) {
     thread_local QuadsAround quads;
     thread_local std::vector<int> s5, scratch;
@@ -326,9 +336,15 @@ std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOpt
     auto is_used = [&](int t) { return !used.empty() && used[t] != 0; };
     if (std::all_of(adj.tets_begin(v0), adj.tets_end(v0), is_used)) return;  // every tet around it is taken
     // A prism with a taken tet at v0 is refused anyway (its tets must all be free): found before its tiling.
-    thread_local std::vector<int> used_here;
+    thread_local std::vector<int> used_here, free_here;
     used_here.clear();
-    std::copy_if(adj.tets_begin(v0), adj.tets_end(v0), std::back_inserter(used_here), is_used);
+    free_here.clear();
+    for (const int* t = adj.tets_begin(v0); t != adj.tets_end(v0); ++t)
+      (is_used(*t) ? used_here : free_here).push_back(*t);
+    // Each edge of a prism at v0 is an edge of one of its tets, all free: its neighbours there share a free tet with
+    // v0, and only their quads are looked for.
+    thread_local std::vector<char> free_neighbour;
+    QuadsAround::neighbours_in(adj, v0, free_here, free_neighbour);
     const CellTopology& topo = topology(CellType::prism);
     auto takes_a_used_tet = [&](const std::array<int, 8>& v) {
       for (int t : used_here) {
@@ -339,11 +355,12 @@ std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOpt
       }
       return false;
     };
-    quads.build(adj, v0);
+    quads.build(adj, v0, &free_neighbour);
     const int k = quads.size();
     // Found once: v0 the smallest vertex; at v0 the triangle neighbours (v1, v2) and the edge v3 are fixed by
     // the right-handed order.
-    for (int i3 = 0; i3 < k; ++i3)
+    for (int i3 = 0; i3 < k; ++i3) {
+      if (!free_neighbour[i3]) continue;
       for (int i1 = 0; i1 < k; ++i1) {
         if (i1 == i3) continue;
         const auto [b4, e4] = quads.opposite(i1, i3);
@@ -356,7 +373,10 @@ std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOpt
           if (corner(p, v0, v1, v2, v3) < corner_min) continue;
           for (const int* q4 = b4; q4 != e4; ++q4) {
             const int v4 = *q4;
-            if (v4 == v2) continue;
+            // Corner 1 and face {0, 1, 4, 3} as make_candidate tests them, before the loop over v5.
+            if (v4 == v2 || corner(p, v1, v2, v0, v4) * scale < o.min_quality ||
+                quad_folds_more_than(p, v0, v1, v4, v3, o.max_warp_degrees))
+              continue;
             for (const int* q5 = b5; q5 != e5; ++q5) {
               const int v5 = *q5;
               if (v5 == v1 || v5 == v4 || !adj.face(v3, v4, v5) || !adj.edge(v4, v5)) continue;
@@ -368,6 +388,7 @@ std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOpt
           }
         }
       }
+    }
   });
 }
 
