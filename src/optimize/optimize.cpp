@@ -211,45 +211,85 @@ class VertexMover {
 
   // A vertex's cells, judged: the worst scaled Jacobian, the sum of 1/q (a barrier that grows without bound as a
   // cell flattens and weighs the worst cells most: the worst alone, maximised, pulled the good cells down to it), and
-  // the worst of its hexahedra and prisms. Invalid when a cell is not positive, a hexahedron or prism is off its
-  // volume by more than the tolerance, or, for a trial, its worst is below `stop_below` (it loses anyway).
+  // the worst of its hexahedra and prisms. Invalid when a cell is not positive or, for a trial, its worst is below
+  // `stop_below` or its energy reaches `stop_energy` (it loses anyway); the volumes are volumes_kept's.
   struct Score {
     double worst = HUGE_VAL, energy = 0, solid_worst = HUGE_VAL;
     int poor = 0;  // cells below poor_quality
     bool valid = true;
   };
-  Score judge(std::size_t v, double stop_below) const {
+  Score judge(std::size_t v, double stop_below, double stop_energy = HUGE_VAL, std::size_t* hot = nullptr) const {
     Score s;
+    // The cell that stopped the last trial first: near moves fail on the same cell, and one that fails here fails
+    // in the loop below too (the score does not depend on this look).
+    if (hot && *hot >= around_.off[v] && *hot < around_.off[v + 1]) {
+      const double q = scaled_jacobian(mesh_, mesh_.cells[around_.at[*hot]]);
+      if (q <= 0 || q < stop_below) {
+        s.valid = false;
+        return s;
+      }
+    }
     for (std::size_t k = around_.off[v]; k < around_.off[v + 1]; ++k) {
       const int i = around_.at[k];
       const Cell& c = mesh_.cells[i];
       const double q = scaled_jacobian(mesh_, c);
       s.worst = std::min(s.worst, q);
-      if (q <= 0 || s.worst < stop_below ||
-          (volume0_[i] > 0 && std::fabs(cell_volume(mesh_, c) - volume0_[i]) > o_.volume_tolerance * volume0_[i])) {
+      if (q <= 0 || s.worst < stop_below) {
+        if (hot) *hot = k;
         s.valid = false;
         return s;
       }
       s.energy += 1.0 / q;
+      if (s.energy >= stop_energy) {  // the terms are positive: the sum only grows
+        s.valid = false;
+        return s;
+      }
       s.poor += q < poor_quality;
       if (c.type == CellType::hex || c.type == CellType::prism) s.solid_worst = std::min(s.solid_worst, q);
     }
     return s;
   }
 
-  // The largest fold of a quad face through v (its limit is the larger of the option and the fold now).
-  double fold_at(std::size_t v) const {
-    double fold = 0;
+  // Every hexahedron and prism around v within the tolerance of its volume at the start (their quad faces are
+  // bilinear: a move changes the volume their neighbours see). Asked of a trial last: most lose on the score.
+  bool volumes_kept(std::size_t v) const {
+    for (std::size_t k = around_.off[v]; k < around_.off[v + 1]; ++k) {
+      const int i = around_.at[k];
+      if (volume0_[i] > 0 &&
+          std::fabs(cell_volume(mesh_, mesh_.cells[i]) - volume0_[i]) > o_.volume_tolerance * volume0_[i])
+        return false;
+    }
+    return true;
+  }
+
+  // f(a, b, d, e) on each quad face through v until it returns true; whether it did.
+  template <class F>
+  bool any_quad_at(std::size_t v, F&& f) const {
     const int x = static_cast<int>(v);
     for (std::size_t k = around_.off[v]; k < around_.off[v + 1]; ++k) {
       const Cell& c = mesh_.cells[around_.at[k]];
       const CellTopology& t = topology(c.type);
-      for (int f = 0; f < t.faces; ++f) {
-        if (t.face[f].size != 4) continue;
-        const int a = c.v[t.face[f].v[0]], b = c.v[t.face[f].v[1]], d = c.v[t.face[f].v[2]], e = c.v[t.face[f].v[3]];
-        if (a == x || b == x || d == x || e == x) fold = std::max(fold, quad_fold_degrees(p_, a, b, d, e));
+      for (int i = 0; i < t.faces; ++i) {
+        if (t.face[i].size != 4) continue;
+        const int a = c.v[t.face[i].v[0]], b = c.v[t.face[i].v[1]], d = c.v[t.face[i].v[2]], e = c.v[t.face[i].v[3]];
+        if ((a == x || b == x || d == x || e == x) && f(a, b, d, e)) return true;
       }
     }
+    return false;
+  }
+
+  // Whether a quad face through v folds by more than `limit` degrees.
+  bool folds_more_than(std::size_t v, double limit) const {
+    return any_quad_at(v, [&](int a, int b, int d, int e) { return quad_folds_more_than(p_, a, b, d, e, limit); });
+  }
+
+  // The largest fold of a quad face through v (its limit is the larger of the option and the fold now).
+  double fold_at(std::size_t v) const {
+    double fold = 0;
+    any_quad_at(v, [&](int a, int b, int d, int e) {
+      fold = std::max(fold, quad_fold_degrees(p_, a, b, d, e));
+      return false;
+    });
     return fold;
   }
 
@@ -335,7 +375,7 @@ class VertexMover {
 // each trial put back on the surface.
 VertexMover::Outcome VertexMover::search(std::size_t v) {
   Score best = judge(v, -HUGE_VAL);
-  if (!best.valid || !(best.worst < o_.below)) return Outcome::not_poor;
+  if (!best.valid || !volumes_kept(v) || !(best.worst < o_.below)) return Outcome::not_poor;
   const double fold_limit = std::max(o_.max_warp_degrees, fold_at(v));
   // Hexahedra and prisms stay above the recombination's floor (or no worse, if one already is below it).
   const double solid_limit = std::min(o_.min_quality, best.solid_worst);
@@ -365,6 +405,7 @@ VertexMover::Outcome VertexMover::search(std::size_t v) {
     return std::fabs(volume_ + volume_there - volume_here - target_volume_) <= volume_slack_;
   };
   const int directions = sliding ? 2 : 3;
+  std::size_t hot = 0;  // judge's first look (none until a trial fails)
   bool any = false;
   for (double step = 0.25 * length; step > 0.01 * length; step *= 0.5) {
     bool better = true;
@@ -375,10 +416,10 @@ VertexMover::Outcome VertexMover::search(std::size_t v) {
           const Point here = p_[v];
           Point there = here + (sign * step) * axes[axis];
           p_[v] = sliding ? surface_->closest(there) : there;
-          const Score t = judge(v, best.worst);
+          const Score t = judge(v, best.worst, best.energy, &hot);
           // Better: the sum of 1/q down, the worst not down, the limits kept.
-          if (t.valid && t.energy < best.energy && t.solid_worst >= solid_limit && fold_at(v) <= fold_limit &&
-              hexes_valid_at(v) && (!sliding || slide_kept(t))) {
+          if (t.valid && t.energy < best.energy && t.solid_worst >= solid_limit && !folds_more_than(v, fold_limit) &&
+              hexes_valid_at(v) && volumes_kept(v) && (!sliding || slide_kept(t))) {
             if (sliding) volume_ += volume_there - volume_here, volume_here = volume_there;
             best = t, better = any = true;
           } else {
