@@ -58,6 +58,20 @@ double corner(const std::vector<Point>& p, int o, int a, int b, int c) {
   return l > 0 ? det3(e1, e2, e3) / l : -1.0;
 }
 
+// The place of x among the cell's first n vertices, -1 if it is not one.
+int place(const std::array<int, 8>& v, int n, int x) {
+  for (int k = 0; k < n; ++k)
+    if (v[k] == x) return k;
+  return -1;
+}
+
+// The places of a face's vertices in the cell, as bits.
+unsigned local_mask(const LocalFace& f) {
+  unsigned m = 0;
+  for (int j = 0; j < f.size; ++j) m |= 1u << f.v[j];
+  return m;
+}
+
 bool contains(const std::array<int, 8>& v, int n, int x) {
   for (int k = 0; k < n; ++k)
     if (v[k] == x) return true;
@@ -135,16 +149,42 @@ bool make_candidate(const Adjacency& adj, CellType type, const std::array<int, 8
   }
   // Positive corners do not make a warped hex positive inside: its Jacobian's Bernstein bound must be too.
   if (type == CellType::hex && !(hex_jacobian_lower_bound(p, v.data()) > 0)) return false;
-  // The tets with all four vertices among the cell's: each counted once, at its smallest vertex.
+  // The tets with all four vertices among the cell's: each counted once, at its smallest vertex, and known by the
+  // mask of its vertices' places in the cell (the cell's vertices are distinct), as are its faces.
+  unsigned quad_masks[6];
+  int quads = 0;
+  for (int f = 0; f < topo.faces; ++f)
+    if (topo.face[f].size == 4) quad_masks[quads++] = local_mask(topo.face[f]);
   out.tets.clear();
   out.slivers.clear();
+  // How many of the tets have each face; the faces met, in order (3 of 8 places: 56 at most).
+  std::array<unsigned char, 256> count{};
+  unsigned met[56];
+  int met_count = 0;
   for (int k = 0; k < n; ++k)
     for (const int* t = adj.tets_begin(v[k]); t != adj.tets_end(v[k]); ++t) {
       const Tet& tet = adj.mesh().tets[*t];
       if (*std::min_element(tet.begin(), tet.end()) != v[k]) continue;
-      if (!contains(v, n, tet[0]) || !contains(v, n, tet[1]) || !contains(v, n, tet[2]) || !contains(v, n, tet[3]))
+      unsigned m = 0;
+      for (int x : tet) {
+        const int at = place(v, n, x);
+        if (at < 0) {
+          m = 0;
+          break;
+        }
+        m |= 1u << at;
+      }
+      if (m == 0) continue;
+      // A flat tet: its four vertices on one quad face.
+      if (std::find(quad_masks, quad_masks + quads, m) != quad_masks + quads) {
+        out.slivers.push_back(*t);
         continue;
-      (flat_on_a_quad(topo, v, tet) ? out.slivers : out.tets).push_back(*t);
+      }
+      out.tets.push_back(*t);
+      for (unsigned rest = m; rest; rest &= rest - 1) {
+        const unsigned face = m & ~(rest & -rest);
+        if (count[face]++ == 0) met[met_count++] = face;
+      }
     }
   if (out.tets.empty()) return false;
   // A cell lies in one solid: its tets (and the flat ones on its faces) of one region.
@@ -156,46 +196,26 @@ bool make_candidate(const Adjacency& adj, CellType type, const std::array<int, 8
   }
   // The union of the tets must be bounded by exactly the cell's faces: one triangle for each triangular face, the
   // two triangles of one diagonal for each quad. Then the tets tile the cell.
-  thread_local std::vector<std::array<int, 3>> faces, boundary;  // reused: this runs millions of times
-  faces.clear();
-  boundary.clear();
-  for (int t : out.tets) {
-    const Tet& tet = adj.mesh().tets[t];
-    for (int k = 0; k < 4; ++k) {
-      std::array<int, 3> f{tet[(k + 1) % 4], tet[(k + 2) % 4], tet[(k + 3) % 4]};
-      std::sort(f.begin(), f.end());
-      faces.push_back(f);
-    }
+  int boundary = 0;
+  for (int i = 0; i < met_count; ++i) {
+    if (count[met[i]] > 2) return false;
+    boundary += count[met[i]] == 1;
   }
-  std::sort(faces.begin(), faces.end());
-  for (std::size_t i = 0; i < faces.size();) {
-    std::size_t j = i + 1;
-    while (j < faces.size() && faces[j] == faces[i]) ++j;
-    if (j - i == 1)
-      boundary.push_back(faces[i]);
-    else if (j - i > 2)
-      return false;
-    i = j;
-  }
+  auto has = [&](int a, int b, int c) { return count[(1u << a) | (1u << b) | (1u << c)] == 1; };
   int expected = 0;
-  auto has = [&](int a, int b, int c) {
-    std::array<int, 3> f{a, b, c};
-    std::sort(f.begin(), f.end());
-    return std::binary_search(boundary.begin(), boundary.end(), f);
-  };
   for (int f = 0; f < topo.faces; ++f) {
     const auto& lf = topo.face[f];
-    const int a = v[lf.v[0]], b = v[lf.v[1]], c = v[lf.v[2]];
+    const int a = lf.v[0], b = lf.v[1], c = lf.v[2];
     if (lf.size == 3) {
       if (!has(a, b, c)) return false;
       expected += 1;
     } else {
-      const int d = v[lf.v[3]];
+      const int d = lf.v[3];
       if (!((has(a, b, c) && has(a, c, d)) || (has(a, b, d) && has(b, c, d)))) return false;
       expected += 2;
     }
   }
-  if (static_cast<int>(boundary.size()) != expected) return false;
+  if (boundary != expected) return false;
   out.type = type;
   out.v = v;
   out.quality = q;

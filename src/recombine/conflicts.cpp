@@ -8,14 +8,20 @@ namespace hexdom::recombination {
 
 namespace {
 
-// Bit j set when x's j-th vertex is also one of y's.
-unsigned shared_mask(const Candidate& x, const Candidate& y) {
-  unsigned m = 0;
+// Bit j of mx set when x's j-th vertex is also one of y's, bit i of my when y's i-th is one of x's.
+void shared_masks(const Candidate& x, const Candidate& y, unsigned& mx, unsigned& my) {
+  mx = my = 0;
   const int nx = node_count(x.type), ny = node_count(y.type);
   for (int j = 0; j < nx; ++j)
     for (int i = 0; i < ny; ++i)
-      if (x.v[j] == y.v[i]) m |= 1u << j;
-  return m;
+      if (x.v[j] == y.v[i]) mx |= 1u << j, my |= 1u << i;
+}
+
+// Set bits of a mask of up to 8 vertices (the build targets plain x86-64, where __builtin_popcount is a call).
+int bits(unsigned m) {
+  int n = 0;
+  for (; m; m &= m - 1) ++n;
+  return n;
 }
 
 unsigned face_mask(const LocalFace& f) {
@@ -39,7 +45,7 @@ bool faces_meet_cleanly(const Candidate& x, unsigned mx, const Candidate& y, uns
   for (int f = 0; f < tx.faces; ++f) {
     const LocalFace& lf = tx.face[f];
     const unsigned s = mx & face_mask(lf);
-    const int k = __builtin_popcount(s);
+    const int k = bits(s);
     if (k <= 1) continue;
     if (k == lf.size) {
       // The whole face: y must have the same face (same vertices, same kind).
@@ -61,7 +67,8 @@ bool faces_meet_cleanly(const Candidate& x, unsigned mx, const Candidate& y, uns
 }  // namespace
 
 bool compatible(const Candidate& a, const Candidate& b) {
-  const unsigned ma = shared_mask(a, b), mb = shared_mask(b, a);
+  unsigned ma, mb;
+  shared_masks(a, b, ma, mb);
   return faces_meet_cleanly(a, ma, b, mb) && faces_meet_cleanly(b, mb, a, ma);
 }
 
