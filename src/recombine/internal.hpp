@@ -124,6 +124,25 @@ void Conflicts::gather(int i, Scratch& s, std::vector<int>& out, Lists lists, Ke
   std::sort(out.begin(), out.end());
 }
 
+// The conflicts of the candidates asked for lately, in a table by candidate index modulo its size: a selection move
+// asks for the same few candidates' conflicts several times (taken out, put in, and back when it is undone). The same
+// lists as Conflicts::neighbours; one is valid until the next call.
+class RecentNeighbours {
+ public:
+  explicit RecentNeighbours(const Conflicts& g, std::size_t slots = 1024) : g_(g), key_(slots, -1), list_(slots) {}
+  const std::vector<int>& of(int i) {
+    const std::size_t slot = static_cast<std::size_t>(i) % key_.size();
+    if (key_[slot] != i) g_.neighbours(i, scratch_, list_[slot]), key_[slot] = i;
+    return list_[slot];
+  }
+
+ private:
+  const Conflicts& g_;
+  std::vector<int> key_;
+  std::vector<std::vector<int>> list_;
+  Conflicts::Scratch scratch_;
+};
+
 // The chosen candidates at each vertex, kept up to date as the selection changes: a candidate's chosen
 // conflicts are then found among a few cells per vertex.
 class ChosenAt {

@@ -69,8 +69,9 @@ class Search {
       conflicts_with_chosen(y, hits_);
       if (hits_.size() != 1) continue;
       const int x = hits_[0];
-      g_.neighbours_where(x, scratch_, free1_,
-                          [&](int z) { return !chosen_[z] && !forbidden_[z] && tight_[z] == 1 && z != y; });
+      free1_.clear();
+      for (int z : recent_.of(x))
+        if (!chosen_[z] && !forbidden_[z] && tight_[z] == 1 && z != y) free1_.push_back(z);
       for (int z : free1_)
         if (!g_.conflict(y, z)) {
           set(x, false);
@@ -88,15 +89,14 @@ class Search {
     chosen_[v] = on;
     on ? (at_.add(v), ++size_, total_ += weight_[v]) : (at_.remove(v), --size_, total_ -= weight_[v]);
     if (logged) log_.emplace_back(v, on);
-    g_.neighbours(v, scratch_, nb_);
-    for (int u : nb_) {
+    for (int u : recent_.of(v)) {
       tight_[u] += on ? 1 : -1;
       if (logged && tight_[u] == 1) dirty_.push_back(u);
     }
   }
   // The neighbours of a candidate just left out that have no chosen neighbour now: taken, in index order.
   void take_free_neighbours(int x) {
-    g_.neighbours(x, scratch_, around_);
+    around_ = recent_.of(x);  // a copy: set() asks for other lists
     for (int u : around_)
       if (!chosen_[u] && !forbidden_[u] && tight_[u] == 0) set(u, true);
   }
@@ -107,8 +107,9 @@ class Search {
   const std::vector<char>& forbidden_;
   std::vector<int> tight_;  // chosen neighbours of each candidate
   ChosenAt at_;
+  RecentNeighbours recent_{g_};
   std::vector<std::pair<int, bool>> log_;  // this round's changes, to undo it
-  std::vector<int> dirty_, hits_, free1_, nb_, around_;
+  std::vector<int> dirty_, hits_, free1_, around_;
   Conflicts::Scratch scratch_;
   std::size_t size_ = 0;
   double total_ = 0;
