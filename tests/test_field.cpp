@@ -271,6 +271,26 @@ TEST(FrameField, HalfSphereCentreFollowsTheCube) {
   EXPECT_GE(smoothest, 0.8);
   EXPECT_GE(flat, 0.8);
   EXPECT_LT(nearest, smoothest - 0.3);
+  // Finer, the half-sphere turns by less per cell, but it is no flat face to grow the inside from; and the cube's
+  // top, whose cross field turns round the half-sphere's rim, is a flat face below the uniform ones: the same frames
+  // inside the half-sphere and in the cube's top layer under it.
+  const auto fine = field_of(s, 0.02, {});
+  int in_sphere = 0, under = 0;
+  const double sphere_share = share_along_the_axes(fine, in_sphere, [](const Point& p) {
+    const double r = std::hypot(p[0] - 0.5, p[1] - 0.5, p[2] - 1.0);
+    return p[2] >= 1.05 && r >= 0.15 && r <= 0.4;
+  });
+  const double under_share = share_along_the_axes(fine, under, [](const Point& p) {
+    return p[2] >= 0.8 && p[2] <= 0.96 && std::hypot(p[0] - 0.5, p[1] - 0.5) <= 0.45;
+  });
+  std::printf(
+      "at h = 0.02, cube-aligned from the flat faces: %.0f %% of %d nodes inside the half-sphere, %.0f %% of %d "
+      "under it\n",
+      100 * sphere_share, in_sphere, 100 * under_share, under);
+  EXPECT_GT(in_sphere, 300);
+  EXPECT_GT(under, 300);
+  EXPECT_GE(sphere_share, 0.8);
+  EXPECT_GE(under_share, 0.8);
 }
 
 // A solid with no flat face (an ellipsoid, semi-axes 2, 1 and 0.7): grown from its curved boundary the interior

@@ -134,6 +134,23 @@ TEST(PaperSize, CubeHemisphereCountedAsGmshCounts) {
   EXPECT_GE(r.stats.hex_ratio_volume, 0.955);
 }
 
+// Finer than the paper's size the share of hexahedra grows (the layer under the half-sphere is thinner beside the
+// rest): the interior must not take the half-sphere or the cube's top, whose cross field turns round the rim, for
+// its flat sources (at h = 0.02 that gave 74.7 % by number; 89.0 % measured).
+TEST(PaperSize, CubeHemisphereFinerHasMoreHexahedra) {
+  MeshOptions o;
+  o.size = 0.02;
+  const MeshResult r = mesh(read_surface(fixtures::data("paper/cube_hemisphere_h0.05.stl")), o);
+  std::printf("cube + half-sphere, h = 0.02: %zu vertices, %zu cells, %.1f %% / %.1f %%\n", r.stats.vertices,
+              r.stats.cells, 100 * r.stats.hex_ratio_number, 100 * r.stats.hex_ratio_volume);
+  EXPECT_TRUE(r.stats.valid());
+  EXPECT_TRUE(r.stats.conforming());
+  EXPECT_NEAR(r.stats.volume, r.surface.volume, 5e-3 * r.surface.volume);
+  lattice::expect_cells_within_limits(r.mesh);
+  EXPECT_GE(r.stats.hex_ratio_number, 0.85);
+  EXPECT_GE(r.stats.hex_ratio_volume, 0.97);
+}
+
 TEST(Pipeline, GridCubeIsAlmostAllHexes) {
   MeshOptions o;
   o.size = 0.1;

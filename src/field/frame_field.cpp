@@ -284,15 +284,25 @@ FrameField build_frame_field(const Surface& surface, const FeatureGraph& feature
       // The frames and sizes again, grown from the flat regions only (a lattice steps by the spacing of the face it
       // is aligned with); with no flat region, the solid's principal axes everywhere inside and the sizes grown
       // from the whole boundary.
+      // Flatness is the shape's, not the mesh's: a face is flat when it turns by little over a cell of the part's
+      // default size or of h, the coarser (finer, the half-sphere of the paper's case would pass as flat at h =
+      // 0.02 and seed the inside with its own frames: 89.0 -> 74.7 % hexahedra by number).
+      const double coarser = std::max(1.0, box.diagonal() / defaults::size_divisor / h);
       const std::vector<double> on_surface_curvature = vertex_curvature(surface, features);
       std::vector<double> curvature(n, 0.0);
       for (std::size_t v = 0; v < n; ++v)
-        if (surface_of[v] >= 0) curvature[v] = on_surface_curvature[surface_of[v]];
+        if (surface_of[v] >= 0) curvature[v] = on_surface_curvature[surface_of[v]] * coarser;
       const std::vector<char> flat = flat_boundary_nodes(f, curvature, o.flat_turn, o.flat_region_nodes);
       if (std::find(flat.begin(), flat.end(), 1) != flat.end()) {
-        // Levels in bins of flat_bin, 1 in the top one: the flat faces are all good sources, the smoothness only
-        // ranks them coarsely (a few nodes of a uniform cross field would otherwise claim the whole solid).
-        const int top = static_cast<int>(std::ceil(1.0 / o.flat_bin)) - 1;
+        // Levels in bins of flat_bin, [0.9, 1] the top one: the flat faces are all good sources, the smoothness only
+        // ranks them coarsely (a few nodes of a uniform cross field, six on t20, would otherwise claim the whole
+        // solid). Faces whose cross field is exactly uniform (smoothness 1) are a level of their own above it when
+        // they hold a face's worth of nodes: merged, the paper's cube top, whose cross field turns round the
+        // half-sphere's rim, seeded its own frames under the half-sphere at h = 0.02 (89.0 -> 78.4 % by number).
+        int top = static_cast<int>(std::ceil(1.0 / o.flat_bin)) - 1;
+        std::size_t uniform = 0;
+        for (std::size_t v = 0; v < n; ++v) uniform += flat[v] && source[v] >= 1.0;
+        if (uniform >= static_cast<std::size_t>(o.flat_region_nodes)) ++top;
         for (std::size_t v = 0; v < n; ++v)
           level[v] = flat[v] ? std::min(static_cast<int>(source[v] / o.flat_bin), top) : -1;
         grow_from_smoothest(f, level, true);
