@@ -2,6 +2,10 @@
 // from the candidates at each vertex; no graph is stored (at a million cells it had 111 M edges and was the peak).
 #include <algorithm>
 
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
 #include "internal.hpp"
 
 namespace hexdom::recombination {
@@ -90,6 +94,20 @@ bool Conflicts::conflict(int i, int j) const {
   // put three on one of its quads or two on a quad's diagonal, which compatible() refuses (and a tet on a face is
   // a flat one, not in `tets`). The tests compare both definitions on overlapping candidates.
   return i != j && !compatible(c_[i], c_[j]);
+}
+
+std::vector<int> chosen_conflict_counts(const Conflicts& g, const ChosenAt& at) {
+  std::vector<int> tight(g.size(), 0);
+  tbb::enumerable_thread_specific<std::pair<Conflicts::Scratch, std::vector<int>>> scratch;
+  tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(g.size()), 4096),
+                    [&](const tbb::blocked_range<int>& r) {
+                      auto& [s, hits] = scratch.local();
+                      for (int v = r.begin(); v != r.end(); ++v) {
+                        at.conflicts_of(v, s, hits);
+                        tight[v] = static_cast<int>(hits.size());
+                      }
+                    });
+  return tight;
 }
 
 ConflictGraph conflict_graph(const std::vector<Candidate>& c) {

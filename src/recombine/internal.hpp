@@ -169,6 +169,10 @@ class ChosenAt {
   std::vector<std::vector<int>> at_;
 };
 
+// How many chosen candidates (those in `at`) each candidate conflicts with; counted in parallel, each count reading
+// the chosen set only, so the same counts on any number of threads.
+std::vector<int> chosen_conflict_counts(const Conflicts& g, const ChosenAt& at);
+
 // The whole conflict graph in CSR form (neighbours of i: adj[off[i] .. off[i+1])), for small cases: the exact
 // search and the tests.
 struct ConflictGraph {

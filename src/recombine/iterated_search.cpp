@@ -33,13 +33,10 @@ class Search {
  public:
   Search(const Conflicts& g, const std::vector<double>& weight, std::vector<char>& chosen,
          const std::vector<char>& forbidden)
-      : g_(g), weight_(weight), chosen_(chosen), forbidden_(forbidden), tight_(g.size(), 0), at_(g) {
+      : g_(g), weight_(weight), chosen_(chosen), forbidden_(forbidden), at_(g) {
     for (int v = 0; v < static_cast<int>(g.size()); ++v)
       if (chosen_[v]) at_.add(v), ++size_, total_ += weight_[v];
-    for (int v = 0; v < static_cast<int>(g.size()); ++v) {
-      conflicts_with_chosen(v, hits_);
-      tight_[v] = static_cast<int>(hits_.size());
-    }
+    tight_ = chosen_conflict_counts(g, at_);
   }
   std::size_t size() const { return size_; }
 

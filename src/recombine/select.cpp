@@ -49,11 +49,7 @@ std::size_t improve_by_swaps(const Conflicts& g, const std::vector<double>& weig
   Conflicts::Scratch scratch;
   std::vector<int> nb;
   // tight[v]: how many chosen candidates v conflicts with.
-  std::vector<int> tight(n, 0);
-  for (int v = 0; v < n; ++v) {
-    at.conflicts_of(v, scratch, nb);
-    tight[v] = static_cast<int>(nb.size());
-  }
+  std::vector<int> tight = chosen_conflict_counts(g, at);
   auto set = [&](int v, bool on) {
     chosen[v] = on;
     on ? at.add(v) : at.remove(v);
