@@ -186,12 +186,15 @@ ConflictGraph conflict_graph(const std::vector<Candidate>& candidates);
 // a conflict. Then (1,2)-swaps, at most `passes` sweeps over the chosen ones.
 std::vector<char> greedy_select(const Conflicts& g, const std::vector<double>& weight,
                                 const std::vector<char>& forbidden, std::size_t* rejected = nullptr);
+// `tight` (optional) gets, for the final set, each candidate's count of chosen conflicts.
 std::size_t improve_by_swaps(const Conflicts& g, const std::vector<double>& weight, std::vector<char>& chosen,
-                             const std::vector<char>& forbidden, int passes);
+                             const std::vector<char>& forbidden, int passes, std::vector<int>* tight = nullptr);
 // Iterated local search from `chosen` (counts, not weights): `rounds` random perturbations, each kept unless it
-// makes the set smaller (src/recombine/iterated_search.cpp). Returns how many were gained.
+// makes the set smaller (src/recombine/iterated_search.cpp). Returns how many were gained. `tight`: the counts of
+// chosen conflicts of `chosen` if known (improve_by_swaps's), else empty.
 std::size_t improve_by_iterated_search(const Conflicts& g, const std::vector<double>& weight, std::vector<char>& chosen,
-                                       const std::vector<char>& forbidden, std::size_t rounds, std::uint64_t seed);
+                                       const std::vector<char>& forbidden, std::size_t rounds, std::uint64_t seed,
+                                       std::vector<int> tight = {});
 // Exact maximum-weight independent set by branch and bound, for small graphs (tests measure greedy against it).
 std::vector<char> exact_select(const ConflictGraph& g, const std::vector<double>& weight);
 

@@ -32,11 +32,11 @@ constexpr int max_tight = 2;
 class Search {
  public:
   Search(const Conflicts& g, const std::vector<double>& weight, std::vector<char>& chosen,
-         const std::vector<char>& forbidden)
-      : g_(g), weight_(weight), chosen_(chosen), forbidden_(forbidden), at_(g) {
+         const std::vector<char>& forbidden, std::vector<int> tight)
+      : g_(g), weight_(weight), chosen_(chosen), forbidden_(forbidden), tight_(std::move(tight)), at_(g) {
     for (int v = 0; v < static_cast<int>(g.size()); ++v)
       if (chosen_[v]) at_.add(v), ++size_, total_ += weight_[v];
-    tight_ = chosen_conflict_counts(g, at_);
+    if (tight_.size() != g.size()) tight_ = chosen_conflict_counts(g, at_);
   }
   std::size_t size() const { return size_; }
 
@@ -115,9 +115,10 @@ class Search {
 }  // namespace
 
 std::size_t improve_by_iterated_search(const Conflicts& g, const std::vector<double>& weight, std::vector<char>& chosen,
-                                       const std::vector<char>& forbidden, std::size_t rounds, std::uint64_t seed) {
+                                       const std::vector<char>& forbidden, std::size_t rounds, std::uint64_t seed,
+                                       std::vector<int> tight) {
   if (rounds == 0 || g.size() == 0) return 0;
-  Search s(g, weight, chosen, forbidden);
+  Search s(g, weight, chosen, forbidden, std::move(tight));
   const std::size_t start = s.size();
   Random random{seed};
   for (std::size_t r = 0; r < rounds; ++r) s.perturb(static_cast<int>(random.below(g.size())));

@@ -195,9 +195,11 @@ MixedMesh recombine(const TetMesh& tets, const RecombineOptions& options, Recomb
   stats.greedy_hexes = static_cast<std::size_t>(std::count(chosen.begin(), chosen.end(), 1));
   // Swaps are judged by count: two hexes for one is a gain whatever their weights.
   const std::vector<double> ones(cand.size(), 1.0);
-  stats.hexes_from_local_search = improve_by_swaps(conflicts, ones, chosen, none, options.local_search_passes);
+  std::vector<int> tight;  // the swaps' counts of chosen conflicts, where the iterated search starts
+  stats.hexes_from_local_search = improve_by_swaps(conflicts, ones, chosen, none, options.local_search_passes, &tight);
   const std::size_t rounds = cand.size() * static_cast<std::size_t>(std::max(0, options.iterated_search_rounds));
-  stats.hexes_from_iterated_search = improve_by_iterated_search(conflicts, weight, chosen, none, rounds, 1);
+  stats.hexes_from_iterated_search =
+      improve_by_iterated_search(conflicts, weight, chosen, none, rounds, 1, std::move(tight));
   restore_tets(adj, co, cand, chosen);
   stats.seconds_selection = seconds_since(clock);
   report(options.progress, 0.5);

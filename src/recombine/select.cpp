@@ -40,7 +40,7 @@ std::vector<char> greedy_select(const Conflicts& g, const std::vector<double>& w
 }
 
 std::size_t improve_by_swaps(const Conflicts& g, const std::vector<double>& weight, std::vector<char>& chosen,
-                             const std::vector<char>& forbidden, int passes) {
+                             const std::vector<char>& forbidden, int passes, std::vector<int>* tight_out) {
   if (passes <= 0) return 0;
   const int n = static_cast<int>(weight.size());
   ChosenAt at(g);
@@ -81,6 +81,7 @@ std::size_t improve_by_swaps(const Conflicts& g, const std::vector<double>& weig
         }
     }
   }
+  if (tight_out) *tight_out = std::move(tight);
   return gained;
 }
 
