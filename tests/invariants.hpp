@@ -73,7 +73,6 @@ inline MeshStats expect_valid_recombination(const MixedMesh& out, const TetMesh&
   std::vector<char> used(out.points.size(), 0);
   for (const Cell& c : out.cells)
     for (int j = 0; j < node_count(c.type); ++j) used[c.v[j]] = 1;
-  EXPECT_GE(out.points.size(), in.points.size());
   EXPECT_EQ(
       std::count(used.begin() + static_cast<std::ptrdiff_t>(std::min(in.points.size(), used.size())), used.end(), 0), 0)
       << "added points no cell uses";

@@ -543,6 +543,8 @@ TEST(Recombine, GmshDelaunayTetsOfThePaperCase) {
     // closings' own.
     EXPECT_GT(st.dropped_for_conformity, 100u);
     EXPECT_EQ(out.points.size(), tets.points.size() + st.closing_stars - st.closing_vertex_stars + st.remesh_points);
+    // The input's points first and unmoved: removing the undone closings' points renumbers only those after them.
+    EXPECT_TRUE(std::equal(tets.points.begin(), tets.points.end(), out.points.begin()));
     if (closing < 0.05) {
       EXPECT_GE(ms.hex_ratio_volume, 0.29);
       EXPECT_LE(st.dropped_for_conformity, 250u);
