@@ -1,6 +1,7 @@
 // Cell measures: exact volumes (trilinear hexes, bilinear quad faces) and the minimum scaled Jacobian.
 // Hot-loop code used by recombination too, so it works on a point array and a node list, not on a mesh object.
 #pragma once
+#include <cmath>
 #include <vector>
 
 #include "hexdom/mixed_mesh.hpp"
@@ -22,8 +23,13 @@ double scaled_jacobian(const std::vector<Point>& pts, CellType type, const int* 
 // How far a quad face a-b-c-d folds: the angle in degrees between the normals of its two triangles, the larger over
 // its two diagonals (0 when planar, 180 when degenerate).
 double quad_fold_degrees(const std::vector<Point>& pts, int a, int b, int c, int d);
-// quad_fold_degrees(pts, a, b, c, d) > degrees, mostly without its arc cosines.
-bool quad_folds_more_than(const std::vector<Point>& pts, int a, int b, int c, int d, double degrees);
+// A fold limit in degrees with its cosine, computed once for the many quads tested against it.
+struct FoldLimit {
+  FoldLimit(double limit_degrees) : degrees(limit_degrees), cosine(std::cos(limit_degrees * pi / 180.0)) {}
+  double degrees, cosine;
+};
+// quad_fold_degrees(pts, a, b, c, d) > limit.degrees, mostly without its arc cosines.
+bool quad_folds_more_than(const std::vector<Point>& pts, int a, int b, int c, int d, const FoldLimit& limit);
 
 // A lower bound of a hex's Jacobian determinant over the whole cell: the smallest of its 27 Bernstein coefficients
 // (det J of the trilinear map is of degree 2 in each parameter; Johnen, Remacle & Geuzaine). Positive: the hex is

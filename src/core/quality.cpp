@@ -74,18 +74,18 @@ double quad_fold_degrees(const std::vector<Point>& p, int a, int b, int c, int d
   return std::max(fold_degrees(fold_cosine(p, a, b, c, d)), fold_degrees(fold_cosine(p, b, c, d, a)));
 }
 
-bool quad_folds_more_than(const std::vector<Point>& p, int a, int b, int c, int d, double degrees) {
+bool quad_folds_more_than(const std::vector<Point>& p, int a, int b, int c, int d, const FoldLimit& fold) {
   // Decided on the cosine unless it is within 1e-9 of the limit's, where the angle itself decides: the answer is
   // that of quad_fold_degrees(...) > degrees to the bit, without an arc cosine for almost every quad.
-  const double limit = std::cos(degrees * pi / 180.0);
+  const double limit = fold.cosine;
   const double first = fold_cosine(p, a, b, c, d);
   if (std::isnan(first)) return false;  // quad_fold_degrees's std::max keeps a first angle that is NaN
   for (const double cosine : {first, fold_cosine(p, b, c, d, a)}) {
     if (cosine > 1) {
-      if (180.0 > degrees) return true;
+      if (180.0 > fold.degrees) return true;
     } else if (cosine < limit - 1e-9) {
       return true;
-    } else if (!(cosine > limit + 1e-9) && fold_degrees(cosine) > degrees) {
+    } else if (!(cosine > limit + 1e-9) && fold_degrees(cosine) > fold.degrees) {
       return true;
     }
   }

@@ -279,7 +279,7 @@ class VertexMover {
   }
 
   // Whether a quad face through v folds by more than `limit` degrees.
-  bool folds_more_than(std::size_t v, double limit) const {
+  bool folds_more_than(std::size_t v, const FoldLimit& limit) const {
     return any_quad_at(v, [&](int a, int b, int d, int e) { return quad_folds_more_than(p_, a, b, d, e, limit); });
   }
 
@@ -376,7 +376,7 @@ class VertexMover {
 VertexMover::Outcome VertexMover::search(std::size_t v) {
   Score best = judge(v, -HUGE_VAL);
   if (!best.valid || !volumes_kept(v) || !(best.worst < o_.below)) return Outcome::not_poor;
-  const double fold_limit = std::max(o_.max_warp_degrees, fold_at(v));
+  const FoldLimit fold_limit(std::max(o_.max_warp_degrees, fold_at(v)));
   // Hexahedra and prisms stay above the recombination's floor (or no worse, if one already is below it).
   const double solid_limit = std::min(o_.min_quality, best.solid_worst);
   const double length = mean_edge_length(mesh_, around_, v);  // sets the steps

@@ -1,7 +1,6 @@
 // Candidate hexahedra and prisms: vertex-based enumeration with early pruning, then an exact tiling check.
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 
 #include <tbb/parallel_for.h>
 
@@ -58,35 +57,22 @@ double corner(const std::vector<Point>& p, int o, int a, int b, int c) {
   return l > 0 ? det3(e1, e2, e3) / l : -1.0;
 }
 
-// The place of x among the cell's first n vertices, -1 if it is not one.
-int place(const std::array<int, 8>& v, int n, int x) {
-  for (int k = 0; k < n; ++k)
-    if (v[k] == x) return k;
-  return -1;
-}
-
-// The places of a face's vertices in the cell, as bits.
-unsigned local_mask(const LocalFace& f) {
+// The places of a tet's vertices among the cell's first n, as bits; 0 when one is not the cell's.
+unsigned places_of(const std::array<int, 8>& v, int n, const Tet& tet) {
   unsigned m = 0;
-  for (int j = 0; j < f.size; ++j) m |= 1u << f.v[j];
+  for (int x : tet) {
+    int k = 0;
+    while (k < n && v[k] != x) ++k;
+    if (k == n) return 0;
+    m |= 1u << k;
+  }
   return m;
 }
 
-bool contains(const std::array<int, 8>& v, int n, int x) {
-  for (int k = 0; k < n; ++k)
-    if (v[k] == x) return true;
-  return false;
-}
-
-// A tet with its four vertices on one quad face of the cell: flat, not one of the cell's tets.
-bool flat_on_a_quad(const CellTopology& topo, const std::array<int, 8>& v, const Tet& tet) {
-  for (int f = 0; f < topo.faces; ++f) {
-    if (topo.face[f].size != 4) continue;
-    int on = 0;
-    for (int x : tet)
-      for (int j = 0; j < 4; ++j) on += x == v[topo.face[f].v[j]];
-    if (on == 4) return true;
-  }
+// A tet whose places are those of one quad face of the cell: flat on it, not one of the cell's tets.
+bool flat_on_a_quad(const CellTopology& topo, unsigned places) {
+  for (int f = 0; f < topo.faces; ++f)
+    if (topo.face[f].size == 4 && face_places(topo.face[f]) == places) return true;
   return false;
 }
 
@@ -142,19 +128,15 @@ bool make_candidate(const Adjacency& adj, CellType type, const std::array<int, 8
   const CellTopology& topo = topology(type);
   const double q = scaled_jacobian(p, type, v.data());
   if (q < o.min_quality) return false;
+  const FoldLimit warp(o.max_warp_degrees);
   for (int f = 0; f < topo.faces; ++f) {
     const auto& lf = topo.face[f];
-    if (lf.size == 4 && quad_folds_more_than(p, v[lf.v[0]], v[lf.v[1]], v[lf.v[2]], v[lf.v[3]], o.max_warp_degrees))
-      return false;
+    if (lf.size == 4 && quad_folds_more_than(p, v[lf.v[0]], v[lf.v[1]], v[lf.v[2]], v[lf.v[3]], warp)) return false;
   }
   // Positive corners do not make a warped hex positive inside: its Jacobian's Bernstein bound must be too.
   if (type == CellType::hex && !(hex_jacobian_lower_bound(p, v.data()) > 0)) return false;
   // The tets with all four vertices among the cell's: each counted once, at its smallest vertex, and known by the
   // mask of its vertices' places in the cell (the cell's vertices are distinct), as are its faces.
-  unsigned quad_masks[6];
-  int quads = 0;
-  for (int f = 0; f < topo.faces; ++f)
-    if (topo.face[f].size == 4) quad_masks[quads++] = local_mask(topo.face[f]);
   out.tets.clear();
   out.slivers.clear();
   // How many of the tets have each face; the faces met, in order (3 of 8 places: 56 at most).
@@ -165,18 +147,9 @@ bool make_candidate(const Adjacency& adj, CellType type, const std::array<int, 8
     for (const int* t = adj.tets_begin(v[k]); t != adj.tets_end(v[k]); ++t) {
       const Tet& tet = adj.mesh().tets[*t];
       if (*std::min_element(tet.begin(), tet.end()) != v[k]) continue;
-      unsigned m = 0;
-      for (int x : tet) {
-        const int at = place(v, n, x);
-        if (at < 0) {
-          m = 0;
-          break;
-        }
-        m |= 1u << at;
-      }
+      const unsigned m = places_of(v, n, tet);
       if (m == 0) continue;
-      // A flat tet: its four vertices on one quad face.
-      if (std::find(quad_masks, quad_masks + quads, m) != quad_masks + quads) {
+      if (flat_on_a_quad(topo, m)) {
         out.slivers.push_back(*t);
         continue;
       }
@@ -272,6 +245,7 @@ class QuadsAround {
 
 std::vector<Candidate> hex_candidates(const Adjacency& adj, const CandidateOptions& o) {
   const std::vector<Point>& p = adj.mesh().points;
+  const FoldLimit warp(o.max_warp_degrees);
   return for_each_vertex(static_cast<int>(p.size()), [&](int v0, std::vector<Candidate>& out) {
     thread_local QuadsAround quads;
     thread_local std::vector<int> s6, scratch;
@@ -303,7 +277,6 @@ std::vector<Candidate> hex_candidates(const Adjacency& adj, const CandidateOptio
           const int v4 = quads.neighbour(i4);
           if (corner(p, v0, v1, v3, v4) < o.min_quality) continue;
           // hex face {0, 3, 2, 1}, once per (v1, v3); then {0, 1, 5, 4} and {3, 0, 4, 7}
-          const double warp = o.max_warp_degrees;
           if (!face_0321_tested) {
             face_0321_tested = true;
             if (!within_fold(flat2, b2, e2, [&](int v2) { return quad_folds_more_than(p, v0, v3, v2, v1, warp); }))
@@ -348,6 +321,7 @@ std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOpt
                                         const std::vector<char>& used) {
   const std::vector<Point>& p = adj.mesh().points;
   const double corner_min = o.min_quality * std::sqrt(3.0) / 2.0;  // a prism corner's scaled Jacobian, unscaled
+  const FoldLimit warp(o.max_warp_degrees);
   const double scale = topology(CellType::prism).jacobian_scale;
   return for_each_vertex(static_cast<int>(p.size()), [&](int v0, std::vector<Candidate>& out) {
     thread_local QuadsAround quads;
@@ -367,12 +341,8 @@ std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOpt
     QuadsAround::neighbours_in(adj, v0, free_here, free_neighbour);
     const CellTopology& topo = topology(CellType::prism);
     auto takes_a_used_tet = [&](const std::array<int, 8>& v) {
-      for (int t : used_here) {
-        const Tet& tet = adj.mesh().tets[t];
-        if (contains(v, 6, tet[0]) && contains(v, 6, tet[1]) && contains(v, 6, tet[2]) && contains(v, 6, tet[3]) &&
-            !flat_on_a_quad(topo, v, tet))
-          return true;
-      }
+      for (int t : used_here)
+        if (const unsigned m = places_of(v, 6, adj.mesh().tets[t]); m != 0 && !flat_on_a_quad(topo, m)) return true;
       return false;
     };
     quads.build(adj, v0, &free_neighbour);
@@ -395,7 +365,7 @@ std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOpt
             const int v4 = *q4;
             // Corner 1 and face {0, 1, 4, 3} as make_candidate tests them, before the loop over v5.
             if (v4 == v2 || corner(p, v1, v2, v0, v4) * scale < o.min_quality ||
-                quad_folds_more_than(p, v0, v1, v4, v3, o.max_warp_degrees))
+                quad_folds_more_than(p, v0, v1, v4, v3, warp))
               continue;
             for (const int* q5 = b5; q5 != e5; ++q5) {
               const int v5 = *q5;

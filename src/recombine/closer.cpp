@@ -195,6 +195,7 @@ bool Closer::try_remesh(std::vector<const OpenQuad*>& quads, Cavity& cav, std::v
 
 Closer::StarBase Closer::star_base(const StarSite& site, const std::map<Key3, Face>& fs) const {
   StarBase base;
+  const int region = region_of(site.cavity);
   std::vector<char> quad_done(site.quads.size(), 0);
   for (const auto& [k, e] : fs) {
     if (e.count != 1) continue;
@@ -211,7 +212,7 @@ Closer::StarBase Closer::star_base(const StarSite& site, const std::map<Key3, Fa
       cell.type = CellType::tet;
       cell.v = {e.v[0], e.v[1], e.v[2], -1, -1, -1, -1, -1};
     }
-    cell.region = region_of(site.cavity);
+    cell.region = region;
     base.entries.push_back(entry);
   }
   // Every quad must have both its triangles on the cavity's boundary.

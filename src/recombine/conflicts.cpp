@@ -28,12 +28,6 @@ int bits(unsigned m) {
   return n;
 }
 
-unsigned face_mask(const LocalFace& f) {
-  unsigned m = 0;
-  for (int j = 0; j < f.size; ++j) m |= 1u << f.v[j];
-  return m;
-}
-
 std::array<int, 4> sorted_face(const Candidate& c, const LocalFace& f) {
   std::array<int, 4> a{-1, -1, -1, -1};
   for (int j = 0; j < f.size; ++j) a[j] = c.v[f.v[j]];
@@ -48,7 +42,7 @@ bool faces_meet_cleanly(const Candidate& x, unsigned mx, const Candidate& y, uns
   const CellTopology& ty = topology(y.type);
   for (int f = 0; f < tx.faces; ++f) {
     const LocalFace& lf = tx.face[f];
-    const unsigned s = mx & face_mask(lf);
+    const unsigned s = mx & face_places(lf);
     const int k = bits(s);
     if (k <= 1) continue;
     if (k == lf.size) {
@@ -56,7 +50,7 @@ bool faces_meet_cleanly(const Candidate& x, unsigned mx, const Candidate& y, uns
       const std::array<int, 4> a = sorted_face(x, lf);
       bool found = false;
       for (int g = 0; g < ty.faces && !found; ++g)
-        found = ty.face[g].size == lf.size && (my & face_mask(ty.face[g])) == face_mask(ty.face[g]) &&
+        found = ty.face[g].size == lf.size && (my & face_places(ty.face[g])) == face_places(ty.face[g]) &&
                 sorted_face(y, ty.face[g]) == a;
       if (!found) return false;
     } else if (lf.size == 4) {

@@ -63,6 +63,13 @@ std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOpt
 bool make_candidate(const Adjacency& adj, CellType type, const std::array<int, 8>& v, const CandidateOptions& o,
                     Candidate& out);
 
+// The places of a face's vertices in its cell, as bits.
+inline unsigned face_places(const LocalFace& f) {
+  unsigned m = 0;
+  for (int j = 0; j < f.size; ++j) m |= 1u << f.v[j];
+  return m;
+}
+
 // Two cells that can both be in one conforming mesh: their shared vertices form nothing, a common vertex, a
 // common edge, or a common face of the same kind.
 bool compatible(const Candidate& a, const Candidate& b);
