@@ -100,21 +100,29 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
                                               {"t20_data_gmsh.msh", 0.001}, {"linkrods_gmsh.msh", 0.001},
                                               {"armadillo.off", 0.001},     {"refined_elephant.off", 0.001},
                                               {"knot1.off", 0.001},         {"femur.off", 0.005},
-                                              {"turbine.off", 0.01},        {"M3x10_screw.stl", 0.012},
+                                              {"turbine.off", 0.008},       {"M3x10_screw.stl", 0.001},
                                               {"hinge.stl", 0.017},         {"couplingdown.off", 0.06},
                                               {"TR12J_OCC.stl", 0.035},     {"frame_gmsh.msh", 0.08},
                                               {"cheese.off", 0.27},         {"lever.stl", 0.32}};
   EXPECT_LE(poor_share, ceiling.at(GetParam()));
-  // Past the floor (no cell under 0.02) on the parts that meet it: none under 0.04 (measured worst 0.047 to
-  // 0.162; with closing cells accepted from 0.02 whatever they replaced, 0.025 to 0.132).
-  const std::set<std::string> no_cell_under_0_04{
-      "anchor.off", "armadillo.off",     "fandisk.off",          "joint.off",        "knot1.off",
-      "pinion.off", "linkrods_gmsh.msh", "refined_elephant.off", "t20_data_gmsh.msh"};
-  if (no_cell_under_0_04.count(GetParam())) {
+  // The floor (no cell under 0.02) on the parts that meet it, past it where they do by a margin: none under
+  // 0.04 (measured worst 0.047 to 0.162; with closing cells accepted from 0.02 whatever they replaced, 0.025 to
+  // 0.132); M3x10 and turbine, whose remeshing takes their threads and blades, none under 0.02 (0.038, 0.025).
+  const std::map<std::string, double> worst_floor{{"anchor.off", 0.04},        {"armadillo.off", 0.04},
+                                                  {"fandisk.off", 0.04},       {"joint.off", 0.04},
+                                                  {"knot1.off", 0.04},         {"pinion.off", 0.04},
+                                                  {"linkrods_gmsh.msh", 0.04}, {"refined_elephant.off", 0.04},
+                                                  {"t20_data_gmsh.msh", 0.04}, {"M3x10_screw.stl", 0.02},
+                                                  {"turbine.off", 0.02}};
+  if (const auto it = worst_floor.find(GetParam()); it != worst_floor.end()) {
     std::size_t under = 0;
-    for (const Cell& c : r.mesh.cells) under += scaled_jacobian(r.mesh, c) < 0.04;
+    for (const Cell& c : r.mesh.cells) under += scaled_jacobian(r.mesh, c) < it->second;
     EXPECT_EQ(under, 0u);
   }
+  // Every boundary resampled or remeshed, at least in part, but these five, every remeshing of which is refused
+  // (docs/algorithms.md, section 4, step 7).
+  const std::set<std::string> kept{"cheese.off", "femur.off", "knot1.off", "TR12J_OCC.stl", "frame_gmsh.msh"};
+  EXPECT_EQ(r.boundary == BoundaryOutcome::kept, kept.count(GetParam()) == 1) << r.resample_note;
   std::printf("%s: %zu vertices, %zu cells, %.2f %% below 0.1, hex ratio %.1f %% / %.1f %%, volume %+.3f %%%s\n",
               GetParam(), s.vertices, s.cells, 100 * poor_share, 100 * s.hex_ratio_number, 100 * s.hex_ratio_volume,
               100 * (s.volume - r.surface.volume) / r.surface.volume, r.resample_note.empty() ? ", resampled" : "");

@@ -538,6 +538,18 @@ TEST(BoundaryResample, CrossingsAreRemeshedFinerWhereTheyAre) {
   EXPECT_LT(finer, r.surface.triangles.size() / 10);  // measured 5.2 %
 }
 
+// A thread remeshed at sizes much coarser than its pitch: the local rounds' relaxation meets vertices whose
+// triangles have all lost their normal (CGAL 5.5's own relaxation read past its arrays there: a segmentation fault
+// at these two sizes). The run ends, with a boundary that is a valid solid, remeshed or the input.
+TEST(BoundaryResample, RemeshingWhereTrianglesLoseTheirNormalsEnds) {
+  const Surface input = read_valid_surface(fixtures::data("real/TR12J_OCC.stl"));
+  for (double h : {40.0, 80.0}) {
+    const ResampledBoundary r = resample(input, h, true);
+    Surface out = r.surface;
+    EXPECT_TRUE(check_surface(out).valid()) << h << ": " << r.why_not;
+  }
+}
+
 // The spacing follows a boundary's own edges where they are much shorter than h, never below h / 16.
 TEST(BoundaryResample, SpacingFollowsFineEdges) {
   const Surface cube = read_valid_surface(fixtures::data("paper/cube_h0.1.stl"));

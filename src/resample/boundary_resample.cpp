@@ -83,6 +83,7 @@ SurfaceReport remesh_again_at_defects(Surface& r, const resampling::RemeshReques
     local.selected = resampling::within_rings(r, std::move(at_defects), 2);
     local.patch = r.patch;
     local.target /= 2;
+    local.relax_after = true;  // a remeshing remeshed (remesh_patches.hpp)
     try {
       Surface finer = resampling::remesh_patches(r, local);
       r = std::move(finer);
@@ -98,10 +99,89 @@ SurfaceReport remesh_again_at_defects(Surface& r, const resampling::RemeshReques
   return report;
 }
 
+// What a remeshing is judged against: the input, its check, its volume and the volume of what was tried.
+struct RemeshJudge {
+  const Surface& input;
+  const SurfaceReport& input_report;
+  double volume_in, volume_base, angle_floor;
+  const ResampleOptions& options;
+};
+
+enum class Verdict { taken, finer, stop };
+
+// A remeshing at `target` refused as a resampling is (topology, validity, volume: the remeshing itself may use part
+// of the tolerance only), or taken; `why` says why not, and whether a finer size may do (`finer`) or not (`stop`).
+Verdict judge_remeshing(const Surface& r, const SurfaceReport& report, double target, const RemeshJudge& j,
+                        std::string& why) {
+  auto euler = [](const SurfaceReport& x) {
+    return static_cast<long>(x.vertices) - static_cast<long>(x.edges) + static_cast<long>(x.triangles);
+  };
+  char text[400];
+  const double change = (report.volume - j.volume_in) / j.volume_in;
+  const double own_change = (report.volume - j.volume_base) / j.volume_in;
+  if (!report.valid() || report.flipped_triangles != 0) {
+    why = "the remeshed boundary is not a valid solid (" +
+          (report.valid() ? std::to_string(report.flipped_triangles) + " triangles the wrong way" : report.refusal) +
+          ")";
+    return Verdict::finer;
+  }
+  if (report.min_angle < j.angle_floor) {
+    std::snprintf(text, sizeof text, "remeshed at %.3g a triangle has a corner of %.2g degrees", target,
+                  report.min_angle);
+    why = text;
+    return Verdict::stop;
+  }
+  if (const double stray = InsideTest(r).farthest(j.input.points) / j.options.size; stray > j.options.max_deviation) {
+    // a feature cut off shows here
+    std::snprintf(text, sizeof text, "remeshed at %.3g an input vertex is %.2g h from it", target, stray);
+    why = text;
+    return Verdict::finer;
+  }
+  if (euler(report) != euler(j.input_report)) {
+    why = "the remeshed boundary changed the topology";
+    return Verdict::stop;
+  }
+  if (!(std::fabs(change) <= j.options.max_volume_change &&
+        std::fabs(own_change) <= remesh_volume_share * j.options.max_volume_change)) {
+    std::snprintf(text, sizeof text, "remeshed at %.3g the volume changes by %+.2f %%", target, 100 * change);
+    why = text;
+    return Verdict::finer;
+  }
+  return Verdict::taken;
+}
+
+// A remeshing taken: the labels of the resampled points carried over (`hexdom surface` writes them; remeshed points
+// have none) and the message says at what size.
+void take_remeshing(Surface&& r, const Surface& base, double target, int local_rounds, ResampledBoundary& out) {
+  std::map<Point, std::pair<double, int>> label;
+  for (std::size_t v = 0; v < out.smoothness.size() && v < base.points.size(); ++v)
+    label.emplace(base.points[v], std::make_pair(out.smoothness[v], out.order[v]));
+  out.smoothness.assign(r.points.size(), 0.0);
+  out.order.assign(r.points.size(), -1);
+  for (std::size_t v = 0; v < r.points.size(); ++v)
+    if (const auto it = label.find(r.points[v]); it != label.end())
+      out.smoothness[v] = it->second.first, out.order[v] = it->second.second;
+  char text[200];
+  if (local_rounds == 0)
+    std::snprintf(text, sizeof text, "remeshed at %.3g", target);
+  else
+    std::snprintf(text, sizeof text, "remeshed at %.3g (down to %.3g where the part is thinner)", target,
+                  target / (1 << local_rounds));
+  const std::string kept = "keep their input triangles";
+  if (const auto at = out.why_not.find(kept); at != std::string::npos)
+    out.why_not.replace(at, kept.size(), std::string("are ") + text);
+  else
+    out.why_not = text + std::string(": ") + out.why_not;
+  out.surface = std::move(r);
+  out.remeshed = true;
+  out.remesh_size = target;
+}
+
 // What keeps its input, some patches or the whole surface, remeshed isotropically: an input kept at its own
-// resolution meets the volume points at h in slivers. Refused as a resampling is (topology, validity, volume: the
-// remeshing itself may use part of the tolerance only); the volume moving
-// too much halves the size, three times at most, before what was kept stays as it was.
+// resolution meets the volume points at h in slivers. Each size is tried with CGAL's relaxation in each of its
+// iterations, then, if refused, with it after them (remesh_patches.hpp: the vertices end elsewhere, and a thread's
+// crests that crossed at one may not at the other); a refusal that a finer size may cure halves the size, three
+// times at most, before what was kept stays as it was.
 void remesh_kept(const Surface& s, const FeatureGraph& features, const FeatureGraph& cut, const std::vector<char>& keep,
                  const ResampleOptions& o, ResampledBoundary& out) {
   resampling::RemeshRequest request;
@@ -118,15 +198,13 @@ void remesh_kept(const Surface& s, const FeatureGraph& features, const FeatureGr
     request.selected.assign(s.triangles.size(), 1);
     request.patch = features.patch;
   }
-  const double volume_in = enclosed_volume(s), volume_base = enclosed_volume(base);
   Surface input_copy = s;
   const SurfaceReport input_report = check_surface(input_copy);
-  auto euler = [](const SurfaceReport& x) {
-    return static_cast<long>(x.vertices) - static_cast<long>(x.edges) + static_cast<long>(x.triangles);
-  };
   // Corners the remeshing cannot open (feature curves meeting at a few degrees on a scan) leave needles as thin as
   // they are: worse than the input's own, which would then mesh better as it is.
-  const double angle_floor = std::min(min_remeshed_angle, input_report.min_angle);
+  const RemeshJudge judge{
+      s, input_report, enclosed_volume(s), enclosed_volume(base), std::min(min_remeshed_angle, input_report.min_angle),
+      o};
   std::string why;
   char text[400];
   // Halved more than once, a remeshing may not make more than twice the triangles it replaces: finer than the input,
@@ -144,65 +222,24 @@ void remesh_kept(const Surface& s, const FeatureGraph& features, const FeatureGr
       why = text;
       break;
     }
-    Surface r;
-    try {
-      r = resampling::remesh_patches(base, request);
-    } catch (const Error& e) {
-      if (e.code() != ExitCode::meshing_failed) throw;
-      why = e.what();
-      break;
+    Verdict verdict = Verdict::finer;
+    for (const bool relax_after : {false, true}) {
+      request.relax_after = relax_after;
+      Surface r;
+      try {
+        r = resampling::remesh_patches(base, request);
+      } catch (const Error& e) {
+        if (e.code() != ExitCode::meshing_failed) throw;
+        why = e.what();
+        verdict = Verdict::stop;
+        continue;
+      }
+      int local_rounds = 0;
+      const SurfaceReport report = remesh_again_at_defects(r, request, judge.angle_floor, &local_rounds);
+      verdict = judge_remeshing(r, report, request.target, judge, why);
+      if (verdict == Verdict::taken) return take_remeshing(std::move(r), base, request.target, local_rounds, out);
     }
-    int local_rounds = 0;
-    const SurfaceReport report = remesh_again_at_defects(r, request, angle_floor, &local_rounds);
-    const double change = (report.volume - volume_in) / volume_in;
-    const double own_change = (report.volume - volume_base) / volume_in;
-    if (!report.valid() || report.flipped_triangles != 0) {
-      why = "the remeshed boundary is not a valid solid (" +
-            (report.valid() ? std::to_string(report.flipped_triangles) + " triangles the wrong way" : report.refusal) +
-            ")";
-      continue;
-    } else if (report.min_angle < angle_floor) {
-      std::snprintf(text, sizeof text, "remeshed at %.3g a triangle has a corner of %.2g degrees", request.target,
-                    report.min_angle);
-      why = text;
-    } else if (const double stray = InsideTest(r).farthest(s.points) / o.size; stray > o.max_deviation) {
-      // a feature cut off shows here
-      std::snprintf(text, sizeof text, "remeshed at %.3g an input vertex is %.2g h from it", request.target, stray);
-      why = text;
-      continue;
-    } else if (euler(report) != euler(input_report)) {
-      why = "the remeshed boundary changed the topology";
-    } else if (!(std::fabs(change) <= o.max_volume_change &&
-                 std::fabs(own_change) <= remesh_volume_share * o.max_volume_change)) {
-      std::snprintf(text, sizeof text, "remeshed at %.3g the volume changes by %+.2f %%", request.target, 100 * change);
-      why = text;
-      continue;
-    } else {
-      // The labels of the resampled points carried over (`hexdom surface` writes them); remeshed points have none.
-      std::map<Point, std::pair<double, int>> label;
-      for (std::size_t v = 0; v < out.smoothness.size() && v < base.points.size(); ++v)
-        label.emplace(base.points[v], std::make_pair(out.smoothness[v], out.order[v]));
-      out.smoothness.assign(r.points.size(), 0.0);
-      out.order.assign(r.points.size(), -1);
-      for (std::size_t v = 0; v < r.points.size(); ++v)
-        if (const auto it = label.find(r.points[v]); it != label.end())
-          out.smoothness[v] = it->second.first, out.order[v] = it->second.second;
-      if (local_rounds == 0)
-        std::snprintf(text, sizeof text, "remeshed at %.3g", request.target);
-      else
-        std::snprintf(text, sizeof text, "remeshed at %.3g (down to %.3g where the part is thinner)", request.target,
-                      request.target / (1 << local_rounds));
-      const std::string kept = "keep their input triangles";
-      if (const auto at = out.why_not.find(kept); at != std::string::npos)
-        out.why_not.replace(at, kept.size(), std::string("are ") + text);
-      else
-        out.why_not = text + std::string(": ") + out.why_not;
-      out.surface = std::move(r);
-      out.remeshed = true;
-      out.remesh_size = request.target;
-      return;
-    }
-    break;
+    if (verdict == Verdict::stop) break;
   }
   out.why_not += "; not remeshed: " + why;
 }

@@ -6,6 +6,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
+#include <CGAL/Polygon_mesh_processing/tangential_relaxation.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <array>
@@ -42,6 +43,17 @@ Mesh surface_mesh(const Surface& s) {
       throw Error(ExitCode::meshing_failed, "the surface is not manifold where it is to be remeshed");
   return m;
 }
+
+// The feature edges as a readable property map that answers false for an edge the mesh does not have (the null one).
+struct FeatureOrNone {
+  using key_type = EdgeIndex;
+  using value_type = bool;
+  using reference = bool;
+  using category = boost::readable_property_map_tag;
+  const Mesh* mesh;
+  Mesh::Property_map<EdgeIndex, bool> feature;
+  friend bool get(const FeatureOrNone& m, EdgeIndex e) { return e.idx() < m.mesh->num_edges() && m.feature[e]; }
+};
 
 // The corners of the feature curves, which the remeshing must not move: not two feature edges at a vertex, or two
 // turning sharply.
@@ -215,11 +227,22 @@ Surface remesh_patches(const Surface& s, const RemeshRequest& request) {
                                  .vertex_is_constrained_map(fixed)
                                  .face_patch_map(patch)
                                  .protect_constraints(false)
-                                 .relax_constraints(true));
+                                 .relax_constraints(true)
+                                 .number_of_relaxation_steps(request.relax_after ? 0 : 1));
   } catch (const std::out_of_range&) {
     // CGAL 5.5 looks up a patch it did not index when a flip reaches a face beside the selection on a patch of its
     // own (Incremental_remesher::check_normals): the selection is given up, not the run.
     throw Error(ExitCode::meshing_failed, "the remeshing reached a patch outside its selection");
+  }
+  if (request.relax_after) {
+    std::vector<VertexIndex> free;
+    for (VertexIndex v : m.vertices())
+      if (!fixed[v]) free.push_back(v);
+    PMP::tangential_relaxation(free, m,
+                               CGAL::parameters::number_of_iterations(request.iterations)
+                                   .edge_is_constrained_map(FeatureOrNone{&m, feature})
+                                   .vertex_is_constrained_map(fixed)
+                                   .relax_constraints(true));
   }
   // The needles and caps left where a corner or a short feature edge stopped the collapses: flipped or collapsed
   // where that keeps the features (CGAL's experimental repair, its thresholds: caps over 160 degrees, needles four

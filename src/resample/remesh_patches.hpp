@@ -21,6 +21,11 @@ struct RemeshRequest {
   std::vector<int> input_patch;
   double target = 0;  // edge length
   int iterations = 5;
+  // The tangential relaxation after the remeshing's iterations instead of in each: CGAL 5.5's own reads the
+  // constraint of a null edge (past its arrays) at a vertex whose triangles have all lost their normal, which a
+  // surface already remeshed and put back on its input can hold (two vertices projected onto one point); given the
+  // features through a map that knows the null edge, the same relaxation refuses that move.
+  bool relax_after = false;
 };
 
 // The surface with the selected triangles remeshed; `patch` per triangle as the request's. The vertices of the
