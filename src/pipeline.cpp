@@ -536,7 +536,7 @@ FieldResult field(const Surface& input, const FieldOptions& options, const Progr
   clock.lap(Stage::cross_field);
   FrameFieldOptions frames = options.frames;
   frame_field_progress(progress, frames);
-  frames.size = global_size(frames.size, 0, r.report.box);
+  frames.size = global_size(frames.size, options.size_fraction, r.report.box);
   r.field = build_frame_field(r.surface, r.features, r.cross, frames);
   r.timings.push_back({Stage::background_mesh, r.field.stats.seconds_background});
   r.timings.push_back({Stage::smoothing, r.field.stats.seconds_smoothing});
@@ -554,7 +554,7 @@ SurfaceResult resample(const Surface& input, const SurfaceOptions& options, cons
   const SurfaceCrossField c = solve_cross_field(in, f);
   clock.lap(Stage::features_and_cross_field);
   run.options = options.resample;
-  run.options.size = global_size(run.options.size, 0, report.box);
+  run.options.size = global_size(run.options.size, options.size_fraction, report.box);
   run.result = resample_boundary(in, f, c, run.options);
   clock.lap(Stage::boundary_resampling);
   // Measured either way: when the input is kept, these are the input's (what `hexdom mesh` would use), distances 0.

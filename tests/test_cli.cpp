@@ -352,6 +352,27 @@ TEST(Cli, PartlyResampledBoundaryIsReported) {
   fs::remove_all(dir);
 }
 
+// `--size P%` on `surface` and `field` as on `mesh`: P % of the bounding-box diagonal (the unit cube's is √3).
+TEST(Cli, SurfaceAndFieldTakeTheSizeAsAPercentage) {
+  const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_percent_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string cube = fixtures::data("paper/cube_h0.1.stl");
+  const CommandResult s = run_hexdom("-q surface " + cube + " --size 10% -o " + (dir / "s.vtu").string() +
+                                     " --report " + (dir / "s.json").string());
+  ASSERT_EQ(s.code, 0) << s.err;
+  EXPECT_NEAR(nlohmann::json::parse(slurp(dir / "s.json"))["options"]["size"].get<double>(), 0.1 * std::sqrt(3.0),
+              1e-9);
+  const CommandResult f = run_hexdom("-q field " + cube + " --size 10% -o " + (dir / "f.vtu").string() + " --report " +
+                                     (dir / "f.json").string());
+  ASSERT_EQ(f.code, 0) << f.err;
+  EXPECT_NEAR(nlohmann::json::parse(slurp(dir / "f.json"))["options"]["size"].get<double>(), 0.1 * std::sqrt(3.0),
+              1e-9);
+  const CommandResult bad = run_hexdom("-q surface " + cube + " --size 10%% -o " + (dir / "b.vtu").string());
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "b.vtu"));
+  fs::remove_all(dir);
+}
+
 // --seed: another tie-break order, so another mesh, the same one every time; both valid and conforming.
 TEST(Cli, SeedGivesItsOwnMeshEveryTime) {
   const fs::path dir = fs::temp_directory_path() / ("hexdom_cli_seed_" + std::to_string(::getpid()));

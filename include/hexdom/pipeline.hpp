@@ -138,7 +138,8 @@ MeshResult mesh(const Surface& surface, const MeshOptions& options, const Progre
 // ---- hexdom field: the surface cross field and the smoothed 3D frame field ----
 struct FieldOptions {
   double feature_angle = defaults::feature_angle;
-  FrameFieldOptions frames;  // frames.size 0: the bounding-box diagonal / defaults::size_divisor
+  FrameFieldOptions frames;  // frames.size 0: size_fraction of the bounding-box diagonal, or its default share
+  double size_fraction = 0;  // 0: the diagonal / defaults::size_divisor (as MeshOptions::sizing.fraction)
 };
 struct FieldResult {
   Surface surface;  // as validated (orientation repaired)
@@ -155,7 +156,8 @@ FieldResult field(const Surface& surface, const FieldOptions& options, const Pro
 // A boundary that cannot be resampled is not an error here (`result.resampled` is false, `result.why_not` says why).
 struct SurfaceOptions {
   double feature_angle = defaults::feature_angle;
-  ResampleOptions resample;  // resample.size 0: the bounding-box diagonal / defaults::size_divisor
+  ResampleOptions resample;  // resample.size 0: size_fraction of the bounding-box diagonal, or its default share
+  double size_fraction = 0;  // 0: the diagonal / defaults::size_divisor (as MeshOptions::sizing.fraction)
 };
 struct SurfaceResult {
   ResampleOptions options;  // as used (the size filled in)

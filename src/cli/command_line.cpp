@@ -66,18 +66,20 @@ void add_picture_options(CLI::App* sub, PictureArgs& p, const std::string& what,
         ->check(CLI::IsMember({"type", "quality"}));
 }
 
-// `--size H` (absolute) or `--size P%` (P % of the bounding-box diagonal).
-void set_size(const std::string& text, hexdom::MeshOptions& o) {
+// `--size H` (absolute: `size`) or `--size P%` (P % of the bounding-box diagonal: `fraction`, `size` 0).
+void set_size(const std::string& text, double& size, double& fraction) {
   std::istringstream in(text);
   double v = 0;
   char percent = 0;
   if (!(in >> v) || ((in >> percent) && percent != '%') || !(in >> std::ws).eof() || !(v > 0) || !std::isfinite(v))
     throw CLI::ValidationError("--size", "'" + text + "': expected a positive length, or a percentage such as 2%");
   if (percent == '%')
-    o.size = 0, o.sizing.fraction = v / 100;
+    size = 0, fraction = v / 100;
   else
-    o.size = v;
+    size = v, fraction = 0;
 }
+
+void set_size(const std::string& text, hexdom::MeshOptions& o) { set_size(text, o.size, o.sizing.fraction); }
 
 // `--group NAME=ID,ID,...`: the boundary groups with these ids merged into one named NAME.
 void add_group(const std::string& text, hexdom::MeshOptions& o) {
@@ -146,6 +148,15 @@ void add_optimize_option(CLI::App* sub, hexdom::OptimizeOptions& o) {
 std::string size_help() {
   return "(default: the bounding-box diagonal / " + shown(hexdom::defaults::size_divisor) + ")";
 }
+
+// `--size H|P%` on a subcommand whose size is `size`, or `fraction` of the diagonal; `what` names it.
+void add_size_option(CLI::App* sub, double& size, double& fraction, const std::string& what) {
+  sub->add_option_function<std::string>(
+         "--size", [&size, &fraction](const std::string& text) { set_size(text, size, fraction); },
+         what + ", or a percentage of the bounding-box diagonal (2%) " + size_help())
+      ->type_name("H|P%");
+}
+
 std::string angle_help() {
   return "Dihedral angle (degrees) above which an edge is sharp (default " + shown(hexdom::defaults::feature_angle) +
          ")";
@@ -170,10 +181,7 @@ void add_check_and_stats(CLI::App& app, Commands& c) {
 // The options of one mesh run, on `mesh` and on `batch`: everything but the input, the output, the report and the
 // pictures, which name one part's files.
 void add_mesh_options(CLI::App* sub, MeshArgs& a) {
-  sub->add_option_function<std::string>(
-         "--size", [&a](const std::string& text) { set_size(text, a.options); },
-         "Target edge length h, or a percentage of the bounding-box diagonal (2%) " + size_help())
-      ->type_name("H|P%");
+  add_size_option(sub, a.options.size, a.options.sizing.fraction, "Target edge length h");
   sub->add_option("--size-min", a.options.sizing.size_min, "Every size at least this (default: none)")
       ->check(positive());
   sub->add_option("--size-max", a.options.sizing.size_max, "Every size at most this (default: none)")
@@ -253,8 +261,8 @@ void add_surface(CLI::App& app, Commands& c) {
   add_required(c.surface_cmd, c, "input", c.input, "Surface file");
   add_required(c.surface_cmd, c, "-o,--output", c.surface_args.output,
                "Output surface (.vtu, .msh, .stl, .obj, .off, .ply)");
-  c.surface_cmd->add_option("--size", c.surface_args.options.resample.size, "Spacing h " + size_help())
-      ->check(positive());
+  add_size_option(c.surface_cmd, c.surface_args.options.resample.size, c.surface_args.options.size_fraction,
+                  "Spacing h");
   c.surface_cmd->add_option("--feature-angle", c.surface_args.options.feature_angle, angle_help())
       ->check(range(0.0, 180.0));
   add_report_option(c.surface_cmd, c.surface_args.report);
@@ -298,8 +306,8 @@ void add_field(CLI::App& app, Commands& c) {
   c.field = app.add_subcommand("field", "Cross field, 3D frame field and smoothness, for inspection");
   add_required(c.field, c, "input", c.input, "Surface file");
   add_required(c.field, c, "-o,--output", c.field_args.output, "Output .vtu (the surface goes to <stem>_surface.vtu)");
-  c.field->add_option("--size", c.field_args.options.frames.size, "Background edge length h " + size_help())
-      ->check(positive());
+  add_size_option(c.field, c.field_args.options.frames.size, c.field_args.options.size_fraction,
+                  "Background edge length h");
   c.field
       ->add_option("--smooth-iterations", c.field_args.options.frames.iterations,
                    "Smoothing sweeps at most (default " + shown(hexdom::defaults::smooth_iterations) + ")")
