@@ -179,9 +179,10 @@ void take_remeshing(Surface&& r, const Surface& base, double target, int local_r
 
 // What keeps its input, some patches or the whole surface, remeshed isotropically: an input kept at its own
 // resolution meets the volume points at h in slivers. Each size is tried with CGAL's relaxation in each of its
-// iterations, then, if refused, with it after them (remesh_patches.hpp: the vertices end elsewhere, and a thread's
-// crests that crossed at one may not at the other); a refusal that a finer size may cure halves the size, three
-// times at most, before what was kept stays as it was.
+// iterations, then, if refused, with it after them (remesh_patches.hpp): the vertices end elsewhere, and a
+// remeshing refused one way may be taken the other (M3x10's thread at h/4 moves the volume by -0.35 % the first way,
+// over the remeshing's share). A refusal that a finer size may cure halves the size, three times at most, before
+// what was kept stays as it was.
 void remesh_kept(const Surface& s, const FeatureGraph& features, const FeatureGraph& cut, const std::vector<char>& keep,
                  const ResampleOptions& o, ResampledBoundary& out) {
   resampling::RemeshRequest request;
