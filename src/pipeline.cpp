@@ -235,7 +235,11 @@ TetgenResult solid_tets(const SolidInputs& solid, bool resampled, const SizeFiel
       if (tetgen.kept_patches.size() <= static_cast<std::size_t>(p)) tetgen.kept_patches.resize(p + 1, 0);
       tetgen.kept_patches[p] = 1;
     }
-  TetgenResult tets = tetrahedralize(boundary, tetgen);
+  std::size_t dropped = 0;
+  TetgenResult tets = tetrahedralize_near_boundary_dropped(boundary, tetgen, r.size, &dropped);
+  if (dropped > 0)
+    say("TetGen failed on the points; tetrahedralized again without the " + std::to_string(dropped) +
+        " nearest the boundary");
   clock.lap(Stage::tetrahedralize);
   inserted.points.insert(inserted.points.end(), own.points.begin(), own.points.end());
   inserted.smoothness.insert(inserted.smoothness.end(), own.smoothness.begin(), own.smoothness.end());

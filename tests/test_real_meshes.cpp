@@ -57,6 +57,18 @@ double farthest(const std::vector<Point>& from, const Surface& to) {
   return worst;
 }
 
+// No inverted, flat, hanging or non-manifold cell; the cells fill what their boundary faces enclose, within 0.5 % of
+// what the input does.
+void expect_valid_and_of_its_volume(const MeshResult& r) {
+  const MeshStats& s = r.stats;
+  EXPECT_EQ(s.inverted_cells, 0u);
+  EXPECT_EQ(s.zero_volume_cells, 0u);
+  EXPECT_EQ(s.hanging_quads, 0u);
+  EXPECT_EQ(s.non_manifold_faces, 0u);
+  EXPECT_NEAR(s.boundary_volume, s.volume, 1e-9 * s.volume);
+  EXPECT_NEAR(s.volume, r.surface.volume, 5e-3 * r.surface.volume);
+}
+
 class RealMesh : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
@@ -77,12 +89,7 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
   // the warp limit, departs from them by its own non-planarity (couplingdown's kept patches: 0.21 h with the quads
   // as fans of four triangles about their centres).
   EXPECT_LT(farthest(input.points, boundary), 0.25 * r.size);
-  EXPECT_EQ(s.inverted_cells, 0u);
-  EXPECT_EQ(s.zero_volume_cells, 0u);
-  EXPECT_EQ(s.hanging_quads, 0u);
-  EXPECT_EQ(s.non_manifold_faces, 0u);
-  EXPECT_NEAR(s.boundary_volume, s.volume, 1e-9 * s.volume);
-  EXPECT_NEAR(s.volume, r.surface.volume, 5e-3 * r.surface.volume);
+  expect_valid_and_of_its_volume(r);
   EXPECT_GT(s.by_type[static_cast<int>(CellType::hex)].count, 0u);
   lattice::expect_cells_within_limits(r.mesh);
   // Floors by volume on parts whose boundary resamples, wholly or partly (measured 68.0, 72.5, 43.3 %:
@@ -126,6 +133,17 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
   std::printf("%s: %zu vertices, %zu cells, %.2f %% below 0.1, hex ratio %.1f %% / %.1f %%, volume %+.3f %%%s\n",
               GetParam(), s.vertices, s.cells, 100 * poor_share, 100 * s.hex_ratio_number, 100 * s.hex_ratio_volume,
               100 * (s.volume - r.surface.volume) / r.surface.volume, r.resample_note.empty() ? ", resampled" : "");
+}
+
+// anchor at 12 % of its diagonal keeps its input (needles of 0.017 degrees), and TetGen aborts on it with the few
+// volume points (signal 6, the run refused): it is tetrahedralized again without the points nearest the surface, and
+// the mesh is valid, conforming and of the input's volume.
+TEST(RealMeshCoarse, TetgenFailingOnThePointsMeshesWithoutTheNearest) {
+  const std::string file = fixtures::data("real/anchor.off");
+  MeshOptions o;
+  o.size = 0;
+  o.sizing.fraction = 0.12;
+  expect_valid_and_of_its_volume(mesh(read_surface(file), o, {}, file));
 }
 
 INSTANTIATE_TEST_SUITE_P(Real, RealMesh,

@@ -41,6 +41,12 @@ struct TetgenResult {
 // from outside) are removed, so nested shells are holes.
 TetgenResult tetrahedralize(const Surface& surface, const TetgenOptions& options);
 
+// tetrahedralize() with the interior points; when TetGen fails on them (it aborts on some point nearly on a needle
+// of a kept input's facets), again without those nearer the surface than a tenth of h, then a quarter. `dropped`:
+// how many were left out (0 when the first run did). The error of the last run when all fail.
+TetgenResult tetrahedralize_near_boundary_dropped(const Surface& surface, const TetgenOptions& options, double h,
+                                                  std::size_t* dropped);
+
 // Forks TetGen's worker now, while the program is small: the worker's resident size counts the parent's pages it
 // was forked with (tens of MB once the input is read and resampled). The first tetrahedralize() does it otherwise.
 void start_tetgen_worker();

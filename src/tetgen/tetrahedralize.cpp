@@ -416,4 +416,33 @@ TetgenResult tetrahedralize(const Surface& surface, const TetgenOptions& options
   return result;
 }
 
+TetgenResult tetrahedralize_near_boundary_dropped(const Surface& surface, const TetgenOptions& options, double h,
+                                                  std::size_t* dropped) {
+  *dropped = 0;
+  try {
+    return tetrahedralize(surface, options);
+  } catch (const Error& e) {
+    if (e.code() != ExitCode::meshing_failed || options.interior_points.empty()) throw;
+  }
+  const InsideTest on(surface);
+  std::vector<double> gap(options.interior_points.size());
+  for (std::size_t i = 0; i < gap.size(); ++i) gap[i] = on.distance(options.interior_points[i]);
+  constexpr double shares[] = {0.1, 0.25, 0.5};
+  for (const double share : shares) {
+    TetgenOptions fewer = options;
+    fewer.interior_points.clear();
+    for (std::size_t i = 0; i < gap.size(); ++i)
+      if (gap[i] >= share * h) fewer.interior_points.push_back(options.interior_points[i]);
+    const std::size_t left_out = options.interior_points.size() - fewer.interior_points.size();
+    if (left_out == *dropped && share != shares[2]) continue;  // the same points as the last try
+    *dropped = left_out;
+    try {
+      return tetrahedralize(surface, fewer);
+    } catch (const Error& e) {
+      if (e.code() != ExitCode::meshing_failed || share == shares[2]) throw;
+    }
+  }
+  throw Error(ExitCode::meshing_failed, "TetGen failed");  // not reached: the last share throws or returns
+}
+
 }  // namespace hexdom
