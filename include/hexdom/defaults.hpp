@@ -14,9 +14,9 @@ inline constexpr double max_cells = 2e7;
 // over the real parts at their default sizes, rounded up (docs/benchmarks.md, "Estimates").
 inline constexpr double estimate_cells_per_cube = 2.0;
 inline constexpr double estimate_cells_per_triangle = 1.0;
-inline constexpr double estimate_base_bytes = 60e6;
+inline constexpr double estimate_base_bytes = 80e6;
 inline constexpr double estimate_cad_bytes = 40e6;
-inline constexpr double estimate_bytes_per_cell = 3e3;
+inline constexpr double estimate_bytes_per_cell = 5e3;
 
 // Size field: neighbouring sizes differ by at most (gradation - 1) times their distance. Curvature: h <= R * angle
 // (degrees) on curved regions; thickness: h <= t / cells_across. 0 switches a source off. Neither automatic source
