@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 
@@ -35,6 +36,35 @@ inline void expect_cells_within_limits(const MixedMesh& m,
   }
   EXPECT_EQ(inside_inverted, 0u) << "hexes with a Jacobian not certainly positive inside";
   EXPECT_EQ(folded, 0u) << "quad faces folded past " << max_warp_degrees << " degrees (worst " << worst << ")";
+}
+
+// What `hexdom mesh` promises of its result, counted here from the cells' own faces rather than by the statistics
+// that `mesh` already refuses a result by: every cell of positive volume, no face of more than two cells, and every
+// face of one cell a boundary face (a hanging quad is a face of one cell that no boundary face covers) unless the
+// run was not asked to conform (`--conformity none`).
+inline void expect_solver_ready(const MixedMesh& m, bool conforming = true) {
+  auto key = [](std::array<int, 4> k, int n) {
+    std::sort(k.begin(), k.begin() + n);
+    return k;
+  };
+  std::map<std::array<int, 4>, int> cells_of;
+  std::size_t not_positive = 0;
+  for (const Cell& c : m.cells) {
+    not_positive += !(cell_volume(m, c) > 0);
+    const CellTopology& t = topology(c.type);
+    for (int f = 0; f < t.faces; ++f) {
+      std::array<int, 4> k{-1, -1, -1, -1};
+      for (int j = 0; j < t.face[f].size; ++j) k[j] = c.v[t.face[f].v[j]];
+      ++cells_of[key(k, t.face[f].size)];
+    }
+  }
+  std::map<std::array<int, 4>, int> boundary;
+  for (const BoundaryFace& f : m.boundary) ++boundary[key(f.v, f.size)];
+  std::size_t shared_by_more = 0, uncovered = 0;
+  for (const auto& [k, n] : cells_of) shared_by_more += n > 2, uncovered += n == 1 && !boundary.count(k);
+  EXPECT_EQ(not_positive, 0u) << "cells of no positive volume";
+  EXPECT_EQ(shared_by_more, 0u) << "faces of more than two cells";
+  if (conforming) EXPECT_EQ(uncovered, 0u) << "faces of one cell that are no boundary face (hanging)";
 }
 
 // The invariants of every recombination output (docs/algorithms.md): valid, conforming, volumes summing to what

@@ -30,8 +30,7 @@ TEST(Pipeline, ResampledCubeIsAlmostAllHexes) {
     o.boundary = BoundaryMode::resample;
     const MeshResult r = mesh(read_surface(fixtures::data("paper/cube_h0.1.stl")), o);
     EXPECT_TRUE(r.resample_note.empty()) << r.resample_note;
-    EXPECT_TRUE(r.stats.valid());
-    EXPECT_TRUE(r.stats.conforming());
+    lattice::expect_solver_ready(r.mesh);
     EXPECT_NEAR(r.stats.volume, 1.0, 1e-9);
     std::printf("cube (h0.1 STL) resampled, h = %g: %zu vertices, %zu cells, hex ratio %.1f %% / %.1f %%\n", h,
                 r.stats.vertices, r.stats.cells, 100 * r.stats.hex_ratio_number, 100 * r.stats.hex_ratio_volume);
@@ -45,8 +44,7 @@ TEST(Pipeline, CoarseBoxIsAlmostAllHexes) {
   MeshOptions o;
   o.size = 0.25;
   const MeshResult r = mesh(fixtures::box(2, 1, 1), o);
-  EXPECT_TRUE(r.stats.valid());
-  EXPECT_TRUE(r.stats.conforming());
+  lattice::expect_solver_ready(r.mesh);
   EXPECT_NEAR(r.stats.volume, 2.0, 1e-9);
   std::printf("box of 12 triangles, h = 0.25: %zu cells, hex ratio %.1f %% / %.1f %%\n", r.stats.cells,
               100 * r.stats.hex_ratio_number, 100 * r.stats.hex_ratio_volume);
@@ -126,7 +124,7 @@ TEST(PaperSize, CubeHemisphereCountedAsGmshCounts) {
       "quads\n",
       r.stats.vertices, r.stats.cells, 100 * r.stats.hex_ratio_number, 100 * r.stats.hex_ratio_volume,
       r.stats.hanging_quads);
-  EXPECT_TRUE(r.stats.valid());
+  lattice::expect_solver_ready(r.mesh, false);
   EXPECT_EQ(r.stats.non_manifold_faces, 0u);
   EXPECT_GT(r.stats.hanging_quads, 0u);  // what the count allows, and says
   EXPECT_NEAR(r.stats.volume, r.surface.volume, 5e-3 * r.surface.volume);
@@ -143,8 +141,7 @@ TEST(PaperSize, CubeHemisphereFinerHasMoreHexahedra) {
   const MeshResult r = mesh(read_surface(fixtures::data("paper/cube_hemisphere_h0.05.stl")), o);
   std::printf("cube + half-sphere, h = 0.02: %zu vertices, %zu cells, %.1f %% / %.1f %%\n", r.stats.vertices,
               r.stats.cells, 100 * r.stats.hex_ratio_number, 100 * r.stats.hex_ratio_volume);
-  EXPECT_TRUE(r.stats.valid());
-  EXPECT_TRUE(r.stats.conforming());
+  lattice::expect_solver_ready(r.mesh);
   EXPECT_NEAR(r.stats.volume, r.surface.volume, 5e-3 * r.surface.volume);
   lattice::expect_cells_within_limits(r.mesh);
   EXPECT_GE(r.stats.hex_ratio_number, 0.85);
@@ -157,8 +154,7 @@ TEST(Pipeline, GridCubeIsAlmostAllHexes) {
   o.boundary = BoundaryMode::keep;  // the grid (n x n squares per face, quad-friendly) is the boundary
   const MeshResult r = mesh(lattice::grid_box_surface(10, 0.1), o);
   EXPECT_EQ(r.inserted_points, 729u);  // the 9^3 interior lattice, exactly
-  EXPECT_TRUE(r.stats.valid());
-  EXPECT_TRUE(r.stats.conforming());
+  lattice::expect_solver_ready(r.mesh);
   EXPECT_NEAR(r.stats.volume, 1.0, 1e-9);
   EXPECT_NEAR(r.stats.boundary_volume, r.stats.volume, 1e-9);
   EXPECT_GE(r.stats.hex_ratio_volume, 0.95);
@@ -206,8 +202,7 @@ TEST(SizeField, UserFieldRefinesHalfTheCube) {
         o.sizing.user.size.push_back(p[0] < 0.5 ? 0.05 : 0.2);
       }
   const MeshResult r = mesh(read_surface(fixtures::data("paper/cube_h0.1.stl")), o);
-  EXPECT_TRUE(r.stats.valid());
-  EXPECT_TRUE(r.stats.conforming());
+  lattice::expect_solver_ready(r.mesh);
   EXPECT_NEAR(r.stats.volume, 1.0, 1e-9);
   std::size_t fine = 0, coarse = 0;
   for (const Cell& c : r.mesh.cells) {

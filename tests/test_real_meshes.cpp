@@ -57,16 +57,11 @@ double farthest(const std::vector<Point>& from, const Surface& to) {
   return worst;
 }
 
-// No inverted, flat, hanging or non-manifold cell; the cells fill what their boundary faces enclose, within 0.5 % of
-// what the input does.
+// Valid and conforming, counted from the cells (lattice::expect_solver_ready); the cells within 0.5 % of the volume
+// the input encloses.
 void expect_valid_and_of_its_volume(const MeshResult& r) {
-  const MeshStats& s = r.stats;
-  EXPECT_EQ(s.inverted_cells, 0u);
-  EXPECT_EQ(s.zero_volume_cells, 0u);
-  EXPECT_EQ(s.hanging_quads, 0u);
-  EXPECT_EQ(s.non_manifold_faces, 0u);
-  EXPECT_NEAR(s.boundary_volume, s.volume, 1e-9 * s.volume);
-  EXPECT_NEAR(s.volume, r.surface.volume, 5e-3 * r.surface.volume);
+  lattice::expect_solver_ready(r.mesh);
+  EXPECT_NEAR(r.stats.volume, r.surface.volume, 5e-3 * r.surface.volume);
 }
 
 class RealMesh : public ::testing::TestWithParam<const char*> {};

@@ -13,6 +13,7 @@
 #include "hexdom/io.hpp"
 #include "hexdom/pipeline.hpp"
 #include "hexdom/stats.hpp"
+#include "invariants.hpp"
 
 namespace {
 
@@ -219,8 +220,7 @@ TEST(Reliability, APartFarFromTheOriginMeshesAsAtTheOrigin) {
   const hexdom::MeshResult r = hexdom::mesh(cube, o);
   EXPECT_EQ(r.boundary, hexdom::BoundaryOutcome::resampled) << r.resample_note;
   EXPECT_NEAR(r.stats.volume, 1.0, 1e-6);
-  EXPECT_TRUE(r.stats.valid());
-  EXPECT_TRUE(r.stats.conforming());
+  lattice::expect_solver_ready(r.mesh);
   EXPECT_GT(r.stats.hex_ratio_volume, 0.95);
 }
 

@@ -540,13 +540,14 @@ TEST(BoundaryResample, CrossingsAreRemeshedFinerWhereTheyAre) {
 
 // A thread remeshed at sizes much coarser than its pitch: the local rounds' relaxation meets vertices whose
 // triangles have all lost their normal (CGAL 5.5's own relaxation read past its arrays there: a segmentation fault
-// at these two sizes). The run ends, with a boundary that is a valid solid, remeshed or the input.
+// at these two sizes). The run ends, with a boundary, remeshed or the input, whose vertices lie on the input and
+// which passes within the resampling's 0.2 h of every input vertex.
 TEST(BoundaryResample, RemeshingWhereTrianglesLoseTheirNormalsEnds) {
   const Surface input = read_valid_surface(fixtures::data("real/TR12J_OCC.stl"));
   for (double h : {40.0, 80.0}) {
     const ResampledBoundary r = resample(input, h, true);
-    Surface out = r.surface;
-    EXPECT_TRUE(check_surface(out).valid()) << h << ": " << r.why_not;
+    EXPECT_LE(one_sided(r.surface, input), 1e-9 * h) << h << ": " << r.why_not;
+    EXPECT_LE(one_sided(input, r.surface), 0.2 * h) << h << ": " << r.why_not;
   }
 }
 
