@@ -13,6 +13,7 @@
 #include <map>
 #include <mutex>
 #include <string>
+#include <utility>
 
 #include "core/topology.hpp"
 #include "hexdom/error.hpp"
@@ -427,22 +428,24 @@ TetgenResult tetrahedralize_near_boundary_dropped(const Surface& surface, const 
   const InsideTest on(surface);
   std::vector<double> gap(options.interior_points.size());
   for (std::size_t i = 0; i < gap.size(); ++i) gap[i] = on.distance(options.interior_points[i]);
-  constexpr double shares[] = {0.1, 0.25, 0.5};
-  for (const double share : shares) {
-    TetgenOptions fewer = options;
+  TetgenOptions fewer = options;
+  auto leave_out_within = [&](double share) {  // the points nearer than share * h left out; true if more than before
     fewer.interior_points.clear();
     for (std::size_t i = 0; i < gap.size(); ++i)
       if (gap[i] >= share * h) fewer.interior_points.push_back(options.interior_points[i]);
     const std::size_t left_out = options.interior_points.size() - fewer.interior_points.size();
-    if (left_out == *dropped && share != shares[2]) continue;  // the same points as the last try
-    *dropped = left_out;
+    return std::exchange(*dropped, left_out) != left_out;
+  };
+  for (const double share : {0.1, 0.25}) {
+    if (!leave_out_within(share)) continue;  // the same points as the last try
     try {
       return tetrahedralize(surface, fewer);
     } catch (const Error& e) {
-      if (e.code() != ExitCode::meshing_failed || share == shares[2]) throw;
+      if (e.code() != ExitCode::meshing_failed) throw;
     }
   }
-  throw Error(ExitCode::meshing_failed, "TetGen failed");  // not reached: the last share throws or returns
+  leave_out_within(0.5);  // the last try: its error is the run's
+  return tetrahedralize(surface, fewer);
 }
 
 }  // namespace hexdom
