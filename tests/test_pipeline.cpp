@@ -273,6 +273,25 @@ TEST(SizeField, ThicknessPutsThreeCellsAcrossAThinPlate) {
   EXPECT_GE(layers.size(), 2u);
 }
 
+// A source that is nowhere under the global size decides nothing, and the mesh is the uniform size's, bit for bit:
+// the thickness source on a sphere of radius 1 at h = 0.2 (every wall 2 thick). It used to make the field
+// non-uniform all the same, and the boundary's sizes taken from it resampled the sphere otherwise.
+TEST(SizeField, ASourceNowhereUnderTheGlobalSizeChangesNothing) {
+  const Surface sphere = fixtures::icosphere(4);
+  MeshOptions o;
+  o.size = 0.2;
+  o.sizing.cells_across = 0;
+  const MeshResult off = mesh(sphere, o);
+  o.sizing.cells_across = 1;
+  const MeshResult on = mesh(sphere, o);
+  EXPECT_EQ(on.mesh.points, off.mesh.points);
+  ASSERT_EQ(on.mesh.cells.size(), off.mesh.cells.size());
+  for (std::size_t i = 0; i < on.mesh.cells.size(); ++i) {
+    EXPECT_EQ(on.mesh.cells[i].type, off.mesh.cells[i].type);
+    EXPECT_EQ(on.mesh.cells[i].v, off.mesh.cells[i].v);
+  }
+}
+
 // The curvature source on a sphere of radius 1 at h = 0.4: h <= R * 5 degrees on the surface, so the boundary is
 // resampled within the 0.5 % volume rule where the uniform size is not (at 10 degrees: -1.28 %, still refused).
 TEST(SizeField, CurvatureRefinesASphere) {

@@ -99,6 +99,11 @@ void SizeField::add_surface_sources(const SizeOptions& o, const SurfaceMeasures*
         if (std::isfinite(m->narrow[v])) narrow_size_[v] = std::max(floor, m->narrow[v]);
     }
   }
+  // A source nowhere under the global size never decides (smallest() keeps the global size on ties): dropped, so
+  // that a field which is the global size everywhere leaves the meshes as a uniform size makes them, bit for bit.
+  for (std::vector<double>* sizes : {&curvature_size_, &thickness_size_, &narrow_size_})
+    if (std::none_of(sizes->begin(), sizes->end(), [&](double h) { return h < global_; })) sizes->clear();
+  if (curvature_size_.empty() && thickness_size_.empty() && narrow_size_.empty()) return;
   nearest_surface_ = std::make_unique<NearestPoints>(m->points);
 }
 
