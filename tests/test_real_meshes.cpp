@@ -1,9 +1,9 @@
 // Every real surface in data/real meshes end to end at the default size (bounding-box diagonal / 25): valid,
 // conforming, the cells filling exactly what their boundary faces enclose, and that within the resampling's
-// discretisation error of the input's volume (0.5 %: measured at most 0.37 %, fandisk, whose blends the resampled
-// boundary cuts; the inputs kept as they are move by the bulge of their boundary quads only, below 0.03 %); no hex
-// folded inside or with a quad face past the fold limit; above a floor by volume on three CAD parts that resample; the
-// boundary closed, of the input's genus and within 0.25 h of the input both ways.
+// discretisation error of the input's volume (0.5 %: measured at most 0.495 %, hinge, partly remeshed, then 0.37 %,
+// fandisk, whose blends the resampled boundary cuts; the inputs kept as they are move by the bulge of their boundary
+// quads only, below 0.03 %); no hex folded inside or with a quad face past the fold limit; above a floor by volume on
+// three CAD parts that resample; the boundary closed, of the input's genus and within 0.25 h of the input both ways.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -94,28 +94,28 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
   std::size_t poor = 0;
   for (const Cell& c : r.mesh.cells) poor += scaled_jacobian(r.mesh, c) < 0.1;
   const double poor_share = static_cast<double>(poor) / static_cast<double>(s.cells);
-  // The share of cells below a scaled Jacobian of 0.1, at most (measured: docs/benchmarks.md, "Closing and
-  // selection"). Nine parts have none or almost none: the cells closing the quad faces stay above 0.1 where the tets
-  // they replace were; those keeping input triangles still have the slivers of their needles.
+  // The share of cells below a scaled Jacobian of 0.1, at most (measured: docs/benchmarks.md, "Every real part at its
+  // default size"). Thirteen parts have none or almost none: the cells closing the quad faces stay above 0.1 where
+  // the tets they replace were, and the walls thinner than h get a cell across (--cells-across 1); those keeping
+  // input triangles still have the slivers of their needles.
   const std::map<std::string, double> ceiling{{"fandisk.off", 0.001},       {"joint.off", 0.001},
                                               {"anchor.off", 0.001},        {"pinion.off", 0.001},
                                               {"t20_data_gmsh.msh", 0.001}, {"linkrods_gmsh.msh", 0.001},
-                                              {"armadillo.off", 0.001},     {"refined_elephant.off", 0.001},
+                                              {"armadillo.off", 0.001},     {"refined_elephant.off", 0.002},
                                               {"knot1.off", 0.001},         {"femur.off", 0.005},
-                                              {"turbine.off", 0.008},       {"M3x10_screw.stl", 0.001},
-                                              {"hinge.stl", 0.017},         {"couplingdown.off", 0.06},
+                                              {"turbine.off", 0.001},       {"M3x10_screw.stl", 0.001},
+                                              {"hinge.stl", 0.005},         {"couplingdown.off", 0.002},
                                               {"TR12J_OCC.stl", 0.035},     {"frame_gmsh.msh", 0.08},
-                                              {"cheese.off", 0.27},         {"lever.stl", 0.32}};
+                                              {"cheese.off", 0.27},         {"lever.stl", 0.1}};
   EXPECT_LE(poor_share, ceiling.at(GetParam()));
   // The issue's floor (no cell under 0.02) on the parts that meet it, past it where they do by a margin: none under
-  // 0.04 (measured worst 0.047 to 0.162; with closing cells accepted from 0.02 whatever they replaced, 0.025 to
-  // 0.132); M3x10 and turbine, whose remeshing takes their threads and blades, none under 0.02 (0.038, 0.025).
-  const std::map<std::string, double> worst_floor{{"anchor.off", 0.04},        {"armadillo.off", 0.04},
-                                                  {"fandisk.off", 0.04},       {"joint.off", 0.04},
-                                                  {"knot1.off", 0.04},         {"pinion.off", 0.04},
-                                                  {"linkrods_gmsh.msh", 0.04}, {"refined_elephant.off", 0.04},
-                                                  {"t20_data_gmsh.msh", 0.04}, {"M3x10_screw.stl", 0.02},
-                                                  {"turbine.off", 0.02}};
+  // 0.04 (measured worst 0.041 to 0.153); M3x10 (its remeshed thread), couplingdown and hinge (a cell across their
+  // thin walls) none under 0.02 (0.022, 0.034, 0.048).
+  const std::map<std::string, double> worst_floor{
+      {"anchor.off", 0.04},        {"armadillo.off", 0.04}, {"fandisk.off", 0.04},       {"joint.off", 0.04},
+      {"knot1.off", 0.04},         {"pinion.off", 0.04},    {"linkrods_gmsh.msh", 0.04}, {"refined_elephant.off", 0.04},
+      {"t20_data_gmsh.msh", 0.04}, {"turbine.off", 0.04},   {"M3x10_screw.stl", 0.02},   {"couplingdown.off", 0.02},
+      {"hinge.stl", 0.02}};
   if (const auto it = worst_floor.find(GetParam()); it != worst_floor.end()) {
     std::size_t under = 0;
     for (const Cell& c : r.mesh.cells) under += scaled_jacobian(r.mesh, c) < it->second;

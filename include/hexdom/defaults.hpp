@@ -19,11 +19,13 @@ inline constexpr double estimate_cad_bytes = 40e6;
 inline constexpr double estimate_bytes_per_cell = 5e3;
 
 // Size field: neighbouring sizes differ by at most (gradation - 1) times their distance. Curvature: h <= R * angle
-// (degrees) on curved regions; thickness: h <= t / cells_across. 0 switches a source off. Neither automatic source
-// goes below finest_fraction of the global size (the curvature of a noisy scan is noise at its triangles' scale).
+// (degrees) on curved regions; thickness: h <= t / cells_across, one cell across a wall thinner than h by default
+// (no sliver spanning it; docs/algorithms.md section 3 says why not more). 0 switches a source off. Neither automatic
+// source goes below finest_fraction of the global size (the curvature of a noisy scan is noise at its triangles'
+// scale).
 inline constexpr double gradation = 1.3;
 inline constexpr double curvature_angle = 0.0;
-inline constexpr double cells_across = 0.0;
+inline constexpr double cells_across = 1.0;
 inline constexpr double finest_fraction = 0.05;
 
 // CAD input: the model triangulated (BRepMesh) at this chord error, a fraction of the bounding-box diagonal, and
