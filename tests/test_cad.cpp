@@ -32,6 +32,7 @@
 #include "hexdom/pipeline.hpp"
 #include "hexdom/quality.hpp"
 #include "hexdom/regions.hpp"
+#include "invariants.hpp"
 #include "lattice.hpp"
 
 using namespace hexdom;
@@ -104,7 +105,7 @@ TEST(Cad, ReadsAStepPartIntoItsFacesOnTheModel) {
 TEST(Cad, MeshesAStepPartOnTheModelWithAGroupPerFace) {
   const Surface s = read_surface(t20);
   const MeshResult r = mesh(s, MeshOptions{});
-  EXPECT_TRUE(r.stats.valid() && r.stats.conforming());
+  lattice::expect_solver_ready(r.mesh);
   const double volume = s.exact->info().volume;
   EXPECT_NEAR(r.stats.volume, volume, 5e-3 * volume);
   EXPECT_GE(r.stats.hex_ratio_volume, 0.5);  // 59.3 % measured (docs/benchmarks.md); 49.8 % on BRepMesh's triangles
@@ -218,7 +219,7 @@ TEST(Cad, SolidsSharingFacesMeshAsOneConformingMesh) {
   ASSERT_TRUE(report.valid()) << report.refusal;
   EXPECT_NEAR(report.volume, 2.0, 1e-9);
   const MeshResult r = mesh(s, MeshOptions{});
-  EXPECT_TRUE(r.stats.valid() && r.stats.conforming());
+  lattice::expect_solver_ready(r.mesh);
   EXPECT_NEAR(r.stats.volume, 2.0, 1e-9);
   {  // the same mesh on one thread
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
@@ -281,7 +282,7 @@ TEST(Cad, SolidsSharingFacesMeshAsOneConformingMesh) {
                       BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0.5, 0.5, 0.5), gp::DX()), radius, length).Shape()},
                      "box_cylinder.step");
   const MeshResult c = mesh(read_surface(inside), MeshOptions{});
-  EXPECT_TRUE(c.stats.valid() && c.stats.conforming());
+  lattice::expect_solver_ready(c.mesh);
   EXPECT_NEAR(c.stats.volume, 2.0, 5e-3 * 2.0);
   EXPECT_GE(c.stats.hex_ratio_volume, 0.55);  // 64.2 % measured
   EXPECT_LE(c.stats.cells_below_0_1(), c.mesh.cells.size() / 1000);
@@ -306,7 +307,7 @@ TEST(Cad, SolidsSharingFacesMeshAsOneConformingMesh) {
                                            BRepPrimAPI_MakeSphere(gp_Pnt(0.5, 0.5, 0.5), 0.3).Shape()},
                                           "box_sphere.step");
   const MeshResult b = mesh(read_surface(ball), MeshOptions{});
-  EXPECT_TRUE(b.stats.valid() && b.stats.conforming());
+  lattice::expect_solver_ready(b.mesh);
   EXPECT_NEAR(b.stats.volume, 1.0, 1e-9);
   const RegionMeasures in_ball = measure_regions(b.mesh, [](const Point& p) {
     return norm(p - Point{0.5, 0.5, 0.5}) - 0.3;
@@ -343,7 +344,7 @@ TEST(Groups, PhysicalNamesOfAMshInputSurviveAndMerge) {
   o.size = 0.25;
   o.groups = {{"walls", {3, 4, 5, 6}}};
   const MeshResult r = mesh(in, o);
-  ASSERT_TRUE(r.stats.valid() && r.stats.conforming());
+  lattice::expect_solver_ready(r.mesh);
   std::map<int, std::size_t> faces;
   for (const BoundaryFace& f : r.mesh.boundary) faces[f.patch]++;
   ASSERT_EQ(faces.size(), 3u);

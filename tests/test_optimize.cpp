@@ -178,8 +178,7 @@ TEST(Optimize, ThePipelineRaisesThePaperCasesPoorCells) {
   // 0.2 (169 -> 28).
   EXPECT_LE(poor1, poor0);
   EXPECT_LT(cells_below(with.mesh, 0.2), cells_below(without.mesh, 0.2) / 2);
-  EXPECT_TRUE(with.stats.valid());
-  EXPECT_TRUE(with.stats.conforming());
+  lattice::expect_solver_ready(with.mesh);
   // Boundary vertices slid on the input: the volume no further from the input's than before, or 0.01 % of it, but
   // for the slivers peeled off the boundary (their volume, under 0.01 % of it).
   const double input = with.surface.volume;

@@ -61,8 +61,7 @@ TEST(Pipeline, ResampledCubeHemisphere) {
                                                "cube + half-sphere resampled, h = 0.08");
   for (const MeshResult* m : {&r, &frontal}) {
     EXPECT_TRUE(m->resample_note.empty()) << m->resample_note;
-    EXPECT_TRUE(m->stats.valid());
-    EXPECT_TRUE(m->stats.conforming());
+    lattice::expect_solver_ready(m->mesh);
     EXPECT_NEAR(m->stats.boundary_volume, m->stats.volume, 1e-9 * m->stats.volume);
     // Within the resampling's discretisation error of the input's volume.
     EXPECT_NEAR(m->stats.volume, m->surface.volume, 5e-3 * m->surface.volume);
@@ -83,7 +82,7 @@ TEST(Pipeline, QuadFoldLimitIsHonoured) {
                                                         [](MeshOptions& x) { x.recombine.max_warp_degrees = 20; });
   lattice::expect_cells_within_limits(loose.mesh, RecombineOptions{}.max_warp_degrees);
   lattice::expect_cells_within_limits(tight.mesh, 20);
-  EXPECT_TRUE(tight.stats.valid() && tight.stats.conforming());
+  lattice::expect_solver_ready(tight.mesh);
   std::printf("fold limit 45: %.1f %% / %.1f %%, 20: %.1f %% / %.1f %%\n", 100 * loose.stats.hex_ratio_number,
               100 * loose.stats.hex_ratio_volume, 100 * tight.stats.hex_ratio_number,
               100 * tight.stats.hex_ratio_volume);
@@ -99,8 +98,7 @@ TEST(PaperSize, CubeHemisphereSmoothBeatsFrontal) {
   const auto [smooth, frontal] =
       smooth_and_frontal(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o, "cube + half-sphere, h = 0.045");
   for (const MeshResult* m : {&smooth, &frontal}) {
-    EXPECT_TRUE(m->stats.valid());
-    EXPECT_TRUE(m->stats.conforming());
+    lattice::expect_solver_ready(m->mesh);
     EXPECT_GT(m->stats.vertices, 14000u);
     EXPECT_LT(m->stats.vertices, 19000u);
     lattice::expect_cells_within_limits(m->mesh);
@@ -171,8 +169,7 @@ TEST(Pipeline, SmoothBeatsFrontalOnTheCubeHemisphere) {
   const auto [smooth, frontal] = smooth_and_frontal(fixtures::data("paper/cube_hemisphere_h0.05.stl"), o,
                                                     "cube + half-sphere, --surface keep, h = 0.08");
   for (const MeshResult* r : {&smooth, &frontal}) {
-    EXPECT_TRUE(r->stats.valid());
-    EXPECT_TRUE(r->stats.conforming());
+    lattice::expect_solver_ready(r->mesh);
     EXPECT_NEAR(r->stats.boundary_volume, r->stats.volume, 1e-9 * r->stats.volume);
     // The boundary is the input's, but a boundary quad on the curved half-sphere is bilinear where the input had two
     // flat triangles: the volumes differ by that bulge only.
@@ -234,7 +231,7 @@ TEST(SizeField, VolumePointsFollowAFineBoundaryWithASizeField) {
   o.sizing.cells_across = 1;
   const Surface s = read_surface(fixtures::data("paper/cube_hemisphere_h0.05.stl"));
   const MeshResult r = mesh(s, o);
-  EXPECT_TRUE(r.stats.valid() && r.stats.conforming());
+  lattice::expect_solver_ready(r.mesh);
   EXPECT_NEAR(r.stats.volume, r.stats.boundary_volume, 1e-9 * r.stats.volume);  // the cells fill their boundary
   EXPECT_NEAR(r.stats.volume, enclosed_volume(s), 5e-3 * enclosed_volume(s));   // which slid on the input's
   const double below = static_cast<double>(r.stats.cells_below_0_1()) / static_cast<double>(r.stats.cells);
@@ -259,7 +256,7 @@ TEST(SizeField, ThicknessPutsThreeCellsAcrossAThinPlate) {
   o.size = 0.2;
   o.sizing.cells_across = 3;
   const MeshResult r = mesh(plate, o);
-  EXPECT_TRUE(r.stats.valid() && r.stats.conforming());
+  lattice::expect_solver_ready(r.mesh);
   EXPECT_NEAR(r.stats.volume, t, 1e-9 * t);
   EXPECT_LE(r.size_min, t / 3 * (1 + 1e-9));
   EXPECT_GE(r.thinnest_wall_cells, 3 * (1 - 1e-9));  // the report: cells across the thinnest wall
@@ -304,7 +301,7 @@ TEST(SizeField, CurvatureRefinesASphere) {
   std::printf("sphere at h = 0.4: uniform %s (%s), with --curvature-angle 5 %s (%s); h %.3g / %.3g\n",
               boundary_outcome_name(uniform.boundary), uniform.resample_note.c_str(),
               boundary_outcome_name(curved.boundary), curved.resample_note.c_str(), curved.size_min, curved.size_max);
-  EXPECT_TRUE(curved.stats.valid() && curved.stats.conforming());
+  lattice::expect_solver_ready(curved.mesh);
   EXPECT_LE(curved.size_min, 5 * pi / 180 * 1.05);
   EXPECT_EQ(curved.boundary, BoundaryOutcome::resampled) << curved.resample_note;
 }
@@ -326,7 +323,7 @@ TEST(Pipeline, ASphereIsOneLatticeInside) {
   std::printf("sphere at h = 0.2: %.1f %% hexahedra by volume (%zu cells), grown from the boundary %.1f %% (%zu)\n",
               100 * by_default.stats.hex_ratio_volume, by_default.stats.cells, 100 * grown.stats.hex_ratio_volume,
               grown.stats.cells);
-  EXPECT_TRUE(by_default.stats.valid() && by_default.stats.conforming());
+  lattice::expect_solver_ready(by_default.mesh);
   EXPECT_GE(by_default.stats.hex_ratio_volume, 0.5);
   EXPECT_GE(by_default.stats.hex_ratio_volume, grown.stats.hex_ratio_volume + 0.1);
   EXPECT_LE(by_default.stats.cells_below_0_1(), by_default.stats.cells / 200);  // the quality floor of the real parts

@@ -11,6 +11,7 @@
 #include "hexdom/io.hpp"
 #include "hexdom/pipeline.hpp"
 #include "hexdom/validate.hpp"
+#include "invariants.hpp"
 #include "resample/patch_cuts.hpp"
 #include "resample/patch_map.hpp"
 #include "resample/patch_triangulation.hpp"
@@ -250,7 +251,7 @@ TEST(BoundaryResample, ClosedSphereResamplesInCharts) {
   o.boundary = BoundaryMode::keep;
   const MeshResult kept = mesh(sphere, o);
   EXPECT_TRUE(resampled.resample_note.empty()) << resampled.resample_note;
-  EXPECT_TRUE(resampled.stats.valid() && resampled.stats.conforming());
+  lattice::expect_solver_ready(resampled.mesh);
   EXPECT_NEAR(resampled.stats.volume, volume, 5e-3 * volume);
   std::printf("sphere, h = %g: resampled in charts %.1f %% / %.1f %%, input kept %.1f %% / %.1f %%\n", h,
               100 * resampled.stats.hex_ratio_number, 100 * resampled.stats.hex_ratio_volume,

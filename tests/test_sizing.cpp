@@ -11,6 +11,7 @@
 #include "hexdom/features.hpp"
 #include "hexdom/pipeline.hpp"
 #include "hexdom/size_field.hpp"
+#include "invariants.hpp"
 #include "lattice.hpp"
 
 using namespace hexdom;
@@ -96,8 +97,7 @@ TEST(SizeField, NarrowFacesRefineTheBoundaryThere) {
   o.size = 0.25;
   o.sizing.cells_across = 3;
   const MeshResult r = mesh(stepped_block(), o);
-  EXPECT_TRUE(r.stats.valid());
-  EXPECT_TRUE(r.stats.conforming());
+  lattice::expect_solver_ready(r.mesh);
   EXPECT_GT(r.size_share[static_cast<int>(SizeSource::narrow_face)], 0.0);
   EXPECT_LT(r.size_min, 0.08);
   EXPECT_NEAR(r.stats.volume, 1.0 + 0.45 * 0.05 + 0.5 * 0.05 * 0.05,
