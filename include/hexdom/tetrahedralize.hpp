@@ -42,8 +42,8 @@ struct TetgenResult {
 TetgenResult tetrahedralize(const Surface& surface, const TetgenOptions& options);
 
 // tetrahedralize() with the interior points; when TetGen fails on them (it aborts on some point nearly on a needle
-// of a kept input's facets), again without those nearer the surface than a tenth of h, then a quarter. `dropped`:
-// how many were left out (0 when the first run did). The error of the last run when all fail.
+// of a kept input's facets), again without those nearer the surface than a tenth of h, then a quarter, then half.
+// `dropped`: how many were left out (0 when the first run did). The error of the last run when all fail.
 TetgenResult tetrahedralize_near_boundary_dropped(const Surface& surface, const TetgenOptions& options, double h,
                                                   std::size_t* dropped);
 

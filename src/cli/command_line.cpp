@@ -79,8 +79,6 @@ void set_size(const std::string& text, double& size, double& fraction) {
     size = v, fraction = 0;
 }
 
-void set_size(const std::string& text, hexdom::MeshOptions& o) { set_size(text, o.size, o.sizing.fraction); }
-
 // `--group NAME=ID,ID,...`: the boundary groups with these ids merged into one named NAME.
 void add_group(const std::string& text, hexdom::MeshOptions& o) {
   const auto refuse = [&] {
@@ -169,7 +167,10 @@ void add_check_and_stats(CLI::App& app, Commands& c) {
   c.check->add_option("--feature-angle", c.feature_angle, angle_help())->check(range(0.0, 180.0));
   c.check
       ->add_option_function<std::string>(
-          "--size", [&c](const std::string& text) { set_size(text, c.mesh_args.options), c.estimate = true; },
+          "--size",
+          [&c](const std::string& text) {
+            set_size(text, c.mesh_args.options.size, c.mesh_args.options.sizing.fraction), c.estimate = true;
+          },
           "Also estimate the cells and the peak memory of meshing it at this h (or a percentage of the diagonal)")
       ->type_name("H|P%");
 
