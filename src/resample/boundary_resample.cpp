@@ -53,6 +53,11 @@ constexpr double remesh_total_share = 0.85;
 constexpr double fine_boundary = 0.6;
 // How many times a remeshing's defects may be remeshed again at half the size, each time around what is left of them.
 constexpr int max_local_remeshings = 2;
+// The triangles a remeshing halved more than once may make past twice those it replaces: a coarse input (frame's
+// 5,094 triangles, cheese's 17,786) needs more than twice its own triangles at h/4 to keep its small holes and thin
+// webs, and an input kept at its own resolution meshes in slivers; half a million (cheese at h/8) is past what is
+// worth meshing.
+constexpr double remesh_triangle_budget = 1.5e5;
 
 // The triangles of a remeshed surface that keep it from being taken: those in a defect of the validation
 // (crossing, degenerate) and those with a corner under `angle_floor` degrees.
@@ -211,8 +216,7 @@ void remesh_kept(const Surface& s, const FeatureGraph& features, const FeatureGr
       o};
   std::string why;
   char text[400];
-  // Halved more than once, a remeshing may not make more than twice the triangles it replaces: finer than the input,
-  // it is no better than the input (cheese's holes would take half a million triangles).
+  // Halved more than once, a remeshing may not make more than twice the triangles it replaces, or the budget.
   double selected_area = 0;
   std::size_t selected_triangles = 0;
   for (std::size_t t = 0; t < base.triangles.size(); ++t)
@@ -220,7 +224,7 @@ void remesh_kept(const Surface& s, const FeatureGraph& features, const FeatureGr
   for (int halvings = 0; halvings <= 3; ++halvings) {
     request.target = o.size / (1 << halvings);
     const double estimate = selected_area / (std::sqrt(3.0) / 4 * request.target * request.target);
-    if (halvings > 1 && estimate > 2.0 * static_cast<double>(selected_triangles)) {
+    if (halvings > 1 && estimate > std::max(2.0 * static_cast<double>(selected_triangles), remesh_triangle_budget)) {
       std::snprintf(text, sizeof text, "%s%sat %.3g it would make %.0f triangles for %zu", why.c_str(),
                     why.empty() ? "" : "; ", request.target, estimate, selected_triangles);
       why = text;
