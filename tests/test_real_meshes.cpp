@@ -95,9 +95,9 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
   for (const Cell& c : r.mesh.cells) poor += scaled_jacobian(r.mesh, c) < 0.1;
   const double poor_share = static_cast<double>(poor) / static_cast<double>(s.cells);
   // The share of cells below a scaled Jacobian of 0.1, at most (measured: docs/benchmarks.md, "Every real part at its
-  // default size"). Fifteen parts have none or almost none: the cells closing the quad faces stay above 0.1 where
-  // the tets they replace were, and the walls thinner than h get a cell across (--cells-across 1); the two keeping
-  // input triangles still have the slivers of their needles, and lever those of its thinnest walls.
+  // default size"). Sixteen parts have none or almost none: the cells closing the quad faces stay above 0.1 where
+  // the tets they replace were, and the walls thinner than h get a cell across (--cells-across 1); femur, which keeps
+  // its input triangles, still has the slivers of their needles, and lever those of its thinnest walls.
   const std::map<std::string, double> ceiling{{"fandisk.off", 0.001},       {"joint.off", 0.001},
                                               {"anchor.off", 0.001},        {"pinion.off", 0.001},
                                               {"t20_data_gmsh.msh", 0.001}, {"linkrods_gmsh.msh", 0.001},
@@ -105,25 +105,25 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
                                               {"knot1.off", 0.001},         {"femur.off", 0.005},
                                               {"turbine.off", 0.001},       {"M3x10_screw.stl", 0.001},
                                               {"hinge.stl", 0.005},         {"couplingdown.off", 0.002},
-                                              {"TR12J_OCC.stl", 0.035},     {"frame_gmsh.msh", 0.003},
+                                              {"TR12J_OCC.stl", 0.001},     {"frame_gmsh.msh", 0.003},
                                               {"cheese.off", 0.001},        {"lever.stl", 0.025}};
   EXPECT_LE(poor_share, ceiling.at(GetParam()));
   // The issue's floor (no cell under 0.02) on the parts that meet it, past it where they do by a margin: none under
   // 0.04 (measured worst 0.041 to 0.153); M3x10 (its remeshed thread), couplingdown and hinge (a cell across their
-  // thin walls) none under 0.02 (0.022, 0.034, 0.048).
+  // thin walls) and TR12J (remeshed at h/4) none under 0.02 (0.022, 0.034, 0.048, 0.023).
   const std::map<std::string, double> worst_floor{
       {"anchor.off", 0.04},        {"armadillo.off", 0.04}, {"fandisk.off", 0.04},       {"joint.off", 0.04},
       {"knot1.off", 0.04},         {"pinion.off", 0.04},    {"linkrods_gmsh.msh", 0.04}, {"refined_elephant.off", 0.04},
       {"t20_data_gmsh.msh", 0.04}, {"turbine.off", 0.04},   {"M3x10_screw.stl", 0.02},   {"couplingdown.off", 0.02},
-      {"hinge.stl", 0.02}};
+      {"hinge.stl", 0.02},         {"TR12J_OCC.stl", 0.02}};
   if (const auto it = worst_floor.find(GetParam()); it != worst_floor.end()) {
     std::size_t under = 0;
     for (const Cell& c : r.mesh.cells) under += scaled_jacobian(r.mesh, c) < it->second;
     EXPECT_EQ(under, 0u);
   }
-  // Every boundary resampled or remeshed, at least in part, but these two, every remeshing of which is refused
+  // Every boundary resampled or remeshed, at least in part, but femur's, every remeshing of which crosses itself
   // (docs/algorithms.md, section 4, step 7).
-  const std::set<std::string> kept{"femur.off", "TR12J_OCC.stl"};
+  const std::set<std::string> kept{"femur.off"};
   EXPECT_EQ(r.boundary == BoundaryOutcome::kept, kept.count(GetParam()) == 1) << r.resample_note;
   std::printf("%s: %zu vertices, %zu cells, %.2f %% below 0.1, hex ratio %.1f %% / %.1f %%, volume %+.3f %%%s\n",
               GetParam(), s.vertices, s.cells, 100 * poor_share, 100 * s.hex_ratio_number, 100 * s.hex_ratio_volume,

@@ -257,7 +257,12 @@ Surface remesh_patches(const Surface& s, const RemeshRequest& request) {
   PMP::experimental::remove_almost_degenerate_faces(
       remeshed, m, std::cos(160.0 * M_PI / 180.0), 4.0, 0.5 * request.target,
       CGAL::parameters::edge_is_constrained_map(feature).vertex_is_constrained_map(fixed));
-  project_onto_input(*request.input, request.input_patch, s, m, patch, feature);
+  // The input's small patches joined as the remeshed surface's were: a vertex over one is put back on it, not on the
+  // border of the patch it joined (femur's spikes drew several vertices onto one point).
+  std::vector<int> input_joined = request.input_patch;
+  join_small_patches(*request.input, request.target, input_joined);
+  project_onto_input(*request.input, input_joined, s, m, patch, feature);
+  PMP::remove_degenerate_faces(m);
   m.collect_garbage();
   Surface out;
   out.points.reserve(m.number_of_vertices());
