@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <map>
-#include <set>
 #include <string>
 
 #include "fixtures.hpp"
@@ -95,14 +94,14 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
   for (const Cell& c : r.mesh.cells) poor += scaled_jacobian(r.mesh, c) < 0.1;
   const double poor_share = static_cast<double>(poor) / static_cast<double>(s.cells);
   // The share of cells below a scaled Jacobian of 0.1, at most (measured: docs/benchmarks.md, "Every real part at its
-  // default size"). Sixteen parts have none or almost none: the cells closing the quad faces stay above 0.1 where
-  // the tets they replace were, and the walls thinner than h get a cell across (--cells-across 1); femur, which keeps
-  // its input triangles, still has the slivers of their needles, and lever those of its thinnest walls.
+  // default size"). Seventeen parts have none or almost none: the cells closing the quad faces stay above 0.1
+  // where the tets they replace were, and the walls thinner than h get a cell across (--cells-across 1); lever
+  // keeps slivers along its thinnest walls.
   const std::map<std::string, double> ceiling{{"fandisk.off", 0.001},       {"joint.off", 0.001},
                                               {"anchor.off", 0.001},        {"pinion.off", 0.001},
                                               {"t20_data_gmsh.msh", 0.001}, {"linkrods_gmsh.msh", 0.001},
                                               {"armadillo.off", 0.001},     {"refined_elephant.off", 0.002},
-                                              {"knot1.off", 0.001},         {"femur.off", 0.005},
+                                              {"knot1.off", 0.001},         {"femur.off", 0.001},
                                               {"turbine.off", 0.001},       {"M3x10_screw.stl", 0.001},
                                               {"hinge.stl", 0.005},         {"couplingdown.off", 0.002},
                                               {"TR12J_OCC.stl", 0.001},     {"frame_gmsh.msh", 0.003},
@@ -121,10 +120,11 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
     for (const Cell& c : r.mesh.cells) under += scaled_jacobian(r.mesh, c) < it->second;
     EXPECT_EQ(under, 0u);
   }
-  // Every boundary resampled or remeshed, at least in part, but femur's, every remeshing of which crosses itself
-  // (docs/algorithms.md, section 4, step 7).
-  const std::set<std::string> kept{"femur.off"};
-  EXPECT_EQ(r.boundary == BoundaryOutcome::kept, kept.count(GetParam()) == 1) << r.resample_note;
+  // Every boundary resampled or remeshed, at least in part (docs/algorithms.md, section 4, step 7); femur's
+  // remeshings cross themselves at every size where its scan has spikes, and it keeps a few input triangles there.
+  EXPECT_NE(r.boundary, BoundaryOutcome::kept) << r.resample_note;
+  if (std::string(GetParam()) == "femur.off")
+    EXPECT_NE(r.resample_note.find("kept where it crossed itself"), std::string::npos) << r.resample_note;
   std::printf("%s: %zu vertices, %zu cells, %.2f %% below 0.1, hex ratio %.1f %% / %.1f %%, volume %+.3f %%%s\n",
               GetParam(), s.vertices, s.cells, 100 * poor_share, 100 * s.hex_ratio_number, 100 * s.hex_ratio_volume,
               100 * (s.volume - r.surface.volume) / r.surface.volume, r.resample_note.empty() ? ", resampled" : "");

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <map>
+#include <optional>
 
 #include "core/nearest.hpp"
 #include "hexdom/error.hpp"
@@ -53,6 +55,8 @@ constexpr double remesh_total_share = 0.85;
 constexpr double fine_boundary = 0.6;
 // How many times a remeshing's defects may be remeshed again at half the size, each time around what is left of them.
 constexpr int max_local_remeshings = 2;
+// How many times a remeshing refused at every size may keep more of the input around where it crossed itself.
+constexpr int max_defect_keeps = 3;
 // The triangles a remeshing halved more than once may make past twice those it replaces: a coarse input (frame's
 // 5,094 triangles, cheese's 17,786) needs more than twice its own triangles at h/4 to keep its small holes and thin
 // webs, and an input kept at its own resolution meshes in slivers; half a million (cheese at h/8) is past what is
@@ -160,7 +164,8 @@ Verdict judge_remeshing(const Surface& r, const SurfaceReport& report, double ta
 
 // A remeshing taken: the labels of the resampled points carried over (`hexdom surface` writes them; remeshed points
 // have none) and the message says at what size.
-void take_remeshing(Surface&& r, const Surface& base, double target, int local_rounds, ResampledBoundary& out) {
+void take_remeshing(Surface&& r, const Surface& base, double target, int local_rounds, ResampledBoundary& out,
+                    std::size_t kept_at_crossings = 0) {
   std::map<Point, std::pair<double, int>> label;
   for (std::size_t v = 0; v < out.smoothness.size() && v < base.points.size(); ++v)
     label.emplace(base.points[v], std::make_pair(out.smoothness[v], out.order[v]));
@@ -175,6 +180,10 @@ void take_remeshing(Surface&& r, const Surface& base, double target, int local_r
   else
     std::snprintf(text, sizeof text, "remeshed at %.3g (down to %.3g where the part is thinner)", target,
                   target / (1 << local_rounds));
+  if (kept_at_crossings > 0) {
+    const std::size_t n = std::strlen(text);
+    std::snprintf(text + n, sizeof text - n, ", %zu input triangles kept where it crossed itself", kept_at_crossings);
+  }
   const std::string kept = "keep their input triangles";
   if (const auto at = out.why_not.find(kept); at != std::string::npos)
     out.why_not.replace(at, kept.size(), std::string("are ") + text);
@@ -185,12 +194,51 @@ void take_remeshing(Surface&& r, const Surface& base, double target, int local_r
   out.remesh_size = target;
 }
 
+// One remeshing of `base` as `request` asks, its defects remeshed again, judged; `why` says why it was refused.
+struct RemeshAttempt {
+  Verdict verdict = Verdict::stop;
+  Surface surface;
+  SurfaceReport report;
+  int local_rounds = 0;
+};
+RemeshAttempt attempt_remeshing(const Surface& base, const resampling::RemeshRequest& request, const RemeshJudge& judge,
+                                std::string& why) {
+  RemeshAttempt a;
+  try {
+    a.surface = resampling::remesh_patches(base, request);
+  } catch (const Error& e) {
+    if (e.code() != ExitCode::meshing_failed) throw;
+    why = e.what();
+    return a;
+  }
+  a.report = remesh_again_at_defects(a.surface, request, judge.angle_floor, &a.local_rounds);
+  a.verdict = judge_remeshing(a.surface, a.report, request.target, judge, why);
+  return a;
+}
+
+// The triangles of `base` with a corner within `reach` of the centroid of one of r's defective triangles.
+std::vector<char> near_defects(const Surface& base, const Surface& r, const std::vector<int>& defective, double reach) {
+  std::vector<Point> centroids;
+  for (int t : defective) {
+    const Triangle& x = r.triangles[t];
+    centroids.push_back((r.points[x[0]] + r.points[x[1]] + r.points[x[2]]) / 3.0);
+  }
+  const NearestPoints near(centroids);
+  std::vector<char> marked(base.triangles.size(), 0);
+  for (std::size_t t = 0; t < base.triangles.size(); ++t)
+    for (int v : base.triangles[t])
+      if (!near.within(base.points[v], reach).empty()) marked[t] = 1;
+  return marked;
+}
+
 // What keeps its input, some patches or the whole surface, remeshed isotropically: an input kept at its own
 // resolution meets the volume points at h in slivers. Each size is tried with CGAL's relaxation in each of its
 // iterations, then, if refused, with it after them (remesh_patches.hpp): the vertices end elsewhere, and a
 // remeshing refused one way may be taken the other (M3x10's thread at h/4 moves the volume by -0.35 % the first way,
-// over the remeshing's share). A refusal that a finer size may cure halves the size, three times at most, before
-// what was kept stays as it was.
+// over the remeshing's share). A refusal that a finer size may cure halves the size, three times at most. When
+// every size is refused, the finest that crossed itself (or was otherwise not a valid solid) is tried again with the
+// input kept around its defects, a few rounds, before what was kept stays as it was: a scan's spikes cross the
+// remeshing at every size, and a few input triangles kept there mesh far better than the whole input.
 void remesh_kept(const Surface& s, const FeatureGraph& features, const FeatureGraph& cut, const std::vector<char>& keep,
                  const ResampleOptions& o, ResampledBoundary& out) {
   resampling::RemeshRequest request;
@@ -221,6 +269,8 @@ void remesh_kept(const Surface& s, const FeatureGraph& features, const FeatureGr
   std::size_t selected_triangles = 0;
   for (std::size_t t = 0; t < base.triangles.size(); ++t)
     if (request.selected[t]) selected_area += triangle_area(base, t), ++selected_triangles;
+  std::optional<resampling::RemeshRequest> crossed;  // the finest request refused as not a valid solid
+  std::vector<char> around_defects;
   for (int halvings = 0; halvings <= 3; ++halvings) {
     request.target = o.size / (1 << halvings);
     const double estimate = selected_area / (std::sqrt(3.0) / 4 * request.target * request.target);
@@ -233,21 +283,27 @@ void remesh_kept(const Surface& s, const FeatureGraph& features, const FeatureGr
     Verdict verdict = Verdict::finer;
     for (const bool relax_after : {false, true}) {
       request.relax_after = relax_after;
-      Surface r;
-      try {
-        r = resampling::remesh_patches(base, request);
-      } catch (const Error& e) {
-        if (e.code() != ExitCode::meshing_failed) throw;
-        why = e.what();
-        verdict = Verdict::stop;
-        continue;
-      }
-      int local_rounds = 0;
-      const SurfaceReport report = remesh_again_at_defects(r, request, judge.angle_floor, &local_rounds);
-      verdict = judge_remeshing(r, report, request.target, judge, why);
-      if (verdict == Verdict::taken) return take_remeshing(std::move(r), base, request.target, local_rounds, out);
+      RemeshAttempt a = attempt_remeshing(base, request, judge, why);
+      verdict = a.verdict;
+      if (verdict == Verdict::taken)
+        return take_remeshing(std::move(a.surface), base, request.target, a.local_rounds, out);
+      if (verdict == Verdict::finer && !a.report.valid() && !a.report.defective.empty())
+        crossed = request, around_defects = near_defects(base, a.surface, a.report.defective, 2 * request.target);
     }
     if (verdict == Verdict::stop) break;
+  }
+  for (int round = 0; crossed && round < max_defect_keeps; ++round) {
+    for (std::size_t t = 0; t < base.triangles.size(); ++t) crossed->selected[t] &= !around_defects[t];
+    std::string again;
+    RemeshAttempt a = attempt_remeshing(base, *crossed, judge, again);
+    if (a.verdict == Verdict::taken) {
+      std::size_t kept = 0;
+      for (std::size_t t = 0; t < base.triangles.size(); ++t) kept += request.selected[t] && around_defects[t];
+      return take_remeshing(std::move(a.surface), base, crossed->target, a.local_rounds, out, kept);
+    }
+    if (a.report.valid() || a.report.defective.empty()) break;
+    const std::vector<char> more = near_defects(base, a.surface, a.report.defective, 2 * crossed->target);
+    for (std::size_t t = 0; t < more.size(); ++t) around_defects[t] |= more[t];
   }
   out.why_not += "; not remeshed: " + why;
 }
