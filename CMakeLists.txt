@@ -126,6 +126,7 @@ add_library(hexdom_core
   src/report/summary.cpp
   src/report/tables.cpp
   src/pipeline.cpp
+  src/pipeline_names.cpp
 )
 hexdom_library_settings(hexdom_core)
 target_compile_definitions(hexdom_core PUBLIC HEXDOM_VERSION="${PROJECT_VERSION}")

@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "hexdom/error.hpp"
 #include "hexdom/heap.hpp"
@@ -324,71 +325,6 @@ void label_points(MeshResult& r, const Surface& boundary, const std::map<Point, 
 
 }  // namespace
 
-const char* stage_name(Stage s) {
-  switch (s) {
-    case Stage::read:
-      return "read";
-    case Stage::validate:
-      return "validate";
-    case Stage::features_and_cross_field:
-      return "features and cross field";
-    case Stage::size_field:
-      return "size field";
-    case Stage::features:
-      return "features";
-    case Stage::cross_field:
-      return "cross field";
-    case Stage::boundary_resampling:
-      return "boundary resampling";
-    case Stage::background_mesh:
-      return "background mesh";
-    case Stage::smoothing:
-      return "smoothing";
-    case Stage::point_insertion:
-      return "point insertion";
-    case Stage::tetrahedralize:
-      return "tetrahedralize";
-    case Stage::recombine:
-      return "recombine";
-    case Stage::optimization:
-      return "optimization";
-    case Stage::statistics:
-      return "statistics";
-    case Stage::measures:
-      return "measures";
-  }
-  return "?";
-}
-
-double seconds_of(const Timings& timings, Stage stage) {
-  double t = 0;
-  for (const StageTime& s : timings)
-    if (s.stage == stage) t += s.seconds;
-  return t;
-}
-
-double total_seconds(const Timings& timings) {
-  double t = 0;
-  for (const StageTime& s : timings) t += s.seconds;
-  return t;
-}
-
-const char* boundary_outcome_name(BoundaryOutcome b) {
-  switch (b) {
-    case BoundaryOutcome::resampled:
-      return "resampled";
-    case BoundaryOutcome::partly_remeshed:
-      return "partly remeshed";
-    case BoundaryOutcome::remeshed:
-      return "remeshed";
-    case BoundaryOutcome::partly_resampled:
-      return "partly resampled";
-    case BoundaryOutcome::kept:
-      return "kept";
-  }
-  return "?";
-}
-
 MeshEstimate estimate_mesh(const SurfaceReport& surface, const MeshOptions& o) {
   MeshEstimate e;
   e.size = std::min(global_size(o.size, o.sizing.fraction, surface.box), surface.box.diagonal());
@@ -460,6 +396,7 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
     ResampledBoundary b = resample_boundary(surface, features, cross, ro);
     r.boundary = boundary_outcome(b);
     r.resample_note = b.why_not;
+    if (r.boundary == BoundaryOutcome::remeshed) r.boundary_size = b.remesh_size;
     if (b.resampled || b.remeshed) {
       if (b.kept_patches) say(std::string("boundary ") + boundary_outcome_name(r.boundary) + ": " + b.why_not);
       if (b.min_step < 0.99) say(spacing_note(b));
@@ -512,11 +449,55 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   return r;
 }
 
+// Whether a mesh at the boundary's size is no poorer than the one at h: its volume within 0.5 % of the input's, at
+// most the share of cells below 0.1 that one has or 0.5 %, and a worst cell at least its or 0.02, whichever is lower
+// (the quality floor of docs/benchmarks.md). At the finer size a few patches may keep their input triangles, whose
+// slivers the mesh at h, remeshed whole, did not have (couplingdown: 3.73 % of its cells below 0.1 against 0.09 %),
+// and a boundary resampled along the cross field at the edge of the volume rule may come out past it in its cells
+// (knot1: -0.500 %).
+bool no_poorer(const MeshResult& finer, const MeshResult& at_h) {
+  auto share = [](const MeshStats& s) {
+    return static_cast<double>(s.cells_below_0_1()) / static_cast<double>(std::max<std::size_t>(1, s.cells));
+  };
+  const MeshStats &f = finer.stats, &h = at_h.stats;
+  return std::fabs(f.volume - finer.surface.volume) < 0.005 * std::fabs(finer.surface.volume) &&
+         share(f) <= std::max(share(h), 0.005) && f.worst_quality() >= std::min(h.worst_quality(), 0.02);
+}
+
+std::optional<MeshResult> mesh_at_boundary_size(const Surface& input, const MeshOptions& options,
+                                                const Progress& progress, const std::string& name,
+                                                const MeshResult& at_h) {
+  const double finer = size_from_boundary(options.sizing, at_h.size, at_h.estimate.cubes, at_h.boundary_size);
+  if (!(finer > 0)) return std::nullopt;
+  auto say = [&](const std::string& s) {
+    if (progress) progress(s, -1.0);
+  };
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "the part meshed at h = %.6g, the size its boundary was remeshed at (at h = %.6g the volume's points "
+                "would meet it in tetrahedra; --size-from-boundary off keeps h)",
+                finer, at_h.size);
+  say("meshing again at the boundary's size");
+  MeshOptions at_finer = options;
+  at_finer.size = finer;
+  at_finer.sizing.from_boundary = false;
+  MeshResult again = run_mesh(input, at_finer, progress, name);
+  if (!no_poorer(again, at_h)) {
+    say("h kept: the mesh at the boundary's size is poorer (its cells, or its volume)");
+    return std::nullopt;
+  }
+  again.size_note = again.size_note.empty() ? text : again.size_note + "; " + text;
+  return again;
+}
+
 }  // namespace
 
 MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress& progress, const std::string& name) {
   try {
-    return run_mesh(input, options, progress, name);
+    MeshResult r = run_mesh(input, options, progress, name);
+    if (std::optional<MeshResult> again = mesh_at_boundary_size(input, options, progress, name, r))
+      return std::move(*again);
+    return r;
   } catch (const Error& e) {
     throw named(name, e);
   }

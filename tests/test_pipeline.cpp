@@ -289,6 +289,25 @@ TEST(SizeField, ASourceNowhereUnderTheGlobalSizeChangesNothing) {
   }
 }
 
+// knot1's boundary at the default h moves the volume past the tolerance and is remeshed whole at h/4. With
+// --size-from-boundary on the part is meshed again at h/4 (72 % of its volume in hexahedra against 35 % at h, with
+// fewer cells), but that mesh's resampled boundary comes out 0.500 % under the input's volume, and the mesh at h is
+// kept: the same mesh as with the option off.
+TEST(SizeField, APartIsMeshedAtItsBoundarysSizeOnlyWhenNoPoorer) {
+  const Surface knot = read_surface(fixtures::data("real/knot1.off"));
+  MeshOptions o;
+  const MeshResult at_h = mesh(knot, o);
+  o.sizing.from_boundary = true;
+  const MeshResult tried = mesh(knot, o);
+  EXPECT_EQ(at_h.boundary, BoundaryOutcome::remeshed) << at_h.resample_note;
+  EXPECT_NEAR(at_h.boundary_size, at_h.size / 4, 1e-9 * at_h.size);
+  EXPECT_GT(size_from_boundary(o.sizing, at_h.size, at_h.estimate.cubes, at_h.boundary_size), 0.0);
+  EXPECT_EQ(tried.size, at_h.size);
+  EXPECT_EQ(tried.mesh.points, at_h.mesh.points);
+  EXPECT_EQ(tried.stats.cells, at_h.stats.cells);
+  EXPECT_TRUE(tried.size_note.empty()) << tried.size_note;
+}
+
 // The curvature source on a sphere of radius 1 at h = 0.4: h <= R * 5 degrees on the surface, so the boundary is
 // resampled within the 0.5 % volume rule where the uniform size is not (at 10 degrees: -1.28 %, still refused).
 TEST(SizeField, CurvatureRefinesASphere) {

@@ -47,6 +47,20 @@ TEST(SizeField, GlobalSizeFractionAndClipping) {
   }
 }
 
+// The size a boundary remeshed whole at h/4 asks for (--size-from-boundary on): taken while the part at it stays
+// within the budget of cubes, not when off, not when it is h or coarser.
+TEST(SizeField, TheBoundarysFinerSizeIsTakenWithinTheBudget) {
+  SizeOptions o;
+  o.from_boundary = true;
+  const double h = 1.0, cubes = defaults::size_from_boundary_max_cubes / 64;  // 64 = 4^3
+  EXPECT_DOUBLE_EQ(size_from_boundary(o, h, cubes, 0.25), 0.25);
+  EXPECT_EQ(size_from_boundary(o, h, cubes * 1.01, 0.25), 0.0);  // past the budget
+  EXPECT_EQ(size_from_boundary(o, h, cubes, 1.0), 0.0);          // remeshed at h: nothing finer asked
+  EXPECT_EQ(size_from_boundary(o, h, cubes, 0.0), 0.0);          // not remeshed
+  o.from_boundary = false;
+  EXPECT_EQ(size_from_boundary(o, h, cubes, 0.25), 0.0);
+}
+
 // Gradation: sizes rise by at most (g - 1) per unit length along the edges, and no size grows.
 TEST(SizeField, GradationBoundsTheGrowth) {
   std::vector<Point> points;

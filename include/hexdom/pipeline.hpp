@@ -118,7 +118,8 @@ struct MeshResult {
   std::string cad_note;  // why a CAD model's own triangulation was kept instead of one remeshed at h
   BoundaryOutcome boundary = BoundaryOutcome::kept;
   std::string resample_note;        // why the boundary, or some of its patches, kept the input triangles
-  std::string size_note;            // the global size clipped to the part's bounding-box diagonal
+  std::string size_note;            // the global size clipped to the part's bounding-box diagonal, or taken finer
+  double boundary_size = 0;         // the size a boundary remeshed whole was remeshed at (0: it was not)
   double thinnest_wall = HUGE_VAL;  // of the input, in units of h (InsideTest::thinnest_wall)
   Point thinnest_wall_at{0, 0, 0};
   double thinnest_wall_cells = HUGE_VAL;  // its thickness over the size field's h there: cells across it

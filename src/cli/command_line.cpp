@@ -200,6 +200,13 @@ void add_mesh_options(CLI::App* sub, MeshArgs& a) {
                   "h <= the wall thickness / this, inside walls too (0: off; default " +
                       shown(hexdom::defaults::cells_across) + ")")
       ->check(range(0.0, 100.0));
+  const std::map<std::string, bool> on_off{{"on", true}, {"off", false}};
+  sub->add_option("--size-from-boundary", a.options.sizing.from_boundary,
+                  "on: when the boundary is remeshed whole at a finer size than h to keep its volume, the part is "
+                  "meshed again at that size (if it would hold at most " +
+                      shown(hexdom::defaults::size_from_boundary_max_cubes) +
+                      " cubes of it), and that mesh is taken unless it is poorer; off (default): at h")
+      ->transform(CLI::CheckedTransformer(on_off));
   sub->add_option("--size-field", a.size_field,
                   "Sizes from a .msh ($NodeData \"size\") or .vtu (point array \"size\") file, on any mesh or "
                   "points; the smaller of it and --size applies");

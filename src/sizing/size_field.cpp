@@ -158,4 +158,10 @@ void grade_sizes(const std::vector<Point>& points, const std::vector<int>& offse
   }
 }
 
+double size_from_boundary(const SizeOptions& o, double h, double cubes_at_h, double remeshed_at) {
+  if (!o.from_boundary || !(remeshed_at > 0) || !(remeshed_at < h * (1 - 1e-9))) return 0;
+  const double ratio = h / remeshed_at;
+  return cubes_at_h * ratio * ratio * ratio <= defaults::size_from_boundary_max_cubes ? remeshed_at : 0;
+}
+
 }  // namespace hexdom
