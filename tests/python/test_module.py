@@ -1,5 +1,6 @@
 # The Python module against the command line: the same mesh bit for bit, the same counts, an exception per error
 # category, meshio round trips.
+import collections
 import json
 import math
 import subprocess
@@ -39,6 +40,49 @@ def cube(n=4):
     return numpy.array(points, dtype=float), numpy.array(triangles, dtype=numpy.int64)
 
 
+# Each cell's corners in meshio's node order (VTK's, and Gmsh's for the wedge), with the three neighbours that make
+# a positive frame at a valid corner; and its faces. A pyramid's apex has four edges, and is left to its base's.
+CORNERS = {
+    "tetra": [(0, 1, 2, 3)],
+    "pyramid": [(0, 1, 3, 4), (1, 2, 0, 4), (2, 3, 1, 4), (3, 0, 2, 4)],
+    "wedge": [(0, 1, 2, 3), (1, 2, 0, 4), (2, 0, 1, 5), (3, 5, 4, 0), (4, 3, 5, 1), (5, 4, 3, 2)],
+    "hexahedron": [(0, 1, 3, 4), (1, 2, 0, 5), (2, 3, 1, 6), (3, 0, 2, 7), (4, 7, 5, 0), (5, 4, 6, 1), (6, 5, 7, 2),
+                   (7, 6, 4, 3)],
+}
+FACES = {
+    "tetra": [(0, 1, 2), (0, 1, 3), (1, 2, 3), (0, 2, 3)],
+    "pyramid": [(0, 1, 2, 3), (0, 1, 4), (1, 2, 4), (2, 3, 4), (3, 0, 4)],
+    "wedge": [(0, 1, 2), (3, 4, 5), (0, 1, 4, 3), (1, 2, 5, 4), (2, 0, 3, 5)],
+    "hexahedron": [(0, 1, 2, 3), (4, 5, 6, 7), (0, 1, 5, 4), (1, 2, 6, 5), (2, 3, 7, 6), (3, 0, 4, 7)],
+}
+
+
+def assert_solver_ready(m):
+    """From the cells themselves, not from hexdom's own figures: every corner positive, no face in more than two
+    cells, and no quad face on the outside that two triangles cover (a hanging quad)."""
+    mesh = m.to_meshio()
+    faces = collections.Counter()
+    solids = [block for block in mesh.cells if block.type not in ("triangle", "quad")]  # the boundary faces aside
+    assert solids
+    for block in solids:
+        assert block.type in CORNERS, block.type
+        p = mesh.points
+        for cell in block.data:
+            for a, b, c, d in CORNERS[block.type]:
+                o = p[cell[a]]
+                assert numpy.linalg.det(numpy.array([p[cell[b]] - o, p[cell[c]] - o, p[cell[d]] - o])) > 0
+            for f in FACES[block.type]:
+                faces[frozenset(int(cell[k]) for k in f)] += 1
+    assert max(faces.values()) <= 2
+    outside = {f for f, n in faces.items() if n == 1}
+    for f in outside:
+        if len(f) == 4:
+            a, b, c, d = sorted(f)
+            halves = [({a, b, c}, {a, c, d}), ({a, b, d}, {b, c, d}), ({a, b, c}, {a, b, d}),
+                      ({a, c, d}, {b, c, d})]
+            assert not any(frozenset(x) in outside and frozenset(y) in outside for x, y in halves)
+
+
 def cli(exe, *args):
     return subprocess.run([exe, "-q", *map(str, args)], capture_output=True, text=True)
 
@@ -49,7 +93,7 @@ def test_cube_from_arrays_is_the_cli_mesh_of_the_same_surface(exe, tmp_path):
     off.write_text("OFF\n%d %d 0\n" % (len(points), len(triangles)) + "".join("%r %r %r\n" % tuple(p) for p in points)
                    + "".join("3 %d %d %d\n" % tuple(t) for t in triangles))
     m = hexdom.mesh((points, triangles), size=0.25)
-    assert m.stats["validity"]["valid"] and m.stats["conformity"]["conforming"]
+    assert_solver_ready(m)
     assert m.stats["hex_ratio"]["volume"] >= 0.95
     assert abs(m.stats["volume"] - 1.0) < 1e-9
     m.write(tmp_path / "py.msh")
@@ -180,7 +224,7 @@ def test_check_stats_surface_field_recombine(exe, data, tmp_path):
     tets = meshio.read(tets_file)
     block = [b.data for b in tets.cells if b.type == "tetra"][0]
     r = hexdom.recombine(tets.points, block, output=tmp_path / "py.msh")
-    assert r.stats["validity"]["valid"] and r.stats["conformity"]["conforming"]
+    assert_solver_ready(r)
     assert r.stats["cells_by_type"]["hexahedron"]["count"] > 0
     assert cli(exe, "recombine", tets_file, "-o", tmp_path / "cli.msh").returncode == 0
     assert hexdom.stats(tmp_path / "cli.msh")["cells_by_type"] == r.stats["cells_by_type"]
