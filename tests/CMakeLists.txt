@@ -19,11 +19,12 @@ add_executable(hexdom_tests
   test_reliability.cpp
   test_cad.cpp
   test_cgns.cpp
+  scratch_main.cpp
 )
 target_include_directories(hexdom_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(hexdom_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR} ${CGNS_INCLUDE_DIR})
 # VTK checks our cells on its own, OpenCASCADE measures the distances to the CAD models and writes bad ones.
-target_link_libraries(hexdom_tests PRIVATE hexdom_io hexdom_picture GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
+target_link_libraries(hexdom_tests PRIVATE hexdom_io hexdom_picture GTest::gtest nlohmann_json::nlohmann_json
   ${HEXDOM_VTK_IO_MODULES} VTK::FiltersVerdict ${HEXDOM_OCCT_LIBRARIES} TKPrim ${CGNS_LIBRARY})
 target_compile_definitions(hexdom_tests PRIVATE
   HEXDOM_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
@@ -44,12 +45,12 @@ if(HEXDOM_SANITIZE OR TARGET hexdom_io_asan)
   else()
     set(front _asan)
   endif()
-  add_executable(hexdom_sanitize_tests EXCLUDE_FROM_ALL test_io.cpp test_reliability.cpp)
+  add_executable(hexdom_sanitize_tests EXCLUDE_FROM_ALL test_io.cpp test_reliability.cpp scratch_main.cpp)
   target_include_directories(hexdom_sanitize_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
   if(NOT HEXDOM_SANITIZE)
     target_compile_options(hexdom_sanitize_tests PRIVATE ${HEXDOM_ASAN_FLAGS})
   endif()
-  target_link_libraries(hexdom_sanitize_tests PRIVATE hexdom_io${front} GTest::gtest GTest::gtest_main
+  target_link_libraries(hexdom_sanitize_tests PRIVATE hexdom_io${front} GTest::gtest
     ${HEXDOM_VTK_IO_MODULES} VTK::FiltersVerdict)
   target_compile_definitions(hexdom_sanitize_tests PRIVATE
     HEXDOM_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
