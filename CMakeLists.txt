@@ -94,6 +94,8 @@ add_library(hexdom_core
   src/sizing/size_field.cpp
   src/resample/boundary_resample.cpp
   src/resample/remesh_patches.cpp
+  src/resample/fit_remeshing.cpp
+  src/resample/remesh_defects.cpp
   src/resample/resample_accept.cpp
   src/resample/resample_curves.cpp
   src/resample/resample_patch.cpp
@@ -127,6 +129,7 @@ add_library(hexdom_core
   src/report/tables.cpp
   src/pipeline.cpp
   src/pipeline_names.cpp
+  src/pipeline_floor.cpp
 )
 hexdom_library_settings(hexdom_core)
 target_compile_definitions(hexdom_core PUBLIC HEXDOM_VERSION="${PROJECT_VERSION}")

@@ -344,6 +344,37 @@ void require_solver_ready(const MeshStats& s, const RecombineOptions& o) {
   if (!why.empty()) throw Error(ExitCode::meshing_failed, "the mesh made is not one a solver takes (" + why + ")");
 }
 
+// A boundary remeshed whole at a size finer than h, to keep its volume or its thin parts, meets the volume's points
+// at h in tetrahedra. With --size-from-boundary on, and the part holding at most so many cubes of that size, the
+// volume is meshed at it instead, on that same boundary: the size field again at the finer size, and a note saying
+// so. Null when the part stays at h.
+std::unique_ptr<SizeField> at_boundary_size(const Surface& surface, const FeatureGraph& features, Surface& boundary,
+                                            const ResampleOptions& resampled, const MeshOptions& options, MeshResult& r,
+                                            const std::string& name,
+                                            const std::function<void(const std::string&)>& say) {
+  const double finer = size_from_boundary(options.sizing, r.size, r.estimate.cubes, r.boundary_size);
+  if (!(finer > 0)) return nullptr;
+  // The boundary was held within the resampling's deviation of h; at the finer size it is held to that of the finer
+  // where it can be (a tighter target costs femur its finer mesh: its spikes' cells come out poorer than at h).
+  const int rounds =
+      fit_remeshing(boundary, surface, features.patch, finer, resampled.max_deviation, resampled.max_volume_change);
+  char text[300];
+  std::snprintf(text, sizeof text,
+                "the part meshed at h = %.6g, the size its boundary was remeshed at%s (at h = %.6g the volume's "
+                "points would meet it in tetrahedra; --size-from-boundary off keeps h)",
+                finer,
+                rounds == 0   ? ""
+                : rounds == 1 ? ", finer where it strayed from the input"
+                              : "; finer, twice, where it strayed from the input",
+                r.size);
+  MeshOptions at_finer = options;
+  at_finer.size = finer;
+  std::unique_ptr<SizeField> sizes = size_field_of(surface, features, at_finer, r, name, say);
+  r.size_note = r.size_note.empty() ? text : r.size_note + "; " + text;
+  r.at_boundary_size = true;
+  return sizes;
+}
+
 MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Progress& progress,
                     const std::string& name) {
   auto say = [&](const std::string& s) {
@@ -361,7 +392,7 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   // resampled as it is (the isotropic remeshing takes one closed surface).
   const bool solids = region_count(surface) > 1;
   const Surface outer = solids ? region_surface(surface, -1) : Surface{};
-  const std::unique_ptr<SizeField> sizes =
+  std::unique_ptr<SizeField> sizes =
       solids ? size_field_of(outer, detect_features(outer, options.feature_angle), options, r, name, say)
              : size_field_of(surface, features, options, r, name, say);
   clock.lap(Stage::size_field);  // with the features, which the curvature source needs
@@ -374,10 +405,9 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   const std::vector<int> merged_of = merge_groups(group_of, options.groups, patch_names);
   if (solids) surface.patch_solids = renumbered_sides(surface, features.patch);
   surface.patch = features.patch;
-  const SizeField& field_sizes = *sizes;
-  const std::function<double(const Point&)> size_at =
-      field_sizes.uniform() ? std::function<double(const Point&)>{}
-                            : [&field_sizes](const Point& p) { return field_sizes.at(p, true); };
+  const std::function<double(const Point&)> size_at = sizes->uniform()
+                                                          ? std::function<double(const Point&)>{}
+                                                          : [&sizes](const Point& p) { return sizes->at(p, true); };
 
   // The frame field on a background mesh at the target size, then the points along it (section 3.4), the boundary
   // resampled first.
@@ -400,6 +430,10 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
     if (b.resampled || b.remeshed) {
       if (b.kept_patches) say(std::string("boundary ") + boundary_outcome_name(r.boundary) + ": " + b.why_not);
       if (b.min_step < 0.99) say(spacing_note(b));
+      if (!solids)
+        if (std::unique_ptr<SizeField> finer =
+                at_boundary_size(surface, features, b.surface, ro, options, r, name, say))
+          sizes = std::move(finer);
       resampled = std::move(b.surface);
       if (surface.exact) r.snap_before = snap_to_geometry(resampled, *surface.exact, group_of);
       boundary = &resampled;
@@ -410,6 +444,7 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
     }
     clock.lap(Stage::boundary_resampling);
   }
+  const SizeField& field_sizes = *sizes;
   VolumeTets volume = every_solid_tets({*boundary, *boundary, features, cross}, boundary == &resampled, field_sizes,
                                        options, r, progress, clock);
   TetMesh& all_tets = volume.tets;
@@ -449,55 +484,27 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   return r;
 }
 
-// Whether a mesh at the boundary's size is no poorer than the one at h: its volume within 0.5 % of the input's, at
-// most the share of cells below 0.1 that one has or 0.5 %, and a worst cell at least its or 0.02, whichever is lower
-// (the quality floor of docs/benchmarks.md). At the finer size a few patches may keep their input triangles, whose
-// slivers the mesh at h, remeshed whole, did not have (couplingdown: 3.73 % of its cells below 0.1 against 0.09 %),
-// and a boundary resampled along the cross field at the edge of the volume rule may come out past it in its cells
-// (knot1: -0.500 %).
-bool no_poorer(const MeshResult& finer, const MeshResult& at_h) {
-  auto share = [](const MeshStats& s) {
-    return static_cast<double>(s.cells_below_0_1()) / static_cast<double>(std::max<std::size_t>(1, s.cells));
-  };
-  const MeshStats &f = finer.stats, &h = at_h.stats;
-  return std::fabs(f.volume - finer.surface.volume) < 0.005 * std::fabs(finer.surface.volume) &&
-         share(f) <= std::max(share(h), 0.005) && f.worst_quality() >= std::min(h.worst_quality(), 0.02);
-}
-
-std::optional<MeshResult> mesh_at_boundary_size(const Surface& input, const MeshOptions& options,
-                                                const Progress& progress, const std::string& name,
-                                                const MeshResult& at_h) {
-  const double finer = size_from_boundary(options.sizing, at_h.size, at_h.estimate.cubes, at_h.boundary_size);
-  if (!(finer > 0)) return std::nullopt;
-  auto say = [&](const std::string& s) {
-    if (progress) progress(s, -1.0);
-  };
-  char text[200];
-  std::snprintf(text, sizeof text,
-                "the part meshed at h = %.6g, the size its boundary was remeshed at (at h = %.6g the volume's points "
-                "would meet it in tetrahedra; --size-from-boundary off keeps h)",
-                finer, at_h.size);
-  say("meshing again at the boundary's size");
-  MeshOptions at_finer = options;
-  at_finer.size = finer;
-  at_finer.sizing.from_boundary = false;
-  MeshResult again = run_mesh(input, at_finer, progress, name);
-  if (!no_poorer(again, at_h)) {
-    say("h kept: the mesh at the boundary's size is poorer (its cells, or its volume)");
-    return std::nullopt;
-  }
-  again.size_note = again.size_note.empty() ? text : again.size_note + "; " + text;
-  return again;
-}
-
 }  // namespace
 
 MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress& progress, const std::string& name) {
   try {
     MeshResult r = run_mesh(input, options, progress, name);
-    if (std::optional<MeshResult> again = mesh_at_boundary_size(input, options, progress, name, r))
-      return std::move(*again);
-    return r;
+    if (!r.at_boundary_size || meets_quality_floor(r)) return r;
+    // Short of the floor at the boundary's size: the mesh at h too, and the finer one kept only if no poorer.
+    char size[64];
+    std::snprintf(size, sizeof size, "at the boundary's size, h = %.6g,", r.size);
+    const std::string short_of = size + (" the mesh is short of the quality floor (" + floor_figures(r) + ")");
+    if (progress) progress("meshing again at h: " + short_of, -1.0);
+    MeshOptions at_h = options;
+    at_h.sizing.from_boundary = false;
+    MeshResult h = run_mesh(input, at_h, progress, name);
+    if (no_poorer(r, h)) {
+      r.size_note += "; " + short_of + ", and no poorer than at h (" + floor_figures(h) + ")";
+      return r;
+    }
+    const std::string kept = "h kept: " + short_of + ", and poorer than at h (" + floor_figures(h) + ")";
+    h.size_note = h.size_note.empty() ? kept : h.size_note + "; " + kept;
+    return h;
   } catch (const Error& e) {
     throw named(name, e);
   }

@@ -19,6 +19,7 @@ add_executable(hexdom_tests
   test_reliability.cpp
   test_cad.cpp
   test_cgns.cpp
+  test_fit_remeshing.cpp
   scratch_main.cpp
 )
 target_include_directories(hexdom_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -10,8 +10,10 @@
 
 #include "fixtures.hpp"
 #include "hexdom/error.hpp"
+#include "hexdom/inside.hpp"
 #include "hexdom/io.hpp"
 #include "hexdom/pipeline.hpp"
+#include "hexdom/quality.hpp"
 #include "hexdom/size_field.hpp"
 #include "invariants.hpp"
 #include "lattice.hpp"
@@ -290,22 +292,40 @@ TEST(SizeField, ASourceNowhereUnderTheGlobalSizeChangesNothing) {
 }
 
 // knot1's boundary at the default h moves the volume past the tolerance and is remeshed whole at h/4. With
-// --size-from-boundary on the part is meshed again at h/4 (72 % of its volume in hexahedra against 35 % at h, with
-// fewer cells), but that mesh's resampled boundary comes out 0.500 % under the input's volume, and the mesh at h is
-// kept: the same mesh as with the option off.
-TEST(SizeField, APartIsMeshedAtItsBoundarysSizeOnlyWhenNoPoorer) {
-  const Surface knot = read_surface(fixtures::data("real/knot1.off"));
+// --size-from-boundary on the volume is meshed at h/4 on that boundary: over twice the share of the volume in
+// hexahedra, on the quality floor, the boundary within the resampling's deviation of h/4 (docs/benchmarks.md, "The
+// part at its boundary's size").
+TEST(SizeField, APartIsMeshedAtItsBoundarysSize) {
+  const std::string file = fixtures::data("real/knot1.off");
+  const Surface knot = read_surface(file);
   MeshOptions o;
+  o.sizing.from_boundary = false;
   const MeshResult at_h = mesh(knot, o);
   o.sizing.from_boundary = true;
-  const MeshResult tried = mesh(knot, o);
+  const MeshResult finer = mesh(knot, o);
   EXPECT_EQ(at_h.boundary, BoundaryOutcome::remeshed) << at_h.resample_note;
   EXPECT_NEAR(at_h.boundary_size, at_h.size / 4, 1e-9 * at_h.size);
-  EXPECT_GT(size_from_boundary(o.sizing, at_h.size, at_h.estimate.cubes, at_h.boundary_size), 0.0);
-  EXPECT_EQ(tried.size, at_h.size);
-  EXPECT_EQ(tried.mesh.points, at_h.mesh.points);
-  EXPECT_EQ(tried.stats.cells, at_h.stats.cells);
-  EXPECT_TRUE(tried.size_note.empty()) << tried.size_note;
+  EXPECT_FALSE(at_h.at_boundary_size);
+  ASSERT_TRUE(finer.at_boundary_size) << finer.size_note;
+  EXPECT_DOUBLE_EQ(finer.size, at_h.boundary_size);
+  EXPECT_NE(finer.size_note.find("meshed at h = "), std::string::npos) << finer.size_note;
+  lattice::expect_solver_ready(finer.mesh);
+  EXPECT_NEAR(finer.stats.volume, finer.surface.volume, 5e-3 * finer.surface.volume);
+  EXPECT_GE(finer.stats.hex_ratio_volume, 2 * at_h.stats.hex_ratio_volume);
+  std::size_t poor = 0, under = 0;
+  for (const Cell& c : finer.mesh.cells) {
+    const double q = scaled_jacobian(finer.mesh, c);
+    poor += q < 0.1, under += q < 0.02;
+  }
+  EXPECT_EQ(under, 0u);
+  EXPECT_LE(static_cast<double>(poor), 5e-3 * static_cast<double>(finer.stats.cells));
+  std::vector<Point> corners;
+  for (const BoundaryFace& f : finer.mesh.boundary)
+    for (int k = 0; k < f.size; ++k) corners.push_back(finer.mesh.points[f.v[k]]);
+  const Surface input = read_valid_surface(file);
+  EXPECT_LT(InsideTest(input).farthest(corners), 1e-6 * finer.size);  // the boundary's vertices on the input
+  std::printf("knot1: %.1f %% of the volume in hexahedra at h = %.4g, %.1f %% at h = %.4g\n",
+              100 * at_h.stats.hex_ratio_volume, at_h.size, 100 * finer.stats.hex_ratio_volume, finer.size);
 }
 
 // The curvature source on a sphere of radius 1 at h = 0.4: h <= R * 5 degrees on the surface, so the boundary is

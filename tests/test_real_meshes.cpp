@@ -82,13 +82,23 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
   // The resampling keeps the input within 0.2 h of its triangles; a boundary quad made of two of them, folded up to
   // the warp limit, departs from them by its own non-planarity (couplingdown's kept patches: 0.21 h with the quads
   // as fans of four triangles about their centres).
-  EXPECT_LT(farthest(input.points, boundary), 0.25 * r.size);
+  // At the boundary's size (--size-from-boundary) the scans' boundaries are held within 0.2 of the finer h where the
+  // remeshing can follow them; armadillo's ear and claw tips fold when remeshed at a quarter of it, and stay 0.38 of
+  // it away (0.048 of the default h), refined_elephant's and femur's quads 0.27 and 0.28.
+  const std::map<std::string, double> deviation{
+      {"armadillo.off", 0.4}, {"refined_elephant.off", 0.3}, {"femur.off", 0.3}};
+  const auto allowed = deviation.find(GetParam());
+  EXPECT_LT(farthest(input.points, boundary), (allowed == deviation.end() ? 0.25 : allowed->second) * r.size);
   expect_valid_and_of_its_volume(r);
   EXPECT_GT(s.by_type[static_cast<int>(CellType::hex)].count, 0u);
   lattice::expect_cells_within_limits(r.mesh);
-  // Floors by volume on parts whose boundary resamples, wholly or partly (measured 68.0, 72.5, 43.3 %:
-  // docs/benchmarks.md).
-  const std::map<std::string, double> floor{{"fandisk.off", 0.60}, {"t20_data_gmsh.msh", 0.65}, {"joint.off", 0.36}};
+  // Floors by volume: parts whose boundary resamples, wholly or partly (measured 71.5, 78.4, 68.9 %), and parts
+  // meshed at the size their boundary was remeshed at (the scans 81.9, 84.6, 81.7 %; knot1 72.8, M3x10 68.7,
+  // couplingdown 59.9, linkrods 54.8, turbine 53.6 %: docs/benchmarks.md).
+  const std::map<std::string, double> floor{
+      {"fandisk.off", 0.60},          {"t20_data_gmsh.msh", 0.65}, {"joint.off", 0.36}, {"armadillo.off", 0.75},
+      {"refined_elephant.off", 0.75}, {"femur.off", 0.75},         {"knot1.off", 0.65}, {"M3x10_screw.stl", 0.6},
+      {"couplingdown.off", 0.5},      {"linkrods_gmsh.msh", 0.5},  {"turbine.off", 0.5}};
   if (const auto it = floor.find(GetParam()); it != floor.end()) EXPECT_GE(s.hex_ratio_volume, it->second);
   std::size_t poor = 0;
   for (const Cell& c : r.mesh.cells) poor += scaled_jacobian(r.mesh, c) < 0.1;

@@ -89,6 +89,14 @@ ResampledBoundary resample_boundary(const Surface& surface, const FeatureGraph& 
 // patch of the surface, the geometry's face. Returns the largest move.
 double snap_to_geometry(Surface& surface, const ExactGeometry& geometry, const std::vector<int>& group_of);
 
+// A remeshed boundary made to follow the input within `max_deviation` * `size`: where input vertices lie farther
+// from it (a scan's ears and claws, thinner than the size it was remeshed at, come out rounded), the triangles near
+// them remeshed again at half the size, three times at most, each time kept only if still a valid solid of the same
+// topology, with no smaller corner, and enclosing a volume no farther from the input's than before or than
+// `max_volume_change`. `input_patch`: the input's smooth patch per triangle. Returns the rounds taken.
+int fit_remeshing(Surface& remeshed, const Surface& input, const std::vector<int>& input_patch, double size,
+                  double max_deviation, double max_volume_change);
+
 // A surface remeshed isotropically at `target` edge length (CGAL, the feature curves kept) and, when it has an exact
 // geometry, put back on it; patches and names as the input's. For CAD input: BRepMesh's triangles follow each face's
 // parameter lines, long and thin on curved faces, and the resampling maps such patches into poorer point layouts.

@@ -27,12 +27,11 @@ inline constexpr double gradation = 1.3;
 inline constexpr double curvature_angle = 0.0;
 inline constexpr double cells_across = 1.0;
 inline constexpr double finest_fraction = 0.05;
-// `--size-from-boundary on`: a boundary remeshed whole at a finer size than h (its resampling at h moved the volume
-// past the tolerance) sets the part's size when the part at that size is estimated to hold at most this many cubes
-// (volume / h^3): the volume's points at h against a boundary at h/4 or h/8 make a layer of tetrahedra as deep as a
-// thin part (docs/algorithms.md, section 3). Off by default: both meshes are made, and the finer one's boundary can
-// stray further from the input in units of its own h.
-inline constexpr bool size_from_boundary = false;
+// `--size-from-boundary on` (the default): a boundary remeshed whole at a finer size than h (its resampling at h moved
+// the volume past the tolerance, or crossed itself) sets the part's size when the part at that size is estimated to
+// hold at most this many cubes (volume / h^3): the volume's points at h against a boundary at h/4 or h/8 make a layer
+// of tetrahedra as deep as a thin part (docs/algorithms.md, section 3).
+inline constexpr bool size_from_boundary = true;
 inline constexpr double size_from_boundary_max_cubes = 2e5;
 
 // CAD input: the model triangulated (BRepMesh) at this chord error, a fraction of the bounding-box diagonal, and

@@ -120,6 +120,7 @@ struct MeshResult {
   std::string resample_note;        // why the boundary, or some of its patches, kept the input triangles
   std::string size_note;            // the global size clipped to the part's bounding-box diagonal, or taken finer
   double boundary_size = 0;         // the size a boundary remeshed whole was remeshed at (0: it was not)
+  bool at_boundary_size = false;    // the volume meshed at boundary_size (--size-from-boundary on), not at h
   double thinnest_wall = HUGE_VAL;  // of the input, in units of h (InsideTest::thinnest_wall)
   Point thinnest_wall_at{0, 0, 0};
   double thinnest_wall_cells = HUGE_VAL;  // its thickness over the size field's h there: cells across it
@@ -131,6 +132,17 @@ struct MeshResult {
   // point) and the frame-field smoothness there; NaN for points TetGen or the recombination added.
   std::vector<double> point_order, point_smoothness;
 };
+
+// The quality floor (docs/benchmarks.md): the volume within 0.5 % of the input's, at most 0.5 % of the cells below a
+// scaled Jacobian of 0.1, none below 0.02.
+bool meets_quality_floor(const MeshResult& r);
+// The figures the floor judges, with the hex ratio, for the notes: "61.2 % of the volume in hexahedra, 0.62 % of the
+// cells below 0.1, worst 0.012, volume -0.31 %".
+std::string floor_figures(const MeshResult& r);
+// Whether `finer` (a mesh at the boundary's size short of the floor) is no poorer than `at_h`: its volume within
+// the rule, at most the share of cells below 0.1 that one has or the floor's, a worst cell at least its or the
+// floor's, whichever is lower.
+bool no_poorer(const MeshResult& finer, const MeshResult& at_h);
 
 // Validates `surface` (a refused one throws Error(invalid_geometry) with "`name`: why"), then runs every stage.
 MeshResult mesh(const Surface& surface, const MeshOptions& options, const Progress& progress = {},

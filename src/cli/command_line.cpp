@@ -202,10 +202,10 @@ void add_mesh_options(CLI::App* sub, MeshArgs& a) {
       ->check(range(0.0, 100.0));
   const std::map<std::string, bool> on_off{{"on", true}, {"off", false}};
   sub->add_option("--size-from-boundary", a.options.sizing.from_boundary,
-                  "on: when the boundary is remeshed whole at a finer size than h to keep its volume, the part is "
-                  "meshed again at that size (if it would hold at most " +
+                  "on (default): when the boundary is remeshed whole at a finer size than h to keep its volume, the "
+                  "volume is meshed at that size on that boundary (if it would hold at most " +
                       shown(hexdom::defaults::size_from_boundary_max_cubes) +
-                      " cubes of it), and that mesh is taken unless it is poorer; off (default): at h")
+                      " cubes of it), unless short of the quality floor and poorer than at h; off: at h")
       ->transform(CLI::CheckedTransformer(on_off));
   sub->add_option("--size-field", a.size_field,
                   "Sizes from a .msh ($NodeData \"size\") or .vtu (point array \"size\") file, on any mesh or "

@@ -188,7 +188,8 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
                   {"feature_angle", o.feature_angle},
                   {"gradation", o.sizing.gradation},
                   {"curvature_angle", o.sizing.curvature_angle},
-                  {"cells_across", o.sizing.cells_across}};
+                  {"cells_across", o.sizing.cells_across},
+                  {"size_from_boundary", o.sizing.from_boundary}};
   j["options"].update(recombine_options_json(o.recombine, o.optimize));
   ordered_json merges = ordered_json::array();
   for (const GroupMerge& m : o.groups) merges.push_back({{"name", m.name}, {"ids", m.ids}});
@@ -219,7 +220,9 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
                      {"source_share", shares},
                      {"gradation", o.sizing.gradation},
                      {"curvature_angle", o.sizing.curvature_angle},
-                     {"cells_across", o.sizing.cells_across}};
+                     {"cells_across", o.sizing.cells_across},
+                     {"at_boundary_size", r.at_boundary_size},
+                     {"note", r.size_note}};
   j["points"] = {{"inserted", r.inserted_points}, {"steiner", r.steiner_points}};
   j["boundary"] = {
       {"resampling", boundary_outcome_name(r.boundary)},

@@ -13,6 +13,7 @@
 #include "hexdom/validate.hpp"
 #include "resample/attempt.hpp"
 #include "resample/patch_cuts.hpp"
+#include "resample/remesh_defects.hpp"
 #include "resample/remesh_patches.hpp"
 
 namespace hexdom {
@@ -53,8 +54,6 @@ constexpr double remesh_volume_share = 0.7;
 constexpr double remesh_total_share = 0.85;
 // Below this share of h, a boundary vertex's own edges set the spacing of the volume points around it.
 constexpr double fine_boundary = 0.6;
-// How many times a remeshing's defects may be remeshed again at half the size, each time around what is left of them.
-constexpr int max_local_remeshings = 2;
 // How many times a remeshing refused at every size may keep more of the input around where it crossed itself.
 constexpr int max_defect_keeps = 3;
 // The triangles a remeshing halved more than once may make past twice those it replaces: a coarse input (frame's
@@ -62,54 +61,6 @@ constexpr int max_defect_keeps = 3;
 // webs, and an input kept at its own resolution meshes in slivers; half a million (cheese at h/8) is past what is
 // worth meshing.
 constexpr double remesh_triangle_budget = 1.5e5;
-
-// The triangles of a remeshed surface that keep it from being taken: those in a defect of the validation
-// (crossing, degenerate) and those with a corner under `angle_floor` degrees.
-std::vector<int> remesh_defects(const Surface& r, const SurfaceReport& report, double angle_floor) {
-  std::vector<int> defects = report.valid() ? std::vector<int>{} : report.defective;
-  if (report.valid() && report.min_angle >= angle_floor) return defects;
-  const double floor = angle_floor * M_PI / 180.0;
-  for (std::size_t t = 0; t < r.triangles.size(); ++t) {
-    const Triangle& x = r.triangles[t];
-    if (smallest_angle(r.points[x[0]], r.points[x[1]], r.points[x[2]]) < floor) defects.push_back(static_cast<int>(t));
-  }
-  std::sort(defects.begin(), defects.end());
-  defects.erase(std::unique(defects.begin(), defects.end()), defects.end());
-  return defects;
-}
-
-// A remeshing whose defects (triangles crossing, degenerate or with too small a corner), where the surface is
-// thinner or tighter than its steps, are remeshed again there at half the size, twice at most: one size does not fit a
-// part whose walls or gaps are smaller than it, and halving the size everywhere costs far more triangles than the
-// defects' region needs. Returns the final surface's report; `rounds` says how many times it was remeshed again.
-SurfaceReport remesh_again_at_defects(Surface& r, const resampling::RemeshRequest& request, double angle_floor,
-                                      int* rounds) {
-  Surface check = r;
-  SurfaceReport report = check_surface(check);
-  resampling::RemeshRequest local = request;
-  for (*rounds = 0; *rounds < max_local_remeshings; ++*rounds) {
-    const std::vector<int> defects = remesh_defects(r, report, angle_floor);
-    if (defects.empty()) break;
-    std::vector<char> at_defects(r.triangles.size(), 0);
-    for (int t : defects) at_defects[t] = 1;
-    local.selected = resampling::within_rings(r, std::move(at_defects), 2);
-    local.patch = r.patch;
-    local.target /= 2;
-    local.relax_after = true;  // a remeshing remeshed (remesh_patches.hpp)
-    try {
-      Surface finer = resampling::remesh_patches(r, local);
-      r = std::move(finer);
-    } catch (const Error& e) {
-      if (e.code() != ExitCode::meshing_failed) throw;
-      break;
-    }
-    check = r;
-    report = check_surface(check);
-  }
-  // The surface as checked: vertices the projection put on one point are one vertex (TetGen would merge them).
-  if (report.valid()) r = std::move(check);
-  return report;
-}
 
 // What a remeshing is judged against: the input, its check, its volume and the volume of what was tried.
 struct RemeshJudge {
@@ -211,7 +162,7 @@ RemeshAttempt attempt_remeshing(const Surface& base, const resampling::RemeshReq
     why = e.what();
     return a;
   }
-  a.report = remesh_again_at_defects(a.surface, request, judge.angle_floor, &a.local_rounds);
+  a.report = resampling::remesh_again_at_defects(a.surface, request, judge.angle_floor, &a.local_rounds);
   a.verdict = judge_remeshing(a.surface, a.report, request.target, judge, why);
   return a;
 }
