@@ -39,7 +39,7 @@ struct SizeOptions {
 
 // The size a part is meshed at instead of h when its boundary was remeshed whole at `remeshed_at`, finer than h (0:
 // h stays): the volume's points at h against a boundary at h/4 make a layer of tetrahedra as deep as a thin part is
-// (knot1: 34.9 % of the volume in hexahedra at h, 72.2 % at its boundary's h/4, with fewer cells). Only while the
+// (knot1: 34.9 % of the volume in hexahedra at h, 72.8 % at its boundary's h/4, with fewer cells). Only while the
 // part at that size holds at most defaults::size_from_boundary_max_cubes (from `cubes_at_h`, volume / h^3).
 double size_from_boundary(const SizeOptions& o, double h, double cubes_at_h, double remeshed_at);
 
