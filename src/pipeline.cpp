@@ -8,7 +8,6 @@
 #include <limits>
 #include <map>
 #include <memory>
-#include <optional>
 
 #include "hexdom/error.hpp"
 #include "hexdom/heap.hpp"
@@ -362,11 +361,7 @@ std::unique_ptr<SizeField> at_boundary_size(const Surface& surface, const Featur
   std::snprintf(text, sizeof text,
                 "the part meshed at h = %.6g, the size its boundary was remeshed at%s (at h = %.6g the volume's "
                 "points would meet it in tetrahedra; --size-from-boundary off keeps h)",
-                finer,
-                rounds == 0   ? ""
-                : rounds == 1 ? ", finer where it strayed from the input"
-                              : "; finer, twice, where it strayed from the input",
-                r.size);
+                finer, rounds == 0 ? "" : ", finer where it strayed from the input", r.size);
   MeshOptions at_finer = options;
   at_finer.size = finer;
   std::unique_ptr<SizeField> sizes = size_field_of(surface, features, at_finer, r, name, say);

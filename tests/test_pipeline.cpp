@@ -310,7 +310,12 @@ TEST(SizeField, APartIsMeshedAtItsBoundarysSize) {
   EXPECT_DOUBLE_EQ(finer.size, at_h.boundary_size);
   EXPECT_NE(finer.size_note.find("meshed at h = "), std::string::npos) << finer.size_note;
   lattice::expect_solver_ready(finer.mesh);
-  EXPECT_NEAR(finer.stats.volume, finer.surface.volume, 5e-3 * finer.surface.volume);
+  // The volume from the cells against the input file's, read again (the result's own figures are what mesh() took
+  // it by).
+  const Surface input = read_valid_surface(file);
+  double volume = 0;
+  for (const Cell& c : finer.mesh.cells) volume += cell_volume(finer.mesh, c);
+  EXPECT_NEAR(volume, enclosed_volume(input), 5e-3 * enclosed_volume(input));
   EXPECT_GE(finer.stats.hex_ratio_volume, 2 * at_h.stats.hex_ratio_volume);
   std::size_t poor = 0, under = 0;
   for (const Cell& c : finer.mesh.cells) {
@@ -322,7 +327,6 @@ TEST(SizeField, APartIsMeshedAtItsBoundarysSize) {
   std::vector<Point> corners;
   for (const BoundaryFace& f : finer.mesh.boundary)
     for (int k = 0; k < f.size; ++k) corners.push_back(finer.mesh.points[f.v[k]]);
-  const Surface input = read_valid_surface(file);
   EXPECT_LT(InsideTest(input).farthest(corners), 1e-6 * finer.size);  // the boundary's vertices on the input
   std::printf("knot1: %.1f %% of the volume in hexahedra at h = %.4g, %.1f %% at h = %.4g\n",
               100 * at_h.stats.hex_ratio_volume, at_h.size, 100 * finer.stats.hex_ratio_volume, finer.size);

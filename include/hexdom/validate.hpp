@@ -41,6 +41,8 @@ struct SurfaceReport {
   std::vector<std::string> repairs;  // what was repaired, one sentence each
   std::string refusal;               // why the surface cannot be meshed; empty when valid
   bool valid() const { return refusal.empty(); }
+  // V - E + F: a remeshing that changes it changed the topology.
+  long euler() const { return static_cast<long>(vertices) - static_cast<long>(edges) + static_cast<long>(triangles); }
 };
 
 // Checks `surface` and repairs it in place (unused vertices dropped, orientation made consistent and outward,

@@ -76,9 +76,6 @@ enum class Verdict { taken, finer, stop };
 // of the tolerance only), or taken; `why` says why not, and whether a finer size may do (`finer`) or not (`stop`).
 Verdict judge_remeshing(const Surface& r, const SurfaceReport& report, double target, const RemeshJudge& j,
                         std::string& why) {
-  auto euler = [](const SurfaceReport& x) {
-    return static_cast<long>(x.vertices) - static_cast<long>(x.edges) + static_cast<long>(x.triangles);
-  };
   char text[400];
   const double change = (report.volume - j.volume_in) / j.volume_in;
   const double own_change = (report.volume - j.volume_base) / j.volume_in;
@@ -100,7 +97,7 @@ Verdict judge_remeshing(const Surface& r, const SurfaceReport& report, double ta
     why = text;
     return Verdict::finer;
   }
-  if (euler(report) != euler(j.input_report)) {
+  if (report.euler() != j.input_report.euler()) {
     why = "the remeshed boundary changed the topology";
     return Verdict::stop;
   }

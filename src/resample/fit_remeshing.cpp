@@ -19,10 +19,6 @@ constexpr int max_fit_rounds = 3;
 // The smallest corner the refined triangles may have (degrees) unless the remeshing had a smaller one.
 constexpr double min_fit_angle = 5.0;
 
-long euler(const SurfaceReport& r) {
-  return static_cast<long>(r.vertices) - static_cast<long>(r.edges) + static_cast<long>(r.triangles);
-}
-
 // The input vertices farther than `reach` from the surface.
 std::vector<Point> strays(const Surface& surface, const Surface& input, double reach) {
   const InsideTest near(surface);
@@ -49,7 +45,7 @@ std::optional<Surface> refined(const Surface& remeshed, const resampling::Remesh
   const SurfaceReport report = resampling::remesh_again_at_defects(finer, local, angle_floor, &again);
   const double change = std::fabs(enclosed_volume(finer) - volume_in) / std::fabs(volume_in);
   const double before = std::fabs(enclosed_volume(remeshed) - volume_in) / std::fabs(volume_in);
-  if (!report.valid() || report.flipped_triangles != 0 || euler(report) != euler(start) ||
+  if (!report.valid() || report.flipped_triangles != 0 || report.euler() != start.euler() ||
       report.min_angle < angle_floor || change > std::max(before, max_volume_change))
     return std::nullopt;
   return finer;
