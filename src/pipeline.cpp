@@ -481,25 +481,67 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
 
 }  // namespace
 
+namespace {
+
+// With no size given, the default h made finer for a part that holds fewer than --min-cubes cubes of it (0: h stays).
+double size_at_min_cubes(const MeshOptions& o, const MeshResult& r) {
+  if (o.size > 0 || o.sizing.fraction > 0) return 0;
+  const MeshEstimate at_h = estimate_mesh(r.surface, o);
+  return size_for_min_cubes(o.sizing, at_h.size, at_h.cubes);
+}
+
+std::string shown(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", x);
+  return text;
+}
+
+// "at h = 0.25 (61.2 % of the volume in hexahedra, ...)", with "(the boundary's size)" or the cubes it holds.
+std::string mesh_figures(const MeshResult& r) {
+  char text[96];
+  if (r.at_boundary_size)
+    std::snprintf(text, sizeof text, "at h = %.6g (the boundary's size", r.size);
+  else
+    std::snprintf(text, sizeof text, "at h = %.6g (%.0f cubes of it", r.size, r.estimate.cubes);
+  return text + ("; " + floor_figures(r) + ")");
+}
+
+}  // namespace
+
 MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress& progress, const std::string& name) {
   try {
     MeshResult r = run_mesh(input, options, progress, name);
-    if (!r.at_boundary_size || meets_quality_floor(r)) return r;
-    // Short of the floor at the boundary's size: the mesh at h too, and the finer one kept only if no poorer.
-    char size[64];
-    std::snprintf(size, sizeof size, "at the boundary's size, h = %.6g,", r.size);
-    const std::string short_of = size + (" the mesh is short of the quality floor (" + floor_figures(r) + ")");
-    if (progress) progress("meshing again at h: " + short_of, -1.0);
-    MeshOptions at_h = options;
-    at_h.sizing.from_boundary = false;
-    MeshResult h = run_mesh(input, at_h, progress, name);
-    if (no_poorer(r, h)) {
-      r.size_note += "; " + short_of + ", and no poorer than at h (" + floor_figures(h) + ")";
+    const double floored = size_at_min_cubes(options, r);
+    if (r.at_boundary_size ? meets_quality_floor(r) : !(floored > 0)) return r;
+    // At the boundary's size and short of the floor: the mesh at h too (TR12J: at the cube floor's size its worst cell
+    // is 0.001, at h 0.023). At h with too few cubes of it: the mesh at the floor's size too. The finer one kept unless
+    // the other is kept_over it.
+    const std::string first = mesh_figures(r);
+    if (progress)
+      progress("meshing again: " + first + (r.at_boundary_size ? ", short of the quality floor" : ""), -1.0);
+    MeshOptions again = options;
+    again.sizing.from_boundary = false;
+    again.sizing.min_cubes = 0;
+    if (!r.at_boundary_size) again.size = floored;
+    MeshResult other;
+    try {
+      other = run_mesh(input, again, progress, name);
+    } catch (const Error& e) {  // the first mesh stands
+      if (e.code() != ExitCode::meshing_failed) throw;
+      const double second_size = r.at_boundary_size ? estimate_mesh(r.surface, options).size : floored;
+      const std::string note =
+          "meshed " + first + "; at h = " + shown(second_size) + " the mesh failed (" + e.what() + ")";
+      r.size_note = r.size_note.empty() ? note : r.size_note + "; " + note;
       return r;
     }
-    const std::string kept = "h kept: " + short_of + ", and poorer than at h (" + floor_figures(h) + ")";
-    h.size_note = h.size_note.empty() ? kept : h.size_note + "; " + kept;
-    return h;
+    const std::string second = mesh_figures(other);
+    MeshResult& finer = r.at_boundary_size ? r : other;
+    MeshResult& coarser = r.at_boundary_size ? other : r;
+    MeshResult& kept = kept_over(finer, coarser) ? finer : coarser;
+    const std::string note = "meshed " + first + " and " + second + "; kept at h = " + shown(kept.size) +
+                             " (the quality floor first, then the volume in hexahedra)";
+    kept.size_note = kept.size_note.empty() ? note : kept.size_note + "; " + note;
+    return std::move(kept);
   } catch (const Error& e) {
     throw named(name, e);
   }

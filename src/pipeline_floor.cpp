@@ -43,4 +43,10 @@ bool no_poorer(const MeshResult& finer, const MeshResult& at_h) {
          f.worst_quality() >= std::min(h.worst_quality(), floor_worst);
 }
 
+bool kept_over(const MeshResult& preferred, const MeshResult& other) {
+  const bool a = meets_quality_floor(preferred), b = meets_quality_floor(other);
+  if (a != b) return a;
+  return a ? preferred.stats.hex_ratio_volume >= other.stats.hex_ratio_volume : no_poorer(preferred, other);
+}
+
 }  // namespace hexdom

@@ -300,6 +300,7 @@ TEST(SizeField, APartIsMeshedAtItsBoundarysSize) {
   const Surface knot = read_surface(file);
   MeshOptions o;
   o.sizing.from_boundary = false;
+  o.sizing.min_cubes = 0;  // the mesh at h alone
   const MeshResult at_h = mesh(knot, o);
   o.sizing.from_boundary = true;
   const MeshResult finer = mesh(knot, o);
@@ -330,6 +331,36 @@ TEST(SizeField, APartIsMeshedAtItsBoundarysSize) {
   EXPECT_LT(InsideTest(input).farthest(corners), 1e-6 * finer.size);  // the boundary's vertices on the input
   std::printf("knot1: %.1f %% of the volume in hexahedra at h = %.4g, %.1f %% at h = %.4g\n",
               100 * at_h.stats.hex_ratio_volume, at_h.size, 100 * finer.stats.hex_ratio_volume, finer.size);
+}
+
+// pinion holds 493 cubes of the default h: with --min-cubes 2000 (the default) it is meshed at the size that makes
+// 2,000 too, and that mesh is kept, on the quality floor with over 1.5 times the share of the volume in hexahedra
+// (39.4 -> 64.3 %); with --min-cubes 0 h stays.
+TEST(SizeField, APartWithFewCubesIsMeshedFiner) {
+  const std::string file = fixtures::data("real/pinion.off");
+  const Surface pinion = read_surface(file);
+  MeshOptions o;
+  o.sizing.min_cubes = 0;
+  const MeshResult at_h = mesh(pinion, o);
+  o.sizing.min_cubes = 2000;
+  const MeshResult finer = mesh(pinion, o);
+  EXPECT_FALSE(at_h.at_boundary_size);
+  EXPECT_LT(at_h.estimate.cubes, 2000);
+  EXPECT_NEAR(finer.size, at_h.size * std::cbrt(at_h.estimate.cubes / 2000), 1e-9 * at_h.size);
+  EXPECT_NE(finer.size_note.find("kept at h = "), std::string::npos) << finer.size_note;
+  lattice::expect_solver_ready(finer.mesh);
+  const Surface input = read_valid_surface(file);
+  double volume = 0;
+  std::size_t poor = 0, under = 0;
+  for (const Cell& c : finer.mesh.cells) {
+    volume += cell_volume(finer.mesh, c);
+    const double q = scaled_jacobian(finer.mesh, c);
+    poor += q < 0.1, under += q < 0.02;
+  }
+  EXPECT_NEAR(volume, enclosed_volume(input), 5e-3 * enclosed_volume(input));
+  EXPECT_EQ(under, 0u);
+  EXPECT_LE(static_cast<double>(poor), 5e-3 * static_cast<double>(finer.stats.cells));
+  EXPECT_GE(finer.stats.hex_ratio_volume, 1.5 * at_h.stats.hex_ratio_volume);
 }
 
 // The curvature source on a sphere of radius 1 at h = 0.4: h <= R * 5 degrees on the surface, so the boundary is

@@ -1,4 +1,5 @@
-// Every real surface in data/real meshes end to end at the default size (bounding-box diagonal / 25): valid,
+// Every real surface in data/real meshes end to end at the default size (bounding-box diagonal / 25, finer by the
+// cube floor or at the boundary's size where those apply): valid,
 // conforming, the cells filling exactly what their boundary faces enclose, and that within the resampling's
 // discretisation error of the input's volume (0.5 %: measured at most 0.495 %, hinge, partly remeshed, then 0.37 %,
 // fandisk, whose blends the resampled boundary cuts; the inputs kept as they are move by the bulge of their boundary
@@ -92,13 +93,24 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
   expect_valid_and_of_its_volume(r);
   EXPECT_GT(s.by_type[static_cast<int>(CellType::hex)].count, 0u);
   lattice::expect_cells_within_limits(r.mesh);
-  // Floors by volume: parts whose boundary resamples, wholly or partly (measured 71.5, 78.4, 68.9 %), and parts
-  // meshed at the size their boundary was remeshed at (the scans 81.9, 84.6, 81.7 %; knot1 72.8, M3x10 68.7,
-  // couplingdown 59.9, linkrods 54.8, turbine 53.6 %: docs/benchmarks.md).
-  const std::map<std::string, double> floor{
-      {"fandisk.off", 0.60},          {"t20_data_gmsh.msh", 0.65}, {"joint.off", 0.36}, {"armadillo.off", 0.75},
-      {"refined_elephant.off", 0.75}, {"femur.off", 0.75},         {"knot1.off", 0.65}, {"M3x10_screw.stl", 0.6},
-      {"couplingdown.off", 0.5},      {"linkrods_gmsh.msh", 0.5},  {"turbine.off", 0.5}};
+  // Floors by volume: parts whose boundary resamples, wholly or partly (measured fandisk 76.3, t20 78.4, joint
+  // 71.6 %), parts meshed at the cube floor's size (pinion 64.3, hinge 53.5, anchor 51.5 %), and parts meshed at the
+  // size their boundary was remeshed at (the scans 81.9, 84.6, 81.7 %; knot1 72.8, M3x10 68.7, couplingdown 59.9,
+  // linkrods 54.8, turbine 53.6 %: docs/benchmarks.md).
+  const std::map<std::string, double> floor{{"fandisk.off", 0.70},
+                                            {"t20_data_gmsh.msh", 0.65},
+                                            {"joint.off", 0.65},
+                                            {"armadillo.off", 0.75},
+                                            {"refined_elephant.off", 0.75},
+                                            {"femur.off", 0.75},
+                                            {"knot1.off", 0.65},
+                                            {"M3x10_screw.stl", 0.6},
+                                            {"couplingdown.off", 0.5},
+                                            {"linkrods_gmsh.msh", 0.5},
+                                            {"turbine.off", 0.5},
+                                            {"pinion.off", 0.6},
+                                            {"hinge.stl", 0.5},
+                                            {"anchor.off", 0.45}};
   if (const auto it = floor.find(GetParam()); it != floor.end()) EXPECT_GE(s.hex_ratio_volume, it->second);
   std::size_t poor = 0;
   for (const Cell& c : r.mesh.cells) poor += scaled_jacobian(r.mesh, c) < 0.1;

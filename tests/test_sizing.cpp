@@ -61,6 +61,20 @@ TEST(SizeField, TheBoundarysFinerSizeIsTakenWithinTheBudget) {
   EXPECT_EQ(size_from_boundary(o, h, cubes, 0.25), 0.0);
 }
 
+// The size a part with too few cubes of h is meshed at too (--min-cubes): the one that makes that many cubes, only
+// when finer than h, not when off.
+TEST(SizeField, TheCubeFloorsSizeMakesThatManyCubes) {
+  SizeOptions o;
+  o.min_cubes = 2000;
+  const double h = 2.0;
+  EXPECT_NEAR(size_for_min_cubes(o, h, 250), 1.0, 1e-12);  // 250 cubes of 2: 2000 of 1
+  EXPECT_EQ(size_for_min_cubes(o, h, 2000), 0.0);          // as many already
+  EXPECT_EQ(size_for_min_cubes(o, h, 5000), 0.0);
+  EXPECT_EQ(size_for_min_cubes(o, h, 0), 0.0);  // no volume measured
+  o.min_cubes = 0;
+  EXPECT_EQ(size_for_min_cubes(o, h, 250), 0.0);
+}
+
 // Gradation: sizes rise by at most (g - 1) per unit length along the edges, and no size grows.
 TEST(SizeField, GradationBoundsTheGrowth) {
   std::vector<Point> points;

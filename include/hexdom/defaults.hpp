@@ -33,6 +33,11 @@ inline constexpr double finest_fraction = 0.05;
 // of tetrahedra as deep as a thin part (docs/algorithms.md, section 3).
 inline constexpr bool size_from_boundary = true;
 inline constexpr double size_from_boundary_max_cubes = 2e5;
+// With no size given: a part holding fewer cubes of h than this (volume / h^3) and not meshed at its boundary's size
+// is meshed at the size that makes this many too, and that mesh kept unless poorer than at h. A few hundred cubes
+// are mostly the layer under the boundary, where hexahedra do not fit (pinion: 39.4 % of the volume in hexahedra at
+// h, 66.0 % at this floor; docs/algorithms.md, section 3).
+inline constexpr double min_cubes = 2000;
 
 // CAD input: the model triangulated (BRepMesh) at this chord error, a fraction of the bounding-box diagonal, and
 // this angle between neighbouring normals (radians); then remeshed isotropically at this share of h before the

@@ -143,6 +143,9 @@ std::string floor_figures(const MeshResult& r);
 // the rule, at most the share of cells below 0.1 that one has or the floor's, a worst cell at least its or the
 // floor's, whichever is lower.
 bool no_poorer(const MeshResult& finer, const MeshResult& at_h);
+// Of two meshes of one part, whether `preferred` is kept over `other`: the one on the quality floor; both on it, the
+// one with more of the volume in hexahedra; neither, `preferred` unless poorer (no_poorer).
+bool kept_over(const MeshResult& preferred, const MeshResult& other);
 
 // Validates `surface` (a refused one throws Error(invalid_geometry) with "`name`: why"), then runs every stage.
 MeshResult mesh(const Surface& surface, const MeshOptions& options, const Progress& progress = {},

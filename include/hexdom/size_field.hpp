@@ -35,6 +35,8 @@ struct SizeOptions {
   SizeSamples user;                                    // --size-field: empty for none
   // The part meshed at the size its boundary was remeshed at, when that is finer than h (defaults.hpp).
   bool from_boundary = defaults::size_from_boundary;
+  // A default h made finer for a part that holds fewer cubes of it than this (defaults.hpp); 0: off.
+  double min_cubes = defaults::min_cubes;
 };
 
 // The size a part is meshed at instead of h when its boundary was remeshed whole at `remeshed_at`, finer than h (0:
@@ -42,6 +44,9 @@ struct SizeOptions {
 // (knot1: 34.9 % of the volume in hexahedra at h, 72.8 % at its boundary's h/4, with fewer cells). Only while the
 // part at that size holds at most defaults::size_from_boundary_max_cubes (from `cubes_at_h`, volume / h^3).
 double size_from_boundary(const SizeOptions& o, double h, double cubes_at_h, double remeshed_at);
+
+// The size at which a part holding `cubes_at_h` cubes of h holds o.min_cubes, when that is finer than h (0: h stays).
+double size_for_min_cubes(const SizeOptions& o, double h, double cubes_at_h);
 
 // The global size: `size` when positive, else `fraction` of `box`'s diagonal (0: 1 / defaults::size_divisor).
 // Throws Error(usage) when that is not a positive finite number.

@@ -207,6 +207,12 @@ void add_mesh_options(CLI::App* sub, MeshArgs& a) {
                       shown(hexdom::defaults::size_from_boundary_max_cubes) +
                       " cubes of it), unless short of the quality floor and poorer than at h; off: at h")
       ->transform(CLI::CheckedTransformer(on_off));
+  sub->add_option("--min-cubes", a.options.sizing.min_cubes,
+                  "With no --size: a part holding fewer cubes of the default h than this, and not meshed at its "
+                  "boundary's size, is meshed at the size that makes this many too, kept unless poorer (0: off; "
+                  "default " +
+                      shown(hexdom::defaults::min_cubes) + ")")
+      ->check(range(0.0, 1e7));
   sub->add_option("--size-field", a.size_field,
                   "Sizes from a .msh ($NodeData \"size\") or .vtu (point array \"size\") file, on any mesh or "
                   "points; the smaller of it and --size applies");

@@ -189,7 +189,8 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
                   {"gradation", o.sizing.gradation},
                   {"curvature_angle", o.sizing.curvature_angle},
                   {"cells_across", o.sizing.cells_across},
-                  {"size_from_boundary", o.sizing.from_boundary}};
+                  {"size_from_boundary", o.sizing.from_boundary},
+                  {"min_cubes", o.sizing.min_cubes}};
   j["options"].update(recombine_options_json(o.recombine, o.optimize));
   ordered_json merges = ordered_json::array();
   for (const GroupMerge& m : o.groups) merges.push_back({{"name", m.name}, {"ids", m.ids}});

@@ -164,4 +164,9 @@ double size_from_boundary(const SizeOptions& o, double h, double cubes_at_h, dou
   return cubes_at_h * ratio * ratio * ratio <= defaults::size_from_boundary_max_cubes ? remeshed_at : 0;
 }
 
+double size_for_min_cubes(const SizeOptions& o, double h, double cubes_at_h) {
+  if (!(o.min_cubes > 0) || !(cubes_at_h > 0) || !(cubes_at_h < o.min_cubes)) return 0;
+  return h * std::cbrt(cubes_at_h / o.min_cubes);
+}
+
 }  // namespace hexdom
