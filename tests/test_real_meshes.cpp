@@ -94,7 +94,7 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
   EXPECT_GT(s.by_type[static_cast<int>(CellType::hex)].count, 0u);
   lattice::expect_cells_within_limits(r.mesh);
   // Floors by volume: parts whose boundary resamples, wholly or partly (measured fandisk 76.3, t20 78.4, joint
-  // 71.6 %), parts meshed at the cube floor's size (pinion 64.3, hinge 53.5, anchor 51.5 %), and parts meshed at the
+  // 71.6 %), parts meshed at the cube floor's size (pinion 64.3, hinge 53.5, anchor 49.6 %), and parts meshed at the
   // size their boundary was remeshed at (the scans 81.9, 84.6, 81.7 %; knot1 72.8, M3x10 68.7, couplingdown 59.9,
   // linkrods 54.8, turbine 53.6 %: docs/benchmarks.md).
   const std::map<std::string, double> floor{{"fandisk.off", 0.70},
