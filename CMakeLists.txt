@@ -123,6 +123,7 @@ add_library(hexdom_core
   src/optimize/optimize.cpp
   src/optimize/snap_boundary.cpp
   src/optimize/peel_slivers.cpp
+  src/optimize/collapse_slivers.cpp
   src/optimize/tet_flips.cpp
   src/report/json.cpp
   src/report/summary.cpp

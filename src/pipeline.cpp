@@ -18,6 +18,7 @@
 #include "hexdom/stats.hpp"
 #include "hexdom/tet_mesh.hpp"
 #include "hexdom/tetrahedralize.hpp"
+#include "pipeline_run.hpp"
 
 namespace hexdom {
 
@@ -322,6 +323,24 @@ void label_points(MeshResult& r, const Surface& boundary, const std::map<Point, 
   }
 }
 
+// The points the optimization removed (collapsed edges) dropped from the labels and the shared faces' keys too.
+void follow_point_map(const std::vector<int>& map, MeshResult& r, std::map<std::array<int, 3>, int>& shared) {
+  if (map.empty()) return;
+  for (std::vector<double>* label : {&r.point_order, &r.point_smoothness}) {
+    std::vector<double> kept(r.mesh.points.size());
+    for (std::size_t v = 0; v < map.size(); ++v)
+      if (map[v] >= 0) kept[static_cast<std::size_t>(map[v])] = (*label)[v];
+    *label = std::move(kept);
+  }
+  std::map<std::array<int, 3>, int> renumbered;
+  for (const auto& [key, patch] : shared) {
+    std::array<int, 3> k{map[key[0]], map[key[1]], map[key[2]]};
+    std::sort(k.begin(), k.end());
+    renumbered.emplace(k, patch);
+  }
+  shared = std::move(renumbered);
+}
+
 }  // namespace
 
 MeshEstimate estimate_mesh(const SurfaceReport& surface, const MeshOptions& o) {
@@ -369,6 +388,10 @@ std::unique_ptr<SizeField> at_boundary_size(const Surface& surface, const Featur
   r.at_boundary_size = true;
   return sizes;
 }
+
+}  // namespace
+
+namespace internal {
 
 MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Progress& progress,
                     const std::string& name) {
@@ -461,6 +484,7 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   optimize.size = r.size;
   optimize.feature_angle = options.feature_angle;
   r.optimization = optimize_recombined(r.mesh, optimize, options.recombine, solids ? &outer : &surface);
+  follow_point_map(r.optimization.point_map, r, volume.shared_triangles);
   if (surface.exact) r.snap = snap_to_geometry(r.mesh, *surface.exact);
   // The faces two solids share, a group each as every other CAD face (after the moves: their vertices stay).
   for (BoundaryFace f : faces_between_solids(r.mesh, volume.shared_triangles)) {
@@ -479,73 +503,7 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   return r;
 }
 
-}  // namespace
-
-namespace {
-
-// With no size given, the default h made finer for a part that holds fewer than --min-cubes cubes of it (0: h stays).
-double size_at_min_cubes(const MeshOptions& o, const MeshResult& r) {
-  if (o.size > 0 || o.sizing.fraction > 0) return 0;
-  const MeshEstimate at_h = estimate_mesh(r.surface, o);
-  return size_for_min_cubes(o.sizing, at_h.size, at_h.cubes);
-}
-
-std::string shown(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", x);
-  return text;
-}
-
-// "at h = 0.25 (61.2 % of the volume in hexahedra, ...)", with "(the boundary's size)" or the cubes it holds.
-std::string mesh_figures(const MeshResult& r) {
-  char text[96];
-  if (r.at_boundary_size)
-    std::snprintf(text, sizeof text, "at h = %.6g (the boundary's size", r.size);
-  else
-    std::snprintf(text, sizeof text, "at h = %.6g (%.0f cubes of it", r.size, r.estimate.cubes);
-  return text + ("; " + floor_figures(r) + ")");
-}
-
-}  // namespace
-
-MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress& progress, const std::string& name) {
-  try {
-    MeshResult r = run_mesh(input, options, progress, name);
-    const double floored = size_at_min_cubes(options, r);
-    if (r.at_boundary_size ? meets_quality_floor(r) : !(floored > 0)) return r;
-    // At the boundary's size and short of the floor: the mesh at h too (TR12J: at the cube floor's size its worst cell
-    // is 0.001, at h 0.023). At h with too few cubes of it: the mesh at the floor's size too. The finer one kept unless
-    // the other is kept_over it.
-    const std::string first = mesh_figures(r);
-    if (progress)
-      progress("meshing again: " + first + (r.at_boundary_size ? ", short of the quality floor" : ""), -1.0);
-    MeshOptions again = options;
-    again.sizing.from_boundary = false;
-    again.sizing.min_cubes = 0;
-    if (!r.at_boundary_size) again.size = floored;
-    MeshResult other;
-    try {
-      other = run_mesh(input, again, progress, name);
-    } catch (const Error& e) {  // the first mesh stands
-      if (e.code() != ExitCode::meshing_failed) throw;
-      const double second_size = r.at_boundary_size ? estimate_mesh(r.surface, options).size : floored;
-      const std::string note =
-          "meshed " + first + "; at h = " + shown(second_size) + " the mesh failed (" + e.what() + ")";
-      r.size_note = r.size_note.empty() ? note : r.size_note + "; " + note;
-      return r;
-    }
-    const std::string second = mesh_figures(other);
-    MeshResult& finer = r.at_boundary_size ? r : other;
-    MeshResult& coarser = r.at_boundary_size ? other : r;
-    MeshResult& kept = kept_over(finer, coarser) ? finer : coarser;
-    const std::string note = "meshed " + first + " and " + second + "; kept at h = " + shown(kept.size) +
-                             " (the quality floor first, then the volume in hexahedra)";
-    kept.size_note = kept.size_note.empty() ? note : kept.size_note + "; " + note;
-    return std::move(kept);
-  } catch (const Error& e) {
-    throw named(name, e);
-  }
-}
+}  // namespace internal
 
 FieldResult field(const Surface& input, const FieldOptions& options, const Progress& progress,
                   const std::string& name) {

@@ -1,10 +1,14 @@
-// The quality floor a mesh result is judged by (docs/benchmarks.md), and the notes that give its figures.
+// The quality floor a mesh result is judged by (docs/benchmarks.md), the notes that give its figures, and mesh():
+// one run of the stages, and a second when the first is short of the floor at its boundary's size or holds too few
+// cubes of the default h, one of the two kept.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
+#include "hexdom/error.hpp"
 #include "hexdom/pipeline.hpp"
+#include "pipeline_run.hpp"
 
 namespace hexdom {
 
@@ -47,6 +51,72 @@ bool kept_over(const MeshResult& preferred, const MeshResult& other) {
   const bool a = meets_quality_floor(preferred), b = meets_quality_floor(other);
   if (a != b) return a;
   return a ? preferred.stats.hex_ratio_volume >= other.stats.hex_ratio_volume : no_poorer(preferred, other);
+}
+
+namespace {
+
+// With no size given, the default h made finer for a part that holds fewer than --min-cubes cubes of it (0: h stays).
+double size_at_min_cubes(const MeshOptions& o, const MeshResult& r) {
+  if (o.size > 0 || o.sizing.fraction > 0) return 0;
+  const MeshEstimate at_h = estimate_mesh(r.surface, o);
+  return size_for_min_cubes(o.sizing, at_h.size, at_h.cubes);
+}
+
+std::string shown(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", x);
+  return text;
+}
+
+// "at h = 0.25 (61.2 % of the volume in hexahedra, ...)", with "(the boundary's size)" or the cubes it holds.
+std::string mesh_figures(const MeshResult& r) {
+  char text[96];
+  if (r.at_boundary_size)
+    std::snprintf(text, sizeof text, "at h = %.6g (the boundary's size", r.size);
+  else
+    std::snprintf(text, sizeof text, "at h = %.6g (%.0f cubes of it", r.size, r.estimate.cubes);
+  return text + ("; " + floor_figures(r) + ")");
+}
+
+}  // namespace
+
+MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress& progress, const std::string& name) {
+  try {
+    MeshResult r = internal::run_mesh(input, options, progress, name);
+    const double floored = size_at_min_cubes(options, r);
+    if (r.at_boundary_size ? meets_quality_floor(r) : !(floored > 0)) return r;
+    // At the boundary's size and short of the floor: the mesh at h too (TR12J: at the cube floor's size its worst cell
+    // is 0.001, at h 0.023). At h with too few cubes of it: the mesh at the floor's size too. The finer one kept unless
+    // the other is kept_over it.
+    const std::string first = mesh_figures(r);
+    if (progress)
+      progress("meshing again: " + first + (r.at_boundary_size ? ", short of the quality floor" : ""), -1.0);
+    MeshOptions again = options;
+    again.sizing.from_boundary = false;
+    again.sizing.min_cubes = 0;
+    if (!r.at_boundary_size) again.size = floored;
+    MeshResult other;
+    try {
+      other = internal::run_mesh(input, again, progress, name);
+    } catch (const Error& e) {  // the first mesh stands
+      if (e.code() != ExitCode::meshing_failed) throw;
+      const double second_size = r.at_boundary_size ? estimate_mesh(r.surface, options).size : floored;
+      const std::string note =
+          "meshed " + first + "; at h = " + shown(second_size) + " the mesh failed (" + e.what() + ")";
+      r.size_note = r.size_note.empty() ? note : r.size_note + "; " + note;
+      return r;
+    }
+    const std::string second = mesh_figures(other);
+    MeshResult& finer = r.at_boundary_size ? r : other;
+    MeshResult& coarser = r.at_boundary_size ? other : r;
+    MeshResult& kept = kept_over(finer, coarser) ? finer : coarser;
+    const std::string note = "meshed " + first + " and " + second + "; kept at h = " + shown(kept.size) +
+                             " (the quality floor first, then the volume in hexahedra)";
+    kept.size_note = kept.size_note.empty() ? note : kept.size_note + "; " + note;
+    return std::move(kept);
+  } catch (const Error& e) {
+    throw named(name, e);
+  }
 }
 
 }  // namespace hexdom

@@ -271,6 +271,48 @@ TEST(Optimize, SliversFlatOnTheBoundaryArePeeledOff) {
   EXPECT_EQ(peel_boundary_slivers(ridge, 0.6, 50), 1u);
 }
 
+// TetGen's tets of a jittered lattice: its slivers under 0.1 collapsed by an edge each. Inside only,
+// the boundary stays point for point and the volume to rounding (38 -> 20 under 0.1); with the boundary too, its
+// merges keep the volume within the limit's share, the boundary's points are points it had, and the worst cell, on
+// the boundary, rises (38 -> 4 under 0.1, 0.014 -> 0.077). Valid and conforming either way.
+TEST(Optimize, SliversAreCollapsed) {
+  const MixedMesh tets = to_mixed_mesh(lattice::jittered(7, 0.3, 5));
+  const std::size_t poor = cells_below(tets, 0.1);
+  ASSERT_GT(poor, 0u) << "the case must have slivers to be a test";
+  const double volume = compute_stats(tets).volume;
+  std::set<Point> boundary_points;
+  for (const BoundaryFace& f : tets.boundary)
+    for (int k = 0; k < f.size; ++k) boundary_points.insert(tets.points[f.v[k]]);
+  for (bool boundary : {false, true}) {
+    MixedMesh m = tets;
+    CollapseLimits limits;
+    limits.below = 0.1;
+    limits.boundary = boundary;
+    const std::size_t merged = collapse_slivers(m, limits);
+    drop_unused_points(m);
+    const MeshStats s = compute_stats(m);
+    std::printf("boundary %d: %zu merges, below 0.1 %zu -> %zu, worst %.4f -> %.4f\n", boundary, merged, poor,
+                cells_below(m, 0.1), worst_of(tets, CellType::tet), worst_of(m, CellType::tet));
+    EXPECT_GT(merged, 0u);
+    EXPECT_LT(cells_below(m, 0.1), poor);
+    EXPECT_GE(worst_of(m, CellType::tet), worst_of(tets, CellType::tet));
+    EXPECT_TRUE(s.valid());
+    EXPECT_TRUE(s.conforming());
+    EXPECT_EQ(match_faces(m.cells).boundary.size(), m.boundary.size());
+    std::set<Point> now;
+    for (const BoundaryFace& f : m.boundary)
+      for (int k = 0; k < f.size; ++k) now.insert(m.points[f.v[k]]);
+    if (!boundary) {
+      EXPECT_EQ(now, boundary_points);
+      EXPECT_NEAR(s.volume, volume, 1e-12 * volume);
+    } else {
+      EXPECT_TRUE(std::includes(boundary_points.begin(), boundary_points.end(), now.begin(), now.end()));
+      EXPECT_NEAR(s.volume, volume, limits.volume_share * volume);
+      EXPECT_GT(worst_of(m, CellType::tet), 0.05);  // the worst sliver has its corners on the boundary
+    }
+  }
+}
+
 }  // namespace
 
 // A tet flat to its own precision (four points of one square) between two tets below the square, split along one

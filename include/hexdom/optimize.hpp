@@ -40,9 +40,12 @@ struct OptimizeStats {
   std::size_t moved = 0;      // of those, moved at least once
   double worst_before = 1.0;  // the mesh's worst scaled Jacobian, before and after
   double worst_after = 1.0;
-  std::size_t flips = 0;     // tetrahedra flipped (flip_tets), both rounds
-  std::size_t peeled = 0;    // slivers on the boundary removed (peel_boundary_slivers; with a surface to keep only)
-  double peeled_volume = 0;  // theirs
+  std::size_t flips = 0;      // tetrahedra flipped (flip_tets), both rounds
+  std::size_t peeled = 0;     // slivers on the boundary removed (peel_boundary_slivers; with a surface to keep only)
+  double peeled_volume = 0;   // theirs
+  std::size_t collapsed = 0;  // edges collapsed under the floor (collapse_slivers)
+  // When points were removed (collapsed): the old-to-new map of the mesh's points, -1 for a removed one; else empty.
+  std::vector<int> point_map;
   double seconds = 0.0;
 };
 
@@ -65,6 +68,29 @@ std::size_t flip_tets(MixedMesh& mesh, double below);
 // cells still fill it. Sequential, in cell order. Returns how many were removed (peel_slivers.cpp); adds their
 // volume to `volume` when given.
 std::size_t peel_boundary_slivers(MixedMesh& mesh, double below, double max_fold_degrees, double* volume = nullptr);
+
+// Cells below `below` collapsed away, worst first: an edge of the cell (shortest first) whose one end merges into
+// the other, the tetrahedra on it removed and the other cells at the merged end given the kept one, when those cells
+// all come out better than the worst they replace, the hexahedra and prisms above `min_quality` (or their own) and
+// valid inside, no quad face folding past `max_warp_degrees` (or its own fold), and the faces stay manifold (the link
+// condition). A boundary vertex merges only along a boundary triangle's edge, within one group, where its faces lie
+// within `flat_degrees` of their mean and still do after, the volume enclosed moving by at most `volume_share` of it
+// in all; a vertex between two solids stays. The merged vertices stay in `mesh.points`, unused (drop_unused_points).
+// Sequential, in the order of the cells' quality: the same mesh whatever the thread count. Returns the merges made
+// (collapse_slivers.cpp).
+struct CollapseLimits {
+  double below = 0.02;
+  double min_quality = defaults::min_quality;
+  double max_warp_degrees = defaults::max_warp_degrees;
+  double flat_degrees = 10.0;
+  double volume_share = 1e-4;
+  bool boundary = true;  // false: boundary vertices stay
+};
+std::size_t collapse_slivers(MixedMesh& mesh, const CollapseLimits& limits = {});
+
+// The points no cell uses removed, the others kept in their order; cells and boundary faces renumbered. Returns the
+// old-to-new map (-1 for a removed point).
+std::vector<int> drop_unused_points(MixedMesh& mesh);
 
 // The optimization of `hexdom mesh` and `hexdom recombine`: flips, vertex moves, flips again (a move opens flips and a
 // flip frees vertices). `options.sweeps` 0: nothing.

@@ -23,6 +23,15 @@ inline std::map<Edge, std::vector<int>> triangles_at_edges(const std::vector<Tri
   return at;
 }
 
+// The entries not marked dead, in their order (cells or boundary faces removed by a mesh operation).
+template <class T>
+void erase_marked(std::vector<T>& entries, const std::vector<char>& dead) {
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    if (!dead[i]) entries[kept++] = entries[i];
+  entries.resize(kept);
+}
+
 // Disjoint sets of 0 .. n-1.
 class UnionFind {
  public:

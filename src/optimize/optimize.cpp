@@ -452,6 +452,15 @@ OptimizeStats optimize(MixedMesh& mesh, const OptimizeOptions& options, const Su
   std::vector<char> moved(mesh.points.size(), 0), seen(mesh.points.size(), 0);
   VertexMover(mesh, options, onto).sweeps(seen, moved);
   if (flips) stats.flips += flip_tets(mesh, options.below);
+  // What is still under the floor, collapsed; the boundary only where the input surface is there to keep.
+  if (flips) {
+    CollapseLimits limits;
+    limits.min_quality = options.min_quality;
+    limits.max_warp_degrees = options.max_warp_degrees;
+    limits.boundary = onto != nullptr;
+    stats.collapsed = collapse_slivers(mesh, limits);
+    if (stats.collapsed) stats.point_map = drop_unused_points(mesh);
+  }
   stats.worst_after = worst_cell(mesh);
   stats.moved = static_cast<std::size_t>(std::count(moved.begin(), moved.end(), 1));
   stats.vertices = static_cast<std::size_t>(std::count(seen.begin(), seen.end(), 1));

@@ -103,14 +103,8 @@ std::size_t peel_boundary_slivers(MixedMesh& mesh, double below, double max_fold
     ++peeled;
   }
   if (peeled == 0) return 0;
-  std::size_t kept = 0;
-  for (std::size_t c = 0; c < mesh.cells.size(); ++c)
-    if (!dead_cell[c]) mesh.cells[kept++] = mesh.cells[c];
-  mesh.cells.resize(kept);
-  kept = 0;
-  for (std::size_t f = 0; f < mesh.boundary.size(); ++f)
-    if (!dead_face[f]) mesh.boundary[kept++] = mesh.boundary[f];
-  mesh.boundary.resize(kept);
+  erase_marked(mesh.cells, dead_cell);
+  erase_marked(mesh.boundary, dead_face);
   return peeled;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <deque>
 
+#include "core/topology.hpp"
 #include "hexdom/quality.hpp"
 #include "hexdom/tet_mesh.hpp"
 
@@ -214,12 +215,7 @@ class TetFlipper {
     return made;
   }
 
-  void compact() {
-    std::size_t kept = 0;
-    for (std::size_t i = 0; i < m_.cells.size(); ++i)
-      if (!dead_[i]) m_.cells[kept++] = m_.cells[i];
-    m_.cells.resize(kept);
-  }
+  void compact() { erase_marked(m_.cells, dead_); }
 
   MixedMesh& m_;
   double below_;

@@ -100,11 +100,8 @@ ordered_json recombination_json(const RecombineStats& rs) {
 }
 
 ordered_json optimization_json(const OptimizeStats& os) {
-  return ordered_json{{"vertices", os.vertices},
-                      {"moved", os.moved},
-                      {"flips", os.flips},
-                      {"peeled", os.peeled},
-                      {"worst_before", os.worst_before},
+  return ordered_json{{"vertices", os.vertices},      {"moved", os.moved},         {"flips", os.flips},
+                      {"peeled", os.peeled},          {"collapsed", os.collapsed}, {"worst_before", os.worst_before},
                       {"worst_after", os.worst_after}};
 }
 
