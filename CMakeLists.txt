@@ -124,6 +124,8 @@ add_library(hexdom_core
   src/optimize/snap_boundary.cpp
   src/optimize/peel_slivers.cpp
   src/optimize/collapse_slivers.cpp
+  src/optimize/split_pyramids.cpp
+  src/optimize/mobility.cpp
   src/optimize/tet_flips.cpp
   src/report/json.cpp
   src/report/summary.cpp

@@ -41,10 +41,14 @@ std::string floor_figures(const MeshResult& r) {
   return text;
 }
 
+// Two worst cells within a tenth of each other are a draw: a single sliver's few thousandths decide nothing (femur's
+// two meshes, 0.0078 and 0.0080, 81.6 against 36.7 % of the volume in hexahedra).
+constexpr double worst_slack = 0.9;
+
 bool no_poorer(const MeshResult& finer, const MeshResult& at_h) {
   const MeshStats &f = finer.stats, &h = at_h.stats;
   return keeps_volume(finer) && share_below_0_1(f) <= std::max(share_below_0_1(h), floor_share_below_0_1) &&
-         f.worst_quality() >= std::min(h.worst_quality(), floor_worst);
+         f.worst_quality() >= worst_slack * std::min(h.worst_quality(), floor_worst);
 }
 
 bool kept_over(const MeshResult& preferred, const MeshResult& other) {

@@ -52,8 +52,9 @@ inline Surface grid_box_surface(int n, double spacing = 1.0, bool alternate = fa
 }
 
 // (n+1)^3 lattice points on [0, n]^3: interior points jittered by `amount` of the spacing in every direction,
-// boundary points only along their face; the box surface is two triangles per square, interior by TetGen.
-inline TetMesh jittered(int n, double amount, unsigned seed = 1) {
+// boundary points only along their face (`along_edges`: those of the box's edges along them too); the box surface is
+// two triangles per square, interior by TetGen.
+inline TetMesh jittered(int n, double amount, unsigned seed = 1, bool along_edges = false) {
   std::mt19937 rng(seed);
   Surface s = grid_box_surface(n, 1.0, true);
   std::vector<Point> interior;
@@ -67,7 +68,7 @@ inline TetMesh jittered(int n, double amount, unsigned seed = 1) {
         for (int c = 0; c < 3; ++c) on += ijk[c] == 0 || ijk[c] == n;
         for (int c = 0; c < 3; ++c) {
           const double d = amount * jitter(rng);
-          if (on == 0 || (on == 1 && ijk[c] != 0 && ijk[c] != n)) p[c] += d;
+          if (on == 0 || ((on == 1 || (on == 2 && along_edges)) && ijk[c] != 0 && ijk[c] != n)) p[c] += d;
         }
         if (on == 0)
           interior.push_back(p);

@@ -90,6 +90,58 @@ TEST(Optimize, RaisesPoorCellsAndKeepsWhatTheRecombinationGuaranteed) {
     for (int k = 0; k < f.size; ++k) EXPECT_EQ(unlisted.points[f.v[k]], before.points[f.v[k]]);
 }
 
+// A box whose six sides are six patches, the vertices of its edges moved along them before TetGen: the edge
+// vertices slide along their edge (two coordinates kept exactly), the corners stay, the box keeps its volume, and
+// fewer cells stay poor than with the edges held (138 -> 48 below 0.3, against 68; worst 0.221 against 0.212). Its
+// sides one patch: the edges are folds, and their vertices stay where they are.
+TEST(Optimize, CurveVerticesSlideAlongTheirCurve) {
+  constexpr int n = 5;
+  const MixedMesh one_patch = to_mixed_mesh(lattice::jittered(n, 0.35, 3, true));
+  MixedMesh sides = one_patch;
+  for (BoundaryFace& f : sides.boundary)
+    for (int c = 0; c < 3; ++c) {
+      const double x = sides.points[f.v[0]][c];
+      if ((x == 0 || x == n) && sides.points[f.v[1]][c] == x && sides.points[f.v[2]][c] == x)
+        f.patch = 2 * c + (x == n);
+    }
+  const double volume = compute_stats(one_patch).volume;
+  std::size_t poor_with_edges_held = 0;
+  double worst_with_edges_held = 0;
+  for (const MixedMesh* start : {&one_patch, static_cast<const MixedMesh*>(&sides)}) {
+    MixedMesh m = *start;
+    optimize_vertices(m);
+    std::size_t slid = 0;
+    for (std::size_t v = 0; v < m.points.size(); ++v) {
+      const Point &now = m.points[v], &was = start->points[v];
+      int on_sides = 0, kept = 0;
+      for (int c = 0; c < 3; ++c) {
+        const bool on_side = was[c] == 0.0 || was[c] == double(n);
+        on_sides += on_side;
+        kept += on_side && now[c] == was[c];
+      }
+      EXPECT_EQ(kept, on_sides) << "a boundary vertex left its side";
+      if (on_sides == 3) EXPECT_EQ(now, was) << "a corner moved";
+      slid += on_sides == 2 && now != was;
+    }
+    const std::size_t poor0 = cells_below(*start, 0.3), poor1 = cells_below(m, 0.3);
+    std::printf("%s: %zu edge vertices slid, below 0.3 %zu -> %zu, worst %.4f -> %.4f\n",
+                start == &sides ? "six patches" : "one patch", slid, poor0, poor1, worst_of(*start, CellType::tet),
+                worst_of(m, CellType::tet));
+    const MeshStats s = compute_stats(m);
+    EXPECT_TRUE(s.valid());
+    EXPECT_NEAR(s.volume, volume, 1e-9 * volume);
+    if (start == &one_patch) {
+      EXPECT_EQ(slid, 0u) << "one patch: its edges are folds, not curves, and stay";
+      poor_with_edges_held = poor1, worst_with_edges_held = worst_of(m, CellType::tet);
+      continue;
+    }
+    EXPECT_GT(slid, 0u);
+    EXPECT_LT(poor1, poor0);
+    EXPECT_LT(poor1, poor_with_edges_held);
+    EXPECT_GT(worst_of(m, CellType::tet), worst_with_edges_held);
+  }
+}
+
 // The boundary faces of a mesh as sorted vertex keys, sorted.
 std::vector<std::array<int, 4>> boundary_keys(const MixedMesh& m) {
   std::vector<std::array<int, 4>> keys;
@@ -338,3 +390,51 @@ TEST(Optimize, AFlatTetBetweenTwoDiagonalsIsFlippedAway) {
   ASSERT_EQ(m.cells.size(), 4u);
   for (const Cell& c : m.cells) EXPECT_GT(scaled_jacobian(m, c), 0.3);
 }
+
+namespace {
+
+// A pyramid on a boundary quad (the square z = 0, apex below) and a sliver on one of its side faces, a fourth point
+// just off that face: the pyramid is split for the collapses, into two positive tetrahedra over the quad's two
+// triangles, and put back as it was when nothing used them; a pyramid none of whose corners is a poor cell's stays.
+TEST(Optimize, APyramidOnABoundaryQuadIsSplitAndPutBack) {
+  MixedMesh m;
+  m.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, -0.6}, {0.5, 0.23, -0.3}};
+  Cell pyramid;
+  pyramid.type = CellType::pyramid;
+  pyramid.v = {0, 3, 2, 1, 4, -1, -1, -1};  // the base clockwise seen from above: the apex below is on its left
+  Cell sliver;
+  sliver.v = {0, 1, 4, 5, -1, -1, -1, -1};
+  const Point& a = m.points[0];
+  if (det3(m.points[1] - a, m.points[4] - a, m.points[5] - a) < 0) std::swap(sliver.v[1], sliver.v[2]);
+  m.cells = {pyramid, sliver};
+  ASSERT_GT(scaled_jacobian(m, m.cells[0]), 0.3);
+  ASSERT_GT(scaled_jacobian(m, m.cells[1]), 0.0);
+  ASSERT_LT(scaled_jacobian(m, m.cells[1]), 0.1);
+  for (const CellFace& f : match_faces(m.cells).boundary) {
+    BoundaryFace b;
+    b.size = f.size;
+    std::copy(f.nodes.begin(), f.nodes.begin() + f.size, b.v.begin());
+    m.boundary.push_back(b);
+  }
+  const MixedMesh before = m;
+  EXPECT_TRUE(split_boundary_pyramids(m, 0.02).empty()) << "no cell under 0.02: nothing split";
+  const std::vector<PyramidSplit> splits = split_boundary_pyramids(m, 0.1);
+  ASSERT_EQ(splits.size(), 1u);
+  ASSERT_EQ(m.cells.size(), 3u);
+  for (const Cell& c : m.cells) {
+    EXPECT_EQ(c.type, CellType::tet);
+    EXPECT_GT(scaled_jacobian(m, c), 0.0);
+  }
+  EXPECT_EQ(std::count_if(m.boundary.begin(), m.boundary.end(), [](const BoundaryFace& f) { return f.size == 4; }), 0);
+  const FaceMatching faces = match_faces(m.cells);
+  EXPECT_EQ(faces.boundary.size(), m.boundary.size());
+  EXPECT_TRUE(faces.hanging_quads.empty());
+  EXPECT_NEAR(compute_stats(m).volume, compute_stats(before).volume, 1e-15);
+  EXPECT_EQ(merge_split_pyramids(m, splits), 1u);
+  ASSERT_EQ(m.cells.size(), before.cells.size());
+  for (std::size_t i = 0; i < m.cells.size(); ++i) EXPECT_EQ(m.cells[i].v, before.cells[i].v);
+  ASSERT_EQ(m.boundary.size(), before.boundary.size());
+  for (std::size_t i = 0; i < m.boundary.size(); ++i) EXPECT_EQ(m.boundary[i].v, before.boundary[i].v);
+}
+
+}  // namespace

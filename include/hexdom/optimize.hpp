@@ -44,6 +44,7 @@ struct OptimizeStats {
   std::size_t peeled = 0;     // slivers on the boundary removed (peel_boundary_slivers; with a surface to keep only)
   double peeled_volume = 0;   // theirs
   std::size_t collapsed = 0;  // edges collapsed under the floor (collapse_slivers)
+  std::size_t pyramids_split = 0;  // pyramids on boundary quads left as two tetrahedra (split_boundary_pyramids)
   // When points were removed (collapsed): the old-to-new map of the mesh's points, -1 for a removed one; else empty.
   std::vector<int> point_map;
   double seconds = 0.0;
@@ -87,6 +88,17 @@ struct CollapseLimits {
   bool boundary = true;  // false: boundary vertices stay
 };
 std::size_t collapse_slivers(MixedMesh& mesh, const CollapseLimits& limits = {});
+
+// Pyramids standing on a boundary quad with a corner of a cell below `below` split into two tetrahedra (the diagonal
+// whose worse half is the better; none when both halves would be flat), the quad into the two triangles under them, so
+// that collapse_slivers may merge the quad's corners; merge_split_pyramids puts back, after, each pyramid whose two
+// halves and two triangles are still there unless the halves are the better. Returns what was split, to put back.
+struct PyramidSplit {
+  Cell pyramid;
+  BoundaryFace quad;
+};
+std::vector<PyramidSplit> split_boundary_pyramids(MixedMesh& mesh, double below);
+std::size_t merge_split_pyramids(MixedMesh& mesh, const std::vector<PyramidSplit>& splits);  // returns those put back
 
 // The points no cell uses removed, the others kept in their order; cells and boundary faces renumbered. Returns the
 // old-to-new map (-1 for a removed point).

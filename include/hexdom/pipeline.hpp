@@ -140,8 +140,8 @@ bool meets_quality_floor(const MeshResult& r);
 // cells below 0.1, worst 0.012, volume -0.31 %".
 std::string floor_figures(const MeshResult& r);
 // Whether `finer` (a mesh at the boundary's size short of the floor) is no poorer than `at_h`: its volume within
-// the rule, at most the share of cells below 0.1 that one has or the floor's, a worst cell at least its or the
-// floor's, whichever is lower.
+// the rule, at most the share of cells below 0.1 that one has or the floor's, a worst cell at least 0.9 of its or
+// the floor's, whichever is lower.
 bool no_poorer(const MeshResult& finer, const MeshResult& at_h);
 // Of two meshes of one part, whether `preferred` is kept over `other`: the one on the quality floor; both on it, the
 // one with more of the volume in hexahedra; neither, `preferred` unless poorer (no_poorer).

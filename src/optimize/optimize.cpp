@@ -5,108 +5,31 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <set>
 
 #include "core/faces.hpp"
 #include "core/nearest.hpp"
 #include "core/topology.hpp"
 #include "hexdom/quality.hpp"
 #include "hexdom/tet_mesh.hpp"
+#include "optimize/mobility.hpp"
 
 namespace hexdom {
 
+using namespace optimization;
+
 namespace {
-
-// Entries per vertex, flat (CSR): the cells around each vertex, or its boundary faces.
-struct AroundVertex {
-  template <class Each>
-  AroundVertex(std::size_t vertices, const Each& each) {
-    group_by_vertex(vertices, each, off, at);
-  }
-  std::size_t size(std::size_t v) const { return off[v + 1] - off[v]; }
-  std::vector<std::size_t> off;
-  std::vector<int> at;
-};
-
-AroundVertex cells_around(const MixedMesh& m) {
-  return AroundVertex(m.points.size(), [&](auto&& emit) {
-    for (std::size_t i = 0; i < m.cells.size(); ++i)
-      for (int k = 0; k < node_count(m.cells[i].type); ++k) emit(m.cells[i].v[k], static_cast<int>(i));
-  });
-}
-
-enum class Mobility : char { fixed, inside, on_surface };
-
-// The un-normalised normal of a boundary face (a quad's from its diagonals).
-Vec3 face_normal(const std::vector<Point>& p, const CellFace& f) {
-  if (f.size == 3) return cross(p[f.nodes[1]] - p[f.nodes[0]], p[f.nodes[2]] - p[f.nodes[0]]);
-  return cross(p[f.nodes[2]] - p[f.nodes[0]], p[f.nodes[3]] - p[f.nodes[1]]);
-}
-
-Vec3 unit(const Vec3& v) {
-  const double l = norm(v);
-  return l > 0 ? (1.0 / l) * v : Vec3{0, 0, 0};
-}
-
-// Where the boundary faces at v look: their mean direction, and the least cosine of one of them to it.
-struct Facing {
-  Vec3 normal{0, 0, 0};
-  double least_cos = 1.0;
-};
-Facing facing(const std::vector<Point>& p, const FaceMatching& faces, const AroundVertex& boundary_at, std::size_t v) {
-  Facing f;
-  for (std::size_t k = boundary_at.off[v]; k < boundary_at.off[v + 1]; ++k)
-    f.normal = f.normal + unit(face_normal(p, faces.boundary[boundary_at.at[k]]));
-  f.normal = unit(f.normal);
-  for (std::size_t k = boundary_at.off[v]; k < boundary_at.off[v + 1]; ++k)
-    f.least_cos = std::min(f.least_cos, dot(unit(face_normal(p, faces.boundary[boundary_at.at[k]])), f.normal));
-  return f;
-}
 
 // The quality under which a cell counts as poor (what `hexdom stats` and the docs' tables count): a sliding vertex's
 // move may not add one. On a boundary kept at its input's resolution the sum of 1/q can fall by many cells rising a
 // little while one falls under 0.1 (TR12J: 14.7 % of the cells below 0.1 without this rule, 13.9 % with it).
 constexpr double poor_quality = 0.1;
 
-// Boundary faces further apart than this in direction are a feature: their vertex does not slide.
-constexpr double smooth_degrees = 30.0;
+// A point this share of an edge from the input surface is on it (rounding): a curve vertex slides only so.
+constexpr double on_input = 1e-9;
 
-// The vertices of the faces two solids share stay: moved, they would take the face off the model.
-void pin_shared_faces(const MixedMesh& m, std::vector<Mobility>& mob) {
-  for (const CellFace& f : faces_between_regions(m.cells))
-    for (int k = 0; k < f.size; ++k) mob[f.nodes[k]] = Mobility::fixed;
-}
-
-// What each vertex may do. Inside: on no face that only one cell has (found from the cells, not from `m.boundary`,
-// so a mesh whose boundary list is missing cannot have its boundary moved). On the surface: every boundary face at it
-// listed in `m.boundary` with one patch, within `smooth_degrees` of their mean direction, no hanging quad at it —
-// a vertex of a feature curve or corner stays.
-std::vector<Mobility> mobility(const MixedMesh& m, const FaceMatching& faces, const AroundVertex& boundary_at) {
-  std::vector<Mobility> mob(m.points.size(), Mobility::inside);
-  std::map<std::array<int, 4>, int> patch_of;
-  for (const BoundaryFace& f : m.boundary) {
-    std::array<int, 4> key = f.v;
-    std::sort(key.begin(), key.begin() + (f.size == 4 ? 4 : 3));
-    patch_of.emplace(key, f.patch);
-  }
-  for (const CellFace& f : faces.boundary)
-    for (int k = 0; k < f.size; ++k) mob[f.nodes[k]] = Mobility::on_surface;
-  for (const CellFace& f : faces.hanging_quads)
-    for (int k = 0; k < f.size; ++k) mob[f.nodes[k]] = Mobility::fixed;
-  pin_shared_faces(m, mob);
-  const double cos_smooth = std::cos(smooth_degrees * pi / 180.0);
-  for (std::size_t v = 0; v < m.points.size(); ++v) {
-    if (mob[v] != Mobility::on_surface) continue;
-    int patch = -1;
-    bool one_patch = true;
-    for (std::size_t k = boundary_at.off[v]; k < boundary_at.off[v + 1]; ++k) {
-      const auto it = patch_of.find(faces.boundary[boundary_at.at[k]].key);
-      one_patch = one_patch && it != patch_of.end() && (patch < 0 || it->second == patch);
-      if (it != patch_of.end()) patch = it->second;
-    }
-    if (!one_patch || facing(m.points, faces, boundary_at, v).least_cos < cos_smooth) mob[v] = Mobility::fixed;
-  }
-  return mob;
-}
+// A vertex at a cell below this has its worst cell raised by longer steps after the pattern search (search).
+constexpr double rescue_below = poor_quality;
 
 // The mean length of the edges from v to the other vertices of its cells.
 double mean_edge_length(const MixedMesh& mesh, const AroundVertex& around, std::size_t v) {
@@ -147,7 +70,9 @@ class VertexMover {
                        for (int i = 0; i < static_cast<int>(faces_.boundary.size()); ++i)
                          for (int k = 0; k < faces_.boundary[i].size; ++k) emit(faces_.boundary[i].nodes[k], i);
                      }),
-        mobility_(mobility(mesh, faces_, boundary_at_)) {
+        curve_ends_(mesh.points.size(), {-1, -1}),
+        mobility_(mobility(mesh, faces_, boundary_at_, curve_ends_)),
+        start_(mesh.points) {
     // Each hexahedron and prism keeps its volume to `volume_tolerance`, over all the moves: the hex ratio by volume
     // stays the recombination's (to that share of itself) instead of following hexes that grow into the tets around
     // them (unbounded, refined_elephant's went from 16.7 to 21.6 %).
@@ -155,7 +80,10 @@ class VertexMover {
     for (std::size_t i = 0; i < mesh.cells.size(); ++i)
       if (mesh.cells[i].type == CellType::hex || mesh.cells[i].type == CellType::prism)
         volume0_[i] = cell_volume(mesh, mesh.cells[i]);
-    if (std::count(mobility_.begin(), mobility_.end(), Mobility::on_surface) == 0) return;
+    if (std::count(mobility_.begin(), mobility_.end(), Mobility::on_surface) +
+            std::count(mobility_.begin(), mobility_.end(), Mobility::on_curve) ==
+        0)
+      return;
     // A sliding vertex lands on `onto` (the input surface), else on the mesh's boundary as it is now. The volume
     // enclosed never strays further from the one aimed at than it started, or 0.01 % of it.
     volume_ = mesh_volume(mesh);
@@ -355,6 +283,10 @@ class VertexMover {
     return true;
   }
 
+  struct Slide;
+  Slide slide_of(std::size_t v, double length) const;
+  Point place(std::size_t v, const Slide& s, const Point& x) const;
+  bool slide_kept(std::size_t v, Slide& s, const Score& t, const Score& best) const;
   Outcome search(std::size_t v);
 
   MixedMesh& mesh_;
@@ -363,7 +295,9 @@ class VertexMover {
   const FaceMatching faces_;
   const AroundVertex around_;
   const AroundVertex boundary_at_;
+  std::vector<std::array<int, 2>> curve_ends_;  // a curve vertex's two neighbours on it
   const std::vector<Mobility> mobility_;
+  const std::vector<Point> start_;  // where the points were: a curve vertex stays on the curve they made
   std::vector<double> volume0_;
   std::unique_ptr<NearestOnTriangles> surface_;
   std::vector<Point> reference_;  // the surface's vertices, which the boundary must stay near
@@ -371,8 +305,75 @@ class VertexMover {
   double volume_ = 0, target_volume_ = 0, volume_slack_ = 0;
 };
 
+// What a trial position of v must keep besides its cells: on the surface or the curve it slides on, the faces
+// turned no further than allowed, the surface's vertices near, the volume enclosed.
+struct VertexMover::Slide {
+  Mobility mobility = Mobility::inside;
+  std::array<Vec3, 3> axes{Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
+  int directions = 3;
+  Vec3 normal{0, 0, 0};  // on the surface: where its faces face, within cos_limit
+  double cos_limit = 0;
+  std::vector<Vec3> faces_before;  // on a curve: each boundary face's direction at the start
+  std::array<Point, 3> curve;      // on a curve: its two neighbours and v, where they started
+  Near near;
+  double length = 0;  // v's mean edge
+  double volume_here = 0, volume_there = 0;
+};
+
+VertexMover::Slide VertexMover::slide_of(std::size_t v, double length) const {
+  Slide s;
+  s.mobility = mobility_[v];
+  s.length = length;
+  if (s.mobility == Mobility::inside) return s;
+  s.volume_here = volume_around(v);
+  s.near = near_surface(v, length);
+  if (s.mobility == Mobility::on_curve) {
+    const auto& e = curve_ends_[v];
+    s.curve = {start_[e[0]], start_[v], start_[e[1]]};
+    s.axes[0] = unit(s.curve[2] - s.curve[0]);
+    s.directions = 1;
+    for (std::size_t k = boundary_at_.off[v]; k < boundary_at_.off[v + 1]; ++k)
+      s.faces_before.push_back(unit(face_normal(p_, faces_.boundary[boundary_at_.at[k]])));
+    s.cos_limit = std::cos(straight_degrees * pi / 180.0);
+    return s;
+  }
+  const Facing f = facing(p_, faces_, boundary_at_, v);
+  s.normal = f.normal;
+  s.cos_limit = std::min(std::cos(smooth_degrees * pi / 180.0), f.least_cos);
+  const Vec3& n = s.normal;
+  const int least = std::fabs(n[0]) <= std::fabs(n[1]) && std::fabs(n[0]) <= std::fabs(n[2])
+                        ? 0
+                        : (std::fabs(n[1]) <= std::fabs(n[2]) ? 1 : 2);
+  s.axes[0] = unit(cross(n, s.axes[least]));
+  s.axes[1] = cross(n, s.axes[0]);
+  s.directions = 2;
+  return s;
+}
+
+// Where a trial of v at x lands: on the surface, on the curve, or at x inside. On a curve only where the polyline
+// lies on the input surface (a straight feature edge of it): elsewhere the vertex stays where it is, on the input.
+Point VertexMover::place(std::size_t v, const Slide& s, const Point& x) const {
+  if (s.mobility == Mobility::on_surface) return surface_->closest(x);
+  if (s.mobility != Mobility::on_curve) return x;
+  const Point on = on_polyline(s.curve[0], s.curve[1], s.curve[2], x);
+  return norm(surface_->closest(on) - on) <= on_input * s.length ? on : p_[v];
+}
+
+// The slide's own rules, asked of a trial that wins on the score; `volume_there` set when the faces are kept.
+bool VertexMover::slide_kept(std::size_t v, Slide& s, const Score& t, const Score& best) const {
+  if (s.mobility == Mobility::inside) return true;
+  if (t.poor > best.poor || !stays_near(v, s.near)) return false;
+  if (s.mobility == Mobility::on_surface && !faces_kept(v, s.normal, s.cos_limit)) return false;
+  for (std::size_t k = 0; k < s.faces_before.size(); ++k)
+    if (dot(unit(face_normal(p_, faces_.boundary[boundary_at_.at[boundary_at_.off[v] + k]])), s.faces_before[k]) <
+        s.cos_limit)
+      return false;
+  s.volume_there = volume_around(v);
+  return std::fabs(volume_ + s.volume_there - s.volume_here - target_volume_) <= volume_slack_;
+}
+
 // A pattern search from v: inside, along the three axes; on the surface, along two directions of its tangent plane,
-// each trial put back on the surface.
+// each trial put back on the surface; on a curve, along it.
 VertexMover::Outcome VertexMover::search(std::size_t v) {
   Score best = judge(v, -HUGE_VAL);
   if (!best.valid || !volumes_kept(v) || !(best.worst < o_.below)) return Outcome::not_poor;
@@ -380,53 +381,65 @@ VertexMover::Outcome VertexMover::search(std::size_t v) {
   // Hexahedra and prisms stay above the recombination's floor (or no worse, if one already is below it).
   const double solid_limit = std::min(o_.min_quality, best.solid_worst);
   const double length = mean_edge_length(mesh_, around_, v);  // sets the steps
-  const bool sliding = mobility_[v] == Mobility::on_surface;
-  std::array<Vec3, 3> axes{Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
-  Vec3 normal{0, 0, 0};
-  Near near;
-  double cos_limit = 0, volume_here = 0;
-  if (sliding) {
-    const Facing f = facing(p_, faces_, boundary_at_, v);
-    normal = f.normal;
-    cos_limit = std::min(std::cos(smooth_degrees * pi / 180.0), f.least_cos);
-    volume_here = volume_around(v);
-    const int least = std::fabs(normal[0]) <= std::fabs(normal[1]) && std::fabs(normal[0]) <= std::fabs(normal[2])
-                          ? 0
-                          : (std::fabs(normal[1]) <= std::fabs(normal[2]) ? 1 : 2);
-    axes[0] = unit(cross(normal, axes[least]));
-    axes[1] = cross(normal, axes[0]);
-    near = near_surface(v, length);
-  }
-  // The slide's own rules, asked of a trial that wins on the score; `volume_there` set when the faces are kept.
-  double volume_there = 0;
-  auto slide_kept = [&](const Score& t) {
-    if (t.poor > best.poor || !faces_kept(v, normal, cos_limit) || !stays_near(v, near)) return false;
-    volume_there = volume_around(v);
-    return std::fabs(volume_ + volume_there - volume_here - target_volume_) <= volume_slack_;
+  Slide slide = slide_of(v, length);
+  auto limits_kept = [&](const Score& t) {
+    return t.solid_worst >= solid_limit && !folds_more_than(v, fold_limit) && hexes_valid_at(v) && volumes_kept(v) &&
+           slide_kept(v, slide, t, best);
   };
-  const int directions = sliding ? 2 : 3;
+  auto take = [&](const Score& t) {
+    if (slide.mobility != Mobility::inside)
+      volume_ += slide.volume_there - slide.volume_here, slide.volume_here = slide.volume_there;
+    best = t;
+  };
   std::size_t hot = 0;  // judge's first look (none until a trial fails)
   bool any = false;
   for (double step = 0.25 * length; step > 0.01 * length; step *= 0.5) {
     bool better = true;
     for (int moves = 0; better && moves < 16; ++moves) {
       better = false;
-      for (int axis = 0; axis < directions; ++axis)
+      for (int axis = 0; axis < slide.directions; ++axis)
         for (double sign : {-1.0, 1.0}) {
           const Point here = p_[v];
-          Point there = here + (sign * step) * axes[axis];
-          p_[v] = sliding ? surface_->closest(there) : there;
+          p_[v] = place(v, slide, here + (sign * step) * slide.axes[axis]);
           const Score t = judge(v, best.worst, best.energy, &hot);
           // Better: the sum of 1/q down, the worst not down, the limits kept.
-          if (t.valid && t.energy < best.energy && t.solid_worst >= solid_limit && !folds_more_than(v, fold_limit) &&
-              hexes_valid_at(v) && volumes_kept(v) && (!sliding || slide_kept(t))) {
-            if (sliding) volume_ += volume_there - volume_here, volume_here = volume_there;
-            best = t, better = any = true;
+          if (t.valid && t.energy < best.energy && limits_kept(t)) {
+            take(t);
+            better = any = true;
           } else {
             p_[v] = here;
           }
         }
     }
+  }
+  // Still at a cell under 0.1: the worst cell itself raised, from longer steps in the 26 directions of a cube's
+  // neighbours (on the surface 8, on a curve 2), the sum of 1/q free to grow but no cell more under 0.1. The pattern
+  // search stops at a balance of its cells that a sliver's vertex needs a long move out of (a third of an edge and
+  // more, on the real parts).
+  int rounds = 0;
+  const int reach = slide.directions == 3 ? 1 : 0;
+  for (double step = 0.5 * length; best.worst < rescue_below && step > 0.01 * length && rounds < 32; step *= 0.5) {
+    ++rounds;
+    const Point here = p_[v];
+    Point best_at = here;
+    Score found = best;
+    double volume_at_best = slide.volume_here;
+    for (int x = -1; x <= 1; ++x)
+      for (int y = slide.directions > 1 ? -1 : 0; y <= (slide.directions > 1 ? 1 : 0); ++y)
+        for (int z = -reach; z <= reach; ++z) {
+          if (x == 0 && y == 0 && z == 0) continue;
+          p_[v] = place(v, slide, here + step * unit(x * slide.axes[0] + y * slide.axes[1] + z * slide.axes[2]));
+          const Score t = judge(v, found.worst, HUGE_VAL, &hot);
+          if (t.valid && t.worst > found.worst && t.poor <= found.poor && limits_kept(t))
+            found = t, best_at = p_[v], volume_at_best = slide.volume_there;
+          p_[v] = here;
+        }
+    if (best_at == here) continue;
+    p_[v] = best_at;
+    slide.volume_there = volume_at_best;
+    take(found);
+    any = true;
+    step *= 2;  // the same step again from where it went
   }
   return any ? Outcome::moved : Outcome::stayed;
 }
@@ -458,7 +471,9 @@ OptimizeStats optimize(MixedMesh& mesh, const OptimizeOptions& options, const Su
     limits.min_quality = options.min_quality;
     limits.max_warp_degrees = options.max_warp_degrees;
     limits.boundary = onto != nullptr;
+    const auto splits = limits.boundary ? split_boundary_pyramids(mesh, limits.below) : std::vector<PyramidSplit>{};
     stats.collapsed = collapse_slivers(mesh, limits);
+    stats.pyramids_split = splits.size() - merge_split_pyramids(mesh, splits);
     if (stats.collapsed) stats.point_map = drop_unused_points(mesh);
   }
   stats.worst_after = worst_cell(mesh);

@@ -100,8 +100,13 @@ ordered_json recombination_json(const RecombineStats& rs) {
 }
 
 ordered_json optimization_json(const OptimizeStats& os) {
-  return ordered_json{{"vertices", os.vertices},      {"moved", os.moved},         {"flips", os.flips},
-                      {"peeled", os.peeled},          {"collapsed", os.collapsed}, {"worst_before", os.worst_before},
+  return ordered_json{{"vertices", os.vertices},
+                      {"moved", os.moved},
+                      {"flips", os.flips},
+                      {"peeled", os.peeled},
+                      {"collapsed", os.collapsed},
+                      {"pyramids_split", os.pyramids_split},
+                      {"worst_before", os.worst_before},
                       {"worst_after", os.worst_after}};
 }
 

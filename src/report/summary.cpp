@@ -79,9 +79,9 @@ void recombination_lines(std::ostream& o, const RecombineStats& s, const Optimiz
     << " s, selection " << s.seconds_selection << " s, conformity " << s.seconds_conformity << " s\n";
   if (opt.vertices > 0 || opt.flips > 0)
     o << "optimization: " << opt.peeled << " slivers peeled off the boundary, " << opt.flips << " tetrahedron flips, "
-      << opt.collapsed << " edges collapsed, " << opt.moved << " of " << opt.vertices
-      << " vertices near poor cells moved; worst scaled Jacobian " << opt.worst_before << " -> " << opt.worst_after
-      << "\n";
+      << opt.collapsed << " edges collapsed, " << opt.pyramids_split << " pyramids on boundary quads split, "
+      << opt.moved << " of " << opt.vertices << " vertices near poor cells moved; worst scaled Jacobian "
+      << opt.worst_before << " -> " << opt.worst_after << "\n";
   o << "time:";
   for (const auto& t : timings) o << " " << stage_name(t.stage) << " " << t.seconds << " s,";
   o << " total " << total_seconds(timings) << " s\n";
