@@ -88,7 +88,7 @@ Point on_polyline(const Point& a, const Point& v, const Point& b, const Point& x
 // a curve: as curve_through says (`ends` given the curve's two neighbours); a corner, or a vertex where the curve
 // turns, stays.
 std::vector<Mobility> mobility(const MixedMesh& m, const FaceMatching& faces, const AroundVertex& boundary_at,
-                               std::vector<std::array<int, 2>>& ends) {
+                               std::vector<std::array<int, 2>>& ends, bool curves) {
   std::vector<Mobility> mob(m.points.size(), Mobility::inside);
   std::map<std::array<int, 4>, int> patch_of;
   for (const BoundaryFace& f : m.boundary) {
@@ -113,7 +113,7 @@ std::vector<Mobility> mobility(const MixedMesh& m, const FaceMatching& faces, co
     }
     if (one_patch && facing(m.points, faces, boundary_at, v).least_cos >= cos_smooth) continue;
     mob[v] = Mobility::fixed;
-    if (one_patch) continue;
+    if (one_patch || !curves) continue;
     ends[v] = curve_through(m, faces, boundary_at, patch_of, v);
     if (ends[v][0] >= 0) mob[v] = Mobility::on_curve;
   }
