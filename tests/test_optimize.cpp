@@ -92,8 +92,8 @@ TEST(Optimize, RaisesPoorCellsAndKeepsWhatTheRecombinationGuaranteed) {
 
 // A box whose six sides are six patches, the vertices of its edges moved along them before TetGen: the edge
 // vertices slide along their edge (two coordinates kept exactly), the corners stay, the box keeps its volume, and
-// fewer cells stay poor than with the edges held (138 -> 48 below 0.3, against 68; worst 0.221 against 0.212). Its
-// sides one patch: the edges are folds, and their vertices stay where they are.
+// fewer cells stay poor than with the edges held. Its sides one patch: the edges are folds, and their vertices stay
+// where they are. Without an input surface (`hexdom recombine`) the curves stay too.
 TEST(Optimize, CurveVerticesSlideAlongTheirCurve) {
   constexpr int n = 5;
   const MixedMesh one_patch = to_mixed_mesh(lattice::jittered(n, 0.35, 3, true));
@@ -107,9 +107,10 @@ TEST(Optimize, CurveVerticesSlideAlongTheirCurve) {
   const double volume = compute_stats(one_patch).volume;
   std::size_t poor_with_edges_held = 0;
   double worst_with_edges_held = 0;
+  const Surface box = lattice::grid_box_surface(n);  // the input the boundary stays on
   for (const MixedMesh* start : {&one_patch, static_cast<const MixedMesh*>(&sides)}) {
     MixedMesh m = *start;
-    optimize_vertices(m);
+    optimize_vertices(m, {}, &box);
     std::size_t slid = 0;
     for (std::size_t v = 0; v < m.points.size(); ++v) {
       const Point &now = m.points[v], &was = start->points[v];
@@ -139,6 +140,13 @@ TEST(Optimize, CurveVerticesSlideAlongTheirCurve) {
     EXPECT_LT(poor1, poor0);
     EXPECT_LT(poor1, poor_with_edges_held);
     EXPECT_GT(worst_of(m, CellType::tet), worst_with_edges_held);
+    MixedMesh no_input = *start;
+    optimize_vertices(no_input);
+    for (std::size_t v = 0; v < m.points.size(); ++v) {
+      int on_sides = 0;
+      for (int c = 0; c < 3; ++c) on_sides += start->points[v][c] == 0.0 || start->points[v][c] == double(n);
+      if (on_sides >= 2) EXPECT_EQ(no_input.points[v], start->points[v]);
+    }
   }
 }
 

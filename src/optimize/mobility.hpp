@@ -49,9 +49,9 @@ Point on_polyline(const Point& a, const Point& v, const Point& b, const Point& x
 // What each vertex may do. Inside: on no face that only one cell has (found from the cells, not from `m.boundary`,
 // so a mesh whose boundary list is missing cannot have its boundary moved). On the surface: every boundary face at it
 // listed in `m.boundary` with one patch, within `smooth_degrees` of their mean direction, no hanging quad at it. On
-// a curve: as curve_through says (`ends` given the curve's two neighbours), when `curves` (not on a CAD model, whose
-// edges are curves the triangulation only approximates: its vertices are put on them after); a corner, or a vertex
-// where the curve turns, stays.
+// a curve: as curve_through says (`ends` given the curve's two neighbours), when `curves`: with an input surface to
+// stay on that is not a CAD model's triangulation (whose straight edges only approximate the model's curves: the
+// vertices are put on those after); a corner, or a vertex where the curve turns, stays.
 std::vector<Mobility> mobility(const MixedMesh& m, const FaceMatching& faces, const AroundVertex& boundary_at,
                                std::vector<std::array<int, 2>>& ends, bool curves);
 

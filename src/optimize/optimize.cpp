@@ -71,7 +71,7 @@ class VertexMover {
                          for (int k = 0; k < faces_.boundary[i].size; ++k) emit(faces_.boundary[i].nodes[k], i);
                      }),
         curve_ends_(mesh.points.size(), {-1, -1}),
-        mobility_(mobility(mesh, faces_, boundary_at_, curve_ends_, !(onto && onto->exact))),
+        mobility_(mobility(mesh, faces_, boundary_at_, curve_ends_, onto && !onto->exact)),
         start_(mesh.points) {
     // Each hexahedron and prism keeps its volume to `volume_tolerance`, over all the moves: the hex ratio by volume
     // stays the recombination's (to that share of itself) instead of following hexes that grow into the tets around
