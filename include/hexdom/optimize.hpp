@@ -3,15 +3,17 @@
 //
 // A vertex inside the domain moves freely; one on the boundary slides on it (each trial put back on the input
 // surface, or on the mesh's own boundary when there is none), and only where the boundary is smooth: every boundary
-// face at it of one patch and within 30 degrees of their mean direction, so the vertices of feature curves and corners
-// stay; the boundary faces never turn further than that, and the volume enclosed never strays further from the
-// surface's than it started (or 0.01 % of it). Only a vertex with a cell below `below` moves: in practice those of the
-// tetrahedral regions, the apexes of pyramids and the corners of the cells that meet them — TetGen's slivers, and the
-// closing cells of the conformity step, which are accepted from a scaled Jacobian of 0.02. A move never lowers the
-// worst cell around the vertex, never folds a quad face through it past `max_warp_degrees` (or past its present fold,
-// if more), never takes a hexahedron or prism below `min_quality` or changes one's volume by more than
-// `volume_tolerance` (so the hex ratio by volume stays the recombination's, to that share of itself), and keeps every
-// hexahedron valid inside (its Jacobian's Bernstein bound positive): what the recombination guaranteed still holds.
+// face at it of one patch and within 30 degrees of their mean direction. A vertex of a feature curve slides along it
+// where the curve runs straight through it and lies on the input surface (with an input surface that is not a CAD
+// model's triangulation); corners stay. The boundary faces never turn further than that, and the volume enclosed
+// never strays further from the surface's than it started (or 0.01 % of it). Only a vertex with a cell below `below`
+// moves: in practice those of the tetrahedral regions, the apexes of pyramids and the corners of the cells that meet
+// them — TetGen's slivers, and the closing cells of the conformity step, which are accepted from a scaled Jacobian of
+// 0.02. A move never lowers the worst cell around the vertex, never folds a quad face through it past
+// `max_warp_degrees` (or past its present fold, if more), never takes a hexahedron or prism below `min_quality` or
+// changes one's volume by more than `volume_tolerance` (so the hex ratio by volume stays the recombination's, to that
+// share of itself), and keeps every hexahedron valid inside (its Jacobian's Bernstein bound positive): what the
+// recombination guaranteed still holds.
 #pragma once
 #include <cstddef>
 
@@ -50,10 +52,12 @@ struct OptimizeStats {
   double seconds = 0.0;
 };
 
-// A pattern search per vertex (the six axis directions, or four in the tangent plane for a sliding one, the step
-// halved from a quarter of its mean edge down to 1 %), a move kept when the sum of 1/q over its cells goes down within
-// the limits above. `onto`: the surface the boundary vertices slide on (its enclosed volume the one aimed at); none:
-// the mesh's own boundary. Sequential, in vertex order: the same mesh whatever the thread count.
+// A pattern search per vertex (the six axis directions, four in the tangent plane for a sliding one, two along a
+// curve, the step halved from a quarter of its mean edge down to 1 %), a move kept when the sum of 1/q over its cells
+// goes down within the limits above; then, while a cell at it is below 0.1, steps from half its mean edge in the 26
+// directions of a cube's neighbours (8 on the surface, 2 on a curve) that raise its worst cell, no more of its cells
+// below 0.1. `onto`: the surface the boundary vertices slide on (its enclosed volume the one aimed at); none: the
+// mesh's own boundary, and the curves stay. Sequential, in vertex order: the same mesh whatever the thread count.
 OptimizeStats optimize_vertices(MixedMesh& mesh, const OptimizeOptions& options = {}, const Surface* onto = nullptr);
 
 // Flips of the tetrahedra below `below`: edge removal (the n tets around an inside edge replaced by 2n - 4, n = 3 to

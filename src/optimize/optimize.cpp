@@ -5,7 +5,6 @@
 #include <cmath>
 #include <map>
 #include <memory>
-#include <set>
 
 #include "core/faces.hpp"
 #include "core/nearest.hpp"
