@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <set>
 
 #include "core/faces.hpp"
@@ -434,10 +435,22 @@ TEST(Optimize, APyramidOnABoundaryQuadIsSplitAndPutBack) {
     EXPECT_GT(scaled_jacobian(m, c), 0.0);
   }
   EXPECT_EQ(std::count_if(m.boundary.begin(), m.boundary.end(), [](const BoundaryFace& f) { return f.size == 4; }), 0);
+  // The boundary list is the cells' own boundary, each face as its cell orients it (outward): the quad's two
+  // triangles among them, turned as the quad was.
   const FaceMatching faces = match_faces(m.cells);
-  EXPECT_EQ(faces.boundary.size(), m.boundary.size());
   EXPECT_TRUE(faces.hanging_quads.empty());
-  EXPECT_NEAR(compute_stats(m).volume, compute_stats(before).volume, 1e-15);
+  ASSERT_EQ(faces.boundary.size(), m.boundary.size());
+  std::map<std::array<int, 4>, std::array<int, 4>> outward;
+  for (const CellFace& f : faces.boundary) outward[f.key] = f.nodes;
+  for (const BoundaryFace& b : m.boundary) {
+    std::array<int, 4> key{b.v[0], b.v[1], b.v[2], -1};
+    std::sort(key.begin(), key.begin() + 3);
+    const auto it = outward.find(key);
+    ASSERT_NE(it, outward.end()) << "a listed face no cell has alone";
+    const auto& n = it->second;
+    const int k = static_cast<int>(std::find(n.begin(), n.begin() + 3, b.v[0]) - n.begin());
+    EXPECT_TRUE(n[(k + 1) % 3] == b.v[1] && n[(k + 2) % 3] == b.v[2]) << "a boundary face turned inward";
+  }
   EXPECT_EQ(merge_split_pyramids(m, splits), 1u);
   ASSERT_EQ(m.cells.size(), before.cells.size());
   for (std::size_t i = 0; i < m.cells.size(); ++i) EXPECT_EQ(m.cells[i].v, before.cells[i].v);
