@@ -29,13 +29,13 @@ std::vector<CellFace> collect_faces(const std::vector<Cell>& cells) {
   return faces;
 }
 
-namespace {
-std::array<int, 4> triangle_key(int a, int b, int c) {
-  std::array<int, 4> k{a, b, c, -1};
-  std::sort(k.begin(), k.begin() + 3);
+std::array<int, 4> face_key(const int* v, int size) {
+  std::array<int, 4> k{v[0], v[1], v[2], size == 4 ? v[3] : -1};
+  // Insertion sort of three or four: std::sort over a runtime length makes GCC warn of bounds it cannot see.
+  for (int i = 1; i < size; ++i)
+    for (int j = i; j > 0 && k[j] < k[j - 1]; --j) std::swap(k[j], k[j - 1]);
   return k;
 }
-}  // namespace
 
 FaceMatching match_faces(const std::vector<Cell>& cells) {
   const std::vector<CellFace> faces = collect_faces(cells);
@@ -64,9 +64,8 @@ FaceMatching match_faces(const std::vector<Cell>& cells) {
     const CellFace& q = single[i];
     if (q.size != 4) continue;
     const auto& v = q.nodes;
-    const std::array<std::array<int, 4>, 2> split[2] = {
-        {triangle_key(v[0], v[1], v[2]), triangle_key(v[0], v[2], v[3])},
-        {triangle_key(v[0], v[1], v[3]), triangle_key(v[1], v[2], v[3])}};
+    const std::array<std::array<int, 4>, 2> split[2] = {{face_key(v[0], v[1], v[2]), face_key(v[0], v[2], v[3])},
+                                                        {face_key(v[0], v[1], v[3]), face_key(v[1], v[2], v[3])}};
     for (const auto& s : split) {
       const auto t0 = find(s[0]), t1 = find(s[1]);
       if (t0 >= 0 && t1 >= 0) {

@@ -9,6 +9,14 @@
 
 namespace hexdom {
 
+// A face's key, as CellFace::key has it: its `size` vertices (3 or 4; a tetrahedron's four corners too) sorted, -1
+// after a triangle's three.
+std::array<int, 4> face_key(const int* v, int size);
+inline std::array<int, 4> face_key(int a, int b, int c) {
+  const int v[3] = {a, b, c};
+  return face_key(v, 3);
+}
+
 struct CellFace {
   std::array<int, 4> key;    // sorted vertex ids, -1 padded for triangles
   std::array<int, 4> nodes;  // the face as the cell orients it (outward)

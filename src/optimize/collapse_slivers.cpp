@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "core/faces.hpp"
 #include "core/nearest.hpp"
 #include "core/topology.hpp"
 #include "hexdom/optimize.hpp"
@@ -16,13 +17,7 @@ namespace hexdom {
 
 namespace {
 
-using FaceKey = std::array<int, 4>;  // sorted corners, -1 last for a triangle
-
-FaceKey key_of(const std::array<int, 4>& v, int size) {
-  FaceKey k{v[0], v[1], v[2], size == 4 ? v[3] : -1};
-  std::sort(k.begin(), k.begin() + size);
-  return k;
-}
+using FaceKey = std::array<int, 4>;  // face_key's
 
 bool has(const Cell& c, int v) {
   const int n = node_count(c.type);
@@ -210,7 +205,7 @@ class Collapser {
         std::array<int, 4> v{-1, -1, -1, -1};
         for (int k = 0; k < t.face[f].size; ++k) v[k] = c.v[t.face[f].v[k]];
         if (std::find(v.begin(), v.begin() + t.face[f].size, a) != v.begin() + t.face[f].size)
-          ++count[key_of(v, t.face[f].size)];
+          ++count[face_key(v.data(), t.face[f].size)];
       }
     };
     for (int i : around_[a])
@@ -223,7 +218,7 @@ class Collapser {
         const auto end = face.v.begin() + face.size;
         if (std::find(face.v.begin(), end, a) != end && std::find(face.v.begin(), end, b) != end) continue;
         std::replace(face.v.begin(), end, b, a);
-        expected.insert(key_of(face.v, face.size));
+        expected.insert(face_key(face.v.data(), face.size));
       }
     std::set<FaceKey> single;
     for (const auto& [k, n] : count) {

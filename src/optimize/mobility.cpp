@@ -91,11 +91,7 @@ std::vector<Mobility> mobility(const MixedMesh& m, const FaceMatching& faces, co
                                std::vector<std::array<int, 2>>& ends, bool curves) {
   std::vector<Mobility> mob(m.points.size(), Mobility::inside);
   std::map<std::array<int, 4>, int> patch_of;
-  for (const BoundaryFace& f : m.boundary) {
-    std::array<int, 4> key = f.v;
-    std::sort(key.begin(), key.begin() + (f.size == 4 ? 4 : 3));
-    patch_of.emplace(key, f.patch);
-  }
+  for (const BoundaryFace& f : m.boundary) patch_of.emplace(face_key(f.v.data(), f.size), f.patch);
   for (const CellFace& f : faces.boundary)
     for (int k = 0; k < f.size; ++k) mob[f.nodes[k]] = Mobility::on_surface;
   for (const CellFace& f : faces.hanging_quads)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/faces.hpp"
 #include "core/topology.hpp"
 #include "hexdom/optimize.hpp"
 #include "hexdom/quality.hpp"
@@ -15,13 +16,7 @@ namespace hexdom {
 
 namespace {
 
-using Key = std::array<int, 3>;
-
-Key key_of(int a, int b, int c) {
-  Key k{a, b, c};
-  std::sort(k.begin(), k.end());
-  return k;
-}
+using Key = std::array<int, 4>;  // face_key's
 
 Vec3 normal_of(const std::vector<Point>& p, const std::array<int, 4>& f) {
   return cross(p[f[1]] - p[f[0]], p[f[2]] - p[f[0]]);
@@ -40,7 +35,7 @@ std::size_t peel_boundary_slivers(MixedMesh& mesh, double below, double max_fold
   for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
     const BoundaryFace& f = mesh.boundary[i];
     for (int k = 0; k < f.size; ++k) ++edge_uses[edge_of(f.v[k], f.v[(k + 1) % f.size])];
-    if (f.size == 3) face_at[key_of(f.v[0], f.v[1], f.v[2])] = static_cast<int>(i);
+    if (f.size == 3) face_at[face_key(f.v[0], f.v[1], f.v[2])] = static_cast<int>(i);
   }
   const double cos_limit = std::cos(max_fold_degrees * pi / 180);
   const CellTopology& tet = topology(CellType::tet);
@@ -55,14 +50,14 @@ std::size_t peel_boundary_slivers(MixedMesh& mesh, double below, double max_fold
     for (int k = 0; k < 4; ++k) {
       for (int j = 0; j < 3; ++j) face[k][j] = cell.v[tet.face[k].v[j]];
       face[k][3] = -1;
-      const bool boundary = face_at.count(key_of(face[k][0], face[k][1], face[k][2])) > 0;
+      const bool boundary = face_at.count(face_key(face[k][0], face[k][1], face[k][2])) > 0;
       if (boundary && n_on < 2) on_boundary[n_on] = k;
       if (!boundary && n_in < 2) inner[n_in] = k;
       (boundary ? n_on : n_in)++;
     }
     if (n_on != 2) continue;
-    const int f0 = face_at.at(key_of(face[on_boundary[0]][0], face[on_boundary[0]][1], face[on_boundary[0]][2]));
-    const int f1 = face_at.at(key_of(face[on_boundary[1]][0], face[on_boundary[1]][1], face[on_boundary[1]][2]));
+    const int f0 = face_at.at(face_key(face[on_boundary[0]][0], face[on_boundary[0]][1], face[on_boundary[0]][2]));
+    const int f1 = face_at.at(face_key(face[on_boundary[1]][0], face[on_boundary[1]][1], face[on_boundary[1]][2]));
     const BoundaryFace b0 = mesh.boundary[static_cast<std::size_t>(f0)],
                        b1 = mesh.boundary[static_cast<std::size_t>(f1)];
     if (b0.patch != b1.patch) continue;  // across a group's border: the edge between them is a curve to keep
@@ -85,7 +80,7 @@ std::size_t peel_boundary_slivers(MixedMesh& mesh, double below, double max_fold
     for (int f : {f0, f1}) {
       dead_face[static_cast<std::size_t>(f)] = 1;
       const BoundaryFace& b = mesh.boundary[static_cast<std::size_t>(f)];
-      face_at.erase(key_of(b.v[0], b.v[1], b.v[2]));
+      face_at.erase(face_key(b.v[0], b.v[1], b.v[2]));
       for (int k = 0; k < 3; ++k)
         if (--edge_uses[edge_of(b.v[k], b.v[(k + 1) % 3])] == 0) edge_uses.erase(edge_of(b.v[k], b.v[(k + 1) % 3]));
     }
@@ -95,7 +90,7 @@ std::size_t peel_boundary_slivers(MixedMesh& mesh, double below, double max_fold
       b.size = 3;
       b.v = m;
       b.patch = patch;
-      face_at[key_of(m[0], m[1], m[2])] = static_cast<int>(mesh.boundary.size());
+      face_at[face_key(m[0], m[1], m[2])] = static_cast<int>(mesh.boundary.size());
       for (int k = 0; k < 3; ++k) ++edge_uses[edge_of(m[k], m[(k + 1) % 3])];
       mesh.boundary.push_back(b);
       dead_face.push_back(0);

@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "core/faces.hpp"
 #include "core/topology.hpp"
 #include "hexdom/optimize.hpp"
 #include "hexdom/quality.hpp"
@@ -15,13 +16,7 @@ namespace hexdom {
 
 namespace {
 
-using Key = std::array<int, 4>;  // sorted corners, -1 last for a triangle
-
-Key key_of(const int* v, int size) {
-  Key k{v[0], v[1], v[2], size == 4 ? v[3] : -1};
-  std::sort(k.begin(), k.begin() + size);
-  return k;
-}
+using Key = std::array<int, 4>;  // face_key's
 
 Cell tet(int a, int b, int c, int d, int region) {
   Cell t;
@@ -58,13 +53,13 @@ std::vector<PyramidSplit> split_boundary_pyramids(MixedMesh& mesh, double below)
   if (near.empty()) return splits;
   std::map<Key, int> quad_at;
   for (std::size_t i = 0; i < mesh.boundary.size(); ++i)
-    if (mesh.boundary[i].size == 4) quad_at[key_of(mesh.boundary[i].v.data(), 4)] = static_cast<int>(i);
+    if (mesh.boundary[i].size == 4) quad_at[face_key(mesh.boundary[i].v.data(), 4)] = static_cast<int>(i);
   const std::size_t cells = mesh.cells.size();
   for (std::size_t i = 0; i < cells; ++i) {
     const Cell p = mesh.cells[i];
     if (p.type != CellType::pyramid) continue;
     if (std::none_of(p.v.begin(), p.v.begin() + 5, [&](int v) { return near.count(v) > 0; })) continue;
-    const auto quad = quad_at.find(key_of(p.v.data(), 4));
+    const auto quad = quad_at.find(face_key(p.v.data(), 4));
     if (quad == quad_at.end()) continue;
     // The diagonal whose worse tetrahedron is the better; the first on a tie, so the same mesh every run.
     int k = 0;
@@ -90,9 +85,9 @@ std::size_t merge_split_pyramids(MixedMesh& mesh, const std::vector<PyramidSplit
   if (splits.empty()) return 0;
   std::map<Key, int> cell_at, face_at;
   for (std::size_t i = 0; i < mesh.cells.size(); ++i)
-    if (mesh.cells[i].type == CellType::tet) cell_at[key_of(mesh.cells[i].v.data(), 4)] = static_cast<int>(i);
+    if (mesh.cells[i].type == CellType::tet) cell_at[face_key(mesh.cells[i].v.data(), 4)] = static_cast<int>(i);
   for (std::size_t i = 0; i < mesh.boundary.size(); ++i)
-    if (mesh.boundary[i].size == 3) face_at[key_of(mesh.boundary[i].v.data(), 3)] = static_cast<int>(i);
+    if (mesh.boundary[i].size == 3) face_at[face_key(mesh.boundary[i].v.data(), 3)] = static_cast<int>(i);
   std::vector<char> dead_cell(mesh.cells.size(), 0), dead_face(mesh.boundary.size(), 0);
   std::size_t merged = 0;
   for (const PyramidSplit& s : splits) {
@@ -100,8 +95,8 @@ std::size_t merge_split_pyramids(MixedMesh& mesh, const std::vector<PyramidSplit
     for (int k = 0; k < 2; ++k) {
       const auto t = halves(s.pyramid, k);
       const auto f = split_face(s.quad, s.pyramid.v[k]);
-      const auto c0 = cell_at.find(key_of(t[0].v.data(), 4)), c1 = cell_at.find(key_of(t[1].v.data(), 4));
-      const auto f0 = face_at.find(key_of(f[0].v.data(), 3)), f1 = face_at.find(key_of(f[1].v.data(), 3));
+      const auto c0 = cell_at.find(face_key(t[0].v.data(), 4)), c1 = cell_at.find(face_key(t[1].v.data(), 4));
+      const auto f0 = face_at.find(face_key(f[0].v.data(), 3)), f1 = face_at.find(face_key(f[1].v.data(), 3));
       if (c0 == cell_at.end() || c1 == cell_at.end() || f0 == face_at.end() || f1 == face_at.end()) continue;
       // Put back unless the split is the better: the pyramid as good as the worse of its two halves.
       const double halves_q =
