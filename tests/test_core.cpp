@@ -157,6 +157,50 @@ TEST(Quality, FoldTestAgreesWithTheFoldAngle) {
   EXPECT_EQ(quad_folds_more_than(p, 0, 1, 4, 3, 45.0), quad_fold_degrees(p, 0, 1, 4, 3) > 45.0);
 }
 
+// The measure of a cell as one vertex moves equals scaled_jacobian with the vertex there, to the bit: for every
+// cell type and every moving node, on jittered cells, inverted and degenerate places of the vertex included.
+TEST(Quality, MovingVertexQualityIsScaledJacobianToTheBit) {
+  const std::vector<Point> hex = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                                  {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  const std::vector<Point> prism = {{0, 0, 0}, {1, 0, 0}, {0.5, 0.87, 0}, {0, 0, 1}, {1, 0, 1}, {0.5, 0.87, 1}};
+  const std::vector<Point> pyramid = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 0.7}};
+  const std::vector<Point> tet = {{0, 0, 0}, {1, 0, 0}, {0.5, 0.87, 0}, {0.5, 0.29, 0.82}};
+  const std::pair<CellType, const std::vector<Point>*> cells[] = {
+      {CellType::hex, &hex}, {CellType::prism, &prism}, {CellType::pyramid, &pyramid}, {CellType::tet, &tet}};
+  unsigned seed = 12345;
+  auto jitter = [&](double size) {  // a small linear congruential generator: the same numbers everywhere
+    seed = seed * 1103515245u + 12345u;
+    return size * (static_cast<double>((seed >> 8) % 20001) / 10000.0 - 1.0);
+  };
+  std::size_t compared = 0, inverted = 0;
+  for (const auto& [type, reference] : cells) {
+    const int n = node_count(type);
+    const int v[8] = {0, 1, 2, 3, 4, 5, 6, 7};
+    for (int trial = 0; trial < 40; ++trial) {
+      std::vector<Point> p = *reference;
+      for (Point& x : p)
+        for (double& c : x) c += jitter(0.15);
+      for (int slot = 0; slot < n; ++slot) {
+        const MovingVertexQuality moving(p, type, v, slot);
+        const Point start = p[slot];
+        for (int place = 0; place < 30; ++place) {
+          // Near where it was, far through the cell (inverting it), and onto another node (degenerate).
+          Point x = start;
+          for (double& c : x) c += jitter(place < 20 ? 0.3 : 1.5);
+          if (place == 29) x = p[(slot + 1) % n];
+          std::vector<Point> q = p;
+          q[slot] = x;
+          const double expected = scaled_jacobian(q, type, v);
+          EXPECT_EQ(moving.at(x), expected) << cell_type_name(type) << " slot " << slot << " place " << place;
+          ++compared, inverted += expected <= 0;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 40u * 30u * (8 + 6 + 5 + 4));
+  EXPECT_GT(inverted, 500u);  // the inverted places were reached too
+}
+
 TEST(Stats, CubeOneHex) {
   const MeshStats s = compute_stats(cube_hex());
   EXPECT_EQ(s.cells, 1u);

@@ -118,6 +118,29 @@ TEST(Validate, CavityStaysInwardAndVolumeSubtracts) {
   EXPECT_EQ(r.flipped_triangles, 12u);
 }
 
+// The refusal-only check (the recombination's cavities) refuses what the whole check refuses, for the same reason,
+// and repairs the orientation of what it keeps as the whole check does.
+TEST(Validate, RefusalOnlyRefusesAndRepairsAsTheWholeCheck) {
+  Surface crossing = fixtures::box(2, 2, 2);  // two boxes through each other: consistently oriented, crossing
+  fixtures::add_box(crossing, {1, 1, 1}, {3, 3, 3});
+  Surface inverted = fixtures::box(1, 2, 3);
+  for (Triangle& t : inverted.triangles) std::swap(t[1], t[2]);
+  const std::vector<Surface> cases = {read_surface(fixtures::data("bad/cube-shuffled.off")), fixtures::nested_cubes(),
+                                      crossing, inverted, read_surface(fixtures::data("bad/man.off"))};
+  CheckOptions refusal_only;
+  refusal_only.refusal_only = true;
+  std::size_t refused = 0;
+  for (const Surface& c : cases) {
+    Surface whole = c, quick = c;
+    const SurfaceReport a = check_surface(whole), b = check_surface(quick, refusal_only);
+    EXPECT_EQ(a.refusal, b.refusal);
+    EXPECT_EQ(a.flipped_triangles, b.flipped_triangles);
+    if (a.valid()) EXPECT_EQ(whole.triangles, quick.triangles);  // the same repairs
+    refused += !a.valid();
+  }
+  EXPECT_EQ(refused, 2u);  // the crossing boxes (tested before any repair) and man.off
+}
+
 TEST(Validate, DegenerateTriangleIsRefused) {
   Surface s = read_surface(fixtures::data("paper/cube_h0.1.stl"));
   s.points.push_back(s.points[s.triangles[0][0]]);  // a zero-area sliver glued on: collinear points

@@ -20,6 +20,29 @@ double cell_volume(const std::vector<Point>& pts, CellType type, const int* v);
 // Negative or zero: the cell is inverted or degenerate at that corner.
 double scaled_jacobian(const std::vector<Point>& pts, CellType type, const int* v);
 
+// scaled_jacobian of a cell while one of its vertices (the node at `slot`) moves, the same to the bit with that
+// vertex at x: the corners away from it are measured once, and the edges that do not end at it. For searches that
+// try many places of one vertex (the optimization's moves, the closing's star centres) over a cell whose other
+// vertices stay where they were when it was made.
+class MovingVertexQuality {
+ public:
+  MovingVertexQuality(const std::vector<Point>& pts, CellType type, const int* v, int slot);
+  double at(const Point& x) const;
+
+ private:
+  struct Corner {
+    int moving;  // -1: not at the moving vertex (q is its value), 0: at it, 1..3: its edge to it
+    double q;
+    int node[4];  // the corner's nodes, as the cell's topology lists them
+    Vec3 e[3];    // the edges that do not move, with their lengths
+    double length[3];
+  };
+  Point p_[8];
+  int nodes_ = 0, slot_ = 0, corners_ = 0;
+  double scale_ = 1;
+  Corner corner_[8];
+};
+
 // How far a quad face a-b-c-d folds: the angle in degrees between the normals of its two triangles, the larger over
 // its two diagonals (0 when planar, 180 when degenerate).
 double quad_fold_degrees(const std::vector<Point>& pts, int a, int b, int c, int d);

@@ -16,6 +16,10 @@ struct CheckOptions {
   double feature_angle =
       defaults::feature_angle;     // degrees between adjacent normals above which an edge counts as sharp
   bool self_intersections = true;  // the costliest test; off only where the caller knows the surface is clean
+  // Only whether the surface is refused, and its orientation repairs when it is not: a consistently oriented surface
+  // is tested for self-intersections before its orientation is repaired, and a refused one is not repaired. For
+  // callers that check many small surfaces and keep few (the recombination's cavities).
+  bool refusal_only = false;
 };
 
 struct SurfaceReport {

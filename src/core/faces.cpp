@@ -6,16 +6,20 @@
 
 namespace hexdom {
 
-std::vector<CellFace> collect_faces(const std::vector<Cell>& cells) {
+std::vector<CellFace> collect_faces(const std::vector<Cell>& cells, bool quads_only) {
   // Counted first: a hex-dominant mesh has nearly six faces a cell, and a vector grown past a guess holds both its
   // old and new buffers at once (the peak of the whole run at 180 k cells).
   std::size_t count = 0;
-  for (const Cell& c : cells) count += static_cast<std::size_t>(topology(c.type).faces);
+  for (const Cell& c : cells) {
+    const CellTopology& t = topology(c.type);
+    for (int f = 0; f < t.faces; ++f) count += !quads_only || t.face[f].size == 4;
+  }
   std::vector<CellFace> faces;
   faces.reserve(count);
   for (int c = 0; c < static_cast<int>(cells.size()); ++c) {
     const CellTopology& t = topology(cells[c].type);
     for (int f = 0; f < t.faces; ++f) {
+      if (quads_only && t.face[f].size != 4) continue;
       CellFace face{{-1, -1, -1, -1}, {-1, -1, -1, -1}, c, static_cast<std::uint8_t>(t.face[f].size)};
       for (int k = 0; k < face.size; ++k) face.nodes[k] = face.key[k] = cells[c].v[t.face[f].v[k]];
       std::sort(face.key.begin(), face.key.begin() + face.size);

@@ -24,8 +24,9 @@ struct CellFace {
   std::uint8_t size;
 };
 
-// All faces of all cells, sorted by key then cell: faces with equal keys are adjacent.
-std::vector<CellFace> collect_faces(const std::vector<Cell>& cells);
+// All faces of all cells, sorted by key then cell: faces with equal keys are adjacent. With `quads_only`, the quad
+// faces alone, in the same order (a quad's key never equals a triangle's).
+std::vector<CellFace> collect_faces(const std::vector<Cell>& cells, bool quads_only = false);
 
 struct FaceMatching {
   std::vector<CellFace> boundary;       // faces with one cell (hanging pairs and hanging quads excluded)

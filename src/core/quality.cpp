@@ -60,6 +60,67 @@ double scaled_jacobian(const std::vector<Point>& pts, CellType type, const int* 
   return std::clamp(worst * t.jacobian_scale, -1.0, 1.0);
 }
 
+MovingVertexQuality::MovingVertexQuality(const std::vector<Point>& pts, CellType type, const int* v, int slot)
+    : nodes_(node_count(type)), slot_(slot) {
+  const CellTopology& t = topology(type);
+  corners_ = t.corners;
+  scale_ = t.jacobian_scale;
+  for (int k = 0; k < nodes_; ++k)
+    if (k != slot) p_[k] = pts[v[k]];
+  for (int i = 0; i < corners_; ++i) {
+    Corner& c = corner_[i];
+    std::copy(t.corner[i].begin(), t.corner[i].end(), c.node);
+    c.moving = -1;
+    for (int j = 0; j < 4; ++j)
+      if (c.node[j] == slot) c.moving = j;
+    if (c.moving == 0) continue;
+    const Point& p = p_[c.node[0]];
+    for (int j = 1; j <= 3; ++j)
+      if (j != c.moving) c.e[j - 1] = p_[c.node[j]] - p, c.length[j - 1] = norm(c.e[j - 1]);
+    if (c.moving < 0) {
+      const double lengths = c.length[0] * c.length[1] * c.length[2];
+      c.q = lengths > 0 ? det3(c.e[0], c.e[1], c.e[2]) / lengths : 0.0;
+    }
+  }
+}
+
+double MovingVertexQuality::at(const Point& x) const {
+  // |x - p_k|, each once: an edge's length is the same to the bit from either end (a - b is exactly -(b - a)).
+  double to[8];
+  bool known[8] = {};
+  auto length_to = [&](int k) {
+    if (!known[k]) to[k] = norm(x - p_[k]), known[k] = true;
+    return to[k];
+  };
+  double worst = HUGE_VAL;
+  for (int i = 0; i < corners_; ++i) {
+    const Corner& c = corner_[i];
+    double q = c.q;
+    if (c.moving == 0) {
+      const Vec3 e1 = p_[c.node[1]] - x, e2 = p_[c.node[2]] - x, e3 = p_[c.node[3]] - x;
+      const double lengths = length_to(c.node[1]) * length_to(c.node[2]) * length_to(c.node[3]);
+      q = lengths > 0 ? det3(e1, e2, e3) / lengths : 0.0;
+    } else if (c.moving > 0) {
+      const Vec3 e = x - p_[c.node[0]];
+      const double l = length_to(c.node[0]);
+      double lengths = 0, det = 0;
+      switch (c.moving) {  // the product and the determinant in scaled_jacobian's order
+        case 1:
+          lengths = l * c.length[1] * c.length[2], det = det3(e, c.e[1], c.e[2]);
+          break;
+        case 2:
+          lengths = c.length[0] * l * c.length[2], det = det3(c.e[0], e, c.e[2]);
+          break;
+        default:
+          lengths = c.length[0] * c.length[1] * l, det = det3(c.e[0], c.e[1], e);
+      }
+      q = lengths > 0 ? det / lengths : 0.0;
+    }
+    worst = std::min(worst, q);
+  }
+  return std::clamp(worst * scale_, -1.0, 1.0);
+}
+
 namespace {
 // The cosine of the fold of quad a-b-c-d along its diagonal a-c (2 when a triangle is degenerate: a fold of 180).
 double fold_cosine(const std::vector<Point>& p, int o, int x, int y, int z) {

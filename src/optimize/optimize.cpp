@@ -150,7 +150,7 @@ class VertexMover {
     // The cell that stopped the last trial first: near moves fail on the same cell, and one that fails here fails
     // in the loop below too (the score does not depend on this look).
     if (hot && *hot >= around_.off[v] && *hot < around_.off[v + 1]) {
-      const double q = scaled_jacobian(mesh_, mesh_.cells[around_.at[*hot]]);
+      const double q = quality(v, *hot);
       if (q <= 0 || q < stop_below) {
         s.valid = false;
         return s;
@@ -159,7 +159,7 @@ class VertexMover {
     for (std::size_t k = around_.off[v]; k < around_.off[v + 1]; ++k) {
       const int i = around_.at[k];
       const Cell& c = mesh_.cells[i];
-      const double q = scaled_jacobian(mesh_, c);
+      const double q = quality(v, k);
       s.worst = std::min(s.worst, q);
       if (q <= 0 || s.worst < stop_below) {
         if (hot) *hot = k;
@@ -175,6 +175,22 @@ class VertexMover {
       if (c.type == CellType::hex || c.type == CellType::prism) s.solid_worst = std::min(s.solid_worst, q);
     }
     return s;
+  }
+
+  // The quality of v's k-th cell (an index into around_), from the cells' measures as v moves while it is searched.
+  double quality(std::size_t v, std::size_t k) const {
+    const Cell& c = mesh_.cells[around_.at[k]];
+    return v == moving_vertex_ ? moving_[k - around_.off[v]].at(p_[v]) : scaled_jacobian(mesh_, c);
+  }
+  // The measures of v's cells as v moves, for a search of v (nothing else moves meanwhile).
+  void measure_cells_at(std::size_t v) {
+    moving_.clear();
+    for (std::size_t k = around_.off[v]; k < around_.off[v + 1]; ++k) {
+      const Cell& c = mesh_.cells[around_.at[k]];
+      const int slot = static_cast<int>(std::find(c.v.begin(), c.v.end(), static_cast<int>(v)) - c.v.begin());
+      moving_.emplace_back(p_, c.type, c.v.data(), slot);
+    }
+    moving_vertex_ = v;
   }
 
   // Every hexahedron and prism around v within the tolerance of its volume at the start (their quad faces are
@@ -302,6 +318,8 @@ class VertexMover {
   std::vector<Point> reference_;  // the surface's vertices, which the boundary must stay near
   std::unique_ptr<NearestPoints> references_;
   double volume_ = 0, target_volume_ = 0, volume_slack_ = 0;
+  std::vector<MovingVertexQuality> moving_;  // the cells around moving_vertex_ (around_'s order)
+  std::size_t moving_vertex_ = static_cast<std::size_t>(-1);
 };
 
 // What a trial position of v must keep besides its cells: on the surface or the curve it slides on, the faces
@@ -374,8 +392,10 @@ bool VertexMover::slide_kept(std::size_t v, Slide& s, const Score& t, const Scor
 // A pattern search from v: inside, along the three axes; on the surface, along two directions of its tangent plane,
 // each trial put back on the surface; on a curve, along it.
 VertexMover::Outcome VertexMover::search(std::size_t v) {
+  moving_vertex_ = static_cast<std::size_t>(-1);
   Score best = judge(v, -HUGE_VAL);
   if (!best.valid || !volumes_kept(v) || !(best.worst < o_.below)) return Outcome::not_poor;
+  measure_cells_at(v);
   const FoldLimit fold_limit(std::max(o_.max_warp_degrees, fold_at(v)));
   // Hexahedra and prisms stay above the recombination's floor (or no worse, if one already is below it).
   const double solid_limit = std::min(o_.min_quality, best.solid_worst);

@@ -150,7 +150,9 @@ bool Closer::try_remesh(std::vector<const OpenQuad*>& quads, Cavity& cav, std::v
     }
     for (char done : quad_done) ok = ok && done;
     SurfaceReport report;
-    if (ok) report = check_surface(cavity_surface);
+    CheckOptions refusal_only;  // most cavities are refused (on Gmsh's tets of the paper's case, 870 of 905)
+    refusal_only.refusal_only = true;
+    if (ok) report = check_surface(cavity_surface, refusal_only);
     if (ok && report.valid() && report.flipped_triangles == 0) {
       try {
         TetgenOptions o;  // quality refinement on: TetGen may add points inside the cavity, never on its faces
@@ -197,10 +199,10 @@ Closer::StarBase Closer::star_base(const StarSite& site, const std::map<Key3, Fa
   StarBase base;
   const int region = region_of(site.cavity);
   std::vector<char> quad_done(site.quads.size(), 0);
+  base.entries.reserve(fs.size());
   for (const auto& [k, e] : fs) {
     if (e.count != 1) continue;
-    StarBase::Entry entry{Cell{}, k, e.tet};
-    Cell& cell = entry.cell;
+    Cell cell;
     if (const auto qi = site.quad_of.find(k); qi != site.quad_of.end()) {
       const auto idx =
           static_cast<std::size_t>(std::find(site.quads.begin(), site.quads.end(), qi->second) - site.quads.begin());
@@ -213,7 +215,8 @@ Closer::StarBase Closer::star_base(const StarSite& site, const std::map<Key3, Fa
       cell.v = {e.v[0], e.v[1], e.v[2], -1, -1, -1, -1, -1};
     }
     cell.region = region;
-    base.entries.push_back(entry);
+    const int centre = cell.type == CellType::pyramid ? 4 : 3;
+    base.entries.push_back({cell, k, e.tet, MovingVertexQuality(points_, cell.type, cell.v.data(), centre)});
   }
   // Every quad must have both its triangles on the cavity's boundary.
   for (char done : quad_done) base.every_quad = base.every_quad && done;
@@ -231,15 +234,16 @@ double Closer::cone(const StarSite& site, const StarBase& base, int apex, std::v
     const StarBase::Entry& entry = base.entries[at];
     const bool on_quad = entry.cell.type == CellType::pyramid;
     if (!on_quad && std::find(entry.face.begin(), entry.face.end(), apex) != entry.face.end()) continue;
-    Cell cell = entry.cell;
-    cell.v[on_quad ? 4 : 3] = apex;
-    const double q = scaled_jacobian(points_, cell.type, cell.v.data());
+    const double q = entry.quality.at(points_[apex]);
     worst = std::min(worst, q);
     if (evaluating && worst <= stop_at) {
       if (hot) *hot = at;
       return worst;
     }
-    if (cells) cells->push_back(cell);
+    if (cells) {
+      cells->push_back(entry.cell);
+      cells->back().v[on_quad ? 4 : 3] = apex;
+    }
     // Where the centre does not see a face, the cavity may grow across it (a free tet, not a quad).
     if (grow && q <= floor && !on_quad) {
       const int behind = tet_at(entry.face, entry.tet);

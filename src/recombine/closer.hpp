@@ -8,6 +8,7 @@
 #include <set>
 #include <vector>
 
+#include "hexdom/quality.hpp"
 #include "internal.hpp"
 
 namespace hexdom::recombination {
@@ -121,9 +122,10 @@ class Closer {
   // A pattern search evaluates hundreds of centres over one base: the faces are looked up once.
   struct StarBase {
     struct Entry {
-      Cell cell;  // the centre goes to v[4] (pyramid) or v[3] (tet)
-      Key3 face;  // its boundary face (a pyramid: the quad's first triangle met)
-      int tet;    // the cavity's tet on that face
+      Cell cell;                    // the centre goes to v[4] (pyramid) or v[3] (tet)
+      Key3 face;                    // its boundary face (a pyramid: the quad's first triangle met)
+      int tet;                      // the cavity's tet on that face
+      MovingVertexQuality quality;  // the cell's, as the centre moves
     };
     std::vector<Entry> entries;
     bool every_quad = true;  // false when a quad has not both its triangles on the boundary

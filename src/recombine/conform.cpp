@@ -133,7 +133,7 @@ std::vector<Closing> close_groups(Closer& closer, const std::vector<OpenQuad>& o
 std::vector<OpenQuad> open_quads(const std::vector<Cell>& cells, std::size_t chosen_count,
                                  const std::vector<int>& source, const FaceMap<int>& boundary, const Closer& closer) {
   std::vector<OpenQuad> open;
-  const std::vector<CellFace> faces = collect_faces(cells);
+  const std::vector<CellFace> faces = collect_faces(cells, true);  // a quad is matched by a quad only
   for (std::size_t i = 0; i < faces.size();) {
     std::size_t j = i + 1;
     while (j < faces.size() && faces[j].key == faces[i].key) ++j;

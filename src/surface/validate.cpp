@@ -208,7 +208,13 @@ void repair_orientation(Surface& s, SurfaceReport& r) {
 void find_self_intersections(const Surface& s, SurfaceReport& r) {
   const Mesh mesh = to_cgal(s);
   std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
-  CGAL::Polygon_mesh_processing::self_intersections<CGAL::Parallel_if_available_tag>(mesh, std::back_inserter(pairs));
+  // In parallel on a part's surface; a small one (the recombination's cavities, tens of triangles, checked by the
+  // hundred) costs more in tasks than in tests.
+  constexpr std::size_t parallel_from = 4096;
+  if (s.triangles.size() >= parallel_from)
+    CGAL::Polygon_mesh_processing::self_intersections<CGAL::Parallel_if_available_tag>(mesh, std::back_inserter(pairs));
+  else
+    CGAL::Polygon_mesh_processing::self_intersections<CGAL::Sequential_tag>(mesh, std::back_inserter(pairs));
   r.self_intersections = pairs.size();
   for (const auto& [f, g] : pairs)
     r.defective.push_back(static_cast<int>(f)), r.defective.push_back(static_cast<int>(g));
@@ -228,6 +234,15 @@ std::string plural(std::size_t n, const std::string& what) {
       word += "s";
   }
   return std::to_string(n) + " " + word;
+}
+
+bool refused_for_self_intersections(const Surface& s, SurfaceReport& r) {
+  find_self_intersections(s, r);
+  if (r.self_intersections > 0)
+    r.refusal = "self-intersecting: " + plural(r.self_intersections, "pair") +
+                " of triangles cross (first: " + std::to_string(r.intersecting_pair.first) + " and " +
+                std::to_string(r.intersecting_pair.second) + ")";
+  return r.self_intersections > 0;
 }
 
 // Vertices repeated at the same coordinates merged and unused ones dropped (the repairs that keep every triangle's
@@ -270,6 +285,9 @@ SurfaceReport check_and_repair(Surface& s, const CheckOptions& options) {
     r.refusal = "not manifold: " + plural(r.non_manifold_vertices, "vertex") +
                 " where separate sheets touch (split them in the source model)";
   if (!r.valid()) return r;
+  // Self-intersection depends on the geometry alone, not on the orientation repair that comes before it otherwise.
+  const bool intersections_first = options.refusal_only && options.self_intersections && r.misoriented_edges == 0;
+  if (intersections_first && refused_for_self_intersections(s, r)) return r;
 
   // Closed and manifold: the Euler characteristic gives the genus, orientation can be repaired.
   long long chi =
@@ -283,14 +301,9 @@ SurfaceReport check_and_repair(Surface& s, const CheckOptions& options) {
                         plural(r.misoriented_edges, "mis-oriented edge") + " as read, enclosed volume " +
                         std::to_string(volume_as_read) + " -> " + std::to_string(r.volume) + ")");
   }
-  r.sharp_edges = count_sharp_edges(s, options.feature_angle);
-  if (options.self_intersections) find_self_intersections(s, r);
-  if (r.self_intersections > 0)
-    r.refusal = "self-intersecting: " + plural(r.self_intersections, "pair") +
-                " of triangles cross (first: " + std::to_string(r.intersecting_pair.first) + " and " +
-                std::to_string(r.intersecting_pair.second) + ")";
-  else if (!(r.volume > 0))
-    r.refusal = "encloses no volume (" + std::to_string(r.volume) + ")";
+  if (!options.refusal_only) r.sharp_edges = count_sharp_edges(s, options.feature_angle);
+  if (options.self_intersections && !intersections_first && refused_for_self_intersections(s, r)) return r;
+  if (!(r.volume > 0)) r.refusal = "encloses no volume (" + std::to_string(r.volume) + ")";
   return r;
 }
 
