@@ -12,19 +12,22 @@
 
 namespace hexdom::recombination {
 
-Closer::Closer(const TetMesh& m, std::vector<char>& free_tet, std::vector<Point>& points, double closing_quality)
-    : m_(m), free_(free_tet), points_(points), closing_quality_(closing_quality) {
-  by_face_.reserve(2 * m.tets.size());
+TetsByFace tets_by_face(const TetMesh& m) {
+  TetsByFace by_face;
+  by_face.reserve(2 * m.tets.size());
   for (int t = 0; t < static_cast<int>(m.tets.size()); ++t)
-    if (free_[t])
-      for (int k = 0; k < 4; ++k) {
-        const Tet& x = m.tets[t];
-        auto slot =
-            by_face_.try_emplace(key3(x[(k + 1) % 4], x[(k + 2) % 4], x[(k + 3) % 4]), std::array<int, 2>{-1, -1});
-        auto& s = slot.first->second;
-        (s[0] < 0 ? s[0] : s[1]) = t;
-      }
+    for (int k = 0; k < 4; ++k) {
+      const Tet& x = m.tets[t];
+      auto slot = by_face.try_emplace(key3(x[(k + 1) % 4], x[(k + 2) % 4], x[(k + 3) % 4]), std::array<int, 2>{-1, -1});
+      auto& s = slot.first->second;
+      (s[0] < 0 ? s[0] : s[1]) = t;
+    }
+  return by_face;
 }
+
+Closer::Closer(const TetMesh& m, const TetsByFace& by_face, std::vector<char>& free_tet, std::vector<Point>& points,
+               double closing_quality)
+    : m_(m), free_(free_tet), points_(points), closing_quality_(closing_quality), by_face_(by_face) {}
 
 void Closer::set_open_quads(const std::vector<OpenQuad>& open) {
   for (const OpenQuad& q : open)

@@ -128,8 +128,9 @@ std::vector<Closing> close_groups(Closer& closer, const std::vector<OpenQuad>& o
   return closings;
 }
 
-// The open quads of the chosen cells among `cells` (the first `chosen_count`, then the closings' cells and the free
-// tets): quads with no cell on the other side and not on the boundary, with the two tets behind each when found.
+// The open quads of the chosen cells among `cells` (the first `chosen_count`, then the closings' cells; the free tets,
+// which have no quad, left out): quads with no cell on the other side and not on the boundary, with the two tets behind
+// each when found.
 std::vector<OpenQuad> open_quads(const std::vector<Cell>& cells, std::size_t chosen_count,
                                  const std::vector<int>& source, const FaceMap<int>& boundary, const Closer& closer) {
   std::vector<OpenQuad> open;
@@ -177,8 +178,9 @@ void append_free_tets(const TetMesh& m, const std::vector<char>& free_tet, std::
 
 // One round: the chosen cells, the closings kept from earlier rounds (L.closings), the other tets free; the quads
 // still open closed, the new closings added to L.closings, the cells that could not be closed in L.drop.
-void lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const std::vector<char>& chosen,
-             const FaceMap<int>& boundary, bool close, double closing_quality, Layout& L) {
+void lay_out(const Adjacency& adj, const TetsByFace& by_face, const std::vector<Candidate>& cand,
+             const std::vector<char>& chosen, const FaceMap<int>& boundary, bool close, double closing_quality,
+             Layout& L) {
   const TetMesh& m = adj.mesh();
   std::vector<char> free_tet, sliver;
   L.slivers = take_chosen_tets(cand, chosen, m.tets.size(), free_tet, sliver);
@@ -198,9 +200,8 @@ void lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const std
     }
   const std::size_t chosen_count = cells.size();
   for (const Closing& c : L.closings) cells.insert(cells.end(), c.cells.begin(), c.cells.end());
-  append_free_tets(m, free_tet, cells);
 
-  Closer closer(m, free_tet, L.points, closing_quality);
+  Closer closer(m, by_face, free_tet, L.points, closing_quality);
   const std::vector<OpenQuad> open = open_quads(cells, chosen_count, source, boundary, closer);
   L.hanging = open.size();
   L.drop.clear();
@@ -210,9 +211,10 @@ void lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const std
     std::move(fresh.begin(), fresh.end(), std::back_inserter(L.closings));
     L.hanging = 0;
   }
-  L.cells.assign(cells.begin(), cells.begin() + static_cast<std::ptrdiff_t>(chosen_count));
-  for (const Closing& c : L.closings) L.cells.insert(L.cells.end(), c.cells.begin(), c.cells.end());
-  append_free_tets(m, free_tet, L.cells);
+  cells.resize(chosen_count);
+  for (const Closing& c : L.closings) cells.insert(cells.end(), c.cells.begin(), c.cells.end());
+  append_free_tets(m, free_tet, cells);
+  L.cells = std::move(cells);
 }
 
 // The closings that closed a quad of a cell given back are undone (their tets free again): the quads they closed
@@ -259,8 +261,9 @@ MixedMesh conform(const Adjacency& adj, const std::vector<Candidate>& cand, std:
   const bool conforming = options.conformity == Conformity::conforming;
   Layout L;
   L.points = m.points;
+  const TetsByFace by_face = tets_by_face(m);
   for (;;) {
-    lay_out(adj, cand, chosen, boundary, conforming, options.closing_quality, L);
+    lay_out(adj, by_face, cand, chosen, boundary, conforming, options.closing_quality, L);
     if (!conforming || L.drop.empty()) break;
     for (int i : L.drop) chosen[i] = 0;
     stats.dropped_for_conformity += L.drop.size();
