@@ -12,22 +12,21 @@
 
 namespace hexdom::recombination {
 
-TetsByFace tets_by_face(const TetMesh& m) {
-  TetsByFace by_face;
-  by_face.reserve(2 * m.tets.size());
+Closer::Closer(const TetMesh& m, std::vector<char>& free_tet, std::vector<Point>& points, double closing_quality)
+    : m_(m), free_(free_tet), points_(points), closing_quality_(closing_quality) {
+  // Sized for the free tets (a tet's four faces, most shared by two), not the whole mesh: at a million cells the
+  // chosen cells hold most tets.
+  by_face_.reserve(2 * static_cast<std::size_t>(std::count(free_tet.begin(), free_tet.end(), 1)));
   for (int t = 0; t < static_cast<int>(m.tets.size()); ++t)
-    for (int k = 0; k < 4; ++k) {
-      const Tet& x = m.tets[t];
-      auto slot = by_face.try_emplace(key3(x[(k + 1) % 4], x[(k + 2) % 4], x[(k + 3) % 4]), std::array<int, 2>{-1, -1});
-      auto& s = slot.first->second;
-      (s[0] < 0 ? s[0] : s[1]) = t;
-    }
-  return by_face;
+    if (free_[t])
+      for (int k = 0; k < 4; ++k) {
+        const Tet& x = m.tets[t];
+        auto slot =
+            by_face_.try_emplace(key3(x[(k + 1) % 4], x[(k + 2) % 4], x[(k + 3) % 4]), std::array<int, 2>{-1, -1});
+        auto& s = slot.first->second;
+        (s[0] < 0 ? s[0] : s[1]) = t;
+      }
 }
-
-Closer::Closer(const TetMesh& m, const TetsByFace& by_face, std::vector<char>& free_tet, std::vector<Point>& points,
-               double closing_quality)
-    : m_(m), free_(free_tet), points_(points), closing_quality_(closing_quality), by_face_(by_face) {}
 
 void Closer::set_open_quads(const std::vector<OpenQuad>& open) {
   for (const OpenQuad& q : open)

@@ -42,15 +42,10 @@ struct Cavity {
   std::map<Key3, const OpenQuad*> quad_of;
 };
 
-// The tets on each face of a tet mesh (-1 where there is one): built once, for every round of closings.
-using TetsByFace = FaceMap<std::array<int, 2>>;
-TetsByFace tets_by_face(const TetMesh& m);
-
 class Closer {
  public:
   // Over the tets of `m` still free (`free_tet`, updated as tets are used); new points go to `points`.
-  Closer(const TetMesh& m, const TetsByFace& by_face, std::vector<char>& free_tet, std::vector<Point>& points,
-         double closing_quality);
+  Closer(const TetMesh& m, std::vector<char>& free_tet, std::vector<Point>& points, double closing_quality);
 
   // The open quads of the layout: a cavity that reaches one of them must close it too.
   void set_open_quads(const std::vector<OpenQuad>& open);
@@ -167,7 +162,7 @@ class Closer {
   std::vector<char>& free_;
   std::vector<Point>& points_;
   double closing_quality_;
-  const TetsByFace& by_face_;
+  FaceMap<std::array<int, 2>> by_face_ = {};
   std::map<Key3, const OpenQuad*> any_quad_ = {};
   std::set<const OpenQuad*> closed_ = {};
   std::set<int> behind_open_quad_ = {};

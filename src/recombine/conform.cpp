@@ -178,9 +178,8 @@ void append_free_tets(const TetMesh& m, const std::vector<char>& free_tet, std::
 
 // One round: the chosen cells, the closings kept from earlier rounds (L.closings), the other tets free; the quads
 // still open closed, the new closings added to L.closings, the cells that could not be closed in L.drop.
-void lay_out(const Adjacency& adj, const TetsByFace& by_face, const std::vector<Candidate>& cand,
-             const std::vector<char>& chosen, const FaceMap<int>& boundary, bool close, double closing_quality,
-             Layout& L) {
+void lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const std::vector<char>& chosen,
+             const FaceMap<int>& boundary, bool close, double closing_quality, Layout& L) {
   const TetMesh& m = adj.mesh();
   std::vector<char> free_tet, sliver;
   L.slivers = take_chosen_tets(cand, chosen, m.tets.size(), free_tet, sliver);
@@ -201,7 +200,9 @@ void lay_out(const Adjacency& adj, const TetsByFace& by_face, const std::vector<
   const std::size_t chosen_count = cells.size();
   for (const Closing& c : L.closings) cells.insert(cells.end(), c.cells.begin(), c.cells.end());
 
-  Closer closer(m, by_face, free_tet, L.points, closing_quality);
+  // Its map of the free tets' faces is built for each round: over every tet it would hold the whole mesh's faces
+  // (at a million cells 0.5 GB more at the peak), where the free tets are a few.
+  Closer closer(m, free_tet, L.points, closing_quality);
   const std::vector<OpenQuad> open = open_quads(cells, chosen_count, source, boundary, closer);
   L.hanging = open.size();
   L.drop.clear();
@@ -261,9 +262,8 @@ MixedMesh conform(const Adjacency& adj, const std::vector<Candidate>& cand, std:
   const bool conforming = options.conformity == Conformity::conforming;
   Layout L;
   L.points = m.points;
-  const TetsByFace by_face = tets_by_face(m);
   for (;;) {
-    lay_out(adj, by_face, cand, chosen, boundary, conforming, options.closing_quality, L);
+    lay_out(adj, cand, chosen, boundary, conforming, options.closing_quality, L);
     if (!conforming || L.drop.empty()) break;
     for (int i : L.drop) chosen[i] = 0;
     stats.dropped_for_conformity += L.drop.size();
