@@ -101,7 +101,9 @@ std::unique_ptr<SizeField> size_field_of(const Surface& surface, const FeatureGr
   SurfaceMeasures m;
   m.thickness = InsideTest(surface).wall_thickness();
   const bool automatic = o.sizing.curvature_angle > 0 || o.sizing.cells_across > 0;
-  if (automatic) m.points = surface.points, m.curvature = vertex_curvature(surface, features);
+  if (automatic) m.points = surface.points;
+  // The curvature source on the model's own surfaces where there is one (the triangulation's chords otherwise).
+  if (o.sizing.curvature_angle > 0) m.curvature = model_curvature(surface, features);
   if (o.sizing.cells_across > 0) m.narrow = narrow_face_widths(surface, features, o.sizing.gradation);
   // A global size beyond the part's extent is the extent; one that would make more cells than asked for is refused
   // before the work starts.

@@ -28,10 +28,12 @@
 #include "core/faces.hpp"
 #include "fixtures.hpp"
 #include "hexdom/error.hpp"
+#include "hexdom/features.hpp"
 #include "hexdom/io.hpp"
 #include "hexdom/pipeline.hpp"
 #include "hexdom/quality.hpp"
 #include "hexdom/regions.hpp"
+#include "hexdom/size_field.hpp"
 #include "invariants.hpp"
 #include "lattice.hpp"
 
@@ -160,6 +162,29 @@ TEST(Cad, BadCadFilesAreRefusedInOneLine) {
   const Surface box = read_surface((d / "box.brep").string());
   EXPECT_EQ(box.exact->info().format, "BREP");
   EXPECT_EQ(box.exact->info().faces, 6u);
+}
+
+// The curvature source measures the model's own surfaces: a sphere 1 / R at every vertex, a box 0; the
+// triangulation's estimate of the sphere is off by its chords.
+TEST(Cad, CurvatureComesFromTheModel) {
+  const fs::path d = temp_dir();
+  const double radius = 2;
+  BRepTools::Write(BRepPrimAPI_MakeSphere(radius).Shape(), (d / "sphere.brep").c_str());
+  BRepTools::Write(BRepPrimAPI_MakeBox(2, 1, 1).Shape(), (d / "box.brep").c_str());
+  const Surface sphere = read_surface((d / "sphere.brep").string()), box = read_surface((d / "box.brep").string());
+  const FeatureGraph f = detect_features(sphere);
+  const std::vector<double> model = model_curvature(sphere, f), chords = vertex_curvature(sphere, f);
+  std::size_t measured = 0;
+  double chord_error = 0;
+  for (std::size_t v = 0; v < sphere.points.size(); ++v) {
+    if (std::fabs(sphere.points[v][2]) > radius - 1e-6) continue;  // the poles, where (u, v) is singular
+    EXPECT_NEAR(model[v], 1 / radius, 1e-6) << v;
+    chord_error = std::max(chord_error, std::fabs(chords[v] - 1 / radius));
+    ++measured;
+  }
+  EXPECT_GT(measured, 20u);
+  EXPECT_GT(chord_error, 1e-3);  // what the model's measure is for
+  for (double k : model_curvature(box, detect_features(box))) EXPECT_EQ(k, 0.0);
 }
 
 // Solids written apart, fused (OpenCASCADE's general fuse) into solids that share faces, as a STEP file.

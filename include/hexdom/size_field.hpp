@@ -53,13 +53,17 @@ double size_for_min_cubes(const SizeOptions& o, double h, double cubes_at_h);
 double global_size(double size, double fraction, const BoundingBox& box);
 
 // What the automatic sources measure on the input surface, per vertex: the largest curvature (1 / radius, 0 where
-// flat; vertex_curvature) and the wall thickness along the inward normal (InsideTest::wall_thickness).
+// flat; model_curvature, measured for the curvature source only) and the wall thickness along the inward normal
+// (InsideTest::wall_thickness).
 struct SurfaceMeasures {
   std::vector<Point> points;
   std::vector<double> curvature, thickness;
   std::vector<double> narrow;  // narrow_face_widths: used with the thickness source
 };
 std::vector<double> vertex_curvature(const Surface& surface, const FeatureGraph& features);
+// On a CAD model (Surface::exact), the model's own curvature at each vertex: the largest over the faces of its
+// triangles; vertex_curvature otherwise, and where the model cannot measure it.
+std::vector<double> model_curvature(const Surface& surface, const FeatureGraph& features);
 // Per vertex, how narrow its smooth patch is: on a feature curve, the distance to the nearest vertex of another curve
 // of the same patch that shares no corner with it; spread over the surface with `gradation`; infinite elsewhere.
 std::vector<double> narrow_face_widths(const Surface& surface, const FeatureGraph& features, double gradation);

@@ -29,6 +29,9 @@ class ExactGeometry {
   // The point nearest p that lies on every listed patch: on that face (one), on an edge the faces share (two, or
   // more where solids meet along it), else on a vertex they share; p itself when they share nothing.
   virtual Point project(const Point& p, const std::vector<int>& patches) const = 0;
+  // The larger principal curvature (1 / radius, its absolute value) of face `patch` at its point nearest p: 0 where
+  // the face is flat, -1 where it cannot be measured (no such face, a singular point).
+  virtual double curvature(const Point& p, int patch) const = 0;
   virtual const CadInfo& info() const = 0;
 };
 

@@ -3,6 +3,7 @@
 #include <BRepBndLib.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
+#include <GeomLProp_SLProps.hxx>
 #include <Geom_Curve.hxx>
 #include <ShapeAnalysis_Curve.hxx>
 #include <ShapeAnalysis_Surface.hxx>
@@ -48,6 +49,7 @@ class CadGeometry final : public ExactGeometry {
     precision_ = 1e-9 * std::sqrt(box.SquareExtent());
     const int nf = m_.faces.Extent(), ne = m_.edges.Extent();
     surface_.resize(nf + 1), face_edges_.resize(nf + 1), face_vertices_.resize(nf + 1);
+    last_uv_.resize(nf + 1), known_uv_.assign(nf + 1, 0);
     for (int f = 1; f <= nf; ++f) {
       const TopoDS_Face& face = TopoDS::Face(m_.faces(f));
       surface_[f] = new ShapeAnalysis_Surface(BRep_Tool::Surface(face));
@@ -87,6 +89,25 @@ class CadGeometry final : public ExactGeometry {
     }
   }
 
+  double curvature(const Point& p, int patch) const override {
+    if (patch < 1 || patch >= static_cast<int>(surface_.size())) return -1;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    try {
+      // The points come face by face, each near the last: Newton from the last one's (u, v), the full search
+      // (a grid over the face, most of the time on a B-spline) only where that lands further than 1e-6 of the part.
+      const gp_Pnt at = to_occ(p);
+      gp_Pnt2d& uv = last_uv_[patch];
+      uv = known_uv_[patch] ? surface_[patch]->NextValueOfUV(uv, at, precision_, 1e3 * precision_)
+                            : surface_[patch]->ValueOfUV(at, precision_);
+      known_uv_[patch] = 1;
+      GeomLProp_SLProps props(surface_[patch]->Surface(), uv.X(), uv.Y(), 2, precision_);
+      if (!props.IsCurvatureDefined()) return -1;
+      return std::max(std::fabs(props.MaxCurvature()), std::fabs(props.MinCurvature()));
+    } catch (const Standard_Failure&) {
+      return -1;
+    }
+  }
+
   const CadInfo& info() const override { return m_.info; }
 
  private:
@@ -120,6 +141,8 @@ class CadGeometry final : public ExactGeometry {
   std::vector<std::vector<int>> face_edges_, face_vertices_;
   std::vector<Handle(Geom_Curve)> curve_;  // per edge, from 1 (none for a degenerate edge)
   std::vector<std::array<double, 2>> range_;
+  mutable std::vector<gp_Pnt2d> last_uv_;  // per face, the last point's (u, v) a curvature was asked at
+  mutable std::vector<char> known_uv_;
   mutable std::mutex mutex_;
 };
 

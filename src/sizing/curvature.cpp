@@ -27,4 +27,24 @@ std::vector<double> vertex_curvature(const Surface& s, const FeatureGraph& f) {
   return curvature;
 }
 
+std::vector<double> model_curvature(const Surface& s, const FeatureGraph& f) {
+  if (!s.exact || s.patch.size() != s.triangles.size()) return vertex_curvature(s, f);
+  std::vector<std::vector<int>> faces_at(s.points.size());
+  for (std::size_t t = 0; t < s.triangles.size(); ++t)
+    for (int v : s.triangles[t]) faces_at[v].push_back(s.patch[t]);
+  const std::vector<double> triangulated = vertex_curvature(s, f);
+  std::vector<double> curvature(s.points.size(), 0.0);
+  for (std::size_t v = 0; v < s.points.size(); ++v) {
+    std::vector<int>& faces = faces_at[v];
+    std::sort(faces.begin(), faces.end());
+    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+    for (int face : faces) {
+      const double k = s.exact->curvature(s.points[v], face);
+      // Where the model cannot say (a cone's apex, a degenerate pole), the triangulation's measure.
+      curvature[v] = std::max(curvature[v], k >= 0 ? k : triangulated[v]);
+    }
+  }
+  return curvature;
+}
+
 }  // namespace hexdom
