@@ -555,6 +555,28 @@ TEST(Recombine, GmshDelaunayTetsOfThePaperCase) {
   }
 }
 
+// The hexes the conformity gave back left out of a second selection: on Gmsh's Delaunay tets of the paper's case more
+// hexes are kept, conforming, with no more cells below 0.1.
+TEST(Recombine, ASelectionWithoutTheHexesGivenBackKeepsMore) {
+  const MixedMesh file = read_mesh(fixtures::data("gmsh/cube_hemisphere_rtree_tets.msh"));
+  const TetMesh tets = tet_mesh_of(file, "cube_hemisphere_rtree_tets.msh");
+  std::size_t hexes[2], poor[2];
+  double volume[2];
+  for (int again : {0, 1}) {
+    RecombineOptions o;
+    o.reselections = again;
+    const MixedMesh out = recombine(tets, o);
+    const MeshStats ms = lattice::expect_valid_recombination(out, tets);
+    hexes[again] = ms.by_type[3].count, volume[again] = ms.hex_ratio_volume, poor[again] = 0;
+    for (const Cell& c : out.cells) poor[again] += scaled_jacobian(out, c) < 0.1;
+    std::printf("Gmsh's Delaunay tets, %d selection(s) again: %zu hexes, %.1f %% of the volume, %zu below 0.1\n", again,
+                hexes[again], 100 * volume[again], poor[again]);
+  }
+  EXPECT_GE(hexes[1], hexes[0] + 10);  // 1,316 -> 1,332
+  EXPECT_GT(volume[1], volume[0]);
+  EXPECT_LE(poor[1], poor[0]);
+}
+
 TEST(Recombine, BadInputIsRefused) {
   TetMesh t = lattice::six_tet_cubes(1);
   std::swap(t.tets[0][0], t.tets[0][1]);

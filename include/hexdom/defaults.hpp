@@ -67,6 +67,10 @@ inline constexpr double min_quality = 0.3;
 inline constexpr double max_warp_degrees = 45.0;
 inline constexpr int local_search_passes = 1;
 inline constexpr int iterated_search_rounds = 4;
+// Selections again with the hexahedra the conformity gave back left out (their quads could not be closed): one more
+// keeps more hexahedra and fewer poor cells on the paper's case, but turns a real part's choice between its two
+// meshes on a worst cell a thousandth poorer (docs/benchmarks.md, "A selection without the hexes given back").
+inline constexpr int reselections = 0;
 inline constexpr double closing_quality = 0.1;
 
 // Optimization after the recombination: sweeps over the vertices near poor cells.

@@ -30,6 +30,9 @@ struct RecombineOptions {
   double closing_quality = defaults::closing_quality;
   // Rounds of iterated local search after the swaps, per hex candidate; 0: none.
   int iterated_search_rounds = defaults::iterated_search_rounds;
+  // Selections again, each without the hexes the conformity gave back before (their quads could not be closed); the
+  // last one's mesh is the result. 0: none.
+  int reselections = defaults::reselections;
   StageProgress progress;  // at the end of each phase (candidates, conflicts, selection, conformity)
 };
 

@@ -133,6 +133,10 @@ void add_recombine_options(CLI::App* sub, hexdom::RecombineOptions& o) {
                   "Rounds of iterated local search after the swaps, per hex candidate (default " +
                       shown(hexdom::defaults::iterated_search_rounds) + "; 0: none)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--reselect", o.reselections,
+                  "Selections again without the hexahedra the conformity gave back (default " +
+                      shown(hexdom::defaults::reselections) + "; 0: none)")
+      ->check(CLI::Range(0, 8));
 }
 
 // The optimization after the recombination, on `mesh`, `recombine` and `compare`.

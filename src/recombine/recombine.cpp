@@ -168,6 +168,36 @@ std::vector<Candidate> with_prisms(const Adjacency& adj, const CandidateOptions&
   return kept;
 }
 
+// The hexes chosen among the candidates not `forbidden` (greedy, swaps, iterated search), then the prisms among the
+// tets they leave; `picked` gets the candidate index of each chosen hex (the first cells returned, in order). The
+// chosen hexes are moved out of `cand`; the selection's and the prisms' times are added to `stats`.
+std::vector<Candidate> select_cells(const Adjacency& adj, const CandidateOptions& co, const Conflicts& conflicts,
+                                    const std::vector<double>& weight, const std::vector<char>& forbidden,
+                                    std::vector<Candidate>& cand, const RecombineOptions& options,
+                                    RecombineStats& stats, std::vector<std::size_t>& picked) {
+  auto clock = std::chrono::steady_clock::now();
+  std::vector<char> chosen = greedy_select(conflicts, weight, forbidden, &stats.conflicting_candidates);
+  stats.greedy_hexes = static_cast<std::size_t>(std::count(chosen.begin(), chosen.end(), 1));
+  // Swaps are judged by count: two hexes for one is a gain whatever their weights.
+  const std::vector<double> ones(cand.size(), 1.0);
+  std::vector<int> tight;  // the swaps' counts of chosen conflicts, where the iterated search starts
+  stats.hexes_from_local_search =
+      improve_by_swaps(conflicts, ones, chosen, forbidden, options.local_search_passes, &tight);
+  const std::size_t rounds = cand.size() * static_cast<std::size_t>(std::max(0, options.iterated_search_rounds));
+  stats.hexes_from_iterated_search =
+      improve_by_iterated_search(conflicts, weight, chosen, forbidden, rounds, 1, std::move(tight));
+  restore_tets(adj, co, cand, chosen);
+  stats.seconds_selection += seconds_since(clock);
+  report(options.progress, 0.5);
+  picked.clear();
+  for (std::size_t i = 0; i < cand.size(); ++i)
+    if (chosen[i]) picked.push_back(i);
+  std::vector<Candidate> cells = with_prisms(adj, co, cand, chosen, options, stats);
+  stats.seconds_candidates += seconds_since(clock);
+  report(options.progress, 0.7);
+  return cells;
+}
+
 }  // namespace
 
 MixedMesh recombine(const TetMesh& tets, const RecombineOptions& options, RecombineStats* stats_out) {
@@ -190,26 +220,30 @@ MixedMesh recombine(const TetMesh& tets, const RecombineOptions& options, Recomb
   report(options.progress, 0.4);
   std::vector<double> weight(cand.size());
   for (std::size_t i = 0; i < cand.size(); ++i) weight[i] = weight_of(cand[i], options.weight);
-  const std::vector<char> none(cand.size(), 0);
-  std::vector<char> chosen = greedy_select(conflicts, weight, none, &stats.conflicting_candidates);
-  stats.greedy_hexes = static_cast<std::size_t>(std::count(chosen.begin(), chosen.end(), 1));
-  // Swaps are judged by count: two hexes for one is a gain whatever their weights.
-  const std::vector<double> ones(cand.size(), 1.0);
-  std::vector<int> tight;  // the swaps' counts of chosen conflicts, where the iterated search starts
-  stats.hexes_from_local_search = improve_by_swaps(conflicts, ones, chosen, none, options.local_search_passes, &tight);
-  const std::size_t rounds = cand.size() * static_cast<std::size_t>(std::max(0, options.iterated_search_rounds));
-  stats.hexes_from_iterated_search =
-      improve_by_iterated_search(conflicts, weight, chosen, none, rounds, 1, std::move(tight));
-  restore_tets(adj, co, cand, chosen);
-  stats.seconds_selection = seconds_since(clock);
-  report(options.progress, 0.5);
-
-  std::vector<Candidate> cells = with_prisms(adj, co, cand, chosen, options, stats);
-  stats.seconds_candidates += seconds_since(clock);
-  report(options.progress, 0.7);
-  chosen.assign(cells.size(), 1);
-  MixedMesh out = conform(adj, cells, chosen, options, stats);
-  stats.seconds_conformity = seconds_since(clock);
+  // The hexes the conformity gave back are left out of the next selection: their quads could not be closed, and the
+  // selection finds others around them that can be (docs/benchmarks.md, "A selection without the hexes given back").
+  std::vector<char> given_back(cand.size(), 0);
+  const RecombineStats before_selection = stats;
+  MixedMesh out;
+  for (int selection = 0;; ++selection) {
+    std::vector<std::size_t> picked;
+    std::vector<Candidate> cells = select_cells(adj, co, conflicts, weight, given_back, cand, options, stats, picked);
+    std::vector<char> kept(cells.size(), 1);
+    clock = std::chrono::steady_clock::now();
+    out = conform(adj, cells, kept, options, stats);
+    stats.seconds_conformity += seconds_since(clock);
+    std::size_t newly = 0;
+    for (std::size_t j = 0; j < picked.size(); ++j) {
+      if (!kept[j] && !given_back[picked[j]]) given_back[picked[j]] = 1, ++newly;
+      cand[picked[j]] = std::move(cells[j]);  // the chosen hexes back among the candidates
+    }
+    if (selection == options.reselections || newly == 0) break;
+    // The next selection's figures replace this one's; the times add up.
+    const RecombineStats times = stats;
+    stats = before_selection;
+    stats.seconds_selection = times.seconds_selection, stats.seconds_candidates = times.seconds_candidates;
+    stats.seconds_conformity = times.seconds_conformity;
+  }
   if (stats_out) *stats_out = stats;
   return out;
 }

@@ -121,6 +121,7 @@ ordered_json recombine_options_json(const RecombineOptions& r, const OptimizeOpt
           {"conformity", r.conformity == Conformity::conforming ? "conforming" : "none"},
           {"local_search_passes", r.local_search_passes},
           {"iterated_search_rounds", r.iterated_search_rounds},
+          {"reselections", r.reselections},
           {"closing_quality", r.closing_quality},
           {"optimize_sweeps", o.sweeps}};
 }
