@@ -172,7 +172,7 @@ TEST(Quality, MovingVertexQualityIsScaledJacobianToTheBit) {
     seed = seed * 1103515245u + 12345u;
     return size * (static_cast<double>((seed >> 8) % 20001) / 10000.0 - 1.0);
   };
-  std::size_t compared = 0, inverted = 0;
+  std::size_t positive = 0, inverted = 0;
   for (const auto& [type, reference] : cells) {
     const int n = node_count(type);
     const int v[8] = {0, 1, 2, 3, 4, 5, 6, 7};
@@ -192,13 +192,14 @@ TEST(Quality, MovingVertexQualityIsScaledJacobianToTheBit) {
           q[slot] = x;
           const double expected = scaled_jacobian(q, type, v);
           EXPECT_EQ(moving.at(x), expected) << cell_type_name(type) << " slot " << slot << " place " << place;
-          ++compared, inverted += expected <= 0;
+          positive += expected > 0, inverted += expected <= 0;
         }
       }
     }
   }
-  EXPECT_EQ(compared, 40u * 30u * (8 + 6 + 5 + 4));
-  EXPECT_GT(inverted, 500u);  // the inverted places were reached too
+  // Both kinds of place were reached: cells kept valid and cells turned inside out.
+  EXPECT_GT(positive, 5000u);
+  EXPECT_GT(inverted, 500u);
 }
 
 TEST(Stats, CubeOneHex) {

@@ -104,6 +104,8 @@ bool Closer::try_remesh(std::vector<const OpenQuad*>& quads, Cavity& cav, std::v
     if (quads.size() > max_star_quads) return false;
   }
   const double floor = closing_floor(cavity);
+  CheckOptions refusal_only;  // most cavities are refused (on Gmsh's tets of the paper's case, 870 of 905)
+  refusal_only.refusal_only = true;
   for (double height : {0.3, 0.15}) {
     Surface cavity_surface;
     std::map<int, int> local;
@@ -152,8 +154,6 @@ bool Closer::try_remesh(std::vector<const OpenQuad*>& quads, Cavity& cav, std::v
     }
     for (char done : quad_done) ok = ok && done;
     SurfaceReport report;
-    CheckOptions refusal_only;  // most cavities are refused (on Gmsh's tets of the paper's case, 870 of 905)
-    refusal_only.refusal_only = true;
     if (ok) report = check_surface(cavity_surface, refusal_only);
     if (ok && report.valid() && report.flipped_triangles == 0) {
       try {

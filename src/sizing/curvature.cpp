@@ -32,16 +32,20 @@ std::vector<double> model_curvature(const Surface& s, const FeatureGraph& f) {
   std::vector<std::vector<int>> faces_at(s.points.size());
   for (std::size_t t = 0; t < s.triangles.size(); ++t)
     for (int v : s.triangles[t]) faces_at[v].push_back(s.patch[t]);
-  const std::vector<double> triangulated = vertex_curvature(s, f);
+  std::vector<double> triangulated;  // measured only if the model cannot say somewhere
   std::vector<double> curvature(s.points.size(), 0.0);
   for (std::size_t v = 0; v < s.points.size(); ++v) {
     std::vector<int>& faces = faces_at[v];
     std::sort(faces.begin(), faces.end());
     faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
     for (int face : faces) {
-      const double k = s.exact->curvature(s.points[v], face);
+      double k = s.exact->curvature(s.points[v], face);
       // Where the model cannot say (a cone's apex, a degenerate pole), the triangulation's measure.
-      curvature[v] = std::max(curvature[v], k >= 0 ? k : triangulated[v]);
+      if (k < 0) {
+        if (triangulated.empty()) triangulated = vertex_curvature(s, f);
+        k = triangulated[v];
+      }
+      curvature[v] = std::max(curvature[v], k);
     }
   }
   return curvature;
