@@ -105,6 +105,8 @@ add_library(hexdom_core
   src/resample/onto_geometry.cpp
   src/resample/patch_triangulation.cpp
   src/resample/resample_measures.cpp
+  src/resample/open_caps.cpp
+  src/resample/collapse_needles.cpp
   src/field/frame.cpp
   src/field/frame_field.cpp
   src/field/frame_smoothing.cpp

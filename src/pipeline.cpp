@@ -450,6 +450,9 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
     if (b.resampled || b.remeshed) {
       if (b.kept_patches) say(std::string("boundary ") + boundary_outcome_name(r.boundary) + ": " + b.why_not);
       if (b.min_step < 0.99) say(spacing_note(b));
+      if (b.caps_opened + b.needles_collapsed > 0)
+        say("boundary slivers: " + std::to_string(b.needles_collapsed) + " needles collapsed, " +
+            std::to_string(b.caps_opened) + " caps flipped open");
       if (!solids)
         if (std::unique_ptr<SizeField> finer =
                 at_boundary_size(surface, features, b.surface, ro, options, r, name, say))

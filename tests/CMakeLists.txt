@@ -11,6 +11,7 @@ add_executable(hexdom_tests
   test_insertion.cpp
   test_pipeline.cpp
   test_resample.cpp
+  test_surface_slivers.cpp
   test_sizing.cpp
   test_picture.cpp
   test_report.cpp

@@ -94,23 +94,24 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
   EXPECT_GT(s.by_type[static_cast<int>(CellType::hex)].count, 0u);
   lattice::expect_cells_within_limits(r.mesh);
   // Floors by volume: parts whose boundary resamples, wholly or partly (measured fandisk 76.3, t20 78.4, joint
-  // 71.6 %), parts meshed at the cube floor's size (pinion 64.3, hinge 53.5, anchor 49.6 %), and parts meshed at the
-  // size their boundary was remeshed at (the scans 81.9, 84.6, 81.6 %; knot1 72.8, M3x10 68.6, couplingdown 59.9,
-  // linkrods 54.8, turbine 53.6, frame 40.2 %: docs/benchmarks.md).
+  // 71.6 %), parts meshed at the cube floor's size (pinion 64.3, hinge 53.5, lever 52.5, anchor 49.6 %), and parts
+  // meshed at the size their boundary was remeshed at (the scans 81.9, 84.6, 87.6 %; knot1 72.8, M3x10 68.7,
+  // couplingdown 59.0, linkrods 54.8, turbine 53.5, frame 40.5 %: docs/benchmarks.md).
   const std::map<std::string, double> floor{
       {"fandisk.off", 0.70},      {"t20_data_gmsh.msh", 0.65},    {"joint.off", 0.65},
       {"armadillo.off", 0.75},    {"refined_elephant.off", 0.75}, {"femur.off", 0.75},
       {"knot1.off", 0.65},        {"M3x10_screw.stl", 0.6},       {"couplingdown.off", 0.5},
       {"linkrods_gmsh.msh", 0.5}, {"turbine.off", 0.5},           {"pinion.off", 0.6},
-      {"hinge.stl", 0.5},         {"anchor.off", 0.45},           {"frame_gmsh.msh", 0.35}};
+      {"hinge.stl", 0.5},         {"anchor.off", 0.45},           {"frame_gmsh.msh", 0.35},
+      {"lever.stl", 0.45}};
   if (const auto it = floor.find(GetParam()); it != floor.end()) EXPECT_GE(s.hex_ratio_volume, it->second);
   std::size_t poor = 0;
   for (const Cell& c : r.mesh.cells) poor += scaled_jacobian(r.mesh, c) < 0.1;
   const double poor_share = static_cast<double>(poor) / static_cast<double>(s.cells);
   // The share of cells below a scaled Jacobian of 0.1, at most (measured: docs/benchmarks.md, "Every real part at its
-  // default size"). Seventeen parts have none or almost none: the cells closing the quad faces stay above 0.1
-  // where the tets they replace were, and the walls thinner than h get a cell across (--cells-across 1); lever
-  // keeps slivers along its thinnest walls.
+  // default size"). Every part has none or almost none: the cells closing the quad faces stay above 0.1 where the
+  // tets they replace were, the walls thinner than h get a cell across (--cells-across 1), and the boundary's caps
+  // and needles are opened before the volume is meshed (lever's strip between two near-parallel curves).
   const std::map<std::string, double> ceiling{{"fandisk.off", 0.001},       {"joint.off", 0.001},
                                               {"anchor.off", 0.001},        {"pinion.off", 0.001},
                                               {"t20_data_gmsh.msh", 0.001}, {"linkrods_gmsh.msh", 0.001},
@@ -119,16 +120,18 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
                                               {"turbine.off", 0.001},       {"M3x10_screw.stl", 0.001},
                                               {"hinge.stl", 0.005},         {"couplingdown.off", 0.002},
                                               {"TR12J_OCC.stl", 0.001},     {"frame_gmsh.msh", 0.003},
-                                              {"cheese.off", 0.001},        {"lever.stl", 0.025}};
+                                              {"cheese.off", 0.001},        {"lever.stl", 0.001}};
   EXPECT_LE(poor_share, ceiling.at(GetParam()));
   // The issue's floor (no cell under 0.02) on the parts that meet it, past it where they do by a margin: none under
   // 0.04 (measured worst 0.070 to 0.150); M3x10 (its remeshed thread), couplingdown (a cell across its thin walls),
-  // TR12J (remeshed at h/4) and frame (walls 0.02 h thick) none under 0.02 (0.056, 0.053, 0.027, 0.030).
+  // TR12J (remeshed at h/4), frame (walls 0.02 h thick), femur (its scan remeshed at h/8) and lever (the strip
+  // between its near-parallel curves) none under 0.02 (0.058, 0.052, 0.027, 0.040, 0.026, 0.025).
   const std::map<std::string, double> worst_floor{
       {"anchor.off", 0.04},        {"armadillo.off", 0.04}, {"fandisk.off", 0.04},       {"joint.off", 0.04},
       {"knot1.off", 0.04},         {"pinion.off", 0.04},    {"linkrods_gmsh.msh", 0.04}, {"refined_elephant.off", 0.04},
       {"t20_data_gmsh.msh", 0.04}, {"turbine.off", 0.04},   {"M3x10_screw.stl", 0.02},   {"couplingdown.off", 0.02},
-      {"hinge.stl", 0.04},         {"TR12J_OCC.stl", 0.02}, {"frame_gmsh.msh", 0.02}};
+      {"hinge.stl", 0.04},         {"TR12J_OCC.stl", 0.02}, {"frame_gmsh.msh", 0.02},    {"femur.off", 0.02},
+      {"lever.stl", 0.02}};
   if (const auto it = worst_floor.find(GetParam()); it != worst_floor.end()) {
     std::size_t under = 0;
     for (const Cell& c : r.mesh.cells) under += scaled_jacobian(r.mesh, c) < it->second;

@@ -51,6 +51,8 @@ struct ResampledBoundary {
   std::vector<int> order;          // per vertex: insertion order (curve points first, -1 for them)
   std::size_t curve_points = 0, patch_points = 0;
   std::size_t seams = 0;  // cuts that opened curved patches with several border loops into disks (patch_cuts.hpp)
+  // Slivers of the resampled surface (resample/open_caps.hpp): caps flipped open, needles' short edges collapsed.
+  std::size_t caps_opened = 0, needles_collapsed = 0;
 };
 
 // The fraction of triangles that pair into quads whose corner angles are all within 45-135 degrees (two triangles

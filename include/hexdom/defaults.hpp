@@ -73,8 +73,10 @@ inline constexpr int iterated_search_rounds = 4;
 inline constexpr int reselections = 0;
 inline constexpr double closing_quality = 0.1;
 
-// Optimization after the recombination: sweeps over the vertices near poor cells.
+// Optimization after the recombination: sweeps over the vertices near poor cells, in each of at most two rounds of
+// flips, sweeps and collapses (the second while a cell is under 0.1).
 inline constexpr int optimize_sweeps = 3;
+inline constexpr int optimize_rounds = 2;
 
 // Pictures.
 inline constexpr int picture_width = 1200, picture_height = 900;

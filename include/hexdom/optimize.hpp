@@ -28,7 +28,7 @@ struct OptimizeOptions {
   double below = 0.3;                                    // a vertex moves only when a cell around it is worse than this
   double max_warp_degrees = defaults::max_warp_degrees;  // as RecombineOptions::max_warp_degrees
   double min_quality = defaults::min_quality;  // as RecombineOptions::min_quality: hexahedra and prisms stay above it
-  double volume_tolerance = 0.05;  // no hexahedron or prism changes its volume by more than this share of it
+  double volume_tolerance = 0.05;  // no hexahedron or prism changes its volume by more than this share of it a round
   // The global size h, when known: a sliding vertex takes no input vertex further from the boundary than it was, or
   // than a tenth of the local edge length and of h (0: of the local edge length only).
   double size = 0;
@@ -108,8 +108,9 @@ std::size_t merge_split_pyramids(MixedMesh& mesh, const std::vector<PyramidSplit
 // old-to-new map (-1 for a removed point).
 std::vector<int> drop_unused_points(MixedMesh& mesh);
 
-// The optimization of `hexdom mesh` and `hexdom recombine`: flips, vertex moves, flips again (a move opens flips and a
-// flip frees vertices). `options.sweeps` 0: nothing.
+// The optimization of `hexdom mesh` and `hexdom recombine`: the slivers flat on the boundary peeled (with `onto`),
+// then rounds of flips, vertex moves, flips again (a move opens flips and a flip frees vertices) and collapses of what
+// is under 0.02, a second round (defaults::optimize_rounds) while a cell is under 0.1. `options.sweeps` 0: nothing.
 OptimizeStats optimize_mesh(MixedMesh& mesh, const OptimizeOptions& options = {}, const Surface* onto = nullptr);
 
 struct SnapStats {

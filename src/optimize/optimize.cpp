@@ -470,30 +470,60 @@ namespace {
 // Slivers on the boundary peeled: under the quality a solver's check flags.
 constexpr double peel_below = 0.1;
 
-// The rounds asked for, timed, with the mesh's worst cell before and after; `flips`: the flip rounds around the moves.
+// Composes the old-to-new point map `next` after `map` (empty: none yet), and carries the per-point flags with it.
+void follow_points(const std::vector<int>& next, std::vector<int>& map, std::vector<char>& seen,
+                   std::vector<char>& moved) {
+  if (map.empty()) {
+    map = next;
+  } else {
+    for (int& x : map)
+      if (x >= 0) x = next[x];
+  }
+  std::vector<char> s(next.size(), 0), m(next.size(), 0);
+  for (std::size_t v = 0; v < next.size(); ++v)
+    if (next[v] >= 0) s[next[v]] = seen[v], m[next[v]] = moved[v];
+  s.resize(static_cast<std::size_t>(*std::max_element(next.begin(), next.end()) + 1));
+  m.resize(s.size());
+  seen = std::move(s), moved = std::move(m);
+}
+
+// One round of optimize_mesh: the flips, the vertex sweeps and the flips again, then what is still under the floor
+// collapsed (the boundary only where the input surface is there to keep).
+void mesh_round(MixedMesh& mesh, const OptimizeOptions& options, const Surface* onto, OptimizeStats& stats,
+                std::vector<char>& seen, std::vector<char>& moved) {
+  stats.flips += flip_tets(mesh, options.below);
+  VertexMover(mesh, options, onto).sweeps(seen, moved);
+  stats.flips += flip_tets(mesh, options.below);
+  CollapseLimits limits;
+  limits.min_quality = options.min_quality;
+  limits.max_warp_degrees = options.max_warp_degrees;
+  limits.boundary = onto != nullptr;
+  const auto splits = limits.boundary ? split_boundary_pyramids(mesh, limits.below) : std::vector<PyramidSplit>{};
+  const std::size_t collapsed = collapse_slivers(mesh, limits);
+  stats.pyramids_split += splits.size() - merge_split_pyramids(mesh, splits);
+  stats.collapsed += collapsed;
+  if (collapsed) follow_points(drop_unused_points(mesh), stats.point_map, seen, moved);
+}
+
+// The rounds asked for, timed, with the mesh's worst cell before and after; `flips`: the flip rounds around the moves,
+// the collapses after them, and a second round while a cell is under rescue_below (the flips give the moves new
+// cells to work on: femur's worst 0.005 -> 0.026).
 OptimizeStats optimize(MixedMesh& mesh, const OptimizeOptions& options, const Surface* onto, bool flips) {
   const auto t0 = std::chrono::steady_clock::now();
   OptimizeStats stats;
   stats.worst_before = stats.worst_after = worst_cell(mesh);
   if (options.sweeps <= 0 || mesh.cells.empty()) return stats;
-  // With the input surface to keep (`hexdom mesh`), slivers flat on the boundary go first: their corners are all on
-  // the surface, where no move opens them. `hexdom recombine` keeps its tets' boundary as it is.
-  if (flips && onto)
-    stats.peeled = peel_boundary_slivers(mesh, peel_below, options.feature_angle, &stats.peeled_volume);
-  if (flips) stats.flips = flip_tets(mesh, options.below);
   std::vector<char> moved(mesh.points.size(), 0), seen(mesh.points.size(), 0);
-  VertexMover(mesh, options, onto).sweeps(seen, moved);
-  if (flips) stats.flips += flip_tets(mesh, options.below);
-  // What is still under the floor, collapsed; the boundary only where the input surface is there to keep.
   if (flips) {
-    CollapseLimits limits;
-    limits.min_quality = options.min_quality;
-    limits.max_warp_degrees = options.max_warp_degrees;
-    limits.boundary = onto != nullptr;
-    const auto splits = limits.boundary ? split_boundary_pyramids(mesh, limits.below) : std::vector<PyramidSplit>{};
-    stats.collapsed = collapse_slivers(mesh, limits);
-    stats.pyramids_split = splits.size() - merge_split_pyramids(mesh, splits);
-    if (stats.collapsed) stats.point_map = drop_unused_points(mesh);
+    // With the input surface to keep (`hexdom mesh`), slivers flat on the boundary go first: their corners are all
+    // on the surface, where no move opens them. `hexdom recombine` keeps its tets' boundary as it is.
+    if (onto) stats.peeled = peel_boundary_slivers(mesh, peel_below, options.feature_angle, &stats.peeled_volume);
+    for (int round = 0; round < defaults::optimize_rounds; ++round) {
+      if (round > 0 && !(worst_cell(mesh) < rescue_below)) break;
+      mesh_round(mesh, options, onto, stats, seen, moved);
+    }
+  } else {
+    VertexMover(mesh, options, onto).sweeps(seen, moved);
   }
   stats.worst_after = worst_cell(mesh);
   stats.moved = static_cast<std::size_t>(std::count(moved.begin(), moved.end(), 1));

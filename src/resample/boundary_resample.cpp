@@ -12,6 +12,7 @@
 #include "hexdom/inside.hpp"
 #include "hexdom/validate.hpp"
 #include "resample/attempt.hpp"
+#include "resample/open_caps.hpp"
 #include "resample/patch_cuts.hpp"
 #include "resample/remesh_defects.hpp"
 #include "resample/remesh_patches.hpp"
@@ -256,6 +257,27 @@ void remesh_kept(const Surface& s, const FeatureGraph& features, const FeatureGr
   out.why_not += "; not remeshed: " + why;
 }
 
+// The resampled surface's needles collapsed and caps opened, its per-point figures following the points.
+void open_slivers(ResampledBoundary& out, double h) {
+  using namespace resampling;
+  const SliverLimits limits;
+  double volume_left = limits.volume_share * std::fabs(enclosed_volume(out.surface));
+  std::vector<int> map;
+  out.needles_collapsed = collapse_needles(out.surface, h, limits, &volume_left, &map);
+  if (!map.empty()) {
+    std::vector<double> smoothness(out.surface.points.size(), 0.0);
+    std::vector<int> order(out.surface.points.size(), -1);
+    for (std::size_t v = 0; v < map.size(); ++v)
+      if (map[v] >= 0) {
+        if (v < out.smoothness.size()) smoothness[map[v]] = out.smoothness[v];
+        if (v < out.order.size()) order[map[v]] = out.order[v];
+      }
+    if (!out.smoothness.empty()) out.smoothness = std::move(smoothness);
+    if (!out.order.empty()) out.order = std::move(order);
+  }
+  out.caps_opened = open_caps(out.surface, h, limits, &volume_left);
+}
+
 }  // namespace
 
 // Patches the resampling cannot handle keep their input triangles (and the curves around them their input vertices);
@@ -360,6 +382,7 @@ ResampledBoundary resample_boundary(const Surface& s, const FeatureGraph& featur
     for (int& p : out.surface.patch) p = original[p];
     out.surface.patch_solids = s.patch_solids;
   }
+  if (out.resampled || out.remeshed) open_slivers(out, o.size);
   return out;
 }
 
