@@ -94,9 +94,9 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
   EXPECT_GT(s.by_type[static_cast<int>(CellType::hex)].count, 0u);
   lattice::expect_cells_within_limits(r.mesh);
   // Floors by volume: parts whose boundary resamples, wholly or partly (measured fandisk 76.3, t20 78.4, joint
-  // 71.6 %), parts meshed at the cube floor's size (pinion 64.3, hinge 53.5, lever 52.5, anchor 49.6 %), and parts
-  // meshed at the size their boundary was remeshed at (the scans 81.9, 84.6, 87.6 %; knot1 72.8, M3x10 68.7,
-  // couplingdown 59.0, linkrods 54.8, turbine 53.5, frame 40.5 %: docs/benchmarks.md).
+  // 71.6 %), parts meshed at the cube floor's size (pinion 64.3, hinge 53.5, lever 51.4, anchor 49.6 %), and parts
+  // meshed at the size their boundary was remeshed at (the scans 81.7, 84.6, 87.6 %; knot1 72.8, M3x10 68.7,
+  // couplingdown 59.8, linkrods 54.8, turbine 53.5, frame 40.5 %: docs/benchmarks.md).
   const std::map<std::string, double> floor{
       {"fandisk.off", 0.70},      {"t20_data_gmsh.msh", 0.65},    {"joint.off", 0.65},
       {"armadillo.off", 0.75},    {"refined_elephant.off", 0.75}, {"femur.off", 0.75},
@@ -125,7 +125,7 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
   // The floor (no cell under 0.02) on the parts that meet it, past it where they do by a margin: none under
   // 0.04 (measured worst 0.070 to 0.150); M3x10 (its remeshed thread), couplingdown (a cell across its thin walls),
   // TR12J (remeshed at h/4), frame (walls 0.02 h thick), femur (its scan remeshed at h/8) and lever (the strip
-  // between its near-parallel curves) none under 0.02 (0.058, 0.052, 0.027, 0.040, 0.026, 0.025).
+  // between its near-parallel curves) none under 0.02 (0.058, 0.053, 0.027, 0.040, 0.026, 0.023).
   const std::map<std::string, double> worst_floor{
       {"anchor.off", 0.04},        {"armadillo.off", 0.04}, {"fandisk.off", 0.04},       {"joint.off", 0.04},
       {"knot1.off", 0.04},         {"pinion.off", 0.04},    {"linkrods_gmsh.msh", 0.04}, {"refined_elephant.off", 0.04},
