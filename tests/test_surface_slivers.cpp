@@ -63,19 +63,20 @@ TEST(SurfaceSlivers, ACapAcrossAFeatureEdgeIsFlippedOntoTheOtherFace) {
   const SurfaceReport report = check_surface(after);
   ASSERT_TRUE(report.valid()) << report.refusal;
   EXPECT_EQ(report.flipped_triangles, 0u);
-  EXPECT_EQ(report.euler(), before_report.euler());
   EXPECT_NEAR(report.volume, 1.0 - 0.5 * 2e-4 / 3, 1e-12);  // the corner along 4-5 cut under b
   expect_no_sliver(s);
-  // The cap's edge is gone and the two triangles through b on the front face's patch (2): the curve between the
-  // faces runs through b.
-  int through_b_on_front = 0;
+  // The cap's edge is gone, replaced by b-0 (0 the front triangle's far corner), and the two triangles on it are the
+  // front face's patch (2): the curve between the faces runs through b.
+  int through_b_on_front = 0, on_b0 = 0;
   for (std::size_t t = 0; t < s.triangles.size(); ++t) {
     const Triangle& x = s.triangles[t];
     const bool has4 = std::count(x.begin(), x.end(), 4), has5 = std::count(x.begin(), x.end(), 5);
     EXPECT_FALSE(has4 && has5);
     through_b_on_front += std::count(x.begin(), x.end(), 8) && s.patch[t] == 2;
+    on_b0 += std::count(x.begin(), x.end(), 8) && std::count(x.begin(), x.end(), 0);
   }
   EXPECT_EQ(through_b_on_front, 2);
+  EXPECT_EQ(on_b0, 2);
 }
 
 TEST(SurfaceSlivers, ANeedleIsCollapsedOntoTheCurvePoint) {

@@ -65,6 +65,13 @@ inline Vec3 area_normal(const Surface& s, const Triangle& x) {
   return cross(s.points[x[1]] - s.points[x[0]], s.points[x[2]] - s.points[x[0]]);
 }
 
+// The unit normal, zero for a triangle of no area.
+inline Vec3 unit_normal(const Surface& s, const Triangle& x) {
+  const Vec3 n = area_normal(s, x);
+  const double l = norm(n);
+  return l > 0 ? (1.0 / l) * n : Vec3{0, 0, 0};
+}
+
 inline double triangle_area(const Surface& s, int t) { return 0.5 * norm(area_normal(s, s.triangles[t])); }
 
 // The volume a closed, outward surface encloses, about the centre of its bounding box: about the origin, a part far

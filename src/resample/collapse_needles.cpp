@@ -14,12 +14,6 @@ namespace hexdom::resampling {
 
 namespace {
 
-Vec3 unit_normal(const Surface& s, const Triangle& x) {
-  const Vec3 n = area_normal(s, x);
-  const double l = norm(n);
-  return l > 0 ? (1.0 / l) * n : Vec3{0, 0, 0};
-}
-
 class NeedleCollapser {
  public:
   NeedleCollapser(Surface& s, double cos_turn, double* volume_left)

@@ -37,23 +37,14 @@ bool cap_of(const Surface& s, int t, double height_share, double max_height, Cap
   return true;
 }
 
-Vec3 unit_normal(const Surface& s, const Triangle& x) {
-  const Vec3 n = area_normal(s, x);
-  const double l = norm(n);
-  return l > 0 ? (1.0 / l) * n : Vec3{0, 0, 0};
-}
-
 double least_angle(const Surface& s, const Triangle& x) {
   return smallest_angle(s.points[x[0]], s.points[x[1]], s.points[x[2]]);
 }
 
-// The cap's edge p-q flipped to apex-x, x the far corner of the other triangle on it: the two new triangles on the
-// other triangle's patch, each within `cos_turn` of its direction and with a smallest corner above the pair's.
-bool flip(Surface& s, const Cap& c, const std::map<Edge, std::vector<int>>& at, std::set<Edge>& made, double cos_turn,
-          const Point& centre, double* volume_left) {
-  const auto it = at.find(edge_of(c.edge[0], c.edge[1]));
-  if (it == at.end() || it->second.size() != 2) return false;
-  const int other = it->second[0] == c.triangle ? it->second[1] : it->second[0];
+// The cap's edge p-q flipped to apex-x, x the far corner of the other triangle on it (`other`): the two new triangles
+// on the other triangle's patch, each within `cos_turn` of its direction and with a smallest corner above the pair's.
+bool flip(Surface& s, const Cap& c, int other, const std::map<Edge, std::vector<int>>& at, std::set<Edge>& made,
+          double cos_turn, const Point& centre, double* volume_left) {
   const Triangle& o = s.triangles[other];
   int x = -1;
   for (int v : o)
@@ -116,7 +107,7 @@ std::size_t open_caps(Surface& s, double h, const SliverLimits& limits, double* 
       const auto it = at.find(edge_of(c.edge[0], c.edge[1]));
       if (it == at.end() || it->second.size() != 2) continue;
       const int other = it->second[0] == c.triangle ? it->second[1] : it->second[0];
-      if (touched[other] || !flip(s, c, at, made, cos_turn, centre, volume_left)) continue;
+      if (touched[other] || !flip(s, c, other, at, made, cos_turn, centre, volume_left)) continue;
       touched[c.triangle] = touched[other] = 1;
       ++now;
     }
