@@ -103,6 +103,56 @@ TEST(SurfaceSlivers, ANeedleIsCollapsedOntoTheCurvePoint) {
   expect_no_sliver(s);
 }
 
+// The unit box with its corner (1, 1, 1) cut by a chamfer e wide: the three faces there are pentagons fanned from a
+// far corner, so each has a needle on the chamfer's edge, and the chamfer (patch 6) is a triangle with every corner
+// on three patches.
+Surface chamfered_box(double e) {
+  Surface s;
+  s.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0},     {1, 1, 0},     {0, 0, 1},
+              {1, 0, 1}, {0, 1, 1}, {1 - e, 1, 1}, {1, 1 - e, 1}, {1, 1, 1 - e}};  // 7 = a, 8 = b, 9 = c
+  const std::vector<std::pair<std::vector<int>, Vec3>> faces = {
+      {{0, 2, 3, 1}, {0, 0, -1}},   {{4, 5, 8, 7, 6}, {0, 0, 1}}, {{0, 1, 5, 4}, {0, -1, 0}},
+      {{2, 6, 7, 9, 3}, {0, 1, 0}}, {{0, 4, 6, 2}, {-1, 0, 0}},   {{1, 3, 9, 8, 5}, {1, 0, 0}},
+      {{7, 8, 9}, {1, 1, 1}}};
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const std::vector<int>& v = faces[f].first;
+    for (std::size_t k = 1; k + 1 < v.size(); ++k) {
+      Triangle t{v[0], v[k], v[k + 1]};
+      if (dot(area_normal(s, t), faces[f].second) < 0) std::swap(t[1], t[2]);
+      s.triangles.push_back(t);
+      s.patch.push_back(static_cast<int>(f));
+    }
+  }
+  return s;
+}
+
+TEST(SurfaceSlivers, AChamferUnderTheSpacingIsCollapsedToACorner) {
+  // e = 0.001 at h = 1: the chamfer's edges (0.0014) are under 5 % of h. A merge turns the needle beside it past
+  // 20 degrees (a needle's normal follows its short edge) and makes a needle of the chamfer's next edge, taken by the
+  // next pass: the chamfer's three corners become one.
+  const double e = 0.001;
+  Surface s = chamfered_box(e);
+  Surface before = s;
+  const SurfaceReport before_report = check_surface(before);
+  ASSERT_TRUE(before_report.valid()) << before_report.refusal;
+  ASSERT_EQ(before_report.flipped_triangles, 0u);
+  std::vector<int> map;
+  double volume_left = 1e-2;
+  EXPECT_EQ(resampling::collapse_needles(s, 1.0, {}, &volume_left, &map), 2u);
+  ASSERT_EQ(map.size(), 10u);
+  EXPECT_EQ(std::count(map.begin() + 7, map.end(), -1), 2);  // two of a, b, c merged into the third
+  EXPECT_EQ(s.points.size(), 8u);
+  EXPECT_EQ(std::count(s.patch.begin(), s.patch.end(), 6), 0);  // the chamfer is gone
+  Surface after = s;
+  const SurfaceReport report = check_surface(after);
+  ASSERT_TRUE(report.valid()) << report.refusal;
+  EXPECT_EQ(report.flipped_triangles, 0u);
+  EXPECT_EQ(report.euler(), before_report.euler());
+  EXPECT_NEAR(report.volume, 1.0, e);  // the corner moved by e at most
+  EXPECT_NEAR(1e-2 - volume_left, std::fabs(report.volume - before_report.volume), 1e-12);
+  expect_no_sliver(s);
+}
+
 TEST(SurfaceSlivers, AWellShapedSurfaceIsLeftAsItIs) {
   Surface s = box_with({}, {{4, 5, 7}, {4, 7, 6}}, {});
   const Surface before = s;

@@ -14,10 +14,31 @@ namespace hexdom::resampling {
 
 namespace {
 
+// A triangle's shortest and longest edges, and the shortest's ends.
+struct EdgeSpan {
+  double shortest = HUGE_VAL, longest = 0;
+  Edge at{};
+};
+
+EdgeSpan edge_span(const Surface& s, const Triangle& x) {
+  EdgeSpan r;
+  for (int k = 0; k < 3; ++k) {
+    const double l = norm(s.points[x[(k + 1) % 3]] - s.points[x[k]]);
+    r.longest = std::max(r.longest, l);
+    if (l < r.shortest) r.shortest = l, r.at = edge_of(x[k], x[(k + 1) % 3]);
+  }
+  return r;
+}
+
 class NeedleCollapser {
  public:
-  NeedleCollapser(Surface& s, double cos_turn, double* volume_left)
-      : s_(s), cos_turn_(cos_turn), volume_left_(volume_left), at_(s.points.size()) {
+  NeedleCollapser(Surface& s, double cos_turn, double needle_share, double tiny, double* volume_left)
+      : s_(s),
+        cos_turn_(cos_turn),
+        needle_share_(needle_share),
+        tiny_(tiny),
+        volume_left_(volume_left),
+        at_(s.points.size()) {
     for (int t = 0; t < static_cast<int>(s_.triangles.size()); ++t)
       for (int v : s_.triangles[t]) at_[v].push_back(t);
     dead_.assign(s_.triangles.size(), 0);
@@ -49,7 +70,9 @@ class NeedleCollapser {
       Triangle x = s_.triangles[t];
       std::replace(x.begin(), x.end(), b, a);
       const Vec3 before = unit_normal(s_, s_.triangles[t]), after = unit_normal(s_, x);
-      if (!(norm(after) > 0) || dot(before, after) < cos_turn_) return false;
+      // A needle's normal says little: it may turn as far as it likes short of folding over.
+      const double least = thin(s_.triangles[t]) ? 0.0 : cos_turn_;
+      if (!(norm(after) > 0) || dot(before, after) < least) return false;
     }
     for (int t : on_edge)
       if (!s_.patch.empty() && shared_patch(s_, s_.patch[t])) return false;
@@ -81,7 +104,11 @@ class NeedleCollapser {
     return p.size();
   }
 
-  bool alive(int t) const { return !dead_[t]; }
+  // A needle, or a triangle of a feature under the spacing (a chamfer's corner).
+  bool thin(const Triangle& x) const {
+    const EdgeSpan e = edge_span(s_, x);
+    return e.shortest < needle_share_ * e.longest || e.shortest < tiny_;
+  }
 
   // The dead triangles and the points no triangle uses dropped; the old-to-new point map (-1: dropped).
   std::vector<int> compact() {
@@ -101,43 +128,53 @@ class NeedleCollapser {
 
  private:
   Surface& s_;
-  double cos_turn_;
+  double cos_turn_, needle_share_, tiny_;
   double* volume_left_;
   Point centre_{0, 0, 0};
   std::vector<std::vector<int>> at_;  // triangles at each point
   std::vector<char> dead_;
 };
 
+// The needles of s (`limits`), shortest first, ties by the edge's ends: the same order every run.
+std::vector<std::pair<double, Edge>> needles_of(const Surface& s, double h, const SliverLimits& limits) {
+  std::vector<std::pair<double, Edge>> needles;
+  for (const Triangle& x : s.triangles)
+    if (const EdgeSpan e = edge_span(s, x);
+        e.shortest < limits.needle_length_share * e.longest && e.shortest < limits.size_share * h)
+      needles.push_back({e.shortest, e.at});
+  std::sort(needles.begin(), needles.end());
+  needles.erase(std::unique(needles.begin(), needles.end()), needles.end());
+  return needles;
+}
+
 }  // namespace
 
 std::size_t collapse_needles(Surface& s, double h, const SliverLimits& limits, double* volume_left,
                              std::vector<int>* point_map) {
-  // Shortest first, ties by the edge's ends: the same order every run.
-  std::vector<std::pair<double, Edge>> needles;
-  for (const Triangle& x : s.triangles) {
-    double shortest = HUGE_VAL, longest = 0;
-    Edge e{};
-    for (int k = 0; k < 3; ++k) {
-      const double l = norm(s.points[x[(k + 1) % 3]] - s.points[x[k]]);
-      longest = std::max(longest, l);
-      if (l < shortest) shortest = l, e = edge_of(x[k], x[(k + 1) % 3]);
-    }
-    if (shortest < limits.needle_length_share * longest && shortest < limits.size_share * h)
-      needles.push_back({shortest, e});
-  }
   point_map->clear();
-  if (needles.empty()) return 0;
-  std::sort(needles.begin(), needles.end());
-  needles.erase(std::unique(needles.begin(), needles.end()), needles.end());
-  NeedleCollapser c(s, std::cos(limits.turn_degrees * pi / 180), volume_left);
   std::size_t merged = 0;
-  for (const auto& [length, e] : needles) {
-    // Both ends on feature curves; the end where more patches meet stays, else the first.
-    if (c.patches_at(e[0]) < 2 || c.patches_at(e[1]) < 2) continue;
-    const bool keep_second = c.patches_at(e[1]) > c.patches_at(e[0]);
-    if (c.merge(keep_second ? e[1] : e[0], keep_second ? e[0] : e[1])) ++merged;
+  // A merge can make a needle of a triangle beside it (a chamfer's corner: its second short edge), taken next pass.
+  for (int pass = 0; pass < max_passes; ++pass) {
+    const std::vector<std::pair<double, Edge>> needles = needles_of(s, h, limits);
+    NeedleCollapser c(s, std::cos(limits.turn_degrees * pi / 180), limits.needle_length_share, limits.size_share * h,
+                      volume_left);
+    std::size_t now = 0;
+    for (const auto& [length, e] : needles) {
+      // Both ends on feature curves; the end where more patches meet stays, else the first.
+      if (c.patches_at(e[0]) < 2 || c.patches_at(e[1]) < 2) continue;
+      const bool keep_second = c.patches_at(e[1]) > c.patches_at(e[0]);
+      if (c.merge(keep_second ? e[1] : e[0], keep_second ? e[0] : e[1])) ++now;
+    }
+    if (now == 0) break;
+    merged += now;
+    const std::vector<int> map = c.compact();
+    if (point_map->empty()) {
+      *point_map = map;
+    } else {
+      for (int& v : *point_map)
+        if (v >= 0) v = map[v];
+    }
   }
-  if (merged) *point_map = c.compact();
   return merged;
 }
 

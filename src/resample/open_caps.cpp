@@ -87,7 +87,7 @@ std::size_t open_caps(Surface& s, double h, const SliverLimits& limits, double* 
   for (const Point& p : s.points) box.add(p);
   const Point centre = 0.5 * (box.min + box.max);
   std::size_t flipped = 0;
-  for (int pass = 0; pass < max_cap_passes; ++pass) {
+  for (int pass = 0; pass < max_passes; ++pass) {
     std::vector<std::pair<double, Cap>> caps;  // flattest first, ties by triangle: the same order every run
     for (int t = 0; t < static_cast<int>(s.triangles.size()); ++t) {
       Cap c{};

@@ -7,15 +7,16 @@
 
 namespace hexdom::resampling {
 
-// Rounds of flips at most: a flip can leave a cap beside it for the next round.
-constexpr int max_cap_passes = 4;
+// Rounds of flips or merges at most: one can leave a cap or a needle beside it for the next round.
+constexpr int max_passes = 4;
 
 // What the flips and collapses may do to a resampled boundary of spacing h: a cap is a vertex within 5 % of its
 // longest edge's length of that edge (an isosceles cap's corner over 168.6 degrees) and within 5 % of h, a needle an
 // edge under 10 % of its triangle's longest and under 5 % of h, both of whose ends are on feature curves (two
-// curves running a few thousandths apart: a curve point and a patch point too close are the 2D insertion's, and the
-// grid it laid there is kept); no triangle may turn by more than 20 degrees; and the volume enclosed moves by 0.01 %
-// of it at most, over all of them.
+// curves running a few thousandths apart, or a chamfer narrower than 5 % of h: a curve point and a patch point too
+// close are the 2D insertion's, and the grid it laid there is kept); no triangle may turn by more than 20 degrees
+// but a needle or one with an edge under 5 % of h, which may turn short of folding over; and the volume enclosed
+// moves by 0.01 % of it at most, over all of them.
 struct SliverLimits {
   double cap_height_share = 0.05, needle_length_share = 0.1;
   double size_share = 0.05;  // of h, for both
@@ -37,9 +38,10 @@ std::size_t open_caps(Surface& s, double h, const SliverLimits& limits, double* 
 
 // Every needle (`limits`): its ends merged (where more patches meet, the one kept), when the two share no neighbour
 // but the triangles' on the edge (the link condition), no other triangle at the merged end turns by more than
-// `limits.turn_degrees` or flattens, no triangle there is on a face two solids share, and the merge's volume fits in
-// `volume_left` (taken from it). Shortest first. `point_map`: the old-to-new map of the points (-1 for those merged
-// away), empty when none was.
+// `limits.turn_degrees` (a thin one: folds over) or flattens, no triangle there is on a face two solids share, and
+// the merge's volume fits in `volume_left` (taken from it). Shortest first, in passes: a merge can make a needle of
+// the next short edge (a chamfer's corner becomes a corner). `point_map`: the old-to-new map of the points (-1 for
+// those merged away), empty when none was.
 std::size_t collapse_needles(Surface& s, double h, const SliverLimits& limits, double* volume_left,
                              std::vector<int>* point_map);
 
