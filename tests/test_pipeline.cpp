@@ -92,8 +92,9 @@ TEST(Pipeline, QuadFoldLimitIsHonoured) {
 }
 
 // The paper's size (h = 0.045, about 16 k vertices, the paper's Table 1 row): labelled `paper` in ctest. Conforming,
-// the paper's 95.5 % by volume is reached (95.5 measured), its 81.1 % by number is not (77.8: docs/benchmarks.md);
-// the floors are what this implementation does, with margin.
+// the paper's 95.5 % by volume is reached (95.8 measured), its 81.1 % by number is not (79.7 with the second
+// selection, the default; 79.0 with one: docs/benchmarks.md); the floors are what this implementation does, with
+// margin.
 TEST(PaperSize, CubeHemisphereSmoothBeatsFrontal) {
   MeshOptions o;
   o.size = 0.045;
@@ -105,8 +106,8 @@ TEST(PaperSize, CubeHemisphereSmoothBeatsFrontal) {
     EXPECT_LT(m->stats.vertices, 19000u);
     lattice::expect_cells_within_limits(m->mesh);
   }
-  EXPECT_GE(smooth.stats.hex_ratio_number, 0.76);
-  EXPECT_GE(smooth.stats.hex_ratio_volume, 0.95);
+  EXPECT_GE(smooth.stats.hex_ratio_number, 0.785);
+  EXPECT_GE(smooth.stats.hex_ratio_volume, 0.955);
   EXPECT_GT(smooth.stats.hex_ratio_number, frontal.stats.hex_ratio_number + 0.08);
   EXPECT_GT(smooth.stats.hex_ratio_volume, frontal.stats.hex_ratio_volume);
 }

@@ -68,9 +68,10 @@ inline constexpr double max_warp_degrees = 45.0;
 inline constexpr int local_search_passes = 1;
 inline constexpr int iterated_search_rounds = 4;
 // Selections again with the hexahedra the conformity gave back left out (their quads could not be closed): one more
-// keeps more hexahedra and fewer poor cells on the paper's case, but turns a real part's choice between its two
-// meshes on a worst cell a thousandth poorer (docs/benchmarks.md, "A selection without the hexes given back").
-inline constexpr int reselections = 0;
+// keeps more hexahedra on every real part and fewer poor cells on the paper's case, for 1.4-1.8 times the
+// recombination's time; a second adds a few hexes more (docs/benchmarks.md, "A selection without the hexes given
+// back").
+inline constexpr int reselections = 1;
 inline constexpr double closing_quality = 0.1;
 
 // Optimization after the recombination: sweeps over the vertices near poor cells, in each of at most two rounds of
