@@ -89,6 +89,27 @@ MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress
     MeshResult r = internal::run_mesh(input, options, progress, name);
     const double floored = size_at_min_cubes(options, r);
     if (r.at_boundary_size ? meets_quality_floor(r) : !(floored > 0)) return r;
+    // At the boundary's size and short of the floor with the wall sources on: the same size without them first. Their
+    // finer points inside walls the boundary's one target length does not follow can make the slivers (cheese: a
+    // hole 0.00004 from an edge, 1.73 % of the cells below 0.1 with them, 0.01 % and 63.9 % in hexahedra without).
+    if (r.at_boundary_size && options.sizing.cells_across > 0) {
+      if (progress) progress("meshing again without the wall sources: " + mesh_figures(r), -1.0);
+      MeshOptions plain = options;
+      plain.sizing.cells_across = 0;
+      try {
+        MeshResult p = internal::run_mesh(input, plain, progress, name);
+        if (p.at_boundary_size && meets_quality_floor(p)) {
+          const std::string note = "meshed " + mesh_figures(r) +
+                                   ", short of the quality floor, and again without the wall sources (--cells-across "
+                                   "0): " +
+                                   floor_figures(p);
+          p.size_note = p.size_note.empty() ? note : p.size_note + "; " + note;
+          return p;
+        }
+      } catch (const Error& e) {  // the mesh at h next
+        if (e.code() != ExitCode::meshing_failed) throw;
+      }
+    }
     // At the boundary's size and short of the floor: the mesh at h too (TR12J: at the cube floor's size its worst cell
     // is 0.001, at h 0.023). At h with too few cubes of it: the mesh at the floor's size too. The finer one kept unless
     // the other is kept_over it.

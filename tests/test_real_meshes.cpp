@@ -96,14 +96,25 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
   // Floors by volume: parts whose boundary resamples, wholly or partly (measured fandisk 76.3, t20 78.4, joint
   // 71.6 %), parts meshed at the cube floor's size (pinion 64.3, hinge 53.5, lever 51.4, anchor 49.6 %), and parts
   // meshed at the size their boundary was remeshed at (the scans 81.7, 84.6, 87.6 %; knot1 72.8, M3x10 68.7,
-  // couplingdown 59.8, linkrods 54.8, turbine 53.5, frame 40.5 %: docs/benchmarks.md).
-  const std::map<std::string, double> floor{
-      {"fandisk.off", 0.70},      {"t20_data_gmsh.msh", 0.65},    {"joint.off", 0.65},
-      {"armadillo.off", 0.75},    {"refined_elephant.off", 0.75}, {"femur.off", 0.75},
-      {"knot1.off", 0.65},        {"M3x10_screw.stl", 0.6},       {"couplingdown.off", 0.5},
-      {"linkrods_gmsh.msh", 0.5}, {"turbine.off", 0.5},           {"pinion.off", 0.6},
-      {"hinge.stl", 0.5},         {"anchor.off", 0.45},           {"frame_gmsh.msh", 0.35},
-      {"lever.stl", 0.45}};
+  // couplingdown 59.8, linkrods 54.8, turbine 53.5, frame 40.5 %; cheese 63.9 %, meshed there again without the wall
+  // sources: docs/benchmarks.md).
+  const std::map<std::string, double> floor{{"fandisk.off", 0.70},
+                                            {"t20_data_gmsh.msh", 0.65},
+                                            {"joint.off", 0.65},
+                                            {"armadillo.off", 0.75},
+                                            {"refined_elephant.off", 0.75},
+                                            {"femur.off", 0.75},
+                                            {"knot1.off", 0.65},
+                                            {"M3x10_screw.stl", 0.6},
+                                            {"couplingdown.off", 0.5},
+                                            {"linkrods_gmsh.msh", 0.5},
+                                            {"turbine.off", 0.5},
+                                            {"pinion.off", 0.6},
+                                            {"hinge.stl", 0.5},
+                                            {"anchor.off", 0.45},
+                                            {"frame_gmsh.msh", 0.35},
+                                            {"lever.stl", 0.45},
+                                            {"cheese.off", 0.55}};
   if (const auto it = floor.find(GetParam()); it != floor.end()) EXPECT_GE(s.hex_ratio_volume, it->second);
   std::size_t poor = 0;
   for (const Cell& c : r.mesh.cells) poor += scaled_jacobian(r.mesh, c) < 0.1;
@@ -125,13 +136,14 @@ TEST_P(RealMesh, IsValidConformingAndKeepsTheVolume) {
   // The floor (no cell under 0.02) on the parts that meet it, past it where they do by a margin: none under
   // 0.04 (measured worst 0.070 to 0.150); M3x10 (its remeshed thread), couplingdown (a cell across its thin walls),
   // TR12J (remeshed at h/4), frame (walls 0.02 h thick), femur (its scan remeshed at h/8) and lever (the strip
-  // between its near-parallel curves) none under 0.02 (0.058, 0.053, 0.027, 0.040, 0.026, 0.023).
+  // between its near-parallel curves) none under 0.02 (0.058, 0.053, 0.027, 0.040, 0.026, 0.023), and cheese (a hole
+  // 0.00004 from an edge of its block: its mesh without the wall sources, 0.029).
   const std::map<std::string, double> worst_floor{
       {"anchor.off", 0.04},        {"armadillo.off", 0.04}, {"fandisk.off", 0.04},       {"joint.off", 0.04},
       {"knot1.off", 0.04},         {"pinion.off", 0.04},    {"linkrods_gmsh.msh", 0.04}, {"refined_elephant.off", 0.04},
       {"t20_data_gmsh.msh", 0.04}, {"turbine.off", 0.04},   {"M3x10_screw.stl", 0.02},   {"couplingdown.off", 0.02},
       {"hinge.stl", 0.04},         {"TR12J_OCC.stl", 0.02}, {"frame_gmsh.msh", 0.02},    {"femur.off", 0.02},
-      {"lever.stl", 0.02}};
+      {"lever.stl", 0.02},         {"cheese.off", 0.02}};
   if (const auto it = worst_floor.find(GetParam()); it != worst_floor.end()) {
     std::size_t under = 0;
     for (const Cell& c : r.mesh.cells) under += scaled_jacobian(r.mesh, c) < it->second;
