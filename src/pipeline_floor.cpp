@@ -99,10 +99,8 @@ MeshResult mesh(const Surface& input, const MeshOptions& options, const Progress
       try {
         MeshResult p = internal::run_mesh(input, plain, progress, name);
         if (p.at_boundary_size && meets_quality_floor(p)) {
-          const std::string note = "meshed " + mesh_figures(r) +
-                                   ", short of the quality floor, and again without the wall sources (--cells-across "
-                                   "0): " +
-                                   floor_figures(p);
+          const std::string note = "meshed " + mesh_figures(r) + ", short of the quality floor, and again " +
+                                   "without the wall sources (--cells-across 0): " + floor_figures(p);
           p.size_note = p.size_note.empty() ? note : p.size_note + "; " + note;
           return p;
         }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "fixtures.hpp"
 #include "hexdom/validate.hpp"
@@ -98,8 +99,8 @@ TEST(SurfaceSlivers, ANeedleIsCollapsedOntoTheCurvePoint) {
   Surface after = s;
   const SurfaceReport report = check_surface(after);
   ASSERT_TRUE(report.valid()) << report.refusal;
-  EXPECT_EQ(report.euler(), before_report.euler());
-  EXPECT_NEAR(report.volume, 1.0, 1e-12);  // b and m in the top face's plane
+  EXPECT_EQ(std::count(s.patch.begin(), s.patch.end(), 6), 0);  // both of the strip's triangles were on m-b
+  EXPECT_NEAR(report.volume, 1.0, 1e-12);                       // b and m in the top face's plane
   expect_no_sliver(s);
 }
 
@@ -147,7 +148,12 @@ TEST(SurfaceSlivers, AChamferUnderTheSpacingIsCollapsedToACorner) {
   const SurfaceReport report = check_surface(after);
   ASSERT_TRUE(report.valid()) << report.refusal;
   EXPECT_EQ(report.flipped_triangles, 0u);
-  EXPECT_EQ(report.euler(), before_report.euler());
+  // The point left of the three is a corner of the three faces the chamfer cut: top (1), back (3) and right (5).
+  const auto kept = static_cast<std::size_t>(std::max_element(map.begin() + 7, map.end()) - map.begin());
+  std::set<int> patches_at_kept;
+  for (std::size_t t = 0; t < s.triangles.size(); ++t)
+    if (std::count(s.triangles[t].begin(), s.triangles[t].end(), map[kept])) patches_at_kept.insert(s.patch[t]);
+  EXPECT_EQ(patches_at_kept, (std::set<int>{1, 3, 5}));
   EXPECT_NEAR(report.volume, 1.0, e);  // the corner moved by e at most
   EXPECT_NEAR(1e-2 - volume_left, std::fabs(report.volume - before_report.volume), 1e-12);
   expect_no_sliver(s);

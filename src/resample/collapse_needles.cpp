@@ -32,11 +32,11 @@ EdgeSpan edge_span(const Surface& s, const Triangle& x) {
 
 class NeedleCollapser {
  public:
-  NeedleCollapser(Surface& s, double cos_turn, double needle_share, double tiny, double* volume_left)
+  NeedleCollapser(Surface& s, const SliverLimits& limits, double h, double* volume_left)
       : s_(s),
-        cos_turn_(cos_turn),
-        needle_share_(needle_share),
-        tiny_(tiny),
+        cos_turn_(std::cos(limits.turn_degrees * pi / 180)),
+        needle_share_(limits.needle_length_share),
+        tiny_(limits.size_share * h),
         volume_left_(volume_left),
         at_(s.points.size()) {
     for (int t = 0; t < static_cast<int>(s_.triangles.size()); ++t)
@@ -156,8 +156,7 @@ std::size_t collapse_needles(Surface& s, double h, const SliverLimits& limits, d
   // A merge can make a needle of a triangle beside it (a chamfer's corner: its second short edge), taken next pass.
   for (int pass = 0; pass < max_passes; ++pass) {
     const std::vector<std::pair<double, Edge>> needles = needles_of(s, h, limits);
-    NeedleCollapser c(s, std::cos(limits.turn_degrees * pi / 180), limits.needle_length_share, limits.size_share * h,
-                      volume_left);
+    NeedleCollapser c(s, limits, h, volume_left);
     std::size_t now = 0;
     for (const auto& [length, e] : needles) {
       // Both ends on feature curves; the end where more patches meet stays, else the first.
