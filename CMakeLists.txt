@@ -101,7 +101,9 @@ add_library(hexdom_core
   src/resample/resample_patch.cpp
   src/resample/patch_charts.cpp
   src/resample/patch_cuts.cpp
+  src/resample/face_map.cpp
   src/resample/patch_map.cpp
+  src/resample/surface_delaunay.cpp
   src/resample/onto_geometry.cpp
   src/resample/patch_triangulation.cpp
   src/resample/resample_measures.cpp

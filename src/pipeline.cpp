@@ -412,12 +412,19 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   // resampled as it is (the isotropic remeshing takes one closed surface).
   const bool solids = region_count(surface) > 1;
   const Surface outer = solids ? region_surface(surface, -1) : Surface{};
+  // A CAD model's triangulation is remeshed at a share of h once h is known, and its sizes measured again on the
+  // remeshed surface: the surface sources are read at the nearest vertex, and BRepMesh's strips along a cylinder
+  // have none but at its ends (t20_data.step's bore took its chamfers' narrow-face size all along).
+  const bool evened = surface.exact && options.boundary != BoundaryMode::keep && !solids;
+  const std::function<void(const std::string&)> silent = [](const std::string&) {};
   std::unique_ptr<SizeField> sizes =
       solids ? size_field_of(outer, detect_features(outer, options.feature_angle), options, r, name, say)
-             : size_field_of(surface, features, options, r, name, say);
-  clock.lap(Stage::size_field);  // with the features, which the curvature source needs
-  if (surface.exact && options.boundary != BoundaryMode::keep && !solids)
+             : size_field_of(surface, features, options, r, name, evened ? silent : say);
+  if (evened) {
     even_on_geometry(surface, features, r, options);
+    sizes = size_field_of(surface, features, options, r, name, say);
+  }
+  clock.lap(Stage::size_field);  // with the features, which the curvature source needs
   // The stages number the boundary by feature patch; the optimization and the output by the input's groups (a CAD
   // model's faces), the output merged as asked.
   GroupNames patch_names = surface.patch_names;
@@ -443,6 +450,9 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
     ro.seed = options.insertion.seed;
     ro.size_at = size_at;
     ro.remesh_kept = options.boundary == BoundaryMode::remesh;
+    ro.face_uv = options.face_uv;
+    if (surface.exact)
+      for (int p : surface.patch) ro.model_face.push_back(group_of[static_cast<std::size_t>(p)]);
     ResampledBoundary b = resample_boundary(surface, features, cross, ro);
     r.boundary = boundary_outcome(b);
     r.resample_note = b.why_not;
@@ -547,6 +557,7 @@ SurfaceResult resample(const Surface& input, const SurfaceOptions& options, cons
   clock.lap(Stage::features_and_cross_field);
   run.options = options.resample;
   run.options.size = global_size(run.options.size, options.size_fraction, report.box);
+  if (in.exact) run.options.model_face = in.patch;
   run.result = resample_boundary(in, f, c, run.options);
   clock.lap(Stage::boundary_resampling);
   // Measured either way: when the input is kept, these are the input's (what `hexdom mesh` would use), distances 0.

@@ -15,15 +15,17 @@ namespace hexdom {
 namespace {
 
 // The quality floor of docs/benchmarks.md: no cell below 0.02, at most 0.5 % below 0.1, the volume within 0.5 % of
-// the input's.
+// the input's: a CAD model's own (OpenCASCADE's GProp), not its triangulation's, whose chords cut into it.
 constexpr double floor_worst = 0.02, floor_share_below_0_1 = 0.005, floor_volume_change = 0.005;
 
 double share_below_0_1(const MeshStats& s) {
   return static_cast<double>(s.cells_below_0_1()) / static_cast<double>(std::max<std::size_t>(1, s.cells));
 }
 
+double input_volume(const MeshResult& r) { return r.surface.cad.volume > 0 ? r.surface.cad.volume : r.surface.volume; }
+
 bool keeps_volume(const MeshResult& r) {
-  return std::fabs(r.stats.volume - r.surface.volume) < floor_volume_change * std::fabs(r.surface.volume);
+  return std::fabs(r.stats.volume - input_volume(r)) < floor_volume_change * std::fabs(input_volume(r));
 }
 
 }  // namespace
@@ -37,7 +39,7 @@ std::string floor_figures(const MeshResult& r) {
   std::snprintf(text, sizeof text,
                 "%.1f %% of the volume in hexahedra, %.2f %% of the cells below 0.1, worst %.3f, volume %+.2f %%",
                 100 * r.stats.hex_ratio_volume, 100 * share_below_0_1(r.stats), r.stats.worst_quality(),
-                100 * (r.stats.volume - r.surface.volume) / r.surface.volume);
+                100 * (r.stats.volume - input_volume(r)) / input_volume(r));
   return text;
 }
 

@@ -104,19 +104,31 @@ TEST(Cad, ReadsAStepPartIntoItsFacesOnTheModel) {
   EXPECT_LT(worst, 1e-7 * diagonal);
 }
 
-TEST(Cad, MeshesAStepPartOnTheModelWithAGroupPerFace) {
-  const Surface s = read_surface(t20);
+// A STEP part meshed directly, against the same part meshed from Gmsh's triangulation of it at the defaults
+// (t20 78.6 %, linkrods 55.0 % by volume, docs/benchmarks.md "CAD parts"): valid and conforming, the model's volume
+// (OpenCASCADE's GProp) within 0.5 %, one boundary group per CAD face, every boundary vertex on its face.
+struct StepPart {
+  const char* file;
+  std::size_t faces;
+  double hex_floor;  // by volume: the part from Gmsh's triangles; measured t20 84.3, linkrods 61.7 %
+};
+
+class StepParts : public ::testing::TestWithParam<StepPart> {};
+
+TEST_P(StepParts, MeshOnTheModelWithAGroupPerFace) {
+  const std::string step = fixtures::data(std::string("real/") + GetParam().file);
+  const Surface s = read_surface(step);
   const MeshResult r = mesh(s, MeshOptions{});
   lattice::expect_solver_ready(r.mesh);
   const double volume = s.exact->info().volume;
   EXPECT_NEAR(r.stats.volume, volume, 5e-3 * volume);
-  EXPECT_GE(r.stats.hex_ratio_volume, 0.5);  // 59.3 % measured (docs/benchmarks.md); 49.8 % on BRepMesh's triangles
+  EXPECT_GE(r.stats.hex_ratio_volume, GetParam().hex_floor);
   std::set<int> groups;
   for (const BoundaryFace& f : r.mesh.boundary) groups.insert(f.patch);
-  EXPECT_EQ(groups.size(), 21u) << "one boundary group per CAD face";
-  EXPECT_EQ(r.mesh.patch_names.at(21), "face_21");
+  EXPECT_EQ(groups.size(), GetParam().faces) << "one boundary group per CAD face";
+  EXPECT_EQ(r.mesh.patch_names.at(static_cast<int>(GetParam().faces)), "face_" + std::to_string(GetParam().faces));
   // Every boundary vertex on the model: on the face of one of its boundary faces, within 1e-6 of the diagonal.
-  const TopTools_IndexedMapOfShape faces = faces_of(t20);
+  const TopTools_IndexedMapOfShape faces = faces_of(step);
   std::map<int, int> face_of;
   for (const BoundaryFace& f : r.mesh.boundary)
     for (int k = 0; k < f.size; ++k) face_of.emplace(f.v[k], f.patch);
@@ -125,6 +137,83 @@ TEST(Cad, MeshesAStepPartOnTheModelWithAGroupPerFace) {
   for (const auto& [v, face] : face_of) worst = std::max(worst, distance_to(faces(face), r.mesh.points[v]));
   EXPECT_LT(worst, 1e-6 * diagonal);
   EXPECT_EQ(r.snap.refused, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cad, StepParts,
+                         ::testing::Values(StepPart{"t20_data.step", 21, 0.786}, StepPart{"linkrods.step", 37, 0.55}),
+                         [](const auto& info) { return std::string(info.param.file).substr(0, 4); });
+
+// With --face-uv every face of t20 (flat, conical, cylindrical, the blends at the hexagon's corners) is resampled
+// in its own (u, v): the points laid on it are on the face itself, not on its triangulation, and the triangulation
+// made in the face's parameter plane is flipped to Delaunay on the surface; the resampled boundary is a valid solid
+// of the same genus, and the part meshed so keeps the floor of the same part from Gmsh's triangles. Without it, none.
+TEST(Cad, FacesAreResampledInTheirOwnParameters) {
+  const Surface s = read_surface(t20);
+  SurfaceOptions o;
+  o.size_fraction = 0.02;
+  EXPECT_EQ(resample(s, o, t20).result.face_maps, 0u);
+  o.resample.face_uv = true;
+  const SurfaceResult run = resample(s, o, t20);
+  ASSERT_TRUE(run.result.resampled) << run.result.why_not;
+  EXPECT_EQ(run.result.kept_patches, 0u);
+  EXPECT_EQ(run.result.face_maps, 21u);
+  EXPECT_GT(run.result.surface_flips, 0u);
+  const Surface& out = run.result.surface;
+  Surface checked = out;  // the check may renumber what it repairs
+  const SurfaceReport report = check_surface(checked);
+  EXPECT_TRUE(report.valid()) << report.refusal;
+  EXPECT_EQ(report.genus, 1);
+  // The points laid on the faces (order >= 0; the curves' are -1, put on the model with the rest later), each
+  // against its own face (the resampled surface's patches are the input's feature patches, each on one face).
+  const std::vector<int> face_of = patch_groups(s, detect_features(s, defaults::feature_angle));
+  const TopTools_IndexedMapOfShape faces = faces_of(t20);
+  double worst = 0;
+  std::size_t laid = 0;
+  for (std::size_t t = 0; t < out.triangles.size(); t += 5)
+    for (int v : out.triangles[t]) {
+      if (run.result.order[static_cast<std::size_t>(v)] < 0) continue;
+      ++laid;
+      const int face = face_of[static_cast<std::size_t>(out.patch[t])];
+      worst = std::max(worst, distance_to(faces(face), out.points[v]));
+    }
+  EXPECT_GT(laid, 500u);
+  EXPECT_LT(worst, 1e-7 * report.box.diagonal());
+  MeshOptions m;
+  m.face_uv = true;
+  const MeshResult r = mesh(s, m);
+  lattice::expect_solver_ready(r.mesh);
+  EXPECT_NEAR(r.stats.volume, s.exact->info().volume, 5e-3 * s.exact->info().volume);
+  EXPECT_GE(r.stats.hex_ratio_volume, 0.786);  // 82.9 % measured
+}
+
+// A cylinder's side is one periodic face, its seam a CAD edge: cut into disks, each laid out in the face's (u, v)
+// unwrapped across the seam; every point laid on it on the cylinder itself, the boundary a valid solid.
+TEST(Cad, APeriodicFaceIsResampledInItsOwnParameters) {
+  const fs::path path = temp_dir() / "cylinder.brep";
+  BRepTools::Write(BRepPrimAPI_MakeCylinder(1.0, 2.0).Shape(), path.c_str());
+  const Surface s = read_surface(path.string());
+  SurfaceOptions o;
+  o.resample.size = 0.1;  // at 0.2 the chords round a unit radius lose 0.7 % of the volume, past the tolerance
+  o.resample.face_uv = true;
+  const SurfaceResult run = resample(s, o, path.string());
+  ASSERT_TRUE(run.result.resampled) << run.result.why_not;
+  EXPECT_EQ(run.result.kept_patches, 0u);
+  EXPECT_GE(run.result.face_maps, 3u);  // the two disks, and the side in pieces
+  Surface checked = run.result.surface;
+  const SurfaceReport report = check_surface(checked);
+  EXPECT_TRUE(report.valid()) << report.refusal;
+  EXPECT_EQ(report.genus, 0);
+  double worst = 0;
+  std::size_t on_side = 0;
+  for (std::size_t v = 0; v < run.result.surface.points.size(); ++v) {
+    if (run.result.order[v] < 0) continue;
+    const Point& p = run.result.surface.points[v];
+    const double off = std::min({std::fabs(std::hypot(p[0], p[1]) - 1), std::fabs(p[2]), std::fabs(p[2] - 2)});
+    worst = std::max(worst, off);
+    on_side += p[2] > 0.1 && p[2] < 1.9;
+  }
+  EXPECT_GT(on_side, 100u);
+  EXPECT_LT(worst, 1e-9);
 }
 
 TEST(Cad, BadCadFilesAreRefusedInOneLine) {

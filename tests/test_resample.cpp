@@ -1,6 +1,7 @@
 // Boundary resampling: a valid, watertight boundary of the same topology, on the input surface, features kept.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -15,6 +16,7 @@
 #include "resample/patch_cuts.hpp"
 #include "resample/patch_map.hpp"
 #include "resample/patch_triangulation.hpp"
+#include "resample/surface_delaunay.hpp"
 
 using namespace hexdom;
 
@@ -343,6 +345,30 @@ TEST(BoundaryResample, BendingCurvesAreCutFiner) {
     if (R >= 1.0) EXPECT_FALSE(cut.bent) << "R = " << R;
     if (R == 0.4 || R == 0.6) EXPECT_TRUE(cut.bent) << "R = " << R;  // about h each would stray 0.2 h, 0.18 h
   }
+}
+
+// A kite whose long diagonal is the triangulation's edge: its corners across it are 147 degrees each in space, so it
+// is flipped to the short one; not when the edge is a border segment, nor when the quad is not convex in the plane
+// (the flipped pair would fold there).
+TEST(BoundaryResample, PlaneTriangulationFlipsToDelaunayOnTheSurface) {
+  const std::vector<Point> xyz{{-1, 0, 0}, {1, 0, 0}, {0, 0.3, 0.1}, {0, -0.3, 0.1}};
+  auto space = [&](int i) { return xyz[i]; };
+  auto plane_of = [](const std::vector<resampling::P2>& uv) { return [uv](int i) { return uv[i]; }; };
+  const std::vector<resampling::P2> same{{-1, 0}, {1, 0}, {0, 0.3}, {0, -0.3}};
+  const std::vector<resampling::P2> bent{{-1, 0}, {1, 0}, {0, 0.3}, {-3, -0.3}};  // p0 inside the quad's hull
+  const std::vector<std::array<int, 3>> kite{{0, 1, 2}, {1, 0, 3}};
+  std::vector<std::array<int, 3>> faces = kite;
+  EXPECT_EQ(resampling::flip_to_surface_delaunay(faces, plane_of(same), space, {}), 1u);
+  for (const auto& f : faces) {
+    EXPECT_TRUE(std::count(f.begin(), f.end(), 2) && std::count(f.begin(), f.end(), 3));
+    EXPECT_EQ(CGAL::orientation(same[f[0]], same[f[1]], same[f[2]]), CGAL::LEFT_TURN);
+  }
+  faces = kite;
+  EXPECT_EQ(resampling::flip_to_surface_delaunay(faces, plane_of(same), space, {{1, 0}}), 0u);
+  EXPECT_EQ(faces, kite);
+  faces = kite;
+  EXPECT_EQ(resampling::flip_to_surface_delaunay(faces, plane_of(bent), space, {}), 0u);
+  EXPECT_EQ(faces, kite);
 }
 
 // A square patch over a bump: the bump's top (0.3 above the corners' plane) is added, a point 0.086 from the faces

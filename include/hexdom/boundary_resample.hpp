@@ -32,6 +32,12 @@ struct ResampleOptions {
   // When set, what is kept is then remeshed isotropically at h (halved while the volume moves too much, three times at
   // most, docs/algorithms.md); unset, it stays at the input's resolution.
   bool remesh_kept = false;
+  // Per triangle of the surface, the face of its exact geometry (Surface::exact) it lies on; empty: none. With
+  // `face_uv`, a patch on one face is laid out in that face's own (u, v) (the paper's way): its points put on the face
+  // itself, triangulated in its parameter plane and flipped to Delaunay on the surface. Off by default: on the STEP
+  // parts CGAL's maps of the triangles give more hexahedra (docs/benchmarks.md, "Each face in its own (u, v)").
+  std::vector<int> model_face;
+  bool face_uv = false;
 };
 
 struct ResampledBoundary {
@@ -53,6 +59,8 @@ struct ResampledBoundary {
   std::size_t seams = 0;  // cuts that opened curved patches with several border loops into disks (patch_cuts.hpp)
   // Slivers of the resampled surface (resample/open_caps.hpp): caps flipped open, needles' short edges collapsed.
   std::size_t caps_opened = 0, needles_collapsed = 0;
+  std::size_t face_maps = 0;      // patches mapped by their CAD face's own (u, v) (ResampleOptions::model_face)
+  std::size_t surface_flips = 0;  // edges of those flipped to Delaunay on the surface
 };
 
 // The fraction of triangles that pair into quads whose corner angles are all within 45-135 degrees (two triangles

@@ -73,6 +73,7 @@ struct MeshOptions {
   // remesh: the boundary resampled along the cross field, what cannot be remeshed at h (where that fails too, the
   // input's triangles); resample: without the remeshing; keep: the input's triangles are the boundary.
   BoundaryMode boundary = BoundaryMode::remesh;
+  bool face_uv = false;  // a CAD model's faces resampled in their own (u, v) (ResampleOptions::face_uv)
   double feature_angle = defaults::feature_angle;  // degrees
   double max_cells = defaults::max_cells;          // a global size estimated to make more cells is refused
   FrameFieldOptions frames;                        // its size is set from `size`

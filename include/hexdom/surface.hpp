@@ -33,6 +33,14 @@ class ExactGeometry {
   // the face is flat, -1 where it cannot be measured (no such face, a singular point).
   virtual double curvature(const Point& p, int patch) const = 0;
   virtual const CadInfo& info() const = 0;
+  // A face's own parametrisation. `parameters`: the (u, v) of the face's point nearest p (false where none), found
+  // from `uv` as it is given when `from_uv` (Newton from there: a point near the last one asked);
+  // `point_at`: the face's point at (u, v); `tangents`: the derivatives along u and along v there (false where the
+  // parametrisation is singular, a sphere's pole); `periods`: the periods of u and v, 0 where one is not periodic.
+  virtual bool parameters(const Point& p, int face, std::array<double, 2>& uv, bool from_uv = false) const = 0;
+  virtual Point point_at(int face, const std::array<double, 2>& uv) const = 0;
+  virtual bool tangents(int face, const std::array<double, 2>& uv, Vec3& along_u, Vec3& along_v) const = 0;
+  virtual std::array<double, 2> periods(int face) const = 0;
 };
 
 struct Surface {

@@ -5,6 +5,7 @@
 #include <Bnd_Box.hxx>
 #include <GeomLProp_SLProps.hxx>
 #include <Geom_Curve.hxx>
+#include <Geom_Surface.hxx>
 #include <ShapeAnalysis_Curve.hxx>
 #include <ShapeAnalysis_Surface.hxx>
 #include <Standard_Failure.hxx>
@@ -109,6 +110,45 @@ class CadGeometry final : public ExactGeometry {
   }
 
   const CadInfo& info() const override { return m_.info; }
+
+  bool parameters(const Point& p, int face, std::array<double, 2>& uv, bool from_uv) const override {
+    if (face < 1 || face >= static_cast<int>(surface_.size())) return false;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    try {
+      // Newton from the given (u, v); the full search (ValueOfUV) where that lands further than 1e-6 of the part.
+      const gp_Pnt2d at =
+          from_uv ? surface_[face]->NextValueOfUV(gp_Pnt2d(uv[0], uv[1]), to_occ(p), precision_, 1e3 * precision_)
+                  : surface_[face]->ValueOfUV(to_occ(p), precision_);
+      uv = {at.X(), at.Y()};
+      return true;
+    } catch (const Standard_Failure&) {
+      return false;
+    }
+  }
+
+  Point point_at(int face, const std::array<double, 2>& uv) const override {
+    if (face < 1 || face >= static_cast<int>(surface_.size())) return {0, 0, 0};
+    return from_occ(surface_[face]->Surface()->Value(uv[0], uv[1]));
+  }
+
+  bool tangents(int face, const std::array<double, 2>& uv, Vec3& along_u, Vec3& along_v) const override {
+    if (face < 1 || face >= static_cast<int>(surface_.size())) return false;
+    try {
+      gp_Pnt at;
+      gp_Vec du, dv;
+      surface_[face]->Surface()->D1(uv[0], uv[1], at, du, dv);
+      along_u = {du.X(), du.Y(), du.Z()}, along_v = {dv.X(), dv.Y(), dv.Z()};
+      return norm(cross(along_u, along_v)) > 0;
+    } catch (const Standard_Failure&) {
+      return false;
+    }
+  }
+
+  std::array<double, 2> periods(int face) const override {
+    if (face < 1 || face >= static_cast<int>(surface_.size())) return {0, 0};
+    const Handle(Geom_Surface)& g = surface_[face]->Surface();
+    return {g->IsUPeriodic() ? g->UPeriod() : 0.0, g->IsVPeriodic() ? g->VPeriod() : 0.0};
+  }
 
  private:
   Point nearest_vertex(const Point& p, const std::vector<int>& vertices) const {

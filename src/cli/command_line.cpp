@@ -32,6 +32,10 @@ void add_report_option(CLI::App* sub, std::string& path) {
 }
 
 constexpr const char* mesh_output_help = "Output mesh (.vtu, .msh, Abaqus .inp or CGNS .cgns)";
+constexpr const char* face_uv_help =
+    "A CAD model's faces resampled each in its own (u, v) parameter plane, the points on the face itself (the "
+    "paper's way), instead of in CGAL's maps of their triangles (the default, which gives more hexahedra on the "
+    "STEP parts measured)";
 constexpr const char* surface_input_help =
     "Surface file (STL, OBJ, OFF, PLY, Gmsh .msh) or CAD model (STEP, IGES, BREP)";
 
@@ -261,6 +265,7 @@ void add_mesh_options(CLI::App* sub, MeshArgs& a) {
                   "triangles, and past half the area the whole input is kept); keep: the input triangles are the "
                   "boundary")
       ->transform(CLI::CheckedTransformer(boundary_modes));
+  sub->add_flag("--face-uv", a.options.face_uv, face_uv_help);
 }
 
 void add_mesh(CLI::App& app, Commands& c) {
@@ -286,6 +291,7 @@ void add_surface(CLI::App& app, Commands& c) {
   add_report_option(c.surface_cmd, c.surface_args.report);
   c.surface_cmd->add_flag("--remesh", c.surface_args.options.resample.remesh_kept,
                           "Remesh isotropically at h (CGAL) what cannot be resampled, instead of keeping it");
+  c.surface_cmd->add_flag("--face-uv", c.surface_args.options.resample.face_uv, face_uv_help);
   c.surface_cmd->add_option(
       "--seed", c.surface_args.options.resample.seed,
       "Ties in the insertion queue broken by a hash of this seed instead of by age (0, the default)");

@@ -188,6 +188,7 @@ std::string to_json(const MeshResult& r, const std::string& input, const MeshOpt
                   {"surface", o.boundary == BoundaryMode::resample ? "resample"
                               : o.boundary == BoundaryMode::remesh ? "remesh"
                                                                    : "keep"},
+                  {"face_uv", o.face_uv},
                   {"feature_angle", o.feature_angle},
                   {"gradation", o.sizing.gradation},
                   {"curvature_angle", o.sizing.curvature_angle},

@@ -163,8 +163,11 @@ std::string summary(const SurfaceResult& run, const std::string& output) {
     << r.curve_points << " points on feature curves (" << r.seams << " seams), " << r.patch_points << " on patches ("
     << r.added_input_vertices << " of them input vertices, where the new faces strayed over "
     << run.options.max_deviation << " h), " << r.surface.triangles.size() << " triangles, genus " << m.genus
-    << ", smallest angle " << m.min_angle << " deg\n"
-    << "distance input -> new " << m.input_to_new << " h, new -> input " << m.new_to_input << " h (vertices)\n"
+    << ", smallest angle " << m.min_angle << " deg\n";
+  if (r.face_maps > 0)
+    o << r.face_maps << " patches laid out in their CAD face's own (u, v), " << r.surface_flips
+      << " edges flipped to Delaunay on the surface\n";
+  o << "distance input -> new " << m.input_to_new << " h, new -> input " << m.new_to_input << " h (vertices)\n"
     << "quad-pairing ratio " << 100 * m.pairing << " % (input: " << 100 * m.input_pairing << " %)\n";
   return o.str();
 }

@@ -26,6 +26,12 @@ using TriIt = std::vector<Tri3>::const_iterator;
 using Primitive = CGAL::AABB_triangle_primitive<K, TriIt>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 
+// The share of the volume tolerance a whole boundary may use when it is judged against the solid's own volume (a
+// remeshing; a CAD model's resampling): the mesh's cells move it a little further, peeled slivers and the
+// optimization's slides (hinge: +0.44 % on its remeshed triangles, +0.52 % in its cells; linkrods.step -0.50 % on
+// its resampled triangles, -0.51 % in its cells).
+constexpr double whole_volume_share = 0.85;
+
 struct CurvePoint {
   Point p;
   int a, b;  // the input edge it lies on (a == b at an input vertex; -1 for a point laid on a patch)

@@ -50,9 +50,6 @@ ResampledBoundary resample_patches(const Surface& s, const FeatureGraph& f, cons
 constexpr double min_remeshed_angle = 5.0;
 // The share of the volume tolerance the remeshing itself may use: the mesh's boundary quads bulge on it.
 constexpr double remesh_volume_share = 0.7;
-// And the share the whole boundary may use once remeshed, resampled patches and all (hinge: +0.44 % on its triangles
-// came out as +0.52 % in its cells).
-constexpr double remesh_total_share = 0.85;
 // Below this share of h, a boundary vertex's own edges set the spacing of the volume points around it.
 constexpr double fine_boundary = 0.6;
 // How many times a remeshing refused at every size may keep more of the input around where it crossed itself.
@@ -102,7 +99,7 @@ Verdict judge_remeshing(const Surface& r, const SurfaceReport& report, double ta
     why = "the remeshed boundary changed the topology";
     return Verdict::stop;
   }
-  if (!(std::fabs(change) <= remesh_total_share * j.options.max_volume_change &&
+  if (!(std::fabs(change) <= resampling::whole_volume_share * j.options.max_volume_change &&
         std::fabs(own_change) <= remesh_volume_share * j.options.max_volume_change)) {
     std::snprintf(text, sizeof text, "remeshed at %.3g the volume changes by %+.2f %%", target, 100 * change);
     why = text;

@@ -52,8 +52,8 @@ std::vector<Mesh::Vertex_index> square_corners(const Mesh& mesh, Mesh::Halfedge_
 
 }  // namespace
 
-std::string map_patch(const Surface& s, const std::vector<int>& tris, const std::vector<char>& is_corner,
-                      PatchMap& out) {
+std::string map_patch(const Surface& s, const std::vector<int>& tris, const std::vector<char>& is_corner, PatchMap& out,
+                      int face) {
   // Local mesh of the patch.
   std::map<int, int>& local = out.local;
   std::vector<int>& global = out.global;
@@ -67,10 +67,29 @@ std::string map_patch(const Surface& s, const std::vector<int>& tris, const std:
       }
   for (int t : tris)
     mesh.add_face(vh[local[s.triangles[t][0]]], vh[local[s.triangles[t][1]]], vh[local[s.triangles[t][2]]]);
-  // UV of the patch's vertices: its plane when flat, else the mean-value map of a disk onto a circle.
-  const bool planar = patch_is_planar(s, tris);
   std::vector<P2>& uv = out.uv;
   uv.assign(global.size(), P2(0, 0));
+  // A CAD face in its own (u, v), as the paper meshes it: the points are laid on the face and triangulated in its
+  // parameter plane, then flipped to Delaunay on the surface (surface_delaunay.cpp), so that the plane's distortion
+  // (a cone's angle scales with its radius) does not decide the triangles. A face's parameter domain holds its
+  // holes, but a periodic one unwraps consistently only over a disk (the seams have cut its curved patches into
+  // disks). The maps below where the face's parametrisation folds or is singular in the patch.
+  if (face >= 1 && s.exact) {
+    std::vector<Mesh::Halfedge_index> borders;
+    CGAL::Polygon_mesh_processing::extract_boundary_cycles(mesh, std::back_inserter(borders));
+    const long chi = static_cast<long>(mesh.number_of_vertices()) - static_cast<long>(mesh.number_of_edges()) +
+                     static_cast<long>(mesh.number_of_faces());
+    const std::array<double, 2> periods = s.exact->periods(face);
+    auto face_uv = mesh.add_property_map<Mesh::Vertex_index, P2>("v:uv_face").first;
+    if (((borders.size() == 1 && chi == 1) || (periods[0] == 0 && periods[1] == 0)) &&
+        face_map(s, mesh, global, face, face_uv, out.chart)) {
+      for (std::size_t i = 0; i < global.size(); ++i) uv[i] = face_uv[vh[i]];
+      return {};
+    }
+    out.chart = FaceChart{};
+  }
+  // Else its plane when flat, or the mean-value map of a disk onto a circle.
+  const bool planar = patch_is_planar(s, tris);
   if (planar) {
     Vec3 mean{0, 0, 0};
     for (int t : tris) {
@@ -97,23 +116,6 @@ std::string map_patch(const Surface& s, const std::vector<int>& tris, const std:
     const std::vector<Mesh::Vertex_index> square = square_corners(mesh, borders[0], is_corner, global);
     // Both borders when there are four corners, the one whose map keeps the triangles' angles better wins: the
     // triangulation is Delaunay in the parameter plane, so angle distortion there is bad triangles on the surface.
-    auto angle_error = [&](const decltype(uvmap)& map) {
-      double e = 0;
-      for (auto fh : mesh.faces()) {
-        std::array<Mesh::Vertex_index, 3> c;
-        int k = 0;
-        for (auto vd : CGAL::vertices_around_face(mesh.halfedge(fh), mesh)) c[k++] = vd;
-        for (int i = 0; i < 3; ++i) {
-          const auto a = c[i], b = c[(i + 1) % 3], d = c[(i + 2) % 3];
-          const K::Vector_3 u3 = mesh.point(b) - mesh.point(a), w3 = mesh.point(d) - mesh.point(a);
-          const K::Vector_2 u2 = map[b] - map[a], w2 = map[d] - map[a];
-          const double t3 = std::atan2(std::sqrt(CGAL::cross_product(u3, w3).squared_length()), u3 * w3);
-          const double t2 = std::atan2(std::fabs(u2.x() * w2.y() - u2.y() * w2.x()), u2 * w2);
-          e += std::fabs(t3 - t2);
-        }
-      }
-      return e;
-    };
     using Circle = SMP::Circular_border_arc_length_parameterizer_3<Mesh>;
     SMP::Mean_value_coordinates_parameterizer_3<Mesh, Circle> on_circle;
     SMP::Error_code status = SMP::parameterize(mesh, on_circle, borders[0], uvmap);
@@ -123,7 +125,7 @@ std::string map_patch(const Surface& s, const std::vector<int>& tris, const std:
       SMP::Mean_value_coordinates_parameterizer_3<Mesh, Square> on_square(
           Square(square[0], square[1], square[2], square[3]));
       if (SMP::parameterize(mesh, on_square, borders[0], square_map) == SMP::OK &&
-          (status != SMP::OK || angle_error(square_map) < angle_error(uvmap))) {
+          (status != SMP::OK || angle_error(mesh, square_map) < angle_error(mesh, uvmap))) {
         for (auto vd : mesh.vertices()) uvmap[vd] = square_map[vd];
         status = SMP::OK;
       }
@@ -137,17 +139,8 @@ std::string map_patch(const Surface& s, const std::vector<int>& tris, const std:
       auto lscm_map = mesh.add_property_map<Mesh::Vertex_index, P2>("v:uv_lscm").first;
       SMP::LSCM_parameterizer_3<Mesh> lscm;
       if (SMP::parameterize(mesh, lscm, borders[0], lscm_map) == SMP::OK) {
-        int positive = 0, negative = 0;
-        for (auto fh : mesh.faces()) {
-          std::array<P2, 3> c;
-          int k = 0;
-          for (auto vd : CGAL::vertices_around_face(mesh.halfedge(fh), mesh)) c[k++] = lscm_map[vd];
-          const CGAL::Orientation o = CGAL::orientation(c[0], c[1], c[2]);
-          positive += o == CGAL::POSITIVE;
-          negative += o != CGAL::POSITIVE;
-        }
-        const bool injective_faces = positive == 0 || negative == 0;
-        if (injective_faces && (status != SMP::OK || angle_error(lscm_map) < 0.5 * angle_error(uvmap))) {
+        if (turns_one_way(mesh, lscm_map) &&
+            (status != SMP::OK || angle_error(mesh, lscm_map) < 0.5 * angle_error(mesh, uvmap))) {
           for (auto vd : mesh.vertices()) uvmap[vd] = lscm_map[vd];
           status = SMP::OK;
         }

@@ -14,9 +14,8 @@ namespace {
 
 // Which patches moved the volume: each one's share of the enclosed volume, before and after (about a common centre;
 // the borders moved a little too, so this is an estimate). The ones that moved it most, in the direction it moved,
-// keep their input next time: as many as bring the estimate within half the tolerance (many small holes each move
-// it a little).
-void blame_volume(Attempt& a, const Surface& r, double volume_in, double volume_out, double change) {
+// keep their input next time: as many as bring the estimate within `target` (a share of the volume).
+void blame_volume(Attempt& a, const Surface& r, double volume_in, double volume_out, double change, double target) {
   const Surface& s = a.s;
   BoundingBox box;
   for (const Point& q : s.points) box.add(q);
@@ -34,7 +33,7 @@ void blame_volume(Attempt& a, const Surface& r, double volume_in, double volume_
   std::stable_sort(movers.begin(), movers.end(), [&](int x, int y) { return sign * delta[x] > sign * delta[y]; });
   double left = volume_out - volume_in;
   for (int p : movers) {
-    if (std::fabs(left) <= 0.5 * a.o.max_volume_change * std::fabs(volume_in)) break;
+    if (std::fabs(left) <= target * std::fabs(volume_in)) break;
     a.failed.push_back(p);
     left -= delta[p];
   }
@@ -78,16 +77,22 @@ void accept_attempt(Attempt& a) {
                          ")");
   }
   // Chords at spacing h cut into curved parts (gear teeth, small fillets): past the tolerance the input is better.
-  const double volume_in = enclosed_volume(s);
+  // A CAD solid's volume is the model's own: its triangulation's chords have cut into it already.
+  const bool one_solid = s.exact && s.exact->info().solids == 1 && s.exact->info().volume > 0;
+  const double volume_in = one_solid ? s.exact->info().volume : enclosed_volume(s);
   const double change = (report.volume - volume_in) / volume_in;
-  if (!(std::fabs(change) <= a.o.max_volume_change)) {
+  const double tolerance = (one_solid ? whole_volume_share : 1.0) * a.o.max_volume_change;
+  if (!(std::fabs(change) <= tolerance)) {
     char text[160];
     std::snprintf(text, sizeof text,
                   "the resampled boundary would change the volume by %+.2f %% (more than %.2g %%): "
                   "h is coarse for the curvature, try a smaller --size",
-                  100 * change, 100 * a.o.max_volume_change);
+                  100 * change, 100 * tolerance);
     refuse(a, text);
-    blame_volume(a, r, volume_in, report.volume, change);
+    // Each patch kept costs its hexahedra: a CAD solid's estimate is brought within its tolerance, which has set a
+    // share aside for the cells already (linkrods.step: one blend kept, 60.4 % of the volume in hexahedra, where
+    // half the tolerance kept two, 52.0 %); another's within half of it, as many small holes each move it a little.
+    blame_volume(a, r, volume_in, report.volume, change, one_solid ? whole_volume_share * tolerance : 0.5 * tolerance);
     return;
   }
   a.out.resampled = true;

@@ -11,6 +11,7 @@
 #include "insertion/queue.hpp"
 #include "resample/attempt.hpp"
 #include "resample/patch_triangulation.hpp"
+#include "resample/surface_delaunay.hpp"
 
 namespace hexdom::resampling {
 
@@ -113,6 +114,19 @@ bool near_border(const Attempt& a, const PatchPointSet& set, const Point& q, dou
   return false;
 }
 
+// A point laid on the patch's triangles, at `in_plane` in its map, put on the model's face when the map is the
+// face's own (u, v): there, and at its (u, v) in the chart. Where the face's nearest point is farther than a quarter
+// step (the triangles' chords are far finer than that), the point stays on the triangles.
+std::pair<Point, P2> on_face(const Surface& s, const FaceChart& chart, const Point& q, const P2& in_plane,
+                             double step) {
+  if (chart.face < 1) return {q, in_plane};
+  std::array<double, 2> uv = chart.to_face(in_plane);  // Newton from where the triangles put it
+  if (!s.exact->parameters(q, chart.face, uv, true)) return {q, in_plane};
+  const Point at = s.exact->point_at(chart.face, uv);
+  if (!(norm(at - q) <= 0.25 * step)) return {q, in_plane};
+  return {at, chart.to_plane(uv, in_plane)};
+}
+
 // Points laid along the cross field from the border inwards: each popped point spawns four at the local step along
 // its cross (turned into the patch's tangent plane), projected onto the patch, kept when far enough from the others
 // (in the cross's frame) and from the border.
@@ -201,12 +215,13 @@ void lay_points(Attempt& a, const std::vector<int>& tris, const PatchMap& map, c
         const int tri = tris[static_cast<std::size_t>(hit.second - tri3.cbegin())];
         const Triangle& x = s.triangles[tri];
         const OnPatch on{tri, barycentric(q, s.points[x[0]], s.points[x[1]], s.points[x[2]])};
+        const auto [at, in_plane] = on_face(s, map.chart, q, uv.on(on), step);
         const int id = static_cast<int>(a.points.size());
-        a.points.push_back({q, -1, -1, 0.0});
-        a.smooth.push_back(smooth_at(q));
+        a.points.push_back({at, -1, -1, 0.0});
+        a.smooth.push_back(smooth_at(at));
         a.order.push_back(a.inserted++);
-        set.add(id, uv.on(on), q);  // into `kept` too
-        near_kept.add(q, static_cast<int>(kept.size()) - 1);
+        set.add(id, in_plane, at);  // into `kept` too
+        near_kept.add(at, static_cast<int>(kept.size()) - 1);
         push(static_cast<int>(kept.size()) - 1);
       }
   }
@@ -248,7 +263,16 @@ void triangulate(Attempt& a, const std::vector<int>& tris, const PatchMap& map, 
       extras.uv.push_back(map.uv[i]);
       extras.xyz.push_back(a.s.points[map.global[i]]);
     }
-  const PatchTriangulation tri = triangulate_patch(set.here, extras, a.o.max_deviation * a.h);
+  PatchTriangulation tri = triangulate_patch(set.here, extras, a.o.max_deviation * a.h);
+  // In a CAD face's own (u, v) the plane's Delaunay is not the surface's (a cone's angle scales with its radius).
+  if (tri.why_not.empty() && map.chart.face >= 1) {
+    const std::size_t n = set.here.uv.size();
+    const auto in_plane = [&](int i) { return i < static_cast<int>(n) ? set.here.uv[i] : extras.uv[tri.added[i - n]]; };
+    const auto in_space = [&](int i) {
+      return i < static_cast<int>(n) ? set.here.xyz[i] : extras.xyz[tri.added[i - n]];
+    };
+    a.out.surface_flips += flip_to_surface_delaunay(tri.faces, in_plane, in_space, set.here.constraints);
+  }
   if (!tri.why_not.empty()) {
     a.fail(p, "patch " + std::to_string(p) + " " + tri.why_not);
     a.unmapped.push_back(p);
@@ -284,9 +308,18 @@ void keep_patch(Attempt& a, int p, const std::vector<int>& tris) {
   ++a.out.kept_patches;
 }
 
+// The model's face every triangle of the patch lies on, or -1.
+int face_of_patch(const Attempt& a, const std::vector<int>& tris) {
+  if (!a.o.face_uv || !a.s.exact || a.o.model_face.size() != a.s.triangles.size() || tris.empty()) return -1;
+  const int face = a.o.model_face[tris[0]];
+  for (int t : tris)
+    if (a.o.model_face[t] != face) return -1;
+  return face;
+}
+
 void resample_patch(Attempt& a, int p, const std::vector<int>& tris) {
   PatchMap map;
-  if (const std::string why = map_patch(a.s, tris, a.f.is_corner, map); !why.empty()) {
+  if (const std::string why = map_patch(a.s, tris, a.f.is_corner, map, face_of_patch(a, tris)); !why.empty()) {
     a.fail(p, "patch " + std::to_string(p) + " " + why);
     a.unmapped.push_back(p);
     return;
@@ -297,6 +330,7 @@ void resample_patch(Attempt& a, int p, const std::vector<int>& tris) {
     a.fail(p, "patch " + std::to_string(p) + " has no feature curve around it");
     return;
   }
+  if (map.chart.face >= 1) ++a.out.face_maps;
   lay_points(a, tris, map, uv, set);
   triangulate(a, tris, map, uv, set);
 }
