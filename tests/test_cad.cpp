@@ -113,6 +113,8 @@ struct StepPart {
   double hex_floor;  // by volume: the part from Gmsh's triangles; measured t20 84.3, linkrods 61.7 %
 };
 
+void PrintTo(const StepPart& p, std::ostream* os) { *os << p.file; }  // the test's name in ctest's list
+
 class StepParts : public ::testing::TestWithParam<StepPart> {};
 
 TEST_P(StepParts, MeshOnTheModelWithAGroupPerFace) {
