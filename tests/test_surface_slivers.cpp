@@ -100,7 +100,15 @@ TEST(SurfaceSlivers, ANeedleIsCollapsedOntoTheCurvePoint) {
   const SurfaceReport report = check_surface(after);
   ASSERT_TRUE(report.valid()) << report.refusal;
   EXPECT_EQ(std::count(s.patch.begin(), s.patch.end(), 6), 0);  // both of the strip's triangles were on m-b
-  EXPECT_NEAR(report.volume, 1.0, 1e-12);                       // b and m in the top face's plane
+  // b's fan on the top face now at m: the same triangles, turned the same way.
+  for (const Triangle& fan : std::vector<Triangle>{{5, 7, 8}, {7, 6, 8}, {6, 4, 8}}) {
+    const bool found = std::any_of(s.triangles.begin(), s.triangles.end(), [&](const Triangle& x) {
+      for (int k = 0; k < 3; ++k)
+        if (x[0] == fan[k] && x[1] == fan[(k + 1) % 3] && x[2] == fan[(k + 2) % 3]) return true;
+      return false;
+    });
+    EXPECT_TRUE(found) << fan[0] << " " << fan[1] << " " << fan[2];
+  }
   expect_no_sliver(s);
 }
 
