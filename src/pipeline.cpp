@@ -93,20 +93,9 @@ void frame_field_progress(const Progress& progress, FrameFieldOptions& frames) {
   frames.progress = fraction_of(progress, "frame field smoothing");
 }
 
-// The size field of a validated surface (the automatic sources measured on it when they are on), and its thinnest
-// wall, said when under h: no room for a hexahedron there, and the size that would let them in.
-std::unique_ptr<SizeField> size_field_of(const Surface& surface, const FeatureGraph& features, const MeshOptions& o,
-                                         MeshResult& r, const std::string& name,
-                                         const std::function<void(const std::string&)>& say) {
-  SurfaceMeasures m;
-  m.thickness = InsideTest(surface).wall_thickness();
-  const bool automatic = o.sizing.curvature_angle > 0 || o.sizing.cells_across > 0;
-  if (automatic) m.points = surface.points;
-  // The curvature source on the model's own surfaces where there is one (the triangulation's chords otherwise).
-  if (o.sizing.curvature_angle > 0) m.curvature = model_curvature(surface, features);
-  if (o.sizing.cells_across > 0) m.narrow = narrow_face_widths(surface, features, o.sizing.gradation);
-  // A global size beyond the part's extent is the extent; one that would make more cells than asked for is refused
-  // before the work starts.
+// The global size h (the estimate's, clipped as the size field clips it): one beyond the part's extent is the
+// extent, one that would make more cells than asked for is refused before the work starts.
+double checked_global_size(const MeshOptions& o, MeshResult& r, const std::string& name) {
   r.estimate = estimate_mesh(r.surface, o);
   const double size = r.estimate.size, asked = global_size(o.size, o.sizing.fraction, r.surface.box);
   if (asked > size) {
@@ -122,6 +111,23 @@ std::unique_ptr<SizeField> size_field_of(const Surface& surface, const FeatureGr
                   size, r.estimate.cubes, r.estimate.memory_bytes / 1e9, o.max_cells);
     throw Error(ExitCode::usage, name + ": " + text);
   }
+  return SizeField(size, o.sizing, r.surface.box, name, nullptr).global();
+}
+
+// The size field of a validated surface (the automatic sources measured on it when they are on), and its thinnest
+// wall, said when under h: no room for a hexahedron there, and the size that would let them in.
+std::unique_ptr<SizeField> size_field_of(const Surface& surface, const FeatureGraph& features, const MeshOptions& o,
+                                         MeshResult& r, const std::string& name,
+                                         const std::function<void(const std::string&)>& say) {
+  checked_global_size(o, r, name);
+  const double size = r.estimate.size;
+  SurfaceMeasures m;
+  m.thickness = InsideTest(surface).wall_thickness();
+  const bool automatic = o.sizing.curvature_angle > 0 || o.sizing.cells_across > 0;
+  if (automatic) m.points = surface.points;
+  // The curvature source on the model's own surfaces where there is one (the triangulation's chords otherwise).
+  if (o.sizing.curvature_angle > 0) m.curvature = model_curvature(surface, features);
+  if (o.sizing.cells_across > 0) m.narrow = narrow_face_widths(surface, features, o.sizing.gradation);
   auto sizes = std::make_unique<SizeField>(size, o.sizing, r.surface.box, name, automatic ? &m : nullptr);
   r.size = sizes->global();
   const auto thinnest = std::min_element(m.thickness.begin(), m.thickness.end());
@@ -412,18 +418,16 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
   // resampled as it is (the isotropic remeshing takes one closed surface).
   const bool solids = region_count(surface) > 1;
   const Surface outer = solids ? region_surface(surface, -1) : Surface{};
-  // A CAD model's triangulation is remeshed at a share of h once h is known, and its sizes measured again on the
-  // remeshed surface: the surface sources are read at the nearest vertex, and BRepMesh's strips along a cylinder
-  // have none but at its ends (t20_data.step's bore took its chamfers' narrow-face size all along).
-  const bool evened = surface.exact && options.boundary != BoundaryMode::keep && !solids;
-  const std::function<void(const std::string&)> silent = [](const std::string&) {};
+  // A CAD model's triangulation is remeshed at a share of h before its sizes are measured: the surface sources are
+  // read at the nearest vertex, and BRepMesh's strips along a cylinder have none but at its ends (t20_data.step's
+  // bore took its chamfers' narrow-face size all along).
+  if (surface.exact && options.boundary != BoundaryMode::keep && !solids) {
+    r.size = checked_global_size(options, r, name);
+    even_on_geometry(surface, features, r, options);
+  }
   std::unique_ptr<SizeField> sizes =
       solids ? size_field_of(outer, detect_features(outer, options.feature_angle), options, r, name, say)
-             : size_field_of(surface, features, options, r, name, evened ? silent : say);
-  if (evened) {
-    even_on_geometry(surface, features, r, options);
-    sizes = size_field_of(surface, features, options, r, name, say);
-  }
+             : size_field_of(surface, features, options, r, name, say);
   clock.lap(Stage::size_field);  // with the features, which the curvature source needs
   // The stages number the boundary by feature patch; the optimization and the output by the input's groups (a CAD
   // model's faces), the output merged as asked.
@@ -451,7 +455,7 @@ MeshResult run_mesh(const Surface& input, const MeshOptions& options, const Prog
     ro.size_at = size_at;
     ro.remesh_kept = options.boundary == BoundaryMode::remesh;
     ro.face_uv = options.face_uv;
-    if (surface.exact)
+    if (surface.exact && options.face_uv)
       for (int p : surface.patch) ro.model_face.push_back(group_of[static_cast<std::size_t>(p)]);
     ResampledBoundary b = resample_boundary(surface, features, cross, ro);
     r.boundary = boundary_outcome(b);
@@ -557,7 +561,7 @@ SurfaceResult resample(const Surface& input, const SurfaceOptions& options, cons
   clock.lap(Stage::features_and_cross_field);
   run.options = options.resample;
   run.options.size = global_size(run.options.size, options.size_fraction, report.box);
-  if (in.exact) run.options.model_face = in.patch;
+  if (in.exact && run.options.face_uv) run.options.model_face = in.patch;
   run.result = resample_boundary(in, f, c, run.options);
   clock.lap(Stage::boundary_resampling);
   // Measured either way: when the input is kept, these are the input's (what `hexdom mesh` would use), distances 0.

@@ -31,35 +31,6 @@ P2 FaceChart::to_plane(const std::array<double, 2>& uv, const P2& near) const {
   return P2(a * (u - middle[0]) + b * (v - middle[1]), c * (v - middle[1]));
 }
 
-double angle_error(const Mesh& mesh, const Mesh::Property_map<Mesh::Vertex_index, P2>& map) {
-  double e = 0;
-  for (auto fh : mesh.faces()) {
-    std::array<Mesh::Vertex_index, 3> c;
-    int k = 0;
-    for (auto vd : CGAL::vertices_around_face(mesh.halfedge(fh), mesh)) c[k++] = vd;
-    for (int i = 0; i < 3; ++i) {
-      const auto a = c[i], b = c[(i + 1) % 3], d = c[(i + 2) % 3];
-      const K::Vector_3 u3 = mesh.point(b) - mesh.point(a), w3 = mesh.point(d) - mesh.point(a);
-      const K::Vector_2 u2 = map[b] - map[a], w2 = map[d] - map[a];
-      const double t3 = std::atan2(std::sqrt(CGAL::cross_product(u3, w3).squared_length()), u3 * w3);
-      const double t2 = std::atan2(std::fabs(u2.x() * w2.y() - u2.y() * w2.x()), u2 * w2);
-      e += std::fabs(t3 - t2);
-    }
-  }
-  return e;
-}
-
-bool turns_one_way(const Mesh& mesh, const Mesh::Property_map<Mesh::Vertex_index, P2>& map) {
-  int positive = 0, other = 0;
-  for (auto fh : mesh.faces()) {
-    std::array<P2, 3> c;
-    int k = 0;
-    for (auto vd : CGAL::vertices_around_face(mesh.halfedge(fh), mesh)) c[k++] = map[vd];
-    (CGAL::orientation(c[0], c[1], c[2]) == CGAL::POSITIVE ? positive : other) += 1;
-  }
-  return positive == 0 || other == 0;
-}
-
 bool face_map(const Surface& s, const Mesh& mesh, const std::vector<int>& global, int face,
               Mesh::Property_map<Mesh::Vertex_index, P2>& map, FaceChart& chart) {
   const ExactGeometry& model = *s.exact;

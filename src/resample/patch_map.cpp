@@ -52,6 +52,35 @@ std::vector<Mesh::Vertex_index> square_corners(const Mesh& mesh, Mesh::Halfedge_
 
 }  // namespace
 
+double angle_error(const Mesh& mesh, const Mesh::Property_map<Mesh::Vertex_index, P2>& map) {
+  double e = 0;
+  for (auto fh : mesh.faces()) {
+    std::array<Mesh::Vertex_index, 3> c;
+    int k = 0;
+    for (auto vd : CGAL::vertices_around_face(mesh.halfedge(fh), mesh)) c[k++] = vd;
+    for (int i = 0; i < 3; ++i) {
+      const auto a = c[i], b = c[(i + 1) % 3], d = c[(i + 2) % 3];
+      const K::Vector_3 u3 = mesh.point(b) - mesh.point(a), w3 = mesh.point(d) - mesh.point(a);
+      const K::Vector_2 u2 = map[b] - map[a], w2 = map[d] - map[a];
+      const double t3 = std::atan2(std::sqrt(CGAL::cross_product(u3, w3).squared_length()), u3 * w3);
+      const double t2 = std::atan2(std::fabs(u2.x() * w2.y() - u2.y() * w2.x()), u2 * w2);
+      e += std::fabs(t3 - t2);
+    }
+  }
+  return e;
+}
+
+bool turns_one_way(const Mesh& mesh, const Mesh::Property_map<Mesh::Vertex_index, P2>& map) {
+  int positive = 0, other = 0;
+  for (auto fh : mesh.faces()) {
+    std::array<P2, 3> c;
+    int k = 0;
+    for (auto vd : CGAL::vertices_around_face(mesh.halfedge(fh), mesh)) c[k++] = map[vd];
+    (CGAL::orientation(c[0], c[1], c[2]) == CGAL::POSITIVE ? positive : other) += 1;
+  }
+  return positive == 0 || other == 0;
+}
+
 std::string map_patch(const Surface& s, const std::vector<int>& tris, const std::vector<char>& is_corner, PatchMap& out,
                       int face) {
   // Local mesh of the patch.
@@ -69,20 +98,20 @@ std::string map_patch(const Surface& s, const std::vector<int>& tris, const std:
     mesh.add_face(vh[local[s.triangles[t][0]]], vh[local[s.triangles[t][1]]], vh[local[s.triangles[t][2]]]);
   std::vector<P2>& uv = out.uv;
   uv.assign(global.size(), P2(0, 0));
+  std::vector<Mesh::Halfedge_index> borders;
+  CGAL::Polygon_mesh_processing::extract_boundary_cycles(mesh, std::back_inserter(borders));
+  const long chi = static_cast<long>(mesh.number_of_vertices()) - static_cast<long>(mesh.number_of_edges()) +
+                   static_cast<long>(mesh.number_of_faces());
+  const bool disk = borders.size() == 1 && chi == 1;
   // A CAD face in its own (u, v), as the paper meshes it: the points are laid on the face and triangulated in its
   // parameter plane, then flipped to Delaunay on the surface (surface_delaunay.cpp), so that the plane's distortion
   // (a cone's angle scales with its radius) does not decide the triangles. A face's parameter domain holds its
   // holes, but a periodic one unwraps consistently only over a disk (the seams have cut its curved patches into
   // disks). The maps below where the face's parametrisation folds or is singular in the patch.
   if (face >= 1 && s.exact) {
-    std::vector<Mesh::Halfedge_index> borders;
-    CGAL::Polygon_mesh_processing::extract_boundary_cycles(mesh, std::back_inserter(borders));
-    const long chi = static_cast<long>(mesh.number_of_vertices()) - static_cast<long>(mesh.number_of_edges()) +
-                     static_cast<long>(mesh.number_of_faces());
     const std::array<double, 2> periods = s.exact->periods(face);
     auto face_uv = mesh.add_property_map<Mesh::Vertex_index, P2>("v:uv_face").first;
-    if (((borders.size() == 1 && chi == 1) || (periods[0] == 0 && periods[1] == 0)) &&
-        face_map(s, mesh, global, face, face_uv, out.chart)) {
+    if ((disk || (periods[0] == 0 && periods[1] == 0)) && face_map(s, mesh, global, face, face_uv, out.chart)) {
       for (std::size_t i = 0; i < global.size(); ++i) uv[i] = face_uv[vh[i]];
       return {};
     }
@@ -102,12 +131,7 @@ std::string map_patch(const Surface& s, const std::vector<int>& tris, const std:
     for (std::size_t i = 0; i < global.size(); ++i)
       uv[i] = P2(dot(s.points[global[i]], e1), dot(s.points[global[i]], e2));
   } else {
-    std::vector<Mesh::Halfedge_index> borders;
-    CGAL::Polygon_mesh_processing::extract_boundary_cycles(mesh, std::back_inserter(borders));
-    const long chi = static_cast<long>(mesh.number_of_vertices()) - static_cast<long>(mesh.number_of_edges()) +
-                     static_cast<long>(mesh.number_of_faces());
-    if (borders.size() != 1 || chi != 1)
-      return "is curved and not a disk (" + std::to_string(borders.size()) + " border loops)";
+    if (!disk) return "is curved and not a disk (" + std::to_string(borders.size()) + " border loops)";
     namespace SMP = CGAL::Surface_mesh_parameterization;
     auto uvmap = mesh.add_property_map<Mesh::Vertex_index, P2>("v:uv").first;
     // The border on a square when it has four corners or more (its straight runs stay straight: on a circle, three
