@@ -438,7 +438,7 @@ TEST(Recombine, ConflictsFoundPerVertexAreAllThePairwiseOnes) {
     for (std::size_t j = 0; j < cand.size(); ++j) {
       if (i == j) continue;
       bool share = false;
-      for (int t : cand[i].tets) share = share || std::count(cand[j].tets.begin(), cand[j].tets.end(), t) > 0;
+      for (int t : cand[i].tets()) share = share || std::count(cand[j].tets().begin(), cand[j].tets().end(), t) > 0;
       if (share || !compatible(cand[i], cand[j])) expected.push_back(static_cast<int>(j));
     }
     pairs += expected.size();

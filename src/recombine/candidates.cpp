@@ -137,8 +137,9 @@ bool make_candidate(const Adjacency& adj, CellType type, const std::array<int, 8
   if (type == CellType::hex && !(hex_jacobian_lower_bound(p, v.data()) > 0)) return false;
   // The tets with all four vertices among the cell's: each counted once, at its smallest vertex, and known by the
   // mask of its vertices' places in the cell (the cell's vertices are distinct), as are its faces.
-  out.tets.clear();
-  out.slivers.clear();
+  CandidateTets::Lists& lists = out.lists.edit();
+  lists.tets.clear();
+  lists.slivers.clear();
   // How many of the tets have each face; the faces met, in order (3 of 8 places: 56 at most).
   std::array<unsigned char, 256> count{};
   unsigned met[56];
@@ -150,20 +151,20 @@ bool make_candidate(const Adjacency& adj, CellType type, const std::array<int, 8
       const unsigned m = places_of(v, n, tet);
       if (m == 0) continue;
       if (flat_on_a_quad(topo, m)) {
-        out.slivers.push_back(*t);
+        lists.slivers.push_back(*t);
         continue;
       }
-      out.tets.push_back(*t);
+      lists.tets.push_back(*t);
       for (unsigned rest = m; rest; rest &= rest - 1) {
         const unsigned face = m & ~(rest & -rest);
         if (count[face]++ == 0) met[met_count++] = face;
       }
     }
-  if (out.tets.empty()) return false;
+  if (lists.tets.empty()) return false;
   // A cell lies in one solid: its tets (and the flat ones on its faces) of one region.
   if (!adj.mesh().region.empty()) {
-    const int region = adj.mesh().region[out.tets[0]];
-    for (const auto* list : {&out.tets, &out.slivers})
+    const int region = adj.mesh().region[lists.tets[0]];
+    for (const auto* list : {&lists.tets, &lists.slivers})
       for (int t : *list)
         if (adj.mesh().region[t] != region) return false;
   }
@@ -307,7 +308,7 @@ std::vector<Candidate> hex_candidates(const Adjacency& adj, const CandidateOptio
                   // Kept without its tets: the selection does not ask for them (recombine() finds the chosen
                   // ones' again), and a million small lists would stay as freed, fragmented heap.
                   if (make_candidate(adj, CellType::hex, v, o, c))
-                    out.push_back({c.type, c.v, c.quality, c.volume, {}, {}});
+                    out.push_back({c.type, c.v, c.quality, c.volume, {}});
                 }
               }
             }
@@ -372,7 +373,7 @@ std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOpt
               if (v5 == v1 || v5 == v4 || !adj.face(v3, v4, v5) || !adj.edge(v4, v5)) continue;
               const std::array<int, 8> v{v0, v1, v2, v3, v4, v5, -1, -1};
               if (!takes_a_used_tet(v) && make_candidate(adj, CellType::prism, v, o, c) &&
-                  std::none_of(c.tets.begin(), c.tets.end(), is_used))
+                  std::none_of(c.tets().begin(), c.tets().end(), is_used))
                 out.push_back(c);
             }
           }

@@ -12,6 +12,8 @@
 #include <set>
 #include <unordered_map>
 
+#include <tbb/parallel_sort.h>
+
 #include "closer.hpp"
 #include "core/faces.hpp"
 #include "core/topology.hpp"
@@ -51,10 +53,10 @@ std::size_t take_chosen_tets(const std::vector<Candidate>& cand, const std::vect
   std::size_t slivers = 0;
   for (std::size_t i = 0; i < cand.size(); ++i)
     if (chosen[i])
-      for (int t : cand[i].tets) free_tet[t] = 0;
+      for (int t : cand[i].tets()) free_tet[t] = 0;
   for (std::size_t i = 0; i < cand.size(); ++i)
     if (chosen[i])
-      for (int t : cand[i].slivers)
+      for (int t : cand[i].slivers())
         if (free_tet[t]) free_tet[t] = 0, sliver[t] = 1, ++slivers;
   return slivers;
 }
@@ -133,14 +135,38 @@ std::vector<Closing> close_groups(Closer& closer, const std::vector<OpenQuad>& o
 // each when found.
 std::vector<OpenQuad> open_quads(const std::vector<Cell>& cells, std::size_t chosen_count,
                                  const std::vector<int>& source, const FaceMap<int>& boundary, const Closer& closer) {
+  // The cells' quads (a quad is matched by a quad only) sorted by their vertices, then by cell as collect_faces
+  // sorts them; a quad's vertices in order are found again from its cell and face. 24 bytes a quad instead of
+  // collect_faces' 40: this list is at the recombination's peak, beside the candidates.
+  struct Quad {
+    std::array<int, 4> key;
+    int cell, face;
+  };
+  std::size_t count = 0;
+  for (const Cell& c : cells)
+    for (int f = 0; f < topology(c.type).faces; ++f) count += topology(c.type).face[f].size == 4;
+  std::vector<Quad> quads;
+  quads.reserve(count);
+  for (int c = 0; c < static_cast<int>(cells.size()); ++c) {
+    const CellTopology& t = topology(cells[c].type);
+    for (int f = 0; f < t.faces; ++f)
+      if (t.face[f].size == 4) {
+        const int v[4] = {cells[c].v[t.face[f].v[0]], cells[c].v[t.face[f].v[1]], cells[c].v[t.face[f].v[2]],
+                          cells[c].v[t.face[f].v[3]]};
+        quads.push_back({face_key(v, 4), c, f});
+      }
+  }
+  tbb::parallel_sort(quads.begin(), quads.end(),
+                     [](const Quad& a, const Quad& b) { return a.key != b.key ? a.key < b.key : a.cell < b.cell; });
   std::vector<OpenQuad> open;
-  const std::vector<CellFace> faces = collect_faces(cells, true);  // a quad is matched by a quad only
-  for (std::size_t i = 0; i < faces.size();) {
+  for (std::size_t i = 0; i < quads.size();) {
     std::size_t j = i + 1;
-    while (j < faces.size() && faces[j].key == faces[i].key) ++j;
-    const CellFace& f = faces[i];
-    if (j - i == 1 && f.size == 4 && f.cell < static_cast<int>(chosen_count)) {
-      const auto& v = f.nodes;
+    while (j < quads.size() && quads[j].key == quads[i].key) ++j;
+    const Quad& f = quads[i];
+    if (j - i == 1 && f.cell < static_cast<int>(chosen_count)) {
+      const LocalFace& lf = topology(cells[f.cell].type).face[f.face];
+      const std::array<int, 4> v{cells[f.cell].v[lf.v[0]], cells[f.cell].v[lf.v[1]], cells[f.cell].v[lf.v[2]],
+                                 cells[f.cell].v[lf.v[3]]};
       const std::array<std::array<Key3, 2>, 2> splits = {
           {{key3(v[0], v[1], v[2]), key3(v[0], v[2], v[3])}, {key3(v[0], v[1], v[3]), key3(v[1], v[2], v[3])}}};
       bool on_boundary = false;
@@ -186,14 +212,18 @@ void lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const std
   for (const Closing& c : L.closings)
     for (int t : c.tets) free_tet[t] = 0;
 
+  // Sized before it is filled: grown by doubling, the largest vector of the closing held two buffers at once.
+  std::size_t closing_cells = 0;
+  for (const Closing& c : L.closings) closing_cells += c.cells.size();
   std::vector<Cell> cells;
   std::vector<int> source;
+  cells.reserve(static_cast<std::size_t>(std::count(chosen.begin(), chosen.end(), 1)) + closing_cells);
   for (std::size_t i = 0; i < cand.size(); ++i)
     if (chosen[i]) {
       Cell c;
       c.type = cand[i].type;
       c.v = cand[i].v;
-      c.region = m.region_of(static_cast<std::size_t>(cand[i].tets.front()));
+      c.region = m.region_of(static_cast<std::size_t>(cand[i].tets().front()));
       cells.push_back(c);
       source.push_back(static_cast<int>(i));
     }
@@ -213,6 +243,10 @@ void lay_out(const Adjacency& adj, const std::vector<Candidate>& cand, const std
     L.hanging = 0;
   }
   cells.resize(chosen_count);
+  closing_cells = 0;
+  for (const Closing& c : L.closings) closing_cells += c.cells.size();
+  cells.reserve(chosen_count + closing_cells +
+                static_cast<std::size_t>(std::count(free_tet.begin(), free_tet.end(), 1)));
   for (const Closing& c : L.closings) cells.insert(cells.end(), c.cells.begin(), c.cells.end());
   append_free_tets(m, free_tet, cells);
   L.cells = std::move(cells);
@@ -249,6 +283,54 @@ void drop_unused_points(std::size_t input_points, std::vector<Point>& points, st
     for (int j = 0; j < node_count(c.type); ++j) c.v[j] = index[c.v[j]];
 }
 
+// The result's boundary: the cells' faces on the input boundary (a triangle that is one of its triangles, a quad
+// two of them along either diagonal), with the patch of its first triangle, ordered by their sorted vertices as
+// match_faces orders its one-cell faces. Found from the boundary's vertices instead of matching every face of every
+// cell: that list was the recombination's largest beside the candidates.
+std::vector<BoundaryFace> boundary_faces(const TetMesh& m, const std::vector<Cell>& cells,
+                                         const FaceMap<int>& boundary) {
+  std::vector<char> on_boundary(m.points.size(), 0);
+  for (const auto& t : m.boundary)
+    for (int v : t) on_boundary[v] = 1;
+  std::vector<CellFace> faces;
+  for (int c = 0; c < static_cast<int>(cells.size()); ++c) {
+    const CellTopology& t = topology(cells[c].type);
+    for (int f = 0; f < t.faces; ++f) {
+      CellFace face{{-1, -1, -1, -1}, {-1, -1, -1, -1}, c, static_cast<std::uint8_t>(t.face[f].size)};
+      bool all_on_boundary = true;
+      for (int k = 0; k < face.size; ++k) {
+        face.nodes[k] = cells[c].v[t.face[f].v[k]];
+        // Points past the input's are closing centres, never on the boundary.
+        all_on_boundary =
+            all_on_boundary && face.nodes[k] < static_cast<int>(on_boundary.size()) && on_boundary[face.nodes[k]];
+      }
+      if (!all_on_boundary) continue;
+      const auto& v = face.nodes;
+      const bool on = face.size == 3
+                          ? boundary.count(key3(v[0], v[1], v[2])) > 0
+                          : (boundary.count(key3(v[0], v[1], v[2])) && boundary.count(key3(v[0], v[2], v[3]))) ||
+                                (boundary.count(key3(v[0], v[1], v[3])) && boundary.count(key3(v[1], v[2], v[3])));
+      if (!on) continue;
+      face.key = face_key(face.nodes.data(), face.size);
+      faces.push_back(face);
+    }
+  }
+  std::sort(faces.begin(), faces.end(),
+            [](const CellFace& a, const CellFace& b) { return a.key != b.key ? a.key < b.key : a.cell < b.cell; });
+  std::vector<BoundaryFace> out;
+  out.reserve(faces.size());
+  for (const CellFace& f : faces) {
+    BoundaryFace b;
+    b.size = f.size;
+    std::copy(f.nodes.begin(), f.nodes.end(), b.v.begin());
+    auto it = boundary.find(key3(f.nodes[0], f.nodes[1], f.nodes[2]));
+    if (it == boundary.end() && f.size == 4) it = boundary.find(key3(f.nodes[0], f.nodes[1], f.nodes[3]));
+    b.patch = it == boundary.end() ? 0 : it->second;
+    out.push_back(b);
+  }
+  return out;
+}
+
 }  // namespace
 
 MixedMesh conform(const Adjacency& adj, const std::vector<Candidate>& cand, std::vector<char>& chosen,
@@ -261,6 +343,9 @@ MixedMesh conform(const Adjacency& adj, const std::vector<Candidate>& cand, std:
 
   const bool conforming = options.conformity == Conformity::conforming;
   Layout L;
+  // With room for the closings' centres (a few per cent of the points): a copy grown by doubling held twice the
+  // mesh's points for one new centre.
+  L.points.reserve(m.points.size() + m.points.size() / 8 + 64);
   L.points = m.points;
   for (;;) {
     lay_out(adj, cand, chosen, boundary, conforming, options.closing_quality, L);
@@ -287,17 +372,7 @@ MixedMesh conform(const Adjacency& adj, const std::vector<Candidate>& cand, std:
   MixedMesh out;
   out.points = std::move(L.points);
   out.cells = std::move(L.cells);
-  // Boundary faces of the result: its one-cell faces on the input boundary (a quad as two of its triangles).
-  const FaceMatching fm = match_faces(out.cells);
-  for (const CellFace& f : fm.boundary) {
-    BoundaryFace b;
-    b.size = f.size;
-    std::copy(f.nodes.begin(), f.nodes.end(), b.v.begin());
-    auto it = boundary.find(key3(f.nodes[0], f.nodes[1], f.nodes[2]));
-    if (it == boundary.end() && f.size == 4) it = boundary.find(key3(f.nodes[0], f.nodes[1], f.nodes[3]));
-    b.patch = it == boundary.end() ? 0 : it->second;
-    out.boundary.push_back(b);
-  }
+  out.boundary = boundary_faces(m, out.cells, boundary);
   for (const Cell& c : out.cells) {
     if (c.type == CellType::hex) ++stats.selected_hexes;
     if (c.type == CellType::prism) ++stats.selected_prisms;

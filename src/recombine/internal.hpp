@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -36,13 +37,46 @@ class Adjacency {
   std::vector<std::pair<int, int>> face_;
 };
 
+// A candidate's tets, behind one pointer: the hex candidates are stored without them (most are never chosen), and
+// two empty vectors were 48 of a candidate's 104 bytes, the recombination's largest array. Copies are deep.
+class CandidateTets {
+ public:
+  struct Lists {
+    std::vector<int> tets;     // the tets it is made of (flat tets on its quad faces excluded)
+    std::vector<int> slivers;  // flat tets lying on one of its quad faces (shared with a neighbour without conflict)
+  };
+  CandidateTets() = default;
+  CandidateTets(const CandidateTets& o) : p_(o.p_ ? std::make_unique<Lists>(*o.p_) : nullptr) {}
+  CandidateTets(CandidateTets&&) noexcept = default;
+  CandidateTets& operator=(const CandidateTets& o) {
+    if (this != &o) p_ = o.p_ ? std::make_unique<Lists>(*o.p_) : nullptr;
+    return *this;
+  }
+  CandidateTets& operator=(CandidateTets&&) noexcept = default;
+  ~CandidateTets() = default;
+  const std::vector<int>& tets() const { return p_ ? p_->tets : empty(); }
+  const std::vector<int>& slivers() const { return p_ ? p_->slivers : empty(); }
+  Lists& edit() {
+    if (!p_) p_ = std::make_unique<Lists>();
+    return *p_;
+  }
+
+ private:
+  static const std::vector<int>& empty() {
+    static const std::vector<int> none;
+    return none;
+  }
+  std::unique_ptr<Lists> p_;
+};
+
 struct Candidate {
   CellType type;
   std::array<int, 8> v;
   double quality;
   double volume;
-  std::vector<int> tets;     // the tets it is made of (flat tets on its quad faces excluded)
-  std::vector<int> slivers;  // flat tets lying on one of its quad faces (shared with a neighbour without conflict)
+  CandidateTets lists;
+  const std::vector<int>& tets() const { return lists.tets(); }
+  const std::vector<int>& slivers() const { return lists.slivers(); }
 };
 
 struct CandidateOptions {

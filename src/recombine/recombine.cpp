@@ -131,14 +131,15 @@ std::vector<Candidate> with_prisms(const Adjacency& adj, const CandidateOptions&
                                    const std::vector<char>& chosen, const RecombineOptions& options,
                                    RecombineStats& stats) {
   std::vector<Candidate> kept;
+  kept.reserve(static_cast<std::size_t>(std::count(chosen.begin(), chosen.end(), 1)));
   std::vector<char> used(adj.mesh().tets.size(), 0);
   std::vector<std::vector<int>> hexes_at(adj.mesh().points.size());
   for (std::size_t i = 0; i < cand.size(); ++i)
     if (chosen[i]) {
       // Its flat tets too: a prism on one would meet the hex in four vertices that are not a face of both, which
       // no conforming mesh allows; marked, the vertices around them are skipped by the prism enumeration.
-      for (int t : cand[i].tets) used[t] = 1;
-      for (int t : cand[i].slivers) used[t] = 1;
+      for (int t : cand[i].tets()) used[t] = 1;
+      for (int t : cand[i].slivers()) used[t] = 1;
       for (int k = 0; k < 8; ++k) hexes_at[cand[i].v[k]].push_back(static_cast<int>(kept.size()));
       kept.push_back(std::move(cand[i]));
     }
@@ -147,7 +148,7 @@ std::vector<Candidate> with_prisms(const Adjacency& adj, const CandidateOptions&
   stats.prism_candidates = prisms.size();
   std::vector<Candidate> free_prisms;
   for (Candidate& p : prisms) {
-    bool ok = std::none_of(p.tets.begin(), p.tets.end(), [&](int t) { return used[t] != 0; });
+    bool ok = std::none_of(p.tets().begin(), p.tets().end(), [&](int t) { return used[t] != 0; });
     for (int k = 0; k < 6 && ok; ++k)
       for (int h : hexes_at[p.v[k]])
         if (!compatible(p, kept[h])) {
@@ -163,6 +164,7 @@ std::vector<Candidate> with_prisms(const Adjacency& adj, const CandidateOptions&
   const std::vector<char> pick =
       greedy_select(prism_conflicts, pw, std::vector<char>(free_prisms.size(), 0), &prisms_left_out);
   stats.conflicting_candidates += prisms_left_out;
+  kept.reserve(kept.size() + static_cast<std::size_t>(std::count(pick.begin(), pick.end(), 1)));
   for (std::size_t i = 0; i < free_prisms.size(); ++i)
     if (pick[i]) kept.push_back(std::move(free_prisms[i]));
   return kept;
