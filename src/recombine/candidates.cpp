@@ -13,13 +13,19 @@ namespace hexdom::recombination {
 Adjacency::Adjacency(const TetMesh& mesh) : mesh_(mesh) {
   // Flat buffers (tet_mesh.hpp), not a vector per vertex: at a million points those were 0.8 GB of temporaries.
   const std::size_t n = mesh.points.size();
+  // Each vertex's tets with it as their smallest vertex first, then the others.
+  auto lowest = [&](int t) { return *std::min_element(mesh.tets[t].begin(), mesh.tets[t].end()); };
   group_by_vertex(
       n,
       [&](auto&& emit) {
+        for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t) emit(lowest(t), t);
         for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
-          for (int a : mesh.tets[t]) emit(a, t);
+          for (int a : mesh.tets[t])
+            if (a != lowest(t)) emit(a, t);
       },
       tet_off_, tet_);
+  lowest_.assign(n, 0);
+  for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t) ++lowest_[lowest(t)];
   vertex_neighbours(mesh, nbr_off_, nbr_);
   // Faces: at their smallest vertex, as the pair of the other two.
   group_by_vertex(
@@ -145,10 +151,8 @@ bool make_candidate(const Adjacency& adj, CellType type, const std::array<int, 8
   unsigned met[56];
   int met_count = 0;
   for (int k = 0; k < n; ++k)
-    for (const int* t = adj.tets_begin(v[k]); t != adj.tets_end(v[k]); ++t) {
-      const Tet& tet = adj.mesh().tets[*t];
-      if (*std::min_element(tet.begin(), tet.end()) != v[k]) continue;
-      const unsigned m = places_of(v, n, tet);
+    for (const int* t = adj.tets_begin(v[k]); t != adj.lowest_tets_end(v[k]); ++t) {
+      const unsigned m = places_of(v, n, adj.mesh().tets[*t]);
       if (m == 0) continue;
       if (flat_on_a_quad(topo, m)) {
         lists.slivers.push_back(*t);
@@ -208,20 +212,47 @@ class QuadsAround {
     k_ = static_cast<int>(adj.neighbours_end(v0) - nb_);
     off_.assign(static_cast<std::size_t>(k_ * k_ + 1), 0);
     list_.clear();
+    // The tet faces at v0 between its higher neighbours, from the tets around it: the quad tests below ask for
+    // them for every pair and every opposite vertex, and each was a binary search in the whole face list.
+    at_v0_.assign(static_cast<std::size_t>(k_ * k_), 0);
+    for (const int* t = adj.tets_begin(v0); t != adj.tets_end(v0); ++t) {
+      int higher[3], h = 0;
+      for (int x : adj.mesh().tets[*t])
+        if (x > v0) higher[h++] = index_of(x);
+      for (int a = 0; a < h; ++a)
+        for (int b = a + 1; b < h; ++b) at_v0_[higher[a] * k_ + higher[b]] = at_v0_[higher[b] * k_ + higher[a]] = 1;
+    }
     triangle_.assign(static_cast<std::size_t>(k_ * k_), 0);
     for (int i = 0; i < k_; ++i)
       for (int j = 0; j < k_; ++j) {
         if (j > i && (!only || ((*only)[i] && (*only)[j]))) {
-          triangle_[i * k_ + j] = triangle_[j * k_ + i] = adj.face(v0, nb_[i], nb_[j]);
-          common(adj, {nb_[i], nb_[j]}, v0, tmp_, scratch_);
-          for (int c : tmp_)
-            if (adj.quad(v0, nb_[i], c, nb_[j])) list_.push_back(c);
+          const bool diagonal_ij = at_v0_[i * k_ + j];  // v0, i, j a tet face
+          triangle_[i * k_ + j] = triangle_[j * k_ + i] = diagonal_ij;
+          // v0-i-c-j is a quad when both triangles of one diagonal are tet faces: (v0, i, c) and (v0, c, j), or
+          // (v0, i, j) and (i, c, j), as Adjacency::quad tests them. Without the second diagonal, c is a higher
+          // neighbour of v0 (ascending, as the common neighbours are): no list intersection is needed.
+          if (!diagonal_ij) {
+            for (int ic = 0; ic < k_; ++ic)
+              if (at_v0_[i * k_ + ic] && at_v0_[ic * k_ + j]) list_.push_back(nb_[ic]);
+          } else {
+            common(adj, {nb_[i], nb_[j]}, v0, tmp_, scratch_);
+            for (int c : tmp_) {
+              const int ic = index_of(c);
+              if ((ic >= 0 && at_v0_[i * k_ + ic] && at_v0_[ic * k_ + j]) || adj.face(nb_[i], c, nb_[j]))
+                list_.push_back(c);
+            }
+          }
         }
         off_[i * k_ + j + 1] = static_cast<int>(list_.size());
       }
   }
   int size() const { return k_; }
   int neighbour(int i) const { return nb_[i]; }
+  // The index of x among v0's higher neighbours, -1 if it is not one.
+  int index_of(int x) const {
+    const int* it = std::lower_bound(nb_, nb_ + k_, x);
+    return it != nb_ + k_ && *it == x ? static_cast<int>(it - nb_) : -1;
+  }
   // The higher neighbours of v0 (before build(): the same ones) as indices: 1 where x shares a listed tet with v0.
   static void neighbours_in(const Adjacency& adj, int v0, const std::vector<int>& tets, std::vector<char>& out) {
     const int* nb = std::upper_bound(adj.neighbours_begin(v0), adj.neighbours_end(v0), v0);
@@ -241,7 +272,7 @@ class QuadsAround {
   const int* nb_ = nullptr;
   int k_ = 0;
   std::vector<int> off_, list_, tmp_, scratch_;
-  std::vector<char> triangle_;
+  std::vector<char> triangle_, at_v0_;
 };
 
 std::vector<Candidate> hex_candidates(const Adjacency& adj, const CandidateOptions& o) {

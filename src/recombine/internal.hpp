@@ -25,13 +25,16 @@ class Adjacency {
   const int* neighbours_end(int v) const { return nbr_.data() + nbr_off_[v + 1]; }
   const int* tets_begin(int v) const { return tet_.data() + tet_off_[v]; }
   const int* tets_end(int v) const { return tet_.data() + tet_off_[v + 1]; }
+  // The first of v's tets are those whose smallest vertex is v (ascending; the others follow, ascending): a cell's
+  // tets are found by visiting each tet once, at its smallest vertex.
+  const int* lowest_tets_end(int v) const { return tet_.data() + tet_off_[v] + lowest_[v]; }
   bool edge(int a, int b) const;
   bool face(int a, int b, int c) const;         // a triangle of some tet
   bool quad(int a, int b, int c, int d) const;  // both triangles of one of its diagonal splits are tet faces
 
  private:
   const TetMesh& mesh_;
-  std::vector<int> nbr_off_, nbr_, tet_off_, tet_;
+  std::vector<int> nbr_off_, nbr_, tet_off_, tet_, lowest_;
   // Every tet face (a < b < c) stored as (b, c) under a, sorted: a face query is one binary search.
   std::vector<int> face_off_;
   std::vector<std::pair<int, int>> face_;
