@@ -263,6 +263,8 @@ class QuadsAround {
   }
   bool triangle(int i, int j) const { return triangle_[i * k_ + j]; }  // v0, i, j a tet face
   // The quads' fourth vertices for neighbours i and j (either order).
+  const int* list() const { return list_.data(); }  // every pair's fourth vertices, one after the other
+  std::size_t listed() const { return list_.size(); }
   std::pair<const int*, const int*> opposite(int i, int j) const {
     if (i > j) std::swap(i, j);
     return {list_.data() + off_[i * k_ + j], list_.data() + off_[i * k_ + j + 1]};
@@ -281,7 +283,7 @@ std::vector<Candidate> hex_candidates(const Adjacency& adj, const CandidateOptio
   return for_each_vertex(static_cast<int>(p.size()), [&](int v0, std::vector<Candidate>& out) {
     thread_local QuadsAround quads;
     thread_local std::vector<int> s6, scratch;
-    thread_local std::vector<char> flat2, flat5, flat7;
+    thread_local std::vector<char> flat2, fold_flags, fold_done;
     thread_local Candidate c;
     quads.build(adj, v0);
     const int k = quads.size();
@@ -292,6 +294,27 @@ std::vector<Candidate> hex_candidates(const Adjacency& adj, const CandidateOptio
       flat.clear();
       for (const int* q = b; q != e; ++q) flat.push_back(!folds(*q));
       return std::find(flat.begin(), flat.end(), 1) != flat.end();
+    };
+    // Faces {0, 1, 5, 4} and {3, 0, 4, 7} depend on one pair of neighbours each, (i1, i4) and (i3, i4), met again
+    // for every i3 and every i1: their flags are computed the first time (same calls, same values) and kept, one set
+    // for the first face and one for each order of the second's pair. The flags of a pair with none within the
+    // fold are not needed: nullptr.
+    const std::size_t listed = quads.listed();
+    fold_flags.assign(3 * listed, 0);
+    fold_done.assign(static_cast<std::size_t>(2 * k * k), 0);  // 0: not yet; 1: none within the fold; 2: some
+    auto within_fold_once = [&](int face, int i, int j, const int* b, const int* e, auto&& folds) -> const char* {
+      const std::size_t at = static_cast<std::size_t>(face == 0 ? 0
+                                                      : i < j   ? 1
+                                                                : 2) *
+                                 listed +
+                             static_cast<std::size_t>(b - quads.list());
+      char& done = fold_done[static_cast<std::size_t>(face * k * k + i * k + j)];
+      if (!done) {
+        bool any = false;
+        for (const int* q = b; q != e; ++q) any |= (fold_flags[at + static_cast<std::size_t>(q - b)] = !folds(*q));
+        done = any ? 2 : 1;
+      }
+      return done == 2 ? fold_flags.data() + at : nullptr;
     };
     // Each hex is found once: at its smallest vertex, with v1 the smallest of that corner's three neighbours
     // (the other two orders of a right-handed corner are rotations of the same hex; left-handed ones fail det > 0).
@@ -314,9 +337,12 @@ std::vector<Candidate> hex_candidates(const Adjacency& adj, const CandidateOptio
             if (!within_fold(flat2, b2, e2, [&](int v2) { return quad_folds_more_than(p, v0, v3, v2, v1, warp); }))
               break;
           }
-          if (!within_fold(flat5, b5, e5, [&](int v5) { return quad_folds_more_than(p, v0, v1, v5, v4, warp); }) ||
-              !within_fold(flat7, b7, e7, [&](int v7) { return quad_folds_more_than(p, v3, v0, v4, v7, warp); }))
-            continue;
+          const char* flat5 = within_fold_once(0, i1, i4, b5, e5,
+                                               [&](int v5) { return quad_folds_more_than(p, v0, v1, v5, v4, warp); });
+          if (!flat5) continue;
+          const char* flat7 = within_fold_once(1, i3, i4, b7, e7,
+                                               [&](int v7) { return quad_folds_more_than(p, v3, v0, v4, v7, warp); });
+          if (!flat7) continue;
           for (const int* q2 = b2; q2 != e2; ++q2) {
             const int v2 = *q2;
             if (v2 == v4 || !flat2[q2 - b2]) continue;
