@@ -384,6 +384,7 @@ std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOpt
   return for_each_vertex(static_cast<int>(p.size()), [&](int v0, std::vector<Candidate>& out) {
     thread_local QuadsAround quads;
     thread_local std::vector<int> s5, scratch;
+    thread_local std::vector<signed char> folds_0143;
     thread_local Candidate c;
     auto is_used = [&](int t) { return !used.empty() && used[t] != 0; };
     if (std::all_of(adj.tets_begin(v0), adj.tets_end(v0), is_used)) return;  // every tet around it is taken
@@ -413,6 +414,9 @@ std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOpt
         if (i1 == i3) continue;
         const auto [b4, e4] = quads.opposite(i1, i3);
         if (b4 == e4) continue;
+        // Face {0, 1, 4, 3} depends on i1, i3 and v4 only: its fold is tested once, when first needed, not once
+        // per i2 (the same call, the same value). -1: not yet.
+        folds_0143.assign(static_cast<std::size_t>(e4 - b4), -1);
         for (int i2 = 0; i2 < k; ++i2) {
           if (i2 == i1 || i2 == i3 || !quads.triangle(i1, i2)) continue;
           const auto [b5, e5] = quads.opposite(i2, i3);
@@ -422,9 +426,10 @@ std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOpt
           for (const int* q4 = b4; q4 != e4; ++q4) {
             const int v4 = *q4;
             // Corner 1 and face {0, 1, 4, 3} as make_candidate tests them, before the loop over v5.
-            if (v4 == v2 || corner(p, v1, v2, v0, v4) * scale < o.min_quality ||
-                quad_folds_more_than(p, v0, v1, v4, v3, warp))
-              continue;
+            if (v4 == v2 || corner(p, v1, v2, v0, v4) * scale < o.min_quality) continue;
+            signed char& folds = folds_0143[static_cast<std::size_t>(q4 - b4)];
+            if (folds < 0) folds = quad_folds_more_than(p, v0, v1, v4, v3, warp);
+            if (folds) continue;
             for (const int* q5 = b5; q5 != e5; ++q5) {
               const int v5 = *q5;
               if (v5 == v1 || v5 == v4 || !adj.face(v3, v4, v5) || !adj.edge(v4, v5)) continue;

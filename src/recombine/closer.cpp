@@ -85,7 +85,7 @@ bool Closer::remesh(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out)
 bool Closer::try_remesh(std::vector<const OpenQuad*>& quads, Cavity& cav, std::vector<Cell>& out) {
   std::vector<int>& cavity = cav.tets;
   const std::map<Key3, const OpenQuad*>& quad_of = cav.quad_of;
-  std::map<Key3, Face> faces;  // oriented into the cavity
+  FaceList faces;  // oriented into the cavity
   for (bool joined = true; joined;) {
     std::sort(cavity.begin(), cavity.end());
     cavity.erase(std::unique(cavity.begin(), cavity.end()), cavity.end());
@@ -197,7 +197,7 @@ bool Closer::try_remesh(std::vector<const OpenQuad*>& quads, Cavity& cav, std::v
   return false;
 }
 
-Closer::StarBase Closer::star_base(const StarSite& site, const std::map<Key3, Face>& fs) const {
+Closer::StarBase Closer::star_base(const StarSite& site, const FaceList& fs) const {
   StarBase base;
   const int region = region_of(site.cavity);
   std::vector<char> quad_done(site.quads.size(), 0);
@@ -255,7 +255,7 @@ double Closer::cone(const StarSite& site, const StarBase& base, int apex, std::v
   return base.every_quad ? worst : -1.0;
 }
 
-bool Closer::star_on_a_vertex(const StarSite& site, const std::vector<int>& tets, const std::map<Key3, Face>& tet_faces,
+bool Closer::star_on_a_vertex(const StarSite& site, const std::vector<int>& tets, const FaceList& tet_faces,
                               std::vector<Cell>& out) {
   std::vector<int> corners;  // of the faces on its boundary, each once, in order (the smallest wins a tie)
   for (const auto& [k, e] : tet_faces)
@@ -284,17 +284,17 @@ bool Closer::star_on_a_vertex_of_grown(const StarSite& site, std::vector<int> gr
   std::sort(grown.begin(), grown.end());
   grown.erase(std::unique(grown.begin(), grown.end()), grown.end());
   if (grown.size() <= site.cavity.size()) return false;
-  const std::map<Key3, Face> grown_faces = faces_of(grown);
+  const FaceList grown_faces = faces_of(grown);
   return !reaches_another_quad(site, grown_faces) && star_on_a_vertex(site, grown, grown_faces, out);
 }
 
-bool Closer::reaches_another_quad(const StarSite& site, const std::map<Key3, Face>& faces) const {
+bool Closer::reaches_another_quad(const StarSite& site, const FaceList& faces) const {
   for (const auto& [k, e] : faces)
     if (e.count == 1 && !site.quad_of.count(k) && any_quad_.count(k)) return true;
   return false;
 }
 
-bool Closer::star_on_a_new_point(const StarSite& site, const std::map<Key3, Face>& faces, std::vector<Cell>& out,
+bool Closer::star_on_a_new_point(const StarSite& site, const FaceList& faces, std::vector<Cell>& out,
                                  std::vector<int>& grow) {
   std::vector<int> verts;
   for (const auto& [k, e] : faces)
@@ -353,7 +353,7 @@ bool Closer::star(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out) {
     std::sort(cavity.begin(), cavity.end());
     cavity.erase(std::unique(cavity.begin(), cavity.end()), cavity.end());
     if (!free_in_one_region(cavity)) return false;
-    std::map<Key3, Face> faces = faces_of(cavity);
+    FaceList faces = faces_of(cavity);
     // Another open quad reached by the cavity joins it, and the round starts again.
     bool joined = false;
     for (const auto& [k, e] : faces) {
@@ -378,7 +378,7 @@ bool Closer::star(std::vector<const OpenQuad*>& quads, std::vector<Cell>& out) {
       std::vector<int> fanned = cavity;
       bool usable = true;
       for (const OpenQuad* q : quads) usable = usable && walk_diagonal_fan(*q, fanned, &cavity);
-      std::map<Key3, Face> fanned_faces;
+      FaceList fanned_faces;
       if (usable) {
         std::sort(fanned.begin(), fanned.end());
         fanned.erase(std::unique(fanned.begin(), fanned.end()), fanned.end());
@@ -417,17 +417,22 @@ Point Closer::volume_centroid(const std::vector<int>& tets) const {
   return volume > 0 ? (1.0 / volume) * sum : sum;
 }
 
-std::map<Key3, Closer::Face> Closer::faces_of(const std::vector<int>& tets) const {
-  std::map<Key3, Face> faces;
+Closer::FaceList Closer::faces_of(const std::vector<int>& tets) const {
+  // Each face with how many of the tets have it, as the first of them met it (its tet) and the last oriented it.
+  FaceList all;
+  all.reserve(4 * tets.size());
   for (int t : tets) {
     const Tet& x = m_.tets[t];
     const int f[4][3] = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};  // each face reversed: inward
-    for (const auto& l : f) {
-      auto& e = faces.try_emplace(key3(x[l[0]], x[l[1]], x[l[2]]), Face{0, {}, t}).first->second;
-      ++e.count;
-      e.v = {x[l[0]], x[l[1]], x[l[2]]};
-    }
+    for (const auto& l : f) all.push_back({key3(x[l[0]], x[l[1]], x[l[2]]), Face{1, {x[l[0]], x[l[1]], x[l[2]]}, t}});
   }
+  std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  FaceList faces;
+  for (const auto& [k, e] : all)
+    if (!faces.empty() && faces.back().first == k)
+      ++faces.back().second.count, faces.back().second.v = e.v;
+    else
+      faces.push_back({k, e});
   return faces;
 }
 

@@ -93,7 +93,9 @@ class Closer {
     std::array<int, 3> v;
     int tet;
   };
-  std::map<Key3, Face> faces_of(const std::vector<int>& tets) const;
+  // A cavity's faces by their sorted vertices, in that order: built and walked, never searched.
+  using FaceList = std::vector<std::pair<Key3, Face>>;
+  FaceList faces_of(const std::vector<int>& tets) const;
   // Every tet listed free and in the region of the first (the region the cells made of them are in).
   bool free_in_one_region(const std::vector<int>& tets) const {
     for (int t : tets)
@@ -130,7 +132,7 @@ class Closer {
     std::vector<Entry> entries;
     bool every_quad = true;  // false when a quad has not both its triangles on the boundary
   };
-  StarBase star_base(const StarSite& site, const std::map<Key3, Face>& faces) const;
+  StarBase star_base(const StarSite& site, const FaceList& faces) const;
   // The star's cells for a centre `apex`: a pyramid on each quad, a tet on each other face of the base (not the
   // faces around the apex when it is one of the cavity's vertices); returns the worst quality, -1 when a quad is
   // not on the boundary. Evaluating only (no `cells`, no `grow`), it stops as soon as the worst is down to `stop_at`
@@ -140,16 +142,15 @@ class Closer {
   double cone(const StarSite& site, const StarBase& base, int apex, std::vector<Cell>* cells, std::vector<int>* grow,
               double floor = star_min_quality, double stop_at = -HUGE_VAL, std::size_t* hot = nullptr);
   // The star centred on the best vertex of the cavity `tets` (faces `tet_faces`) it is star-shaped from, if any.
-  bool star_on_a_vertex(const StarSite& site, const std::vector<int>& tets, const std::map<Key3, Face>& tet_faces,
+  bool star_on_a_vertex(const StarSite& site, const std::vector<int>& tets, const FaceList& tet_faces,
                         std::vector<Cell>& out);
   // Whether a cavity with these faces meets an open quad the site does not close.
-  bool reaches_another_quad(const StarSite& site, const std::map<Key3, Face>& faces) const;
+  bool reaches_another_quad(const StarSite& site, const FaceList& faces) const;
   // The same on the cavity grown by some tets, if that adds any and reaches no other open quad.
   bool star_on_a_vertex_of_grown(const StarSite& site, std::vector<int> grown, std::vector<Cell>& out);
   // The star on a new point, placed by a pattern search from the mean of the cavity's boundary vertices; when no
   // centre is good enough, `grow` gets the tets the cavity may take.
-  bool star_on_a_new_point(const StarSite& site, const std::map<Key3, Face>& faces, std::vector<Cell>& out,
-                           std::vector<int>& grow);
+  bool star_on_a_new_point(const StarSite& site, const FaceList& faces, std::vector<Cell>& out, std::vector<int>& grow);
 
   // The vertex of tet t not on its face f.
   int apex(int t, const Key3& f) const {
