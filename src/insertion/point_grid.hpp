@@ -18,11 +18,12 @@ class PointGrid {
   // others in the same cells may be too.)
   template <class Near>
   bool any(const Point& p, double radius, Near&& near) const {
-    const std::array<long, 3> c = cell_of(p);
-    const int reach = static_cast<int>(std::ceil(radius / cell_));
-    for (long i = c[0] - reach; i <= c[0] + reach; ++i)
-      for (long j = c[1] - reach; j <= c[1] + reach; ++j)
-        for (long k = c[2] - reach; k <= c[2] + reach; ++k) {
+    // The cells the cube of half-side `radius` around p meets: two or three a side when the radius is a cell.
+    const std::array<long, 3> lo = cell_of({p[0] - radius, p[1] - radius, p[2] - radius}),
+                              hi = cell_of({p[0] + radius, p[1] + radius, p[2] + radius});
+    for (long i = lo[0]; i <= hi[0]; ++i)
+      for (long j = lo[1]; j <= hi[1]; ++j)
+        for (long k = lo[2]; k <= hi[2]; ++k) {
           const auto it = cells_.find(key({i, j, k}));
           if (it == cells_.end()) continue;
           for (int id : it->second)

@@ -27,7 +27,9 @@ InsertedPoints insert_points(const FrameField& field, const Surface& surface, co
   // kept interior points. Their frame, size and smoothness are those of the nearest background node.
   std::vector<Point> pts;
   std::vector<int> node;  // background node of each point
-  PointGrid grid(k * h_cell);
+  // A cell as wide as the spacing test reaches (sqrt(3) k h): 27 cells visited per candidate at the median size,
+  // not the 125 of cells k h wide, for about as many points.
+  PointGrid grid(std::sqrt(3.0) * k * h_cell);
   for (std::size_t v = 0; v < field.mesh.points.size(); ++v)
     if (field.boundary[v]) {
       grid.add(field.mesh.points[v], static_cast<int>(pts.size()));
