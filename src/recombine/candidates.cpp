@@ -51,10 +51,6 @@ bool Adjacency::face(int a, int b, int c) const {
   return std::binary_search(face_.begin() + face_off_[a], face_.begin() + face_off_[a + 1], std::make_pair(b, c));
 }
 
-bool Adjacency::quad(int a, int b, int c, int d) const {
-  return (face(a, b, c) && face(a, c, d)) || (face(a, b, d) && face(b, c, d));
-}
-
 namespace {
 
 double corner(const std::vector<Point>& p, int o, int a, int b, int c) {
@@ -229,7 +225,7 @@ class QuadsAround {
           const bool diagonal_ij = at_v0_[i * k_ + j];  // v0, i, j a tet face
           triangle_[i * k_ + j] = triangle_[j * k_ + i] = diagonal_ij;
           // v0-i-c-j is a quad when both triangles of one diagonal are tet faces: (v0, i, c) and (v0, c, j), or
-          // (v0, i, j) and (i, c, j), as Adjacency::quad tests them. Without the second diagonal, c is a higher
+          // (v0, i, j) and (i, c, j). Without the second diagonal, c is a higher
           // neighbour of v0 (ascending, as the common neighbours are): no list intersection is needed.
           if (!diagonal_ij) {
             for (int ic = 0; ic < k_; ++ic)
@@ -383,7 +379,6 @@ std::vector<Candidate> prism_candidates(const Adjacency& adj, const CandidateOpt
   const double scale = topology(CellType::prism).jacobian_scale;
   return for_each_vertex(static_cast<int>(p.size()), [&](int v0, std::vector<Candidate>& out) {
     thread_local QuadsAround quads;
-    thread_local std::vector<int> s5, scratch;
     thread_local std::vector<signed char> folds_0143;
     thread_local Candidate c;
     auto is_used = [&](int t) { return !used.empty() && used[t] != 0; };

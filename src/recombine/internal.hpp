@@ -29,8 +29,7 @@ class Adjacency {
   // tets are found by visiting each tet once, at its smallest vertex.
   const int* lowest_tets_end(int v) const { return tet_.data() + tet_off_[v] + lowest_[v]; }
   bool edge(int a, int b) const;
-  bool face(int a, int b, int c) const;         // a triangle of some tet
-  bool quad(int a, int b, int c, int d) const;  // both triangles of one of its diagonal splits are tet faces
+  bool face(int a, int b, int c) const;  // a triangle of some tet
 
  private:
   const TetMesh& mesh_;
